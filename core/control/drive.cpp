@@ -1,0 +1,43 @@
+#include "control/drive.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shoal {
+
+WheelSpeeds to_wheels(const Twist& u, double half_axle) {
+  return {u.v - half_axle * u.w, u.v + half_axle * u.w};
+}
+
+Twist from_wheels(const WheelSpeeds& s, double half_axle) {
+  return {0.5 * (s.left + s.right), (s.right - s.left) / (2.0 * half_axle)};
+}
+
+Twist saturate(const Twist& desired, const DriveLimits& lim) {
+  if (!std::isfinite(desired.v) || !std::isfinite(desired.w)) return {};
+  const double b = lim.half_axle;
+  Twist u = desired;
+  // 1. Curvature cap |w| <= |v| / b (both wheels turn the same way). With v = 0
+  // any turn is a turn on the spot, which the cap reduces to nothing.
+  const double w_cap = std::abs(u.v) / b;
+  if (std::abs(u.w) > w_cap) u.w = std::copysign(w_cap, u.w);
+  // 2. No reversing while travelling, and no turning on the spot either.
+  if (u.v < 0) return {};
+  // 3. One common factor for v and w, so the curvature is kept.
+  const WheelSpeeds ws = to_wheels(u, b);
+  const double wheel = std::max(std::abs(ws.left), std::abs(ws.right));
+  double k = 1.0;
+  if (wheel > lim.wheel_speed_max) k = std::min(k, lim.wheel_speed_max / wheel);
+  if (u.v > lim.v_max) k = std::min(k, lim.v_max / u.v);
+  if (k < 1.0) {
+    u.v *= k;
+    u.w *= k;
+  }
+  return u;
+}
+
+double speed_ceiling(double kappa, const DriveLimits& lim) {
+  return lim.wheel_speed_max / (1.0 + lim.half_axle * std::abs(kappa));
+}
+
+}  // namespace shoal
