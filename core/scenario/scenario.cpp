@@ -1,0 +1,64 @@
+#include "scenario/scenario.h"
+
+#include <cmath>
+
+namespace shoal {
+
+std::size_t Scenario::robot_count() const {
+  std::size_t n = 0;
+  for (const auto& t : troops) n += t.robots.size();
+  return n;
+}
+
+const TroopSpec* Scenario::troop_of(RobotId id, std::size_t* index) const {
+  for (const auto& t : troops) {
+    for (std::size_t i = 0; i < t.robots.size(); ++i) {
+      if (t.robots[i] == id) {
+        if (index) *index = i;
+        return &t;
+      }
+    }
+  }
+  return nullptr;
+}
+
+const TroopSpec* Scenario::troop(TroopId id) const {
+  for (const auto& t : troops)
+    if (t.id == id) return &t;
+  return nullptr;
+}
+
+std::vector<RobotId> Scenario::all_robots() const {
+  std::vector<RobotId> out;
+  out.reserve(robot_count());
+  for (const auto& t : troops) out.insert(out.end(), t.robots.begin(), t.robots.end());
+  return out;
+}
+
+namespace {
+
+/// Robot `index` of troop t placed in formation around a leader standing at
+/// `leader` (followers head like the leader).
+Pose2 in_formation(const Scenario& s, const TroopSpec& t, std::size_t index, const Pose2& leader) {
+  if (index == 0) return leader;
+  const Vec2 axle =
+      leader.position() + rotate(formation_axles(t.formation, s.sbc.d).at(index), leader.theta);
+  return {axle.x(), axle.y(), leader.theta};
+}
+
+}  // namespace
+
+Pose2 start_pose(const Scenario& s, const TroopSpec& t, std::size_t index) {
+  return in_formation(s, t, index, t.start);
+}
+
+Pose2 goal_pose(const Scenario& s, const TroopSpec& t, std::size_t index) {
+  return in_formation(s, t, index, {t.target.x(), t.target.y(), route_heading(t)});
+}
+
+double route_heading(const TroopSpec& t) {
+  const Vec2 r = t.target - t.start.position();
+  return std::atan2(r.y(), r.x());
+}
+
+}  // namespace shoal

@@ -1,0 +1,66 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "control/avoidance.h"
+#include "control/drive.h"
+#include "control/energy.h"
+#include "control/frenet.h"
+#include "control/sbc.h"
+#include "formation/formation.h"
+
+namespace shoal {
+
+using RobotId = std::uint32_t;
+using TroopId = std::uint32_t;
+
+/// One troop as the scenario declares it. robots[0] is the leader; robots[i]
+/// (i >= 1) holds formation.slots[i - 1].
+struct TroopSpec {
+  TroopId id = 0;
+  std::vector<RobotId> robots;
+  Pose2 start;                 ///< the leader's start pose (heading defaults to the route's)
+  Vec2 target = Vec2::Zero();  ///< the leader's goal; followers' goals are their slots there
+  double cruise_speed = 0.08;  ///< m/s
+  Formation formation;
+};
+
+/// Method parameters of ALGORITHM.md that a scenario may override.
+struct MethodParams {
+  double arrive_radius = 0.03;  ///< m
+  double arrive_speed = 0.001;  ///< m/s
+  double final_gain = 0.5;      ///< v = min(v_c, final_gain * distance) on approach
+  double r_proximity = 0.12;    ///< m (unification, formation connectivity)
+};
+
+/// A whole run's description, validated (see scenario_loader.h).
+struct Scenario {
+  std::string name;
+  double dt = 0.05;           ///< s per tick
+  double time_limit = 120.0;  ///< simulated s before the run gives up
+  std::uint32_t domain = 0;   ///< DDS domain id (overridable by --domain / SHOAL_DOMAIN)
+  std::uint64_t seed = 1;
+  DriveLimits drive;
+  SbcGains sbc;
+  FrenetGains frenet;
+  AvoidanceParams avoidance;
+  EnergyParams energy;
+  MethodParams method;
+  std::vector<TroopSpec> troops;
+
+  std::size_t robot_count() const;
+  /// The troop a robot belongs to, and its index in that troop's robot list.
+  const TroopSpec* troop_of(RobotId id, std::size_t* index = nullptr) const;
+  const TroopSpec* troop(TroopId id) const;
+  std::vector<RobotId> all_robots() const;  ///< troop order, then robot order
+};
+
+/// Where a robot starts: the leader at start, followers at their slot behind it.
+Pose2 start_pose(const Scenario& s, const TroopSpec& t, std::size_t index);
+/// Where a robot must end (its slot at the target, heading along the route).
+Pose2 goal_pose(const Scenario& s, const TroopSpec& t, std::size_t index);
+/// Heading of the troop's straight route, start to target.
+double route_heading(const TroopSpec& t);
+
+}  // namespace shoal

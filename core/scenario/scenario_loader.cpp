@@ -1,0 +1,824 @@
+// Scenario YAML loading and validation (docs/scenario.md is the user's view).
+//
+// The whole file is checked: every problem becomes one ScenarioError, an
+// invalid value keeps its default so that later checks can go on, and checks
+// that combine several values (v_min < v_max, formation geometry, ...) run only
+// when all the values they use are valid, so that one mistake is reported once.
+#include "scenario/scenario_loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <sstream>
+#include <string_view>
+#include <utility>
+
+#include "geometry/angle.h"
+
+namespace shoal {
+
+std::string ScenarioError::format() const {
+  std::string out = file;
+  if (line > 0) out += ":" + std::to_string(line) + ":" + std::to_string(column);
+  out += ": ";
+  if (!key.empty()) out += key + ": ";
+  out += message;
+  return out;
+}
+
+namespace {
+
+std::string join_errors(const std::vector<ScenarioError>& errors) {
+  if (errors.empty()) return "invalid scenario";
+  std::string out;
+  for (const auto& e : errors) {
+    if (!out.empty()) out += '\n';
+    out += e.format();
+  }
+  return out;
+}
+
+}  // namespace
+
+ScenarioInvalid::ScenarioInvalid(std::vector<ScenarioError> errors)
+    : std::runtime_error(join_errors(errors)), errors_(std::move(errors)) {}
+
+namespace {
+
+constexpr double kMinRouteLength = 1e-3;   // m: target must be this far from start
+constexpr std::size_t kMaxShownText = 40;  // characters of a bad value quoted back
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string join(const std::vector<std::string>& items, const char* sep) {
+  std::string out;
+  for (const auto& s : items) {
+    if (!out.empty()) out += sep;
+    out += s;
+  }
+  return out;
+}
+
+std::string child_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+std::string index_path(const std::string& parent, std::size_t i) {
+  return parent + "[" + std::to_string(i) + "]";
+}
+
+/// A value to check: the node, where to point at it, and its dotted path.
+struct Value {
+  YAML::Node node;
+  YAML::Mark mark;
+  std::string path;
+};
+
+class Checker {
+ public:
+  explicit Checker(std::string file) : file_(std::move(file)) {}
+
+  void error(const YAML::Mark& m, const std::string& key, const std::string& message) {
+    ScenarioError e;
+    e.file = file_;
+    if (m.line >= 0 && m.column >= 0) {
+      e.line = m.line + 1;
+      e.column = m.column + 1;
+    }
+    e.key = key;
+    e.message = message;
+    errors_.push_back(std::move(e));
+  }
+  void error(const Value& v, const std::string& message) { error(v.mark, v.path, message); }
+
+  bool empty() const { return errors_.empty(); }
+
+  /// The errors in file order (stable: same-place errors keep their order).
+  std::vector<ScenarioError> take() {
+    std::stable_sort(errors_.begin(), errors_.end(),
+                     [](const ScenarioError& a, const ScenarioError& b) {
+                       return std::pair(a.line, a.column) < std::pair(b.line, b.column);
+                     });
+    return std::move(errors_);
+  }
+
+ private:
+  std::string file_;
+  std::vector<ScenarioError> errors_;
+};
+
+bool is_quoted(const YAML::Node& n) {
+  return n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str";
+}
+
+std::string shown(const std::string& text) {
+  if (text.size() <= kMaxShownText) return text;
+  return text.substr(0, kMaxShownText) + "...";
+}
+
+enum class Parse { ok, not_number, not_finite };
+
+/// A YAML float (decimal or exponent form, optional sign) as a double.
+Parse parse_double(const std::string& text, double* out) {
+  std::string_view s = text;
+  std::string_view body = s;
+  if (!body.empty() && (body.front() == '+' || body.front() == '-')) body.remove_prefix(1);
+  static constexpr std::string_view kSpecial[] = {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN"};
+  for (auto sp : kSpecial)
+    if (body == sp) return Parse::not_finite;
+  if (body.empty() || body.front() == '+' || body.front() == '-') return Parse::not_number;
+  if (s.front() == '+') s.remove_prefix(1);
+  double v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec == std::errc::result_out_of_range && end == s.data() + s.size()) return Parse::not_finite;
+  if (ec != std::errc() || end != s.data() + s.size()) return Parse::not_number;
+  if (!std::isfinite(v)) return Parse::not_finite;
+  *out = v;
+  return Parse::ok;
+}
+
+/// A decimal integer with optional sign: magnitude and sign, so that the whole
+/// uint64 range is representable.
+struct Integer {
+  bool negative = false;
+  std::uint64_t magnitude = 0;
+};
+
+enum class IntParse { ok, not_integer, too_large };
+
+IntParse parse_integer(const std::string& text, Integer* out) {
+  std::string_view s = text;
+  Integer v;
+  if (!s.empty() && (s.front() == '+' || s.front() == '-')) {
+    v.negative = s.front() == '-';
+    s.remove_prefix(1);
+  }
+  if (s.empty() || s.front() < '0' || s.front() > '9') return IntParse::not_integer;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v.magnitude);
+  if (end != s.data() + s.size()) return IntParse::not_integer;
+  if (ec == std::errc::result_out_of_range) return IntParse::too_large;
+  if (ec != std::errc()) return IntParse::not_integer;
+  if (v.magnitude == 0) v.negative = false;
+  *out = v;
+  return IntParse::ok;
+}
+
+/// What a node is, for "got ..." in messages.
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      return "nothing";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Scalar:
+      break;
+  }
+  const std::string& text = n.Scalar();
+  if (is_quoted(n)) return "the string \"" + shown(text) + "\"";
+  double d = 0;
+  if (parse_double(text, &d) == Parse::ok) return shown(text);
+  return "'" + shown(text) + "'";
+}
+
+/// Reads a finite number (a plain YAML scalar); reports and returns nullopt
+/// otherwise. `expect` says what was expected, e.g. "a number > 0 (m)".
+std::optional<double> as_number(Checker& c, const Value& v, const std::string& expect) {
+  if (v.node.IsScalar() && !is_quoted(v.node)) {
+    double d = 0;
+    switch (parse_double(v.node.Scalar(), &d)) {
+      case Parse::ok:
+        return d;
+      case Parse::not_finite:
+        c.error(v,
+                "expected " + expect + ", got " + describe(v.node) + " (numbers must be finite)");
+        return std::nullopt;
+      case Parse::not_number:
+        break;
+    }
+  }
+  c.error(v, "expected " + expect + ", got " + describe(v.node));
+  return std::nullopt;
+}
+
+/// A number that must satisfy ok(); `expect` describes the rule.
+template <class Pred>
+std::optional<double> number(Checker& c, const Value& v, const std::string& expect, Pred ok) {
+  const auto d = as_number(c, v, expect);
+  if (!d) return std::nullopt;
+  if (!ok(*d)) {
+    c.error(v, "expected " + expect + ", got " + describe(v.node));
+    return std::nullopt;
+  }
+  return d;
+}
+
+/// An integer in [lo, hi].
+std::optional<std::uint64_t> integer(Checker& c, const Value& v, const std::string& expect,
+                                     std::uint64_t lo, std::uint64_t hi) {
+  Integer i;
+  if (!v.node.IsScalar() || is_quoted(v.node)) {
+    c.error(v, "expected " + expect + ", got " + describe(v.node));
+    return std::nullopt;
+  }
+  switch (parse_integer(v.node.Scalar(), &i)) {
+    case IntParse::ok:
+      if (!i.negative && i.magnitude >= lo && i.magnitude <= hi) return i.magnitude;
+      [[fallthrough]];
+    case IntParse::too_large:
+      c.error(v, "expected " + expect + ", got " + describe(v.node) + " (out of range)");
+      return std::nullopt;
+    case IntParse::not_integer:
+      break;
+  }
+  c.error(v, "expected " + expect + ", got " + describe(v.node));
+  return std::nullopt;
+}
+
+/// The keys of one YAML map, checked against the allowed ones (unknown,
+/// duplicate and non-string keys are reported on construction).
+class MapReader {
+ public:
+  MapReader(Checker& c, const Value& v, std::initializer_list<const char*> allowed,
+            const std::string& what)
+      : c_(c), self_(v) {
+    for (const char* k : allowed) allowed_.emplace_back(k);
+    if (!v.node.IsMap()) {
+      c.error(
+          v, "expected " + what + " (keys: " + join(allowed_, ", ") + "), got " + describe(v.node));
+      return;
+    }
+    is_map_ = true;
+    for (auto it = v.node.begin(); it != v.node.end(); ++it) {
+      const YAML::Node k = it->first;  // copies: it-> yields a temporary
+      if (!k.IsScalar()) {
+        c.error(k.Mark(), v.path, "expected a key name, got " + describe(k));
+        continue;
+      }
+      const std::string name = k.Scalar();
+      const std::string path = child_path(v.path, name);
+      if (std::find(allowed_.begin(), allowed_.end(), name) == allowed_.end()) {
+        c.error(k.Mark(), path, "unknown key; expected one of: " + join(allowed_, ", "));
+        continue;
+      }
+      const auto dup = std::find_if(entries_.begin(), entries_.end(),
+                                    [&](const Value& e) { return e.path == path; });
+      if (dup != entries_.end()) {
+        c.error(k.Mark(), path,
+                "duplicate key (first given at line " + std::to_string(first_line(*dup)) + ")");
+        continue;
+      }
+      // An empty value has no useful mark of its own (yaml-cpp puts it on the
+      // next token): point at its key instead.
+      const YAML::Node val = it->second;
+      entries_.push_back({val, val.IsNull() ? k.Mark() : val.Mark(), path});
+      key_lines_.push_back(k.Mark().line + 1);
+    }
+  }
+
+  bool ok() const { return is_map_; }
+
+  std::optional<Value> get(const std::string& key) const {
+    const std::string path = child_path(self_.path, key);
+    for (const auto& e : entries_)
+      if (e.path == path) return e;
+    return std::nullopt;
+  }
+
+  /// The value of a required key; a missing one is reported at the map.
+  std::optional<Value> require(const std::string& key, const std::string& expect) const {
+    auto v = get(key);
+    if (!v && is_map_)
+      c_.error(self_.mark, child_path(self_.path, key), "missing required key: expected " + expect);
+    return v;
+  }
+
+ private:
+  int first_line(const Value& e) const {
+    return key_lines_[static_cast<std::size_t>(&e - entries_.data())];
+  }
+
+  Checker& c_;
+  Value self_;
+  bool is_map_ = false;
+  std::vector<std::string> allowed_;
+  std::vector<Value> entries_;
+  std::vector<int> key_lines_;
+};
+
+const std::string kPositive = "a number > 0";
+const auto kIsPositive = [](double x) { return x > 0; };
+const auto kNonNegative = [](double x) { return x >= 0; };
+const auto kAny = [](double) { return true; };
+
+/// Optional key: number satisfying ok into *out (left unchanged otherwise).
+/// Returns true when the value is usable (absent or valid).
+template <class Pred>
+bool opt_number(Checker& c, const MapReader& m, const std::string& key, const std::string& expect,
+                Pred ok, double* out, bool* given = nullptr) {
+  const auto v = m.get(key);
+  if (given) *given = v.has_value();
+  if (!v) return true;
+  const auto d = number(c, *v, expect, ok);
+  if (d) *out = *d;
+  return d.has_value();
+}
+
+// ---------------------------------------------------------------- sections ---
+
+struct Validity {
+  bool geometry = true;  ///< body_radius, d_avoid, sbc.d, r_proximity all valid
+  bool v_max = true;
+};
+
+void read_robot(Checker& c, const Value& v, DriveLimits* d, Validity* ok) {
+  const MapReader m(c, v, {"body_radius", "half_axle", "wheel_speed_max", "v_max", "v_min"},
+                    "a map of drive limits");
+  if (!m.ok()) {
+    ok->geometry = ok->v_max = false;
+    return;
+  }
+  ok->geometry &= opt_number(c, m, "body_radius", kPositive + " (m)", kIsPositive, &d->body_radius);
+  opt_number(c, m, "half_axle", kPositive + " (m)", kIsPositive, &d->half_axle);
+  bool vmax_given = false, vmin_given = false;
+  const bool wheel_ok =
+      opt_number(c, m, "wheel_speed_max", kPositive + " (m/s)", kIsPositive, &d->wheel_speed_max);
+  d->v_max = d->wheel_speed_max;  // default: the wheels' limit
+  ok->v_max = opt_number(c, m, "v_max", kPositive + " (m/s)", kIsPositive, &d->v_max, &vmax_given);
+  if (!vmax_given) ok->v_max = wheel_ok;
+  const bool vmin_ok =
+      opt_number(c, m, "v_min", "a number >= 0 (m/s)", kNonNegative, &d->v_min, &vmin_given);
+  if (ok->v_max && vmin_ok && !(d->v_min < d->v_max)) {
+    const char* at = vmin_given ? "v_min" : vmax_given ? "v_max" : "wheel_speed_max";
+    const Value where = m.get(at).value_or(v);
+    c.error(where, "expected v_min < v_max, got v_min = " + num(d->v_min) +
+                       " m/s and v_max = " + num(d->v_max) + " m/s" +
+                       (vmax_given ? "" : " (v_max defaults to wheel_speed_max)"));
+  }
+}
+
+void read_control(Checker& c, const Value& v, SbcGains* sbc, FrenetGains* fr, Validity* ok) {
+  const MapReader m(c, v, {"sbc", "frenet"}, "a map of controller gains");
+  if (!m.ok()) {
+    ok->geometry = false;
+    return;
+  }
+  if (const auto s = m.get("sbc")) {
+    const MapReader ms(c, *s, {"a1", "a2", "d"}, "a map of SBC gains");
+    if (ms.ok()) {
+      opt_number(c, ms, "a1", kPositive + " (1/s)", kIsPositive, &sbc->a1);
+      opt_number(c, ms, "a2", kPositive + " (1/s)", kIsPositive, &sbc->a2);
+      ok->geometry &= opt_number(c, ms, "d", kPositive + " (m)", kIsPositive, &sbc->d);
+    } else {
+      ok->geometry = false;
+    }
+  }
+  if (const auto f = m.get("frenet")) {
+    const MapReader mf(c, *f, {"k1", "k2", "gamma", "theta_a", "k_delta"},
+                       "a map of path-following gains");
+    if (mf.ok()) {
+      opt_number(c, mf, "k1", kPositive, kIsPositive, &fr->k1);
+      opt_number(c, mf, "k2", kPositive, kIsPositive, &fr->k2);
+      opt_number(c, mf, "gamma", kPositive, kIsPositive, &fr->gamma);
+      opt_number(
+          c, mf, "theta_a", "a number in (0, pi/2] (rad)",
+          [](double x) { return x > 0 && x <= kPi / 2; }, &fr->theta_a);
+      opt_number(c, mf, "k_delta", kPositive + " (1/m)", kIsPositive, &fr->k_delta);
+    }
+  }
+}
+
+void read_sensing(Checker& c, const Value& v, AvoidanceParams* a, Validity* ok) {
+  const MapReader m(c, v, {"ray_range", "d_avoid"}, "a map of sensing parameters");
+  if (!m.ok()) {
+    ok->geometry = false;
+    return;
+  }
+  bool range_given = false, avoid_given = false;
+  const bool range_ok =
+      opt_number(c, m, "ray_range", kPositive + " (m)", kIsPositive, &a->ray_range, &range_given);
+  const bool avoid_ok =
+      opt_number(c, m, "d_avoid", kPositive + " (m)", kIsPositive, &a->d_avoid, &avoid_given);
+  ok->geometry &= avoid_ok;
+  if (range_ok && avoid_ok && !(a->d_avoid < a->ray_range)) {
+    const Value where = m.get(avoid_given ? "d_avoid" : "ray_range").value_or(v);
+    c.error(where, "expected d_avoid < ray_range, got d_avoid = " + num(a->d_avoid) +
+                       " m and ray_range = " + num(a->ray_range) + " m");
+  }
+}
+
+void read_energy(Checker& c, const Value& v, EnergyParams* e) {
+  const MapReader m(c, v, {"p_idle", "k_m", "e0"}, "a map of energy parameters");
+  if (!m.ok()) return;
+  opt_number(c, m, "p_idle", "a number >= 0 (W)", kNonNegative, &e->p_idle);
+  opt_number(c, m, "k_m", "a number >= 0 (W per m/s)", kNonNegative, &e->k_m);
+  opt_number(c, m, "e0", kPositive + " (J)", kIsPositive, &e->e0);
+}
+
+void read_method(Checker& c, const Value& v, MethodParams* p, Validity* ok) {
+  const MapReader m(c, v, {"arrive_radius", "arrive_speed", "final_gain", "r_proximity"},
+                    "a map of method parameters");
+  if (!m.ok()) {
+    ok->geometry = false;
+    return;
+  }
+  opt_number(c, m, "arrive_radius", kPositive + " (m)", kIsPositive, &p->arrive_radius);
+  opt_number(c, m, "arrive_speed", kPositive + " (m/s)", kIsPositive, &p->arrive_speed);
+  opt_number(c, m, "final_gain", kPositive + " (1/s)", kIsPositive, &p->final_gain);
+  ok->geometry &= opt_number(c, m, "r_proximity", kPositive + " (m)", kIsPositive, &p->r_proximity);
+}
+
+// ------------------------------------------------------------------ troops ---
+
+/// Where an id was first seen, to name it in a duplicate's error.
+struct FirstSeen {
+  std::string path;
+  int line = 0;
+};
+
+struct TroopContext {
+  const Scenario* s = nullptr;
+  Validity ok;
+  std::map<std::uint64_t, FirstSeen> troop_ids, robot_ids;
+};
+
+/// A point {x, y[, heading]}; nullopt when x or y is missing or invalid.
+std::optional<Vec2> read_point(Checker& c, const Value& v, bool with_heading,
+                               std::optional<double>* heading) {
+  const MapReader m = with_heading ? MapReader(c, v, {"x", "y", "heading"}, "a point map")
+                                   : MapReader(c, v, {"x", "y"}, "a point map");
+  if (!m.ok()) return std::nullopt;
+  std::optional<double> x, y;
+  if (const auto vx = m.require("x", "a number (m)")) x = number(c, *vx, "a number (m)", kAny);
+  if (const auto vy = m.require("y", "a number (m)")) y = number(c, *vy, "a number (m)", kAny);
+  if (with_heading)
+    if (const auto vh = m.get("heading")) *heading = number(c, *vh, "a number (rad)", kAny);
+  if (!x || !y) return std::nullopt;
+  return Vec2(*x, *y);
+}
+
+/// Pairs of robots (indices) whose axles are closer than min_gap.
+std::vector<std::pair<std::size_t, std::size_t>> overlapping(const std::vector<Vec2>& axles,
+                                                             double min_gap) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t i = 0; i < axles.size(); ++i)
+    for (std::size_t j = i + 1; j < axles.size(); ++j)
+      if ((axles[i] - axles[j]).norm() < min_gap) out.emplace_back(i, j);
+  return out;
+}
+
+/// Robots (indices) not linked to the leader (index 0), two robots being linked
+/// when their axles are closer than link.
+std::vector<std::size_t> cut_off(const std::vector<Vec2>& axles, double link) {
+  std::vector<std::size_t> parent(axles.size());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  const auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < axles.size(); ++i)
+    for (std::size_t j = i + 1; j < axles.size(); ++j)
+      if ((axles[i] - axles[j]).norm() < link) parent[find(i)] = find(j);
+  std::vector<std::size_t> out;
+  for (std::size_t i = 1; i < axles.size(); ++i)
+    if (find(i) != find(0)) out.push_back(i);
+  return out;
+}
+
+/// Formation geometry: no two robots' axles closer than 2 r + 2 d_avoid, and
+/// everyone connected to the leader under proximity circles of radius r_p.
+/// slots_at[k] locates slot k (custom) or is empty (named shapes: `shape_at`).
+void check_geometry(Checker& c, const Scenario& s, const TroopSpec& t, const Value& shape_at,
+                    const std::vector<Value>& slots_at, const Value& slots_list) {
+  const std::vector<Vec2> axles = formation_axles(t.formation, s.sbc.d);
+  const auto robot = [&](std::size_t i) { return std::to_string(t.robots.at(i)); };
+  const double min_gap = 2 * s.drive.body_radius + 2 * s.avoidance.d_avoid;
+  const std::string rule =
+      "axles must be at least 2*body_radius + 2*d_avoid = " + num(min_gap) + " m apart";
+  const auto pairs = overlapping(axles, min_gap);
+  if (!slots_at.empty()) {
+    for (const auto& [i, j] : pairs)
+      c.error(slots_at.at(j - 1), "robots " + robot(i) + " and " + robot(j) + " overlap: axles " +
+                                      num((axles[i] - axles[j]).norm()) + " m apart, " + rule);
+  } else if (!pairs.empty()) {
+    std::vector<std::string> names;
+    for (const auto& [i, j] : pairs)
+      names.push_back("robots " + robot(i) + " and " + robot(j) + " (" +
+                      num((axles[i] - axles[j]).norm()) + " m)");
+    c.error(shape_at, "slots overlap: " + join(names, ", ") + "; " + rule);
+  }
+  const double link = 2 * s.method.r_proximity;
+  const auto lost = cut_off(axles, link);
+  if (!lost.empty()) {
+    std::vector<std::string> names;
+    for (std::size_t i : lost) names.push_back(robot(i));
+    c.error(slots_at.empty() ? shape_at : slots_list,
+            "formation is not connected: robot" + std::string(lost.size() > 1 ? "s " : " ") +
+                join(names, ", ") + (lost.size() > 1 ? " are" : " is") + " cut off from leader " +
+                robot(0) + " (robots are linked when their axles are closer than 2*r_proximity = " +
+                num(link) + " m)");
+  }
+}
+
+/// The formation of a troop with n robots (n unknown: robots_known false).
+void read_formation(Checker& c, TroopContext& ctx, const Value& v, TroopSpec* t, bool robots_known,
+                    bool ids_ok) {
+  const MapReader m(c, v, {"shape", "spacing", "slots"}, "a formation map");
+  if (!m.ok()) return;
+  const std::size_t followers = t->robots.empty() ? 0 : t->robots.size() - 1;
+  bool ok = true;
+
+  std::string shape;
+  static const std::vector<std::string> kShapes = {"wedge", "line", "column", "custom"};
+  const std::string shape_expect = "one of wedge, line, column, custom";
+  if (const auto vs = m.require("shape", shape_expect)) {
+    if (vs->node.IsScalar() &&
+        std::find(kShapes.begin(), kShapes.end(), vs->node.Scalar()) != kShapes.end()) {
+      shape = vs->node.Scalar();
+    } else {
+      c.error(*vs, "expected " + shape_expect + ", got " + describe(vs->node));
+    }
+  }
+  if (shape.empty()) ok = false;
+  const bool custom = shape == "custom";
+
+  // spacing: required for a named shape, rejected for custom.
+  double spacing = 0;
+  const auto vsp = m.get("spacing");
+  const std::string spacing_expect = kPositive + " (m)";
+  if (custom && vsp) {
+    c.error(*vsp, "not allowed with shape custom (the slots give the geometry)");
+  } else if (!custom && !shape.empty() && !vsp) {
+    m.require("spacing", spacing_expect + ", the distance between neighbours");
+    ok = false;
+  } else if (vsp) {
+    if (const auto d = number(c, *vsp, spacing_expect, kIsPositive))
+      spacing = *d;
+    else
+      ok = false;
+  }
+
+  // slots: required for custom, rejected otherwise.
+  std::vector<Slot> slots;
+  std::vector<Value> slot_values;
+  const auto vsl = m.get("slots");
+  if (!custom && !shape.empty() && vsl) {
+    c.error(*vsl, "only allowed with shape custom (shape " + shape + " derives its slots from " +
+                      "spacing)");
+  } else if (custom && !vsl) {
+    m.require("slots", "a list of {l, psi}, one per follower");
+    ok = false;
+  } else if (vsl) {
+    if (!vsl->node.IsSequence()) {
+      c.error(*vsl, "expected a list of {l, psi}, got " + describe(vsl->node));
+      ok = false;
+    } else {
+      std::size_t k = 0;
+      for (const auto& item : vsl->node) {
+        const Value vi{item, item.Mark(), index_path(vsl->path, k++)};
+        slot_values.push_back(vi);
+        const MapReader ms(c, vi, {"l", "psi"}, "a slot map");
+        if (!ms.ok()) {
+          ok = false;
+          continue;
+        }
+        std::optional<double> l, psi;
+        if (const auto vl = ms.require("l", kPositive + " (m)"))
+          l = number(c, *vl, kPositive + " (m)", kIsPositive);
+        if (const auto vp = ms.require("psi", "a number (rad)"))
+          psi = number(c, *vp, "a number (rad)", kAny);
+        if (l && psi)
+          slots.push_back({*l, *psi});
+        else
+          ok = false;
+      }
+      if (custom && robots_known && slot_values.size() != followers) {
+        c.error(*vsl, "expected exactly " + std::to_string(followers) +
+                          " slots (one per follower: robots - 1), got " +
+                          std::to_string(slot_values.size()));
+        ok = false;
+      }
+    }
+  }
+
+  if (!ok || !robots_known) return;
+  if (custom) {
+    t->formation.shape = "custom";
+    t->formation.slots = std::move(slots);
+  } else {
+    t->formation = make_formation(shape, followers, spacing, ctx.s->sbc.d);
+  }
+  if (ids_ok && ctx.ok.geometry && followers > 0)
+    check_geometry(c, *ctx.s, *t, vsp.value_or(v), custom ? slot_values : std::vector<Value>{},
+                   vsl.value_or(v));
+}
+
+void read_troop(Checker& c, TroopContext& ctx, const Value& v, TroopSpec* t) {
+  const MapReader m(c, v, {"id", "robots", "start", "target", "cruise_speed", "formation"},
+                    "a troop map");
+  if (!m.ok()) return;
+  constexpr std::uint64_t kIdMax = std::numeric_limits<std::uint32_t>::max();
+  const std::string id_expect = "an integer >= 0";
+
+  if (const auto vid = m.require("id", id_expect + ", unique among troops")) {
+    if (const auto id = integer(c, *vid, id_expect, 0, kIdMax)) {
+      t->id = static_cast<TroopId>(*id);
+      const auto [it, fresh] =
+          ctx.troop_ids.try_emplace(*id, FirstSeen{vid->path, vid->mark.line + 1});
+      if (!fresh)
+        c.error(*vid, "duplicate troop id " + std::to_string(*id) + " (first used by " +
+                          it->second.path + " at line " + std::to_string(it->second.line) + ")");
+    }
+  }
+
+  bool robots_known = false, ids_ok = false;
+  if (const auto vr = m.require("robots", "a non-empty list of robot ids (integers >= 0)")) {
+    if (!vr->node.IsSequence() || vr->node.size() == 0) {
+      c.error(*vr, "expected a non-empty list of robot ids (integers >= 0), got " +
+                       (vr->node.IsSequence() ? std::string("an empty list") : describe(vr->node)));
+    } else {
+      robots_known = true;
+      ids_ok = true;
+      std::size_t k = 0;
+      for (const auto& item : vr->node) {
+        const Value vi{item, item.Mark(), index_path(vr->path, k++)};
+        const auto id = integer(c, vi, id_expect, 0, kIdMax);
+        t->robots.push_back(id ? static_cast<RobotId>(*id) : 0);
+        if (!id) {
+          ids_ok = false;
+          continue;
+        }
+        const auto [it, fresh] =
+            ctx.robot_ids.try_emplace(*id, FirstSeen{vi.path, vi.mark.line + 1});
+        if (!fresh) {
+          c.error(vi, "duplicate robot id " + std::to_string(*id) + " (first used by " +
+                          it->second.path + " at line " + std::to_string(it->second.line) +
+                          "); robot ids must be unique across the scenario");
+          ids_ok = false;
+        }
+      }
+    }
+  }
+
+  std::optional<Vec2> start, target;
+  std::optional<double> heading;
+  if (const auto vs = m.require("start", "a map with x, y (m) and optional heading (rad)"))
+    start = read_point(c, *vs, true, &heading);
+  const auto vt = m.require("target", "a map with x, y (m)");
+  if (vt) target = read_point(c, *vt, false, nullptr);
+  if (start) {
+    t->start.x = start->x();
+    t->start.y = start->y();
+  }
+  if (target) t->target = *target;
+  if (start && target) {
+    const Vec2 route = *target - *start;
+    if (route.norm() < kMinRouteLength)
+      c.error(*vt, "expected a target at least 1 mm from start (" + num(start->x()) + ", " +
+                       num(start->y()) + "), got (" + num(target->x()) + ", " + num(target->y()) +
+                       ")");
+    t->start.theta = heading ? wrap_pi(*heading) : std::atan2(route.y(), route.x());
+  } else if (heading) {
+    t->start.theta = wrap_pi(*heading);
+  }
+
+  const std::string speed_expect = kPositive + " and <= v_max (m/s)";
+  if (const auto vc = m.require("cruise_speed", speed_expect)) {
+    if (const auto v_c = number(c, *vc, speed_expect, kIsPositive)) {
+      t->cruise_speed = *v_c;
+      if (ctx.ok.v_max && *v_c > ctx.s->drive.v_max)
+        c.error(*vc, "expected " + kPositive + " and <= v_max = " + num(ctx.s->drive.v_max) +
+                         " m/s, got " + describe(vc->node));
+    }
+  }
+
+  const auto vf = m.get("formation");
+  if (vf) {
+    read_formation(c, ctx, *vf, t, robots_known, ids_ok);
+  } else if (robots_known && t->robots.size() > 1) {
+    m.require("formation", "a formation map (shape, spacing or slots) for a troop of " +
+                               std::to_string(t->robots.size()) + " robots");
+  } else {
+    t->formation.shape = "custom";  // a lone robot: no slots
+  }
+}
+
+void read_troops(Checker& c, TroopContext& ctx, const Value& v, std::vector<TroopSpec>* troops) {
+  if (!v.node.IsSequence() || v.node.size() == 0) {
+    c.error(v, "expected a non-empty list of troops, got " +
+                   (v.node.IsSequence() ? std::string("an empty list") : describe(v.node)));
+    return;
+  }
+  std::size_t k = 0;
+  for (const auto& item : v.node) {
+    const Value vi{item, item.Mark(), index_path(v.path, k++)};
+    TroopSpec t;
+    read_troop(c, ctx, vi, &t);
+    troops->push_back(std::move(t));
+  }
+}
+
+void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
+  const Value top{root, root.Mark(), ""};
+  const MapReader m(c, top,
+                    {"name", "dt", "time_limit", "domain", "seed", "robot", "control", "sensing",
+                     "energy", "method", "troops"},
+                    "a scenario map");
+  if (!m.ok()) return;
+
+  if (const auto vn = m.require("name", "a non-empty string")) {
+    if (!vn->node.IsScalar() || vn->node.Scalar().empty())
+      c.error(*vn, "expected a non-empty string, got " +
+                       (vn->node.IsScalar() ? std::string("an empty string") : describe(vn->node)));
+    else
+      s->name = vn->node.Scalar();
+  }
+  opt_number(c, m, "dt", kPositive + " (s)", kIsPositive, &s->dt);
+  opt_number(c, m, "time_limit", kPositive + " (s)", kIsPositive, &s->time_limit);
+  if (const auto vd = m.get("domain"))
+    if (const auto d = integer(c, *vd, "an integer in [0, 232]", 0, 232))
+      s->domain = static_cast<std::uint32_t>(*d);
+  if (const auto vs = m.get("seed"))
+    if (const auto d =
+            integer(c, *vs, "an integer >= 0", 0, std::numeric_limits<std::uint64_t>::max()))
+      s->seed = *d;
+
+  TroopContext ctx;
+  ctx.s = s;
+  if (const auto v = m.get("robot")) read_robot(c, *v, &s->drive, &ctx.ok);
+  if (const auto v = m.get("control")) read_control(c, *v, &s->sbc, &s->frenet, &ctx.ok);
+  if (const auto v = m.get("sensing")) read_sensing(c, *v, &s->avoidance, &ctx.ok);
+  if (const auto v = m.get("energy")) read_energy(c, *v, &s->energy);
+  if (const auto v = m.get("method")) read_method(c, *v, &s->method, &ctx.ok);
+  if (const auto v = m.require("troops", "a non-empty list of troops"))
+    read_troops(c, ctx, *v, &s->troops);
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+  Checker c(file);
+  const YAML::Mark origin = YAML::Mark();  // 0:0, reported as 1:1
+  const std::string top_expect =
+      "a map with at least the keys name and troops (see docs/scenario.md)";
+  Scenario s;
+  try {
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.empty() || docs.front().IsNull()) {
+      c.error(origin, "", "empty scenario: expected " + top_expect);
+    } else if (!docs.front().IsMap()) {
+      c.error(origin, "",
+              "expected " + top_expect + " at the top level, got " + describe(docs.front()));
+    } else {
+      read_scenario(c, docs.front(), &s);
+    }
+    for (std::size_t i = 1; i < docs.size(); ++i)
+      c.error(docs[i].Mark(), "", "expected a single YAML document, got another one here");
+  } catch (const YAML::Exception& e) {
+    c.error(e.mark, "", "YAML syntax error: " + e.msg);
+  }
+  if (!c.empty()) throw ScenarioInvalid(c.take());
+  return s;
+}
+
+std::string read_text_file(const std::string& path) {
+  const auto fail = [&](const std::string& why) {
+    ScenarioError e;
+    e.file = path;
+    e.message = "cannot read the file: " + why;
+    return ScenarioInvalid({e});
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw fail("it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw fail(std::strerror(errno));
+  std::ostringstream out;
+  out << in.rdbuf();
+  if (in.bad()) throw fail("read error");
+  return out.str();
+}
+
+Scenario load_scenario_file(const std::string& path) {
+  return parse_scenario(read_text_file(path), path);
+}
+
+}  // namespace shoal
