@@ -1,0 +1,78 @@
+#include "world/trajectory_svg.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace shoal {
+namespace {
+
+const char* troop_colour(std::size_t i) {
+  static const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
+                                   "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+  return kColours[i % (sizeof kColours / sizeof *kColours)];
+}
+
+}  // namespace
+
+std::string trajectory_svg(const Scenario& s, const World& w,
+                           const std::vector<std::vector<Vec2>>& poses) {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  auto grow = [&](const Vec2& p) {
+    x0 = std::min(x0, p.x());
+    y0 = std::min(y0, p.y());
+    x1 = std::max(x1, p.x());
+    y1 = std::max(y1, p.y());
+  };
+  for (const auto& path : poses)
+    for (const auto& p : path) grow(p);
+  for (const auto& st : w.setups()) grow(st.goal.position());
+  const double margin = 0.15;
+  x0 -= margin, y0 -= margin, x1 += margin, y1 += margin;
+  const double scale = 800.0 / std::max(x1 - x0, y1 - y0);
+  const double width = (x1 - x0) * scale, height = (y1 - y0) * scale;
+  // SVG's y axis points down; the world's up.
+  auto X = [&](double x) { return (x - x0) * scale; };
+  auto Y = [&](double y) { return (y1 - y) * scale; };
+
+  std::ostringstream o;
+  o.precision(6);
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\""
+    << height + 30 << "\" viewBox=\"0 0 " << width << " " << height + 30 << "\">\n";
+  o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  o << "<text x=\"8\" y=\"" << height + 20 << "\" font-family=\"sans-serif\" font-size=\"14\">"
+    << s.name << " — " << w.setups().size() << " robots, " << w.tick() << " ticks, 1 m = " << scale
+    << " px</text>\n";
+  const double r = s.drive.body_radius * scale;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const auto& setup = w.setups()[i];
+    std::size_t troop_index = 0;
+    for (std::size_t t = 0; t < s.troops.size(); ++t)
+      if (s.troops[t].id == setup.troop) troop_index = t;
+    const char* colour = troop_colour(troop_index);
+    o << "<g class=\"robot troop-" << setup.troop << "\" data-robot=\"" << setup.id << "\">\n";
+    o << "<polyline class=\"path\" fill=\"none\" stroke=\"" << colour
+      << "\" stroke-width=\"1.5\" points=\"";
+    for (std::size_t k = 0; k < poses[i].size(); k += 2)
+      o << X(poses[i][k].x()) << "," << Y(poses[i][k].y()) << " ";
+    if (!poses[i].empty()) o << X(poses[i].back().x()) << "," << Y(poses[i].back().y());
+    o << "\"/>\n";
+    o << "<circle class=\"start\" cx=\"" << X(setup.start.x) << "\" cy=\"" << Y(setup.start.y)
+      << "\" r=\"" << r << "\" fill=\"none\" stroke=\"" << colour << "\"/>\n";
+    const double gx = X(setup.goal.x), gy = Y(setup.goal.y), c = r * 0.7;
+    o << "<path class=\"goal\" d=\"M" << gx - c << "," << gy - c << " L" << gx + c << "," << gy + c
+      << " M" << gx - c << "," << gy + c << " L" << gx + c << "," << gy - c << "\" stroke=\""
+      << colour << "\" stroke-width=\"1.5\"/>\n";
+    if (w.states()[i].lost) {
+      const auto& p = w.states()[i].pose;
+      o << "<circle class=\"lost\" cx=\"" << X(p.x) << "\" cy=\"" << Y(p.y) << "\" r=\"" << r
+        << "\" fill=\"black\" opacity=\"0.6\"/>\n";
+    }
+    o << "</g>\n";
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+}  // namespace shoal

@@ -1,0 +1,90 @@
+#pragma once
+#include <limits>
+#include <optional>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "world/robot_state.h"
+
+namespace shoal {
+
+/// Everything the World needs from a scenario (kept separate so benchmarks can
+/// build worlds of any size).
+struct WorldConfig {
+  double dt = 0.05;
+  DriveLimits drive;
+  AvoidanceParams sensing;
+  EnergyParams energy;
+  MethodParams method;
+};
+
+struct RobotSetup {
+  RobotId id = 0;
+  TroopId troop = 0;
+  Pose2 start;
+  Pose2 goal;
+};
+
+/// Per-robot outcome, accumulated while stepping.
+struct RobotTally {
+  double path_length = 0;  ///< m
+  std::optional<Tick> arrival_tick;
+  std::optional<Tick> lost_tick;
+  std::uint64_t avoidance_ticks = 0;
+};
+
+/// Run-wide safety figures, accumulated while stepping.
+struct WorldMetrics {
+  std::uint64_t collisions = 0;  ///< body overlaps, counted once per contact
+  double min_distance_intra = std::numeric_limits<double>::infinity();  ///< centre to centre (m)
+  double min_distance_inter = std::numeric_limits<double>::infinity();
+};
+
+/// The simulator's kinematic world: exact unicycle bodies, proximity rays over a
+/// uniform grid, collision counting and the metrics of ALGORITHM.md section 10.
+/// Pure and deterministic: the same commands give the same bits.
+class World {
+ public:
+  World(WorldConfig config, std::vector<RobotSetup> robots);
+  static World from_scenario(const Scenario& s);
+
+  Tick tick() const { return tick_; }
+  double time() const { return static_cast<double>(tick_) * cfg_.dt; }
+  const WorldConfig& config() const { return cfg_; }
+  /// States at the current tick (rays computed), in setup order.
+  const std::vector<RobotState>& states() const { return states_; }
+  const std::vector<RobotSetup>& setups() const { return setups_; }
+  const std::vector<RobotTally>& tallies() const { return tallies_; }
+  const WorldMetrics& metrics() const { return metrics_; }
+  /// Index of a robot in states(); throws std::out_of_range for an unknown id.
+  std::size_t index_of(RobotId id) const;
+
+  /// Sets the command robot i applies from now on (held until replaced).
+  void set_command(std::size_t i, const WheelCommand& c);
+  const WheelCommand& command(std::size_t i) const { return commands_[i]; }
+  /// Declares robot i lost: it stops where it is and stays as an obstacle.
+  void mark_lost(std::size_t i);
+  /// Step k -> k+1 with every robot's held command.
+  void step();
+
+  bool all_settled() const;  ///< every robot arrived or lost
+  std::size_t arrived_count() const;
+
+ private:
+  void sense();
+  void account_pairs();
+  template <class F>
+  void for_each_near_pair(double radius, F&& f) const;
+
+  WorldConfig cfg_;
+  std::vector<RobotSetup> setups_;
+  std::vector<RobotState> states_;
+  std::vector<WheelCommand> commands_;
+  std::vector<RobotTally> tallies_;
+  WorldMetrics metrics_;
+  std::set<std::pair<std::size_t, std::size_t>> contacts_;
+  Tick tick_ = 0;
+};
+
+}  // namespace shoal
