@@ -1,0 +1,256 @@
+#include "convert.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+
+#include "wire_limits.h"
+
+namespace shoal {
+
+void RejectCounter::reject(const std::string& topic, const std::string& cause) {
+  const std::string key = topic + ": " + cause;
+  std::uint64_t n;
+  {
+    std::lock_guard lk(m_);
+    n = ++counts_[key];
+  }
+  if (n == 1) spdlog::warn("rejected a sample on {} (logged once per cause)", key);
+}
+
+std::uint64_t RejectCounter::total() const {
+  std::lock_guard lk(m_);
+  std::uint64_t t = 0;
+  for (const auto& [k, n] : counts_) t += n;
+  return t;
+}
+
+std::map<std::string, std::uint64_t> RejectCounter::by_cause() const {
+  std::lock_guard lk(m_);
+  return counts_;
+}
+
+namespace {
+
+// Collects the first reason a sample is unacceptable.
+class Check {
+ public:
+  Check(const WireContext& ctx, const char* topic) : ctx_(ctx), topic_(topic) {}
+  void finite(double v, const char* field) {
+    if (!cause_.empty() || std::isfinite(v)) return;
+    cause_ = std::string("non-finite ") + field;
+  }
+  void finite(const msg::Pose2& p, const char* field) {
+    finite(p.x(), field);
+    finite(p.y(), field);
+    finite(p.theta(), field);
+  }
+  void finite(const msg::Twist& t, const char* field) {
+    finite(t.v(), field);
+    finite(t.w(), field);
+  }
+  void fail_if(bool bad, const std::string& why) {
+    if (cause_.empty() && bad) cause_ = why;
+  }
+  const TroopSpec* robot(std::uint32_t id, const char* field) {
+    if (!ctx_.scenario) return nullptr;
+    const TroopSpec* t = ctx_.scenario->troop_of(id);
+    fail_if(!t, std::string("unknown robot id in ") + field);
+    return t;
+  }
+  void troop(std::uint32_t id) {
+    if (ctx_.scenario) fail_if(!ctx_.scenario->troop(id), "unknown troop id");
+  }
+  template <class T>
+  std::optional<T> result(T value) {
+    if (cause_.empty()) return value;
+    if (ctx_.rejects) ctx_.rejects->reject(topic_, cause_);
+    return std::nullopt;
+  }
+
+ private:
+  const WireContext& ctx_;
+  const char* topic_;
+  std::string cause_;
+};
+
+msg::Pose2 pose_msg(const Pose2& p) {
+  msg::Pose2 m;
+  m.x(p.x);
+  m.y(p.y);
+  m.theta(p.theta);
+  return m;
+}
+Pose2 pose_core(const msg::Pose2& m) {
+  return {m.x(), m.y(), m.theta()};
+}
+msg::Twist twist_msg(const Twist& t) {
+  msg::Twist m;
+  m.v(t.v);
+  m.w(t.w);
+  return m;
+}
+Twist twist_core(const msg::Twist& m) {
+  return {m.v(), m.w()};
+}
+
+}  // namespace
+
+msg::RobotState to_msg(const RobotState& s) {
+  msg::RobotState m;
+  m.robot_id(s.id);
+  m.troop_id(s.troop);
+  m.tick(s.tick);
+  m.pose(pose_msg(s.pose));
+  m.applied(twist_msg(s.applied));
+  m.energy(s.energy);
+  for (std::size_t i = 0; i < s.rays.size(); ++i) m.rays()[i] = s.rays[i];
+  m.arrived(s.arrived);
+  m.lost(s.lost);
+  return m;
+}
+
+std::optional<RobotState> from_msg(const msg::RobotState& m, const WireContext& ctx) {
+  Check c(ctx, "robot_state");
+  const TroopSpec* t = c.robot(m.robot_id(), "robot_id");
+  c.fail_if(t && t->id != m.troop_id(), "robot in the wrong troop");
+  c.finite(m.pose(), "pose");
+  c.finite(m.applied(), "applied");
+  c.finite(m.energy(), "energy");
+  for (double r : m.rays()) {
+    c.finite(r, "rays");
+    c.fail_if(r < 0, "negative ray distance");
+  }
+  RobotState s;
+  s.id = m.robot_id();
+  s.troop = m.troop_id();
+  s.tick = m.tick();
+  s.pose = pose_core(m.pose());
+  s.applied = twist_core(m.applied());
+  s.energy = m.energy();
+  for (std::size_t i = 0; i < s.rays.size(); ++i) s.rays[i] = m.rays()[i];
+  s.arrived = m.arrived();
+  s.lost = m.lost();
+  return c.result(s);
+}
+
+msg::WheelCommand to_msg(const WheelCommand& c) {
+  msg::WheelCommand m;
+  m.robot_id(c.id);
+  m.tick(c.tick);
+  m.v_left(c.wheels.left);
+  m.v_right(c.wheels.right);
+  m.avoiding(c.avoiding);
+  return m;
+}
+
+std::optional<WheelCommand> from_msg(const msg::WheelCommand& m, const WireContext& ctx) {
+  Check c(ctx, "wheel_command");
+  c.robot(m.robot_id(), "robot_id");
+  c.finite(m.v_left(), "v_left");
+  c.finite(m.v_right(), "v_right");
+  WheelCommand w;
+  w.id = m.robot_id();
+  w.tick = m.tick();
+  w.wheels = {m.v_left(), m.v_right()};
+  w.avoiding = m.avoiding();
+  return c.result(w);
+}
+
+msg::LocalInfo to_msg(const LocalInfo& l) {
+  msg::LocalInfo m;
+  m.troop_id(l.troop);
+  m.tick(l.tick);
+  m.leader_id(l.leader);
+  m.leader_pose(pose_msg(l.leader_pose));
+  m.leader_twist(twist_msg(l.leader_twist));
+  m.mode(static_cast<std::uint8_t>(l.mode));
+  m.priority(l.priority);
+  m.risk(l.risk);
+  return m;
+}
+
+std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ctx) {
+  Check c(ctx, "local_info");
+  c.troop(m.troop_id());
+  const TroopSpec* t = c.robot(m.leader_id(), "leader_id");
+  c.fail_if(t && t->id != m.troop_id(), "leader of another troop");
+  c.finite(m.leader_pose(), "leader_pose");
+  c.finite(m.leader_twist(), "leader_twist");
+  c.fail_if(m.mode() >= kTroopModeCount, "mode out of range");
+  LocalInfo l;
+  l.troop = m.troop_id();
+  l.tick = m.tick();
+  l.leader = m.leader_id();
+  l.leader_pose = pose_core(m.leader_pose());
+  l.leader_twist = twist_core(m.leader_twist());
+  l.mode = static_cast<TroopMode>(m.mode());
+  l.priority = m.priority();
+  l.risk = m.risk();
+  return c.result(l);
+}
+
+msg::GroupInfo to_msg(const GroupInfo& g) {
+  msg::GroupInfo m;
+  m.troop_id(g.troop);
+  m.tick(g.tick);
+  m.leader_id(g.leader);
+  m.target_x(g.target.x());
+  m.target_y(g.target.y());
+  m.initial_distance(g.initial_distance);
+  m.remaining_distance(g.remaining_distance);
+  m.energy(g.energy);
+  m.cruise_speed(g.cruise_speed);
+  m.size(g.size);
+  m.leader_pose(pose_msg(g.leader_pose));
+  m.leader_twist(twist_msg(g.leader_twist));
+  for (const Posture& p : g.hull) {
+    msg::Posture mp;
+    mp.robot_id(p.robot);
+    mp.pose(pose_msg(p.pose));
+    m.hull().push_back(mp);
+  }
+  m.centroid_x(g.centroid.x());
+  m.centroid_y(g.centroid.y());
+  m.hull_radius(g.hull_radius);
+  m.decision_epoch(g.decision_epoch);
+  return m;
+}
+
+std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ctx) {
+  Check c(ctx, "group_info");
+  c.troop(m.troop_id());
+  const TroopSpec* t = c.robot(m.leader_id(), "leader_id");
+  c.fail_if(t && t->id != m.troop_id(), "leader of another troop");
+  c.fail_if(m.hull().size() > wire::kMaxHull, "hull longer than its bound");
+  for (double v : {m.target_x(), m.target_y(), m.initial_distance(), m.remaining_distance(),
+                   m.energy(), m.cruise_speed(), m.centroid_x(), m.centroid_y(), m.hull_radius()})
+    c.finite(v, "scalar field");
+  c.finite(m.leader_pose(), "leader_pose");
+  c.finite(m.leader_twist(), "leader_twist");
+  GroupInfo g;
+  if (m.hull().size() <= wire::kMaxHull)
+    for (const auto& p : m.hull()) {
+      c.finite(p.pose(), "hull pose");
+      const TroopSpec* pt = c.robot(p.robot_id(), "hull robot_id");
+      c.fail_if(pt && pt->id != m.troop_id(), "hull robot of another troop");
+      g.hull.push_back({p.robot_id(), pose_core(p.pose())});
+    }
+  g.troop = m.troop_id();
+  g.tick = m.tick();
+  g.leader = m.leader_id();
+  g.target = {m.target_x(), m.target_y()};
+  g.initial_distance = m.initial_distance();
+  g.remaining_distance = m.remaining_distance();
+  g.energy = m.energy();
+  g.cruise_speed = m.cruise_speed();
+  g.size = m.size();
+  g.leader_pose = pose_core(m.leader_pose());
+  g.leader_twist = twist_core(m.leader_twist());
+  g.centroid = {m.centroid_x(), m.centroid_y()};
+  g.hull_radius = m.hull_radius();
+  g.decision_epoch = m.decision_epoch();
+  return c.result(g);
+}
+
+}  // namespace shoal

@@ -1,0 +1,47 @@
+#pragma once
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "method/messages.h"
+#include "scenario/scenario.h"
+#include "shoal.h"
+
+namespace shoal {
+
+/// Counts samples rejected at the wire boundary, by cause, and logs each cause
+/// once (a flood of bad samples must not flood the log). Thread-safe.
+class RejectCounter {
+ public:
+  void reject(const std::string& topic, const std::string& cause);
+  std::uint64_t total() const;
+  std::map<std::string, std::uint64_t> by_cause() const;
+
+ private:
+  mutable std::mutex m_;
+  std::map<std::string, std::uint64_t> counts_;
+};
+
+/// Run-wide facts the boundary checks against: which robot and troop ids exist.
+struct WireContext {
+  const Scenario* scenario = nullptr;
+  RejectCounter* rejects = nullptr;
+};
+
+/// core -> IDL. Values are copied as they are; core guarantees they are valid.
+msg::RobotState to_msg(const RobotState& s);
+msg::WheelCommand to_msg(const WheelCommand& c);
+msg::LocalInfo to_msg(const LocalInfo& l);
+msg::GroupInfo to_msg(const GroupInfo& g);
+
+/// IDL -> core, validated: a non-finite number, an unknown robot or troop id,
+/// a robot in the wrong troop, an oversized sequence or an out-of-range enum
+/// rejects the sample (nullopt), counted in ctx.rejects. Never throws.
+std::optional<RobotState> from_msg(const msg::RobotState& m, const WireContext& ctx);
+std::optional<WheelCommand> from_msg(const msg::WheelCommand& m, const WireContext& ctx);
+std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ctx);
+std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ctx);
+
+}  // namespace shoal

@@ -1,0 +1,113 @@
+#include "participant.h"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <sstream>
+
+#include "shoalTypeObject.h"
+
+#ifndef SHOAL_PROFILES_DIR
+#define SHOAL_PROFILES_DIR "deploy/profiles"
+#endif
+
+namespace shoal {
+
+using namespace eprosima::fastdds::dds;
+
+std::string default_profile_file() {
+  if (const char* env = std::getenv("SHOAL_PROFILE"); env && *env) return env;
+  return std::string(SHOAL_PROFILES_DIR) + "/default.xml";
+}
+
+std::uint32_t resolve_domain(int flag_value, std::uint32_t scenario_domain) {
+  if (flag_value >= 0) return static_cast<std::uint32_t>(flag_value);
+  if (const char* env = std::getenv("SHOAL_DOMAIN"); env && *env) {
+    char* end = nullptr;
+    const long v = std::strtol(env, &end, 10);
+    if (*end != '\0' || v < 0 || v > 232)
+      throw DdsError(std::string("SHOAL_DOMAIN=") + env + ": expected an integer in [0, 232]");
+    return static_cast<std::uint32_t>(v);
+  }
+  return scenario_domain;
+}
+
+namespace {
+
+// Types generated with -typeobject register their TypeObjects lazily; a
+// process that discovers a remote endpoint before it has built a sample can
+// crash (Fast DDS 2.9), so register them before any participant exists.
+void register_types_once() {
+  static std::once_flag once;
+  std::call_once(once, [] { registershoalTypes(); });
+}
+
+void load_profiles(const std::string& file) {
+  static std::mutex m;
+  static std::string loaded;
+  std::lock_guard lk(m);
+  if (loaded == file) return;
+  if (!std::filesystem::exists(file))
+    throw DdsError("Fast DDS profile file " + file +
+                   " does not exist (set --profile or SHOAL_PROFILE)");
+  if (DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) !=
+      ReturnCode_t::RETCODE_OK)
+    throw DdsError("Fast DDS profile file " + file +
+                   " does not load: see the XML parser's message above");
+  loaded = file;
+}
+
+}  // namespace
+
+Participant::Participant(const DdsOptions& o) {
+  if (o.domain > 232) throw DdsError("domain " + std::to_string(o.domain) + ": expected 0..232");
+  register_types_once();
+  load_profiles(o.profile_file.empty() ? default_profile_file() : o.profile_file);
+  auto* f = DomainParticipantFactory::get_instance();
+  DomainParticipantQos qos;
+  if (f->get_participant_qos_from_profile(o.participant_profile, qos) != ReturnCode_t::RETCODE_OK)
+    throw DdsError("no participant profile '" + o.participant_profile + "' in the profile file");
+  if (!o.name.empty()) qos.name(o.name);
+  p_ = f->create_participant(o.domain, qos);
+  if (!p_) throw DdsError("cannot create a participant on domain " + std::to_string(o.domain));
+}
+
+Participant::~Participant() {
+  if (!p_) return;
+  p_->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(p_);
+}
+
+std::string Participant::guid() const {
+  std::ostringstream o;
+  o << p_->guid().guidPrefix;
+  return o.str();
+}
+
+Publisher* Participant::publisher(const std::string& partition) {
+  auto it = publishers_.find(partition);
+  if (it != publishers_.end()) return it->second;
+  PublisherQos q = PUBLISHER_QOS_DEFAULT;
+  q.partition().push_back(partition.c_str());
+  auto* pub = p_->create_publisher(q);
+  if (!pub) throw DdsError("cannot create a publisher in partition " + partition);
+  publishers_[partition] = pub;
+  return pub;
+}
+
+Subscriber* Participant::subscriber(const std::string& partition) {
+  auto it = subscribers_.find(partition);
+  if (it != subscribers_.end()) return it->second;
+  SubscriberQos q = SUBSCRIBER_QOS_DEFAULT;
+  q.partition().push_back(partition.c_str());
+  auto* sub = p_->create_subscriber(q);
+  if (!sub) throw DdsError("cannot create a subscriber in partition " + partition);
+  subscribers_[partition] = sub;
+  return sub;
+}
+
+}  // namespace shoal

@@ -1,0 +1,152 @@
+#pragma once
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "shoalPubSubTypes.h"
+#include "wakeup.h"
+
+namespace shoal {
+
+/// Which XML profiles a process uses: the file, and the participant profile in it.
+struct DdsOptions {
+  std::uint32_t domain = 0;
+  std::string profile_file;  ///< empty: $SHOAL_PROFILE, else the default profile shipped
+  std::string participant_profile = "shoal_participant";
+  std::string name;  ///< participant name, for monitoring tools
+};
+
+/// The default profiles file: $SHOAL_PROFILE when set, else deploy/profiles/default.xml.
+std::string default_profile_file();
+/// Domain from --domain, else $SHOAL_DOMAIN, else the scenario's.
+std::uint32_t resolve_domain(int flag_value, std::uint32_t scenario_domain);
+
+/// Error setting up DDS entities (a profile that does not load, a domain in use...).
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+template <class M>
+struct TopicType;
+#define SHOAL_TOPIC_TYPE(M)                                \
+  template <>                                              \
+  struct TopicType<msg::M> {                               \
+    using Support = msg::M##PubSubType;                    \
+    static constexpr const char* name = "shoal::msg::" #M; \
+  }
+SHOAL_TOPIC_TYPE(RobotState);
+SHOAL_TOPIC_TYPE(WheelCommand);
+SHOAL_TOPIC_TYPE(LocalInfo);
+SHOAL_TOPIC_TYPE(GroupInfo);
+SHOAL_TOPIC_TYPE(RunStatus);
+SHOAL_TOPIC_TYPE(ScenarioText);
+SHOAL_TOPIC_TYPE(Ready);
+#undef SHOAL_TOPIC_TYPE
+
+template <class M>
+class Writer {
+ public:
+  explicit Writer(eprosima::fastdds::dds::DataWriter* w) : w_(w) {}
+  bool write(const M& m) { return w_->write(const_cast<M*>(&m)); }
+  eprosima::fastdds::dds::DataWriter* raw() const { return w_; }
+
+ private:
+  eprosima::fastdds::dds::DataWriter* w_;
+};
+
+/// A reader that rings a Wakeup on data and hands samples over in take().
+template <class M>
+class Reader : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit Reader(Wakeup* wake) : wake_(wake) {}
+  void attach(eprosima::fastdds::dds::DataReader* r) { r_ = r; }
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+    if (wake_) wake_->ring();
+  }
+  /// Calls f(sample) for every valid sample waiting, oldest first.
+  template <class F>
+  std::size_t take(F&& f) {
+    std::size_t n = 0;
+    M m;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (r_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      f(m);
+      ++n;
+    }
+    return n;
+  }
+  eprosima::fastdds::dds::DataReader* raw() const { return r_; }
+
+ private:
+  Wakeup* wake_;
+  eprosima::fastdds::dds::DataReader* r_ = nullptr;
+};
+
+/// One DomainParticipant with Shoal's types registered, and factories for the
+/// typed endpoints of every topic. Entities are torn down in the destructor.
+class Participant {
+ public:
+  explicit Participant(const DdsOptions& o);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  /// The GUID prefix, as monitoring tools print it.
+  std::string guid() const;
+  eprosima::fastdds::dds::DomainParticipant* raw() const { return p_; }
+
+  /// A writer on `topic` in `partition`, with the QoS of the XML data_writer
+  /// profile named `profile`.
+  template <class M>
+  std::unique_ptr<Writer<M>> writer(const std::string& topic, const std::string& partition,
+                                    const std::string& profile) {
+    auto* w = publisher(partition)->create_datawriter_with_profile(this->topic<M>(topic), profile);
+    if (!w) throw DdsError("cannot create a writer on " + topic + " with profile " + profile);
+    return std::make_unique<Writer<M>>(w);
+  }
+  template <class M>
+  std::unique_ptr<Reader<M>> reader(const std::string& topic, const std::string& partition,
+                                    const std::string& profile, Wakeup* wake) {
+    auto reader = std::make_unique<Reader<M>>(wake);
+    auto* r = subscriber(partition)->create_datareader_with_profile(
+        this->topic<M>(topic), profile, reader.get(),
+        eprosima::fastdds::dds::StatusMask::data_available());
+    if (!r) throw DdsError("cannot create a reader on " + topic + " with profile " + profile);
+    reader->attach(r);
+    return reader;
+  }
+
+ private:
+  template <class M>
+  eprosima::fastdds::dds::Topic* topic(const std::string& name) {
+    auto it = topics_.find(name);
+    if (it != topics_.end()) return it->second;
+    using TT = TopicType<M>;
+    eprosima::fastdds::dds::TypeSupport ts(new typename TT::Support());
+    ts.register_type(p_, TT::name);
+    auto* t = p_->create_topic(name, TT::name, eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
+    if (!t) throw DdsError("cannot create topic " + name);
+    topics_[name] = t;
+    return t;
+  }
+  eprosima::fastdds::dds::Publisher* publisher(const std::string& partition);
+  eprosima::fastdds::dds::Subscriber* subscriber(const std::string& partition);
+
+  eprosima::fastdds::dds::DomainParticipant* p_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::map<std::string, eprosima::fastdds::dds::Publisher*> publishers_;
+  std::map<std::string, eprosima::fastdds::dds::Subscriber*> subscribers_;
+};
+
+}  // namespace shoal

@@ -1,0 +1,31 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+#include "shoal.h"
+
+/// The run-level messages of the tick protocol (ARCHITECTURE.md "Ticks, start
+/// and loss"): the Scenario text the simulator publishes, Ready, RunStatus.
+namespace shoal::run {
+
+enum class Phase : std::uint8_t { waiting = 0, running = 1, finished = 2, failed = 3 };
+enum class Mode : std::uint8_t { lockstep = 0, realtime = 1 };
+const char* to_string(Mode m);
+
+/// A scenario as received: the text validated again on this side, so an agent
+/// never acts on a scenario it did not check itself.
+struct ReceivedScenario {
+  Scenario scenario;
+  std::string text, hash, run_id;
+  Mode mode = Mode::lockstep;
+  double rate_hz = 20;
+};
+
+/// Checks bounds and validates the text (throws ScenarioInvalid or std::runtime_error).
+ReceivedScenario from_msg(const msg::ScenarioText& m);
+msg::ScenarioText make_scenario_text(const std::string& name, const std::string& text, Mode mode,
+                                     double rate_hz, const std::string& run_id);
+
+}  // namespace shoal::run
