@@ -1,0 +1,2 @@
+add_executable(shoal-agent main.cpp agent_node.cpp)
+target_link_libraries(shoal-agent PRIVATE shoal::comm CLI11::CLI11 shoal::warnings)

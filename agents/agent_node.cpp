@@ -1,0 +1,262 @@
+#include "agent_node.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+
+#include "scenario/scenario_loader.h"
+#include "topics.h"
+#include "wire_limits.h"
+#include "world/recording.h"
+
+namespace shoal {
+
+using Clock = std::chrono::steady_clock;
+namespace tp = topics;
+
+struct AgentNode::Robot {
+  Robot(const Scenario& s, RobotId id) : brain(s, id) {}
+  TroopBrain brain;
+  std::unique_ptr<Reader<msg::RobotState>> states_in;
+  std::unique_ptr<Reader<msg::LocalInfo>> local_in;
+  std::unique_ptr<Reader<msg::GroupInfo>> groups_in;
+  std::unique_ptr<Writer<msg::WheelCommand>> command_out;
+  std::unique_ptr<Writer<msg::LocalInfo>> local_out;
+  std::unique_ptr<Writer<msg::GroupInfo>> group_out;
+  // Samples filed by tick: a peer may publish tick k before we have used k-1.
+  std::map<Tick, std::map<RobotId, RobotState>> states;
+  std::map<Tick, LocalInfo> local;
+  std::map<Tick, std::map<TroopId, GroupInfo>> groups;
+  std::optional<Tick> next;  ///< the tick this robot computes next
+  bool retired = false;      ///< lost: it computes nothing more
+};
+
+AgentNode::AgentNode(AgentOptions o) : opt_(std::move(o)) {
+  if (opt_.robots.empty())
+    throw AgentUsageError("no robot to host: give --robot ID or --robots LIST");
+  DdsOptions d = opt_.dds;
+  if (d.name.empty()) d.name = "shoal-agent-" + std::to_string(opt_.robots.front());
+  part_ = std::make_unique<Participant>(d);
+  scenario_in_ =
+      part_->reader<msg::ScenarioText>(tp::kScenario, tp::kRunPartition, "run_reader", &wake_);
+  status_in_ =
+      part_->reader<msg::RunStatus>(tp::kRunStatus, tp::kRunPartition, "run_reader", &wake_);
+  ready_out_ = part_->writer<msg::Ready>(tp::kReady, tp::kRunPartition, "run_writer");
+}
+
+AgentNode::~AgentNode() {
+  robots_.clear();
+  ready_out_.reset();
+  part_.reset();
+}
+
+void AgentNode::receive_scenario() {
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(opt_.scenario_wait_s));
+  while (!scenario_ && !stop_) {
+    scenario_in_->take([&](const msg::ScenarioText& m) {
+      try {
+        scenario_ = run::from_msg(m);
+      } catch (const std::exception& e) {
+        spdlog::error("ignored a Scenario sample: {}", e.what());
+      }
+    });
+    if (scenario_) break;
+    if (Clock::now() > deadline)
+      throw std::runtime_error("no Scenario from the simulator on domain " +
+                               std::to_string(opt_.dds.domain) + " after " +
+                               std::to_string(opt_.scenario_wait_s) + " s");
+    wake_.wait_until(
+        std::min<Clock::time_point>(std::chrono::time_point_cast<Clock::duration>(deadline),
+                                    Clock::now() + std::chrono::milliseconds(200)));
+  }
+  if (!scenario_) return;
+  if (!opt_.scenario_file.empty()) {
+    const std::string mine = fnv1a64_hex(read_text_file(opt_.scenario_file));
+    if (mine != scenario_->hash)
+      throw AgentUsageError("--scenario " + opt_.scenario_file + " (hash " + mine +
+                            ") is not the scenario the simulator runs (" +
+                            scenario_->scenario.name + ", hash " + scenario_->hash + ")");
+  }
+  spdlog::info("scenario {} ({}), mode {}", scenario_->scenario.name, scenario_->hash,
+               run::to_string(scenario_->mode));
+}
+
+void AgentNode::build_robots() {
+  const Scenario& s = scenario_->scenario;
+  ctx_ = WireContext{&s, &rejects_};
+  for (RobotId id : opt_.robots) {
+    if (!s.troop_of(id))
+      throw AgentUsageError("robot " + std::to_string(id) + " is not in scenario " + s.name);
+    auto r = std::make_unique<Robot>(s, id);
+    const std::string troop = tp::troop_partition(r->brain.troop());
+    r->states_in = part_->reader<msg::RobotState>(tp::kRobotState, troop, "state_reader", &wake_);
+    r->local_in = part_->reader<msg::LocalInfo>(tp::kLocalInfo, troop, "info_reader", &wake_);
+    if (s.troops.size() > 1)
+      r->groups_in = part_->reader<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition,
+                                                   "info_reader", &wake_);
+    r->command_out = part_->writer<msg::WheelCommand>(tp::kWheelCommand, tp::kActuationPartition,
+                                                      "command_writer");
+    r->local_out = part_->writer<msg::LocalInfo>(tp::kLocalInfo, troop, "info_writer");
+    r->group_out =
+        part_->writer<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_writer");
+    robots_.push_back(std::move(r));
+  }
+}
+
+void AgentNode::publish_ready() {
+  msg::Ready m;
+  m.participant(part_->guid());
+  m.pid(static_cast<std::uint32_t>(getpid()));
+  m.run_id(scenario_->run_id);
+  m.role("agent");
+  for (RobotId id : opt_.robots) m.robots().push_back(id);
+  ready_out_->write(m);
+}
+
+void AgentNode::drain() {
+  status_in_->take([&](const msg::RunStatus& m) {
+    if (m.lost().size() > wire::kMaxLost || m.phase() > 3) {
+      rejects_.reject("run_status", "out of bounds");
+      return;
+    }
+    phase_ = static_cast<run::Phase>(m.phase());
+    status_tick_ = m.tick();
+    for (const auto& l : m.lost()) lost_at_.emplace(l.robot_id(), l.tick());
+  });
+  for (auto& r : robots_) {
+    r->states_in->take([&](const msg::RobotState& m) {
+      if (auto s = from_msg(m, ctx_)) {
+        if (!r->next || s->tick >= *r->next) r->states[s->tick][s->id] = *s;
+      }
+    });
+    r->local_in->take([&](const msg::LocalInfo& m) {
+      if (auto l = from_msg(m, ctx_)) r->local[l->tick] = *l;
+    });
+    if (r->groups_in)
+      r->groups_in->take([&](const msg::GroupInfo& m) {
+        if (auto g = from_msg(m, ctx_)) r->groups[g->tick][g->troop] = *g;
+      });
+  }
+}
+
+std::optional<std::vector<RobotState>> AgentNode::troop_states(Robot& r, Tick k) const {
+  auto it = r.states.find(k);
+  if (it == r.states.end()) return std::nullopt;
+  std::vector<RobotState> out;
+  for (RobotId id : r.brain.troop_robots()) {
+    auto s = it->second.find(id);
+    if (s == it->second.end()) return std::nullopt;
+    out.push_back(s->second);
+  }
+  return out;
+}
+
+bool AgentNode::try_step(Robot& r) {
+  if (r.retired || r.states.empty()) return false;
+  const Scenario& s = scenario_->scenario;
+  const bool lockstep = scenario_->mode == run::Mode::lockstep;
+  Tick k;
+  std::optional<std::vector<RobotState>> troop;
+  if (lockstep) {
+    k = r.next.value_or(r.states.begin()->first);
+    troop = troop_states(r, k);
+  } else {
+    // Realtime: the newest complete tick; older ones are stale already.
+    for (auto it = r.states.rbegin(); it != r.states.rend() && !troop; ++it) {
+      k = it->first;
+      troop = troop_states(r, k);
+    }
+  }
+  if (!troop) return false;
+  const Needs needs = r.brain.needs(k, *troop);
+  Observation obs;
+  obs.tick = k;
+  obs.troop = *troop;
+  if (needs.local_prev) {
+    const LocalInfo* li = nullptr;
+    if (lockstep) {
+      if (auto it = r.local.find(k - 1); it != r.local.end()) li = &it->second;
+    } else if (auto it = r.local.upper_bound(k - 1); it != r.local.begin()) {
+      li = &std::prev(it)->second;  // realtime: the newest one not after k-1
+    }
+    if (li)
+      obs.local_prev = *li;
+    else if (lockstep)
+      return false;
+  }
+  if (needs.groups_prev) {
+    // Which troops are live at k is known from RunStatus(k), published before RobotState(k).
+    if (lockstep && (!status_tick_ || *status_tick_ < k)) return false;
+    std::set<TroopId> live;
+    for (const auto& t : s.troops)
+      for (RobotId id : t.robots) {
+        auto l = lost_at_.find(id);
+        if (l == lost_at_.end() || l->second >= k) live.insert(t.id);
+      }
+    live.erase(r.brain.troop());
+    auto g = r.groups.find(k - 1);
+    for (TroopId t : live) {
+      if (g != r.groups.end() && g->second.count(t))
+        obs.groups_prev.push_back(g->second.at(t));
+      else if (lockstep)
+        return false;
+    }
+  }
+  std::size_t mine = 0;
+  while (obs.troop[mine].id != r.brain.self()) ++mine;
+  const RobotState& me = obs.troop[mine];
+  if (me.lost) {
+    spdlog::warn("robot {} was declared lost by the simulator; it stops computing", me.id);
+    r.retired = true;
+    return false;
+  }
+  const Decision d = r.brain.step(obs);
+  if (d.local) r.local_out->write(to_msg(*d.local));
+  if (d.group) r.group_out->write(to_msg(*d.group));
+  r.command_out->write(to_msg(d.command));
+  r.next = k + 1;
+  // Keep one tick of history for LocalInfo(k-1) and GroupInfo(k-1).
+  r.states.erase(r.states.begin(), r.states.upper_bound(k));
+  if (k >= 1) {
+    r.local.erase(r.local.begin(), r.local.lower_bound(k - 1));
+    r.groups.erase(r.groups.begin(), r.groups.lower_bound(k - 1));
+  }
+  return true;
+}
+
+int AgentNode::run() {
+  receive_scenario();
+  if (stop_) return 0;
+  build_robots();
+  publish_ready();
+  auto last_data = Clock::now();
+  while (!stop_) {
+    drain();
+    if (phase_ == run::Phase::finished || phase_ == run::Phase::failed) {
+      spdlog::info("run over (phase {}), {} samples rejected", static_cast<int>(phase_),
+                   rejects_.total());
+      return 0;
+    }
+    bool progressed = false;
+    for (auto& r : robots_)
+      while (try_step(*r)) progressed = true;
+    bool all_retired = true;
+    for (auto& r : robots_) all_retired = all_retired && r->retired;
+    if (all_retired) {
+      spdlog::warn("every robot of this agent is lost; exiting");
+      return 1;
+    }
+    const auto now = Clock::now();
+    if (progressed) last_data = now;
+    if (now - last_data > std::chrono::duration<double>(opt_.idle_timeout_s)) {
+      spdlog::error("no progress for {} s: the simulator is gone", opt_.idle_timeout_s);
+      return 1;
+    }
+    wake_.wait_until(now + std::chrono::milliseconds(100));
+  }
+  return 0;
+}
+
+}  // namespace shoal

@@ -1,0 +1,69 @@
+#pragma once
+#include <atomic>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "convert.h"
+#include "method/troop_brain.h"
+#include "participant.h"
+#include "run_protocol.h"
+
+namespace shoal {
+
+struct AgentOptions {
+  std::vector<RobotId> robots;  ///< robots hosted on this one participant
+  DdsOptions dds;
+  std::string scenario_file;    ///< optional: checked against the published hash
+  double scenario_wait_s = 60;  ///< how long to wait for the simulator's Scenario
+  double idle_timeout_s = 30;   ///< no data this long: the simulator is gone
+};
+
+/// Thrown for a problem the user caused (wrong robot id, scenario mismatch).
+class AgentUsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One agent process: hosts one or more robots, each with its own TroopBrain,
+/// readers and writers, on one DomainParticipant, and runs the tick protocol.
+class AgentNode {
+ public:
+  explicit AgentNode(AgentOptions o);
+  ~AgentNode();
+  /// Runs until the simulator says the run is over (0), or is gone (1).
+  int run();
+  void stop() {
+    stop_ = true;
+    wake_.ring();
+  }
+
+ private:
+  struct Robot;
+  void receive_scenario();
+  void build_robots();
+  void publish_ready();
+  void drain();
+  bool try_step(Robot& r);
+  std::optional<std::vector<RobotState>> troop_states(Robot& r, Tick k) const;
+
+  AgentOptions opt_;
+  Wakeup wake_;
+  std::atomic<bool> stop_{false};
+  std::unique_ptr<Participant> part_;
+  std::unique_ptr<Reader<msg::ScenarioText>> scenario_in_;
+  std::unique_ptr<Reader<msg::RunStatus>> status_in_;
+  std::unique_ptr<Writer<msg::Ready>> ready_out_;
+  std::optional<run::ReceivedScenario> scenario_;
+  RejectCounter rejects_;
+  WireContext ctx_;
+  std::vector<std::unique_ptr<Robot>> robots_;
+  std::optional<Tick> status_tick_;
+  std::map<RobotId, Tick> lost_at_;
+  run::Phase phase_ = run::Phase::waiting;
+};
+
+}  // namespace shoal

@@ -1,0 +1,70 @@
+// shoal-agent: one robot (or, with --robots, several) as a DDS participant.
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+
+#include "agent_node.h"
+#include "process_setup.h"
+#include "scenario/scenario_loader.h"
+
+namespace {
+shoal::AgentNode* g_node = nullptr;
+void on_signal(int) {
+  if (g_node) g_node->stop();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "shoal-agent: runs one robot's controller (or several, with --robots) over DDS.\n"
+      "It needs nothing but its robot id: the scenario comes from the simulator."};
+  shoal::AgentOptions o;
+  std::vector<std::uint32_t> robots;
+  std::uint32_t robot = 0;
+  int domain = -1;
+  std::string log_level;
+  auto* one = app.add_option("--robot", robot, "the robot this process runs");
+  auto* many = app.add_option("--robots", robots, "several robots on one participant (comma list)")
+                   ->delimiter(',')
+                   ->excludes(one);
+  app.add_option("--domain", domain, "DDS domain id (default $SHOAL_DOMAIN, else the scenario's)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--scenario", o.scenario_file, "check the simulator's scenario against this file")
+      ->check(CLI::ExistingFile);
+  app.add_option("--profile", o.dds.profile_file, "Fast DDS XML profiles file")
+      ->check(CLI::ExistingFile);
+  app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--idle-timeout", o.idle_timeout_s, "seconds without progress before giving up")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--log-level", log_level,
+                 "trace|debug|info|warn|error (default $SHOAL_LOG_LEVEL)");
+  try {
+    app.parse(argc, argv);
+    if (one->count() == 0 && many->count() == 0) throw CLI::RequiredError("--robot or --robots");
+  } catch (const CLI::ParseError& e) {
+    return shoal::usage_exit(app, e);
+  }
+  shoal::setup_logging("shoal-agent", log_level);
+  o.robots = many->count() ? robots : std::vector<std::uint32_t>{robot};
+  o.dds.domain = shoal::resolve_domain(domain, 0);
+  try {
+    shoal::AgentNode node(o);
+    g_node = &node;
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const int rc = node.run();
+    g_node = nullptr;
+    return rc;
+  } catch (const shoal::AgentUsageError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const shoal::ScenarioInvalid& e) {
+    spdlog::error("the simulator's scenario is invalid here:\n{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,98 @@
+// shoal: the launcher — run, validate, list, report.
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <iostream>
+
+#include "paths.h"
+#include "process_setup.h"
+#include "run_command.h"
+#include "scenario/scenario_loader.h"
+#include "summary.h"
+
+namespace {
+
+int validate(const std::vector<std::string>& files) {
+  int rc = 0;
+  for (const auto& f : files) {
+    const std::string path = shoal::resolve_scenario(f);
+    try {
+      const shoal::Scenario s = shoal::load_scenario_file(path);
+      std::cout << path << ": ok (" << s.name << ", " << s.troops.size() << " troop(s), "
+                << s.robot_count() << " robots)\n";
+    } catch (const shoal::ScenarioInvalid& e) {
+      std::cerr << e.what() << "\n";
+      rc = 2;
+    }
+  }
+  return rc;
+}
+
+int report(const std::string& dir) {
+  std::ifstream f(dir + "/report.json");
+  if (!f) {
+    std::cerr << "shoal report: no report.json in " << dir << "\n";
+    return 2;
+  }
+  try {
+    const auto r = nlohmann::json::parse(f);
+    shoal::print_summary(std::cout, r);
+    return shoal::report_succeeded(r) ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "shoal report: " << dir << "/report.json: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"shoal: runs troops of robots as DDS processes and keeps them from congesting"};
+  app.require_subcommand(1);
+
+  shoal::RunOptions ro;
+  auto* run = app.add_subcommand("run", "run a scenario: simulator + one agent process per robot");
+  run->add_option("scenario", ro.scenario, "scenario file or built-in name (default: one-troop)");
+  run->add_option("--mode", ro.mode, "lockstep (default) or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  run->add_option("--rate", ro.rate_hz, "realtime tick rate (Hz, default 20)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--out", ro.out, "run folder (default runs/<scenario>-<timestamp>)");
+  run->add_option("--domain", ro.domain,
+                  "DDS domain id (default $SHOAL_DOMAIN, else the scenario's)")
+      ->check(CLI::Range(0, 232));
+  run->add_option("--robots-per-agent", ro.robots_per_agent, "robots hosted per agent process")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("--agent-per-troop", ro.agent_per_troop, "one agent process per troop");
+  run->add_option("--kill", ro.kills, "ROBOT@SECONDS: kill -9 that robot's agent after SECONDS");
+  run->add_option("--tracking-delay", ro.tracking_delays, "ROBOT=TICKS: delay that robot's pose");
+  run->add_option("--loss-timeout", ro.loss_timeout_s, "seconds of silence before a robot is lost")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--profile", ro.profile, "Fast DDS XML profiles file")->check(CLI::ExistingFile);
+  run->add_option("--log-level", ro.log_level, "log level of the child processes");
+  run->add_flag("--quiet,-q", ro.quiet, "print nothing but errors");
+
+  std::vector<std::string> files;
+  auto* val = app.add_subcommand("validate", "check scenario files without running anything");
+  val->add_option("files", files, "scenario files or built-in names")->required();
+
+  auto* list = app.add_subcommand("list", "list the built-in scenarios");
+
+  std::string dir;
+  auto* rep = app.add_subcommand("report", "print the summary of a finished run");
+  rep->add_option("run_folder", dir, "the run folder holding report.json")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return shoal::usage_exit(app, e);
+  }
+  if (*run) return shoal::run_scenario(ro);
+  if (*val) return validate(files);
+  if (*list) {
+    for (const auto& n : shoal::builtin_scenarios()) std::cout << n << "\n";
+    return 0;
+  }
+  if (*rep) return report(dir);
+  return 2;
+}

@@ -1,0 +1,234 @@
+#include "run_command.h"
+
+#include <poll.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "child_process.h"
+#include "participant.h"
+#include "paths.h"
+#include "scenario/scenario_loader.h"
+#include "summary.h"
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace shoal {
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void on_signal(int) {
+  g_interrupted = 1;
+}
+
+struct Kill {
+  RobotId robot;
+  double at_s;
+};
+
+Kill parse_kill(const std::string& k) {
+  const auto at = k.find('@');
+  try {
+    if (at == std::string::npos) throw std::invalid_argument(k);
+    std::size_t used = 0;
+    const unsigned long robot = std::stoul(k.substr(0, at), &used);
+    if (used != at) throw std::invalid_argument(k);
+    const double s = std::stod(k.substr(at + 1), &used);
+    if (used != k.size() - at - 1 || s < 0) throw std::invalid_argument(k);
+    return {static_cast<RobotId>(robot), s};
+  } catch (const std::logic_error&) {
+    throw std::invalid_argument("--kill " + k + ": expected ROBOT@SECONDS, e.g. 4@3.5");
+  }
+}
+
+std::string run_folder(const RunOptions& o, const std::string& name) {
+  if (!o.out.empty()) return o.out;
+  char stamp[32];
+  const std::time_t t = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
+  std::string base = "runs/" + name + "-" + stamp;
+  std::string dir = base;
+  for (int n = 2; fs::exists(dir); ++n) dir = base + "-" + std::to_string(n);
+  return dir;
+}
+
+// Robots grouped into agent processes, never across troops.
+std::vector<std::vector<RobotId>> agent_groups(const Scenario& s, const RunOptions& o) {
+  std::vector<std::vector<RobotId>> groups;
+  for (const auto& t : s.troops) {
+    const std::size_t per = o.agent_per_troop ? t.robots.size() : std::max(1u, o.robots_per_agent);
+    for (std::size_t i = 0; i < t.robots.size(); i += per)
+      groups.emplace_back(t.robots.begin() + static_cast<long>(i),
+                          t.robots.begin() + static_cast<long>(std::min(i + per, t.robots.size())));
+  }
+  return groups;
+}
+
+std::string join_ids(const std::vector<RobotId>& ids) {
+  std::string s;
+  for (RobotId id : ids) s += (s.empty() ? "" : ",") + std::to_string(id);
+  return s;
+}
+
+}  // namespace
+
+int run_scenario(const RunOptions& o) {
+  const std::string path = resolve_scenario(o.scenario.empty() ? default_scenario() : o.scenario);
+  Scenario s;
+  std::vector<Kill> kills;
+  std::uint32_t domain = 0;
+  try {
+    s = load_scenario_file(path);
+    for (const auto& k : o.kills) {
+      kills.push_back(parse_kill(k));
+      if (!s.troop_of(kills.back().robot))
+        throw std::invalid_argument("--kill: robot " + std::to_string(kills.back().robot) +
+                                    " is not in scenario " + s.name);
+    }
+    domain = resolve_domain(o.domain, s.domain);
+  } catch (const ScenarioInvalid& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "shoal run: " << e.what() << "\n";
+    return 2;
+  }
+
+  const std::string dir = run_folder(o, s.name);
+  fs::create_directories(dir);
+  fs::copy_file(path, dir + "/scenario.yaml", fs::copy_options::overwrite_existing);
+  const std::string bin = executable_dir();
+  const std::string run_id = std::to_string(getpid()) + "-" + std::to_string(std::time(nullptr));
+  std::vector<std::string> common = {"--domain", std::to_string(domain)};
+  if (!o.profile.empty()) common.insert(common.end(), {"--profile", o.profile});
+  if (!o.log_level.empty()) common.insert(common.end(), {"--log-level", o.log_level});
+
+  std::vector<std::string> sim_args = {bin + "/shoal-sim",
+                                       "--scenario",
+                                       path,
+                                       "--out",
+                                       dir,
+                                       "--mode",
+                                       o.mode,
+                                       "--rate",
+                                       std::to_string(o.rate_hz),
+                                       "--run-id",
+                                       run_id,
+                                       "--loss-timeout",
+                                       std::to_string(o.loss_timeout_s)};
+  sim_args.insert(sim_args.end(), common.begin(), common.end());
+  for (const auto& d : o.tracking_delays) sim_args.insert(sim_args.end(), {"--tracking-delay", d});
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (!o.quiet)
+    std::cout << "shoal run " << s.name << ": " << s.robot_count() << " robots in "
+              << s.troops.size() << " troop(s), " << o.mode << ", domain " << domain << "\n"
+              << "  run folder " << dir << "\n";
+  std::ofstream sim_log(dir + "/sim.log", std::ios::app);
+  auto sim = std::make_unique<ChildProcess>("shoal-sim", sim_args, dir + "/sim.log", true);
+  std::vector<std::unique_ptr<ChildProcess>> agents;
+  std::map<RobotId, ChildProcess*> host_of;
+  for (const auto& g : agent_groups(s, o)) {
+    std::vector<std::string> a = {bin + "/shoal-agent"};
+    if (g.size() == 1)
+      a.insert(a.end(), {"--robot", std::to_string(g.front())});
+    else
+      a.insert(a.end(), {"--robots", join_ids(g)});
+    a.insert(a.end(), {"--scenario", path});
+    a.insert(a.end(), common.begin(), common.end());
+    agents.push_back(std::make_unique<ChildProcess>(
+        "shoal-agent " + join_ids(g), a, dir + "/agent-" + std::to_string(g.front()) + ".log"));
+    for (RobotId id : g) host_of[id] = agents.back().get();
+  }
+
+  std::optional<Clock::time_point> started;
+  std::string pending;
+  std::vector<bool> fired(kills.size(), false);
+  auto pump_sim_output = [&](int timeout_ms) {
+    pollfd p{sim->stdout_fd(), POLLIN, 0};
+    if (::poll(&p, 1, timeout_ms) <= 0) return;
+    char buf[4096];
+    ssize_t n;
+    while ((n = ::read(sim->stdout_fd(), buf, sizeof buf)) > 0)
+      pending.append(buf, static_cast<std::size_t>(n));
+    std::size_t nl;
+    while ((nl = pending.find('\n')) != std::string::npos) {
+      const std::string line = pending.substr(0, nl);
+      pending.erase(0, nl + 1);
+      sim_log << line << "\n" << std::flush;
+      if (line.rfind("ready:", 0) == 0) started = Clock::now();
+      if (!o.quiet) std::cout << "  " << line << "\n" << std::flush;
+    }
+  };
+  while (!sim->poll()) {
+    pump_sim_output(100);
+    if (g_interrupted) {
+      std::cerr << "shoal run: interrupted; stopping the simulator (it writes the report)\n";
+      sim->signal(SIGTERM);
+      g_interrupted = 0;
+    }
+    for (std::size_t i = 0; i < kills.size(); ++i) {
+      if (fired[i] || !started) continue;
+      if (Clock::now() - *started < std::chrono::duration<double>(kills[i].at_s)) continue;
+      ChildProcess* victim = host_of.at(kills[i].robot);
+      if (!o.quiet)
+        std::cout << "  fault injection: kill -9 " << victim->label() << " (pid " << victim->pid()
+                  << ")\n";
+      victim->signal(SIGKILL);
+      fired[i] = true;
+    }
+  }
+  pump_sim_output(0);
+
+  bool crashed = false;
+  for (auto& a : agents) {
+    if (!a->wait_for(10.0)) {
+      std::cerr << "shoal run: " << a->label() << " did not exit after the run; terminating it\n";
+      a->terminate(2.0);
+    }
+    const bool was_killed = std::find_if(kills.begin(), kills.end(), [&](const Kill& k) {
+                              return host_of.at(k.robot) == a.get();
+                            }) != kills.end();
+    if (a->exit_code() != 0 && !was_killed) {
+      std::cerr << "shoal run: " << a->label() << " exited with code " << a->exit_code()
+                << " (see its log in " << dir << ")\n";
+      crashed = true;
+    }
+  }
+  // kill -9 leaves Fast DDS shared-memory files behind; remove those of dead processes.
+  if (std::system("fastdds shm clean >/dev/null 2>&1") != 0)
+    std::cerr << "shoal run: 'fastdds shm clean' failed; /dev/shm may hold stale segments\n";
+
+  const int sim_rc = sim->exit_code();
+  if (sim_rc != 0) {
+    std::cerr << "shoal run: shoal-sim exited with code " << sim_rc << "; see " << dir
+              << "/sim.log\n";
+    return sim_rc == 2 ? 2 : (sim_rc == 3 ? 3 : 1);
+  }
+  nlohmann::json report;
+  try {
+    std::ifstream f(dir + "/report.json");
+    report = nlohmann::json::parse(f);
+  } catch (const std::exception& e) {
+    std::cerr << "shoal run: cannot read " << dir << "/report.json: " << e.what() << "\n";
+    return 1;
+  }
+  if (!o.quiet) {
+    std::cout << "\n";
+    print_summary(std::cout, report);
+    std::cout << "  report              " << dir << "/report.json\n";
+  }
+  return report_succeeded(report) && !crashed ? 0 : 1;
+}
+
+}  // namespace shoal

@@ -1,0 +1,29 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace shoal {
+
+struct RunOptions {
+  std::string scenario;  ///< path or built-in name; empty: the default
+  std::string mode = "lockstep";
+  double rate_hz = 20;
+  std::string out;                           ///< run folder; empty: runs/<scenario>-<timestamp>
+  int domain = -1;                           ///< -1: $SHOAL_DOMAIN, else the scenario's
+  unsigned robots_per_agent = 1;             ///< robots hosted per agent process (within a troop)
+  bool agent_per_troop = false;              ///< one agent process per troop
+  std::vector<std::string> kills;            ///< ROBOT@SECONDS: SIGKILL that robot's agent
+  std::vector<std::string> tracking_delays;  ///< ROBOT=TICKS, passed to the simulator
+  double loss_timeout_s = 3;
+  std::string profile;
+  std::string log_level;
+  bool quiet = false;
+};
+
+/// `shoal run`: validates, starts the simulator and the agents, shows progress,
+/// collects logs into the run folder and prints the summary. Returns the exit
+/// code: 0 success, 1 a robot collided / did not arrive / a process crashed,
+/// 2 bad input, 3 the run could not start.
+int run_scenario(const RunOptions& o);
+
+}  // namespace shoal

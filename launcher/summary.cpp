@@ -1,0 +1,64 @@
+#include "summary.h"
+
+#include <cstdio>
+#include <string>
+
+namespace shoal {
+namespace {
+
+std::string num(const nlohmann::json& v, const char* fmt) {
+  if (v.is_null()) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v.get<double>());
+  return buf;
+}
+
+}  // namespace
+
+void print_summary(std::ostream& out, const nlohmann::json& r) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%6s %6s %-9s %-8s %9s %8s %9s %6s %6s\n", "robot", "troop",
+                "role", "arrived", "arrival", "path", "energy", "avoid", "lost");
+  out << line;
+  for (const auto& b : r.at("robots")) {
+    std::snprintf(
+        line, sizeof line, "%6u %6u %-9s %-8s %9s %8s %9s %6llu %6s\n", b.at("id").get<unsigned>(),
+        b.at("troop").get<unsigned>(), b.at("role").get<std::string>().c_str(),
+        b.at("arrived").get<bool>() ? "yes" : "NO", num(b.at("arrival_time"), "%.2fs").c_str(),
+        num(b.at("path_length"), "%.3fm").c_str(), num(b.at("energy"), "%.2fJ").c_str(),
+        b.at("avoidance_ticks").get<unsigned long long>(),
+        b.at("lost").get<bool>()
+            ? ("@" + std::to_string(b.at("lost_tick").get<unsigned long long>())).c_str()
+            : "-");
+    out << line;
+  }
+  const auto& s = r.at("summary");
+  out << "\n";
+  out << "  all arrived         " << (s.at("all_arrived").get<bool>() ? "yes" : "NO") << " ("
+      << s.at("arrived") << "/" << s.at("robots") << ")\n";
+  out << "  collisions          " << s.at("collisions") << "\n";
+  out << "  min distance, troop " << num(s.at("min_distance_intra_troop"), "%.4f m") << "\n";
+  out << "  min distance, inter " << num(s.at("min_distance_inter_troop"), "%.4f m") << "\n";
+  out << "  makespan            " << num(s.at("makespan"), "%.2f s") << "\n";
+  out << "  formation rms       " << num(s.at("formation_rms"), "%.5f m") << " (cruise)\n";
+  out << "  ticks               " << s.at("ticks") << " (" << r.at("mode").get<std::string>()
+      << ", ended: " << s.at("end").get<std::string>() << ")\n";
+  if (r.contains("wall_clock")) {
+    const auto& w = r.at("wall_clock");
+    out << "  wall clock          " << num(w.at("seconds"), "%.2f s") << ", "
+        << num(w.at("ticks_per_second"), "%.1f") << " ticks/s, " << w.at("held_commands")
+        << " commands held\n";
+  }
+  if (!s.at("lost").empty()) {
+    out << "  lost robots        ";
+    for (const auto& l : s.at("lost")) out << " " << l.at("id") << "@tick " << l.at("tick");
+    out << "\n";
+  }
+}
+
+bool report_succeeded(const nlohmann::json& r) {
+  const auto& s = r.at("summary");
+  return s.at("all_arrived").get<bool>() && s.at("collisions").get<long long>() == 0;
+}
+
+}  // namespace shoal

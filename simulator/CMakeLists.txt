@@ -1,0 +1,2 @@
+add_executable(shoal-sim main.cpp sim_node.cpp)
+target_link_libraries(shoal-sim PRIVATE shoal::comm CLI11::CLI11 shoal::warnings)

@@ -1,0 +1,90 @@
+// shoal-sim: the World, the clock and the failure detector of a run.
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+
+#include "process_setup.h"
+#include "scenario/scenario_loader.h"
+#include "sim_node.h"
+
+namespace {
+shoal::SimNode* g_node = nullptr;
+void on_signal(int) {
+  if (g_node) g_node->stop();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "shoal-sim: steps the World, publishes every robot's state, collects the agents'\n"
+      "wheel commands, records every tick and writes the run report."};
+  shoal::SimOptions o;
+  int domain = -1;
+  std::string mode = "lockstep", log_level;
+  std::vector<std::string> delays;
+  app.add_option("--scenario", o.scenario_file, "scenario YAML")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--out", o.out_dir, "run folder for report.json, recording.csv, trajectories.svg");
+  app.add_option("--domain", domain, "DDS domain id (default $SHOAL_DOMAIN, else the scenario's)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--mode", mode, "lockstep (default) or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--rate", o.rate_hz, "realtime tick rate (Hz)")->check(CLI::PositiveNumber);
+  app.add_option("--ready-timeout", o.ready_timeout_s, "seconds to wait for every agent")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--loss-timeout", o.loss_timeout_s, "seconds of silence before a robot is lost")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--tracking-delay", delays, "ROBOT=TICKS: report ROBOT's pose TICKS ticks late");
+  app.add_option("--run-id", o.run_id, "run identifier the agents echo in Ready");
+  app.add_option("--profile", o.dds.profile_file, "Fast DDS XML profiles file")
+      ->check(CLI::ExistingFile);
+  app.add_option("--log-level", log_level,
+                 "trace|debug|info|warn|error (default $SHOAL_LOG_LEVEL)");
+  try {
+    app.parse(argc, argv);
+    for (const auto& d : delays) {
+      const auto eq = d.find('=');
+      std::size_t used_a = 0, used_b = 0;
+      if (eq == std::string::npos)
+        throw CLI::ValidationError("--tracking-delay", d + ": expected ROBOT=TICKS");
+      try {
+        const unsigned long robot = std::stoul(d.substr(0, eq), &used_a);
+        const unsigned long ticks = std::stoul(d.substr(eq + 1), &used_b);
+        if (used_a != eq || used_b != d.size() - eq - 1 || ticks > 60)
+          throw std::invalid_argument(d);
+        o.tracking_delay[static_cast<shoal::RobotId>(robot)] = static_cast<unsigned>(ticks);
+      } catch (const std::logic_error&) {
+        throw CLI::ValidationError("--tracking-delay", d + ": expected ROBOT=TICKS, TICKS <= 60");
+      }
+    }
+  } catch (const CLI::ParseError& e) {
+    return shoal::usage_exit(app, e);
+  }
+  shoal::setup_logging("shoal-sim", log_level);
+  o.mode = mode == "realtime" ? shoal::run::Mode::realtime : shoal::run::Mode::lockstep;
+  try {
+    const std::string text = shoal::read_text_file(o.scenario_file);
+    shoal::Scenario s = shoal::parse_scenario(text, o.scenario_file);
+    for (const auto& [robot, ticks] : o.tracking_delay)
+      if (!s.troop_of(robot)) {
+        spdlog::error("--tracking-delay: robot {} is not in scenario {}", robot, s.name);
+        return 2;
+      }
+    o.dds.domain = shoal::resolve_domain(domain, s.domain);
+    shoal::SimNode node(o, std::move(s), text);
+    g_node = &node;
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const int rc = node.run();
+    g_node = nullptr;
+    return rc;
+  } catch (const shoal::ScenarioInvalid& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,337 @@
+#include "sim_node.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "topics.h"
+#include "wire_limits.h"
+#include "world/trajectory_svg.h"
+
+namespace shoal {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+namespace tp = topics;
+
+namespace {
+std::chrono::duration<double> seconds(double s) {
+  return std::chrono::duration<double>(s);
+}
+
+void write_file(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+  if (!f) throw std::runtime_error("cannot write " + p.string());
+}
+
+std::string utc_now() {
+  char buf[32];
+  const std::time_t t = std::time(nullptr);
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+}  // namespace
+
+SimNode::SimNode(SimOptions o, Scenario s, std::string scenario_text)
+    : opt_(std::move(o)),
+      scenario_(std::move(s)),
+      text_(std::move(scenario_text)),
+      hash_(fnv1a64_hex(text_)),
+      world_(World::from_scenario(scenario_)),
+      formation_(scenario_),
+      trail_(world_.states().size()) {
+  ctx_ = WireContext{&scenario_, &rejects_};
+  DdsOptions d = opt_.dds;
+  if (d.name.empty()) d.name = "shoal-sim";
+  part_ = std::make_unique<Participant>(d);
+  scenario_out_ = part_->writer<msg::ScenarioText>(tp::kScenario, tp::kRunPartition, "run_writer");
+  status_out_ = part_->writer<msg::RunStatus>(tp::kRunStatus, tp::kRunPartition, "run_writer");
+  for (const auto& t : scenario_.troops)
+    state_out_[t.id] =
+        part_->writer<msg::RobotState>(tp::kRobotState, tp::troop_partition(t.id), "state_writer");
+  commands_in_ = part_->reader<msg::WheelCommand>(tp::kWheelCommand, tp::kActuationPartition,
+                                                  "command_reader", &wake_);
+  ready_in_ = part_->reader<msg::Ready>(tp::kReady, tp::kRunPartition, "run_reader", &wake_);
+  local_in_ =
+      part_->reader<msg::LocalInfo>(tp::kLocalInfo, tp::kAnyTroopPartition, "info_reader", &wake_);
+}
+
+SimNode::~SimNode() {
+  state_out_.clear();
+  part_.reset();
+}
+
+bool SimNode::wait_for_ready() {
+  std::set<RobotId> missing;
+  for (RobotId id : scenario_.all_robots()) missing.insert(id);
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(seconds(opt_.ready_timeout_s));
+  while (!missing.empty() && !stop_) {
+    ready_in_->take([&](const msg::Ready& m) {
+      if (m.run_id().to_string() != opt_.run_id || m.robots().size() > wire::kMaxReadyRobots)
+        return;
+      json p{{"participant", m.participant().to_string()},
+             {"pid", m.pid()},
+             {"role", m.role().to_string()},
+             {"robots", m.robots()}};
+      processes_.push_back(p);
+      for (std::uint32_t id : m.robots()) {
+        if (!scenario_.troop_of(id)) continue;
+        robot_process_[id] = {{"pid", m.pid()}, {"participant", m.participant().to_string()}};
+        missing.erase(id);
+      }
+    });
+    if (missing.empty()) break;
+    if (Clock::now() > deadline) {
+      std::string list;
+      for (RobotId id : missing) list += (list.empty() ? "" : ", ") + std::to_string(id);
+      spdlog::error("no agent became Ready within {} s for robot(s) {}", opt_.ready_timeout_s,
+                    list);
+      return false;
+    }
+    wake_.wait_until(
+        std::min<Clock::time_point>(std::chrono::time_point_cast<Clock::duration>(deadline),
+                                    Clock::now() + std::chrono::milliseconds(200)));
+  }
+  return !stop_;
+}
+
+RobotState SimNode::tracked(std::size_t i) const {
+  const RobotState& now = world_.states()[i];
+  auto it = opt_.tracking_delay.find(now.id);
+  if (it == opt_.tracking_delay.end() || it->second == 0) return now;
+  // The camera reports robot i as it was `delay` ticks ago, stamped now.
+  const std::size_t back = std::min<std::size_t>(it->second, history_.size() - 1);
+  RobotState old = history_[history_.size() - 1 - back][i];
+  old.tick = now.tick;
+  old.arrived = now.arrived;
+  old.lost = now.lost;
+  return old;
+}
+
+void SimNode::publish_tick() {
+  msg::RunStatus st;
+  st.tick(world_.tick());
+  st.phase(static_cast<std::uint8_t>(run::Phase::running));
+  for (std::size_t i = 0; i < world_.states().size(); ++i)
+    if (const auto& lt = world_.tallies()[i].lost_tick) {
+      msg::LostRobot l;
+      l.robot_id(world_.states()[i].id);
+      l.tick(*lt);
+      st.lost().push_back(l);
+    }
+  // RunStatus(k) goes first: a leader learns who is lost at k before it uses k.
+  status_out_->write(st);
+  for (std::size_t i = 0; i < world_.states().size(); ++i) {
+    const RobotState s = tracked(i);
+    state_out_.at(s.troop)->write(to_msg(s));
+  }
+}
+
+void SimNode::take_commands(std::map<std::size_t, WheelCommand>& into) {
+  commands_in_->take([&](const msg::WheelCommand& m) {
+    const auto c = from_msg(m, ctx_);
+    if (!c) return;
+    const std::size_t i = world_.index_of(c->id);
+    last_heard_[i] = Clock::now();
+    if (c->tick < world_.tick()) ++late_;  // its step is past: it can only be held over
+    auto it = into.find(i);
+    if (it == into.end() || it->second.tick <= c->tick) into[i] = *c;
+  });
+}
+
+void SimNode::drain_side_channels() {
+  local_in_->take([&](const msg::LocalInfo& m) {
+    const auto l = from_msg(m, ctx_);
+    if (!l) return;
+    auto& timeline = phases_[l->troop];
+    const std::string mode = to_string(l->mode);
+    if (timeline.empty() || (timeline.back().first != mode && l->tick > phase_tick_[l->troop]))
+      timeline.emplace_back(mode, l->tick);
+    phase_tick_[l->troop] = std::max(phase_tick_[l->troop], l->tick);
+  });
+}
+
+void SimNode::lockstep_tick() {
+  const Tick k = world_.tick();
+  publish_tick();
+  const auto deadline = Clock::now() + seconds(opt_.loss_timeout_s);
+  for (;;) {
+    take_commands(pending_);
+    drain_side_channels();
+    std::vector<std::size_t> missing;
+    for (std::size_t i = 0; i < world_.states().size(); ++i) {
+      if (world_.states()[i].lost) continue;
+      auto it = pending_.find(i);
+      if (it == pending_.end() || it->second.tick != k) missing.push_back(i);
+    }
+    if (missing.empty() || stop_) break;
+    if (Clock::now() > deadline) {
+      for (std::size_t i : missing) {
+        spdlog::warn("robot {} lost at tick {}: no command within {} s", world_.states()[i].id, k,
+                     opt_.loss_timeout_s);
+        world_.mark_lost(i);
+      }
+      break;
+    }
+    wake_.wait_until(deadline);
+  }
+  for (const auto& [i, c] : pending_)
+    if (c.tick == k) world_.set_command(i, c);
+}
+
+void SimNode::realtime_tick(Clock::time_point deadline) {
+  const Tick k = world_.tick();
+  publish_tick();
+  while (Clock::now() < deadline && !stop_) {
+    take_commands(pending_);
+    drain_side_channels();
+    wake_.wait_until(deadline);
+  }
+  take_commands(pending_);
+  const auto now = Clock::now();
+  for (std::size_t i = 0; i < world_.states().size(); ++i) {
+    if (world_.states()[i].lost) continue;
+    auto it = pending_.find(i);
+    // The step k -> k+1 applies the newest command stamped <= k; none for k: held.
+    if (it != pending_.end() && it->second.tick <= k) {
+      if (it->second.tick < k) ++held_;
+      world_.set_command(i, it->second);
+    } else {
+      ++held_;
+    }
+    auto heard = last_heard_.find(i);
+    const auto since = heard == last_heard_.end() ? now - started_ : now - heard->second;
+    if (since > seconds(opt_.loss_timeout_s)) {
+      spdlog::warn("robot {} lost at tick {}: silent for {} s", world_.states()[i].id, k,
+                   opt_.loss_timeout_s);
+      world_.mark_lost(i);
+    }
+  }
+}
+
+int SimNode::run() {
+  std::filesystem::create_directories(opt_.out_dir);
+  scenario_out_->write(
+      run::make_scenario_text(scenario_.name, text_, opt_.mode, opt_.rate_hz, opt_.run_id));
+  spdlog::info("scenario {} ({} robots, hash {}), {} mode, domain {}", scenario_.name,
+               world_.states().size(), hash_, run::to_string(opt_.mode), opt_.dds.domain);
+  if (!wait_for_ready()) {
+    msg::RunStatus st;
+    st.phase(static_cast<std::uint8_t>(run::Phase::failed));
+    status_out_->write(st);
+    return 3;
+  }
+  std::printf("ready: %zu robots in %zu processes\n", world_.states().size(), processes_.size());
+  std::fflush(stdout);
+  started_ = last_progress_ = Clock::now();
+  const auto period = seconds(1.0 / opt_.rate_hz);
+  const Tick limit = static_cast<Tick>(scenario_.time_limit / scenario_.dt);
+  auto record = [&] {
+    recording_.record(world_.states(), [&] {
+      std::vector<WheelCommand> held;
+      for (std::size_t i = 0; i < world_.states().size(); ++i) held.push_back(world_.command(i));
+      return held;
+    }());
+    formation_.record(world_);
+    for (std::size_t i = 0; i < trail_.size(); ++i)
+      trail_[i].push_back(world_.states()[i].pose.position());
+    history_.push_back(world_.states());
+    if (history_.size() > 64) history_.erase(history_.begin());
+  };
+  record();
+  EndReason why = EndReason::time_limit;
+  while (true) {
+    if (stop_) {
+      why = EndReason::interrupted;
+      break;
+    }
+    if (world_.all_settled()) {
+      const bool any_arrived = world_.arrived_count() > 0;
+      why = any_arrived ? EndReason::all_settled : EndReason::agents_gone;
+      break;
+    }
+    if (world_.tick() >= limit) {
+      why = EndReason::time_limit;
+      break;
+    }
+    if (opt_.mode == run::Mode::lockstep)
+      lockstep_tick();
+    else
+      realtime_tick(started_ + std::chrono::duration_cast<Clock::duration>(
+                                   period * static_cast<double>(world_.tick() + 1)));
+    world_.step();
+    record();
+    const auto now = Clock::now();
+    if (now - last_progress_ > seconds(opt_.progress_every_s)) {
+      last_progress_ = now;
+      std::size_t lost = 0;
+      for (const auto& s : world_.states()) lost += s.lost;
+      std::printf("tick %llu  t=%.1fs  arrived %zu/%zu  lost %zu  collisions %llu\n",
+                  static_cast<unsigned long long>(world_.tick()), world_.time(),
+                  world_.arrived_count(), world_.states().size(), lost,
+                  static_cast<unsigned long long>(world_.metrics().collisions));
+      std::fflush(stdout);
+    }
+  }
+  finish(why);
+  return 0;
+}
+
+void SimNode::finish(EndReason why) {
+  const double wall = std::chrono::duration<double>(Clock::now() - started_).count();
+  msg::RunStatus st;
+  st.tick(world_.tick());
+  st.phase(static_cast<std::uint8_t>(run::Phase::finished));
+  status_out_->write(st);
+  // Give the leaders' last LocalInfo a moment to arrive for the phase timeline.
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  drain_side_channels();
+
+  const std::filesystem::path out(opt_.out_dir);
+  json report = build_report(scenario_, hash_, run::to_string(opt_.mode), world_, formation_,
+                             recording_, why);
+  for (auto& t : report["troops"]) {
+    json timeline = json::array();
+    for (const auto& [mode, tick] : phases_[t["id"].get<TroopId>()])
+      timeline.push_back({{"phase", mode}, {"tick", tick}});
+    t["phases"] = timeline;
+  }
+  const double ticks = static_cast<double>(world_.tick());
+  report["wall_clock"] = {
+      {"seconds", wall},
+      {"ticks_per_second", wall > 0 ? ticks / wall : 0.0},
+      {"target_rate_hz", opt_.mode == run::Mode::realtime ? json(opt_.rate_hz) : json(nullptr)},
+      {"held_commands", held_},
+      {"late_commands", late_},
+      {"commands_expected", static_cast<std::uint64_t>(ticks) * world_.states().size()}};
+  json robots = json::object();
+  for (const auto& [id, p] : robot_process_) robots[std::to_string(id)] = p;
+  json rejected = json::object();
+  for (const auto& [cause, n] : rejects_.by_cause()) rejected[cause] = n;
+  report["meta"] = {{"date", utc_now()},
+                    {"run_id", opt_.run_id},
+                    {"domain", opt_.dds.domain},
+                    {"simulator", {{"pid", getpid()}, {"participant", part_->guid()}}},
+                    {"processes", processes_},
+                    {"robots", robots},
+                    {"rejected_samples", rejected}};
+  write_file(out / "recording.csv", recording_.text());
+  write_file(out / "trajectories.svg", trajectory_svg(scenario_, world_, trail_));
+  write_file(out / "report.json", report.dump(2) + "\n");
+  spdlog::info("run over ({}) after {} ticks; report in {}", to_string(why), world_.tick(),
+               (out / "report.json").string());
+  std::printf("done: %s after %llu ticks, %zu/%zu arrived, %llu collisions\n", to_string(why),
+              static_cast<unsigned long long>(world_.tick()), world_.arrived_count(),
+              world_.states().size(), static_cast<unsigned long long>(world_.metrics().collisions));
+  std::fflush(stdout);
+}
+
+}  // namespace shoal

@@ -1,0 +1,90 @@
+#pragma once
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "convert.h"
+#include "participant.h"
+#include "run_protocol.h"
+#include "world/formation_tracker.h"
+#include "world/recording.h"
+#include "world/report.h"
+#include "world/world.h"
+
+namespace shoal {
+
+struct SimOptions {
+  std::string scenario_file;
+  DdsOptions dds;
+  std::string out_dir = ".";
+  run::Mode mode = run::Mode::lockstep;
+  double rate_hz = 20;                         ///< realtime tick rate
+  double ready_timeout_s = 60;                 ///< wait for every agent's Ready
+  double loss_timeout_s = 3;                   ///< a robot silent this long is lost
+  std::map<RobotId, unsigned> tracking_delay;  ///< robot -> ticks of camera delay
+  std::string run_id;
+  double progress_every_s = 1.0;
+};
+
+/// shoal-sim: owns the World, is the clock and the failure detector, records
+/// every tick and writes the run report.
+class SimNode {
+ public:
+  SimNode(SimOptions o, Scenario s, std::string scenario_text);
+  ~SimNode();
+  /// 0: the run went to its end and the report is written (whatever it says);
+  /// 3: the run could not start (agents missing).
+  int run();
+  void stop() {
+    stop_ = true;
+    wake_.ring();
+  }
+
+ private:
+  bool wait_for_ready();
+  void publish_tick();
+  void drain_side_channels();
+  void lockstep_tick();
+  void realtime_tick(std::chrono::steady_clock::time_point deadline);
+  void take_commands(std::map<std::size_t, WheelCommand>& into);
+  void finish(EndReason why);
+  RobotState tracked(std::size_t i) const;
+
+  SimOptions opt_;
+  Scenario scenario_;
+  std::string text_, hash_;
+  World world_;
+  Recording recording_;
+  FormationTracker formation_;
+  std::vector<std::vector<Vec2>> trail_;
+  std::vector<std::vector<RobotState>> history_;  ///< for tracking delay
+  Wakeup wake_;
+  std::atomic<bool> stop_{false};
+  RejectCounter rejects_;
+  WireContext ctx_;
+
+  std::unique_ptr<Participant> part_;
+  std::unique_ptr<Writer<msg::ScenarioText>> scenario_out_;
+  std::unique_ptr<Writer<msg::RunStatus>> status_out_;
+  std::map<TroopId, std::unique_ptr<Writer<msg::RobotState>>> state_out_;
+  std::unique_ptr<Reader<msg::WheelCommand>> commands_in_;
+  std::unique_ptr<Reader<msg::Ready>> ready_in_;
+  std::unique_ptr<Reader<msg::LocalInfo>> local_in_;
+
+  std::map<std::size_t, WheelCommand> pending_;  ///< newest command per robot index
+  std::map<std::size_t, std::chrono::steady_clock::time_point> last_heard_;
+  nlohmann::json processes_ = nlohmann::json::array();
+  std::map<RobotId, nlohmann::json> robot_process_;
+  std::map<TroopId, std::vector<std::pair<std::string, Tick>>> phases_;
+  std::map<TroopId, Tick> phase_tick_;
+  std::uint64_t held_ = 0, late_ = 0;
+  std::chrono::steady_clock::time_point started_, last_progress_;
+};
+
+}  // namespace shoal
