@@ -18,9 +18,9 @@ namespace tp = topics;
 struct AgentNode::Robot {
   Robot(const Scenario& s, RobotId id) : brain(s, id) {}
   TroopBrain brain;
-  std::unique_ptr<Reader<msg::RobotState>> states_in;
-  std::unique_ptr<Reader<msg::LocalInfo>> local_in;
-  std::unique_ptr<Reader<msg::GroupInfo>> groups_in;
+  std::shared_ptr<Reader<msg::RobotState>> states_in;
+  std::shared_ptr<Reader<msg::LocalInfo>> local_in;
+  std::shared_ptr<Reader<msg::GroupInfo>> groups_in;
   std::unique_ptr<Writer<msg::WheelCommand>> command_out;
   std::unique_ptr<Writer<msg::LocalInfo>> local_out;
   std::unique_ptr<Writer<msg::GroupInfo>> group_out;
@@ -232,6 +232,7 @@ int AgentNode::run() {
   build_robots();
   publish_ready();
   auto last_data = Clock::now();
+  bool stepped_once = false;
   while (!stop_) {
     drain();
     if (phase_ == run::Phase::finished || phase_ == run::Phase::failed) {
@@ -249,9 +250,15 @@ int AgentNode::run() {
       return 1;
     }
     const auto now = Clock::now();
-    if (progressed) last_data = now;
-    if (now - last_data > std::chrono::duration<double>(opt_.idle_timeout_s)) {
-      spdlog::error("no progress for {} s: the simulator is gone", opt_.idle_timeout_s);
+    if (progressed) {
+      last_data = now;
+      stepped_once = true;
+    }
+    // Before tick 0 the simulator may still be waiting for slower agents to start.
+    const double limit =
+        stepped_once ? opt_.idle_timeout_s : opt_.idle_timeout_s + opt_.scenario_wait_s;
+    if (now - last_data > std::chrono::duration<double>(limit)) {
+      spdlog::error("no progress for {} s: the simulator is gone", limit);
       return 1;
     }
     wake_.wait_until(now + std::chrono::milliseconds(100));

@@ -54,8 +54,8 @@ class AgentNode {
   Wakeup wake_;
   std::atomic<bool> stop_{false};
   std::unique_ptr<Participant> part_;
-  std::unique_ptr<Reader<msg::ScenarioText>> scenario_in_;
-  std::unique_ptr<Reader<msg::RunStatus>> status_in_;
+  std::shared_ptr<Reader<msg::ScenarioText>> scenario_in_;
+  std::shared_ptr<Reader<msg::RunStatus>> status_in_;
   std::unique_ptr<Writer<msg::Ready>> ready_out_;
   std::optional<run::ReceivedScenario> scenario_;
   RejectCounter rejects_;

@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "shoalPubSubTypes.h"
 #include "wakeup.h"
@@ -115,15 +116,19 @@ class Participant {
     if (!w) throw DdsError("cannot create a writer on " + topic + " with profile " + profile);
     return std::make_unique<Writer<M>>(w);
   }
+  /// The Participant keeps the reader (its listener) alive as long as the DDS
+  /// reader exists, so dropping the returned pointer early is safe; `wake` must
+  /// outlive the Participant.
   template <class M>
-  std::unique_ptr<Reader<M>> reader(const std::string& topic, const std::string& partition,
+  std::shared_ptr<Reader<M>> reader(const std::string& topic, const std::string& partition,
                                     const std::string& profile, Wakeup* wake) {
-    auto reader = std::make_unique<Reader<M>>(wake);
+    auto reader = std::make_shared<Reader<M>>(wake);
     auto* r = subscriber(partition)->create_datareader_with_profile(
         this->topic<M>(topic), profile, reader.get(),
         eprosima::fastdds::dds::StatusMask::data_available());
     if (!r) throw DdsError("cannot create a reader on " + topic + " with profile " + profile);
     reader->attach(r);
+    listeners_.push_back(reader);
     return reader;
   }
 
@@ -134,7 +139,8 @@ class Participant {
     if (it != topics_.end()) return it->second;
     using TT = TopicType<M>;
     eprosima::fastdds::dds::TypeSupport ts(new typename TT::Support());
-    ts.register_type(p_, TT::name);
+    if (ts.register_type(p_, TT::name) != ReturnCode_t::RETCODE_OK)
+      throw DdsError(std::string("cannot register type ") + TT::name);
     auto* t = p_->create_topic(name, TT::name, eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
     if (!t) throw DdsError("cannot create topic " + name);
     topics_[name] = t;
@@ -147,6 +153,7 @@ class Participant {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::Publisher*> publishers_;
   std::map<std::string, eprosima::fastdds::dds::Subscriber*> subscribers_;
+  std::vector<std::shared_ptr<eprosima::fastdds::dds::DataReaderListener>> listeners_;
 };
 
 }  // namespace shoal

@@ -31,13 +31,21 @@ ReceivedScenario from_msg(const msg::ScenarioText& m) {
 
 msg::ScenarioText make_scenario_text(const std::string& name, const std::string& text, Mode mode,
                                      double rate_hz, const std::string& run_id) {
+  // fixed_string would cut an oversized field silently: refuse it instead.
+  auto bounded = [](const std::string& v, std::size_t max, const char* what) {
+    if (v.size() > max)
+      throw std::length_error(std::string(what) + " is " + std::to_string(v.size()) +
+                              " bytes; at most " + std::to_string(max) +
+                              " fit in a Scenario sample");
+    return v;
+  };
   msg::ScenarioText m;
-  m.name(name);
-  m.text(text);
+  m.name(bounded(name, wire::kMaxScenarioName, "the scenario name"));
+  m.text(bounded(text, wire::kMaxScenarioText, "the scenario text"));
   m.hash(fnv1a64_hex(text));
   m.mode(static_cast<std::uint8_t>(mode));
   m.rate_hz(rate_hz);
-  m.run_id(run_id);
+  m.run_id(bounded(run_id, wire::kMaxRunId, "the run id"));
   return m;
 }
 

@@ -8,5 +8,7 @@ inline constexpr std::size_t kMaxHull = 64;
 inline constexpr std::size_t kMaxLost = 1024;
 inline constexpr std::size_t kMaxReadyRobots = 1024;
 inline constexpr std::size_t kMaxScenarioText = 60000;
+inline constexpr std::size_t kMaxScenarioName = 256;
+inline constexpr std::size_t kMaxRunId = 64;
 
 }  // namespace shoal::wire

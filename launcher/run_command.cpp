@@ -18,6 +18,7 @@
 #include "paths.h"
 #include "scenario/scenario_loader.h"
 #include "summary.h"
+#include "wire_limits.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -88,6 +89,10 @@ int run_scenario(const RunOptions& o) {
   std::uint32_t domain = 0;
   try {
     s = load_scenario_file(path);
+    if (const auto size = fs::file_size(path); size > wire::kMaxScenarioText)
+      throw std::invalid_argument(path + ": " + std::to_string(size) +
+                                  " bytes; a scenario file must be at most " +
+                                  std::to_string(wire::kMaxScenarioText) + " bytes");
     for (const auto& k : o.kills) {
       kills.push_back(parse_kill(k));
       if (!s.troop_of(kills.back().robot))

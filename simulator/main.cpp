@@ -7,6 +7,7 @@
 #include "process_setup.h"
 #include "scenario/scenario_loader.h"
 #include "sim_node.h"
+#include "wire_limits.h"
 
 namespace {
 shoal::SimNode* g_node = nullptr;
@@ -66,6 +67,16 @@ int main(int argc, char** argv) {
   o.mode = mode == "realtime" ? shoal::run::Mode::realtime : shoal::run::Mode::lockstep;
   try {
     const std::string text = shoal::read_text_file(o.scenario_file);
+    if (text.size() > shoal::wire::kMaxScenarioText) {
+      spdlog::error("{}: {} bytes; a scenario file must be at most {} bytes", o.scenario_file,
+                    text.size(), shoal::wire::kMaxScenarioText);
+      return 2;
+    }
+    if (o.run_id.size() > shoal::wire::kMaxRunId) {
+      spdlog::error("--run-id: {} characters; expected at most {}", o.run_id.size(),
+                    shoal::wire::kMaxRunId);
+      return 2;
+    }
     shoal::Scenario s = shoal::parse_scenario(text, o.scenario_file);
     for (const auto& [robot, ticks] : o.tracking_delay)
       if (!s.troop_of(robot)) {

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -36,6 +37,15 @@ std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
   return buf;
+}
+// Median and 99th percentile (nearest rank) of the control-loop latency samples.
+json latency_summary(std::vector<double> v) {
+  if (v.empty()) return nullptr;
+  std::sort(v.begin(), v.end());
+  auto rank = [&](double q) {
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+  };
+  return {{"samples", v.size()}, {"median", rank(0.5)}, {"p99", rank(0.99)}, {"max", v.back()}};
 }
 }  // namespace
 
@@ -133,6 +143,8 @@ void SimNode::publish_tick() {
     const RobotState s = tracked(i);
     state_out_.at(s.troop)->write(to_msg(s));
   }
+  published_tick_ = world_.tick();
+  published_at_ = Clock::now();
 }
 
 void SimNode::take_commands(std::map<std::size_t, WheelCommand>& into) {
@@ -142,6 +154,9 @@ void SimNode::take_commands(std::map<std::size_t, WheelCommand>& into) {
     const std::size_t i = world_.index_of(c->id);
     last_heard_[i] = Clock::now();
     if (c->tick < world_.tick()) ++late_;  // its step is past: it can only be held over
+    if (c->tick == published_tick_)
+      latency_us_.push_back(
+          std::chrono::duration<double, std::micro>(last_heard_[i] - published_at_).count());
     auto it = into.find(i);
     if (it == into.end() || it->second.tick <= c->tick) into[i] = *c;
   });
@@ -299,9 +314,21 @@ void SimNode::finish(EndReason why) {
   json report = build_report(scenario_, hash_, run::to_string(opt_.mode), world_, formation_,
                              recording_, why);
   for (auto& t : report["troops"]) {
+    const TroopId id = t["id"].get<TroopId>();
     json timeline = json::array();
-    for (const auto& [mode, tick] : phases_[t["id"].get<TroopId>()])
+    for (const auto& [mode, tick] : phases_[id])
       timeline.push_back({{"phase", mode}, {"tick", tick}});
+    // The troop's arrival is the simulator's to judge: the tick its last robot arrived.
+    bool all_arrived = true;
+    Tick arrived_at = 0;
+    for (std::size_t i = 0; i < world_.states().size(); ++i) {
+      if (world_.states()[i].troop != id) continue;
+      const auto& at = world_.tallies()[i].arrival_tick;
+      all_arrived = all_arrived && at.has_value();
+      if (at) arrived_at = std::max(arrived_at, *at);
+    }
+    if (all_arrived && (timeline.empty() || timeline.back()["phase"] != "arrived"))
+      timeline.push_back({{"phase", "arrived"}, {"tick", arrived_at}});
     t["phases"] = timeline;
   }
   const double ticks = static_cast<double>(world_.tick());
@@ -312,6 +339,7 @@ void SimNode::finish(EndReason why) {
       {"held_commands", held_},
       {"late_commands", late_},
       {"commands_expected", static_cast<std::uint64_t>(ticks) * world_.states().size()}};
+  report["wall_clock"]["loop_latency_us"] = latency_summary(latency_us_);
   json robots = json::object();
   for (const auto& [id, p] : robot_process_) robots[std::to_string(id)] = p;
   json rejected = json::object();

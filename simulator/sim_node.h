@@ -73,9 +73,9 @@ class SimNode {
   std::unique_ptr<Writer<msg::ScenarioText>> scenario_out_;
   std::unique_ptr<Writer<msg::RunStatus>> status_out_;
   std::map<TroopId, std::unique_ptr<Writer<msg::RobotState>>> state_out_;
-  std::unique_ptr<Reader<msg::WheelCommand>> commands_in_;
-  std::unique_ptr<Reader<msg::Ready>> ready_in_;
-  std::unique_ptr<Reader<msg::LocalInfo>> local_in_;
+  std::shared_ptr<Reader<msg::WheelCommand>> commands_in_;
+  std::shared_ptr<Reader<msg::Ready>> ready_in_;
+  std::shared_ptr<Reader<msg::LocalInfo>> local_in_;
 
   std::map<std::size_t, WheelCommand> pending_;  ///< newest command per robot index
   std::map<std::size_t, std::chrono::steady_clock::time_point> last_heard_;
@@ -84,6 +84,10 @@ class SimNode {
   std::map<TroopId, std::vector<std::pair<std::string, Tick>>> phases_;
   std::map<TroopId, Tick> phase_tick_;
   std::uint64_t held_ = 0, late_ = 0;
+  // Control-loop latency: RobotState(k) published -> WheelCommand(k) received.
+  Tick published_tick_ = 0;
+  std::chrono::steady_clock::time_point published_at_;
+  std::vector<double> latency_us_;
   std::chrono::steady_clock::time_point started_, last_progress_;
 };
 

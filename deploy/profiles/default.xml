@@ -49,6 +49,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
@@ -73,6 +76,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -94,6 +100,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
@@ -118,6 +127,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -139,6 +151,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
@@ -163,6 +178,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -184,6 +202,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
@@ -208,6 +229,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>

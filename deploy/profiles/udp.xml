@@ -44,6 +44,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
@@ -68,6 +71,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -89,6 +95,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
@@ -113,6 +122,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -134,6 +146,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
@@ -158,6 +173,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
@@ -179,6 +197,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
         <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
@@ -203,6 +224,9 @@
           <lease_duration><sec>4</sec></lease_duration>
           <announcement_period><sec>1</sec></announcement_period>
         </liveliness>
+        <!-- Off: data-sharing segments survive a kill -9 and are not what the
+             transports above promise; the SHM transport carries local traffic. -->
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>

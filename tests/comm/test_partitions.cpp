@@ -1,0 +1,220 @@
+// Partition isolation over real Fast DDS (ARCHITECTURE.md "DDS layout"): a
+// troop's partition is its local network, shoal/global is the leaders' network,
+// and the simulator's wildcard subscriber shoal/troop/* hears every troop.
+// Every absence is checked beside a control reader that does receive the same
+// publication, so "nothing arrived" cannot mean "discovery was slow".
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "convert.h"
+#include "method/troop_brain.h"
+#include "participant.h"
+#include "scenario/scenario_loader.h"
+#include "test_domain.h"
+#include "topics.h"
+#include "world/world.h"
+
+namespace shoal {
+namespace {
+
+using namespace std::chrono_literals;
+using test::test_domain_id;
+using test::wait_for;
+
+// How long a control reader may take to hear a publication, and how much
+// longer an isolated reader is given to (wrongly) hear it.
+constexpr auto kArrival = 3000ms;
+constexpr auto kSilence = 500ms;
+
+DdsOptions options(const std::string& name) {
+  DdsOptions o;
+  o.domain = static_cast<std::uint32_t>(test_domain_id());
+  o.profile_file = std::string(SHOAL_SOURCE_DIR) + "/deploy/profiles/default.xml";
+  o.name = name;
+  return o;
+}
+
+// A reader and everything it received. The DataReader belongs to the
+// Participant and calls back into Reader and Wakeup until the Participant is
+// destroyed, so a Probe must be declared before the Participant it reads from
+// (destroyed after it).
+template <class M>
+struct Probe {
+  Wakeup wake;
+  std::shared_ptr<Reader<M>> reader;
+  std::vector<M> got;
+
+  void open(Participant& p, const std::string& topic, const std::string& partition,
+            const std::string& profile) {
+    reader = p.reader<M>(topic, partition, profile, &wake);
+  }
+  /// Takes what is waiting; returns how many samples arrived so far in all.
+  std::size_t drain() {
+    reader->take([&](const M& m) { got.push_back(m); });
+    return got.size();
+  }
+  int matched_writers() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus st;
+    reader->raw()->get_subscription_matched_status(st);
+    return st.current_count;
+  }
+};
+
+msg::RobotState state_msg(RobotId robot, TroopId troop, Tick tick) {
+  RobotState s;
+  s.id = robot;
+  s.troop = troop;
+  s.tick = tick;
+  s.pose = {0.1 * robot, -0.2, 0.3};
+  s.rays.fill(0.1);
+  return to_msg(s);
+}
+
+msg::LocalInfo local_msg(TroopId troop, RobotId leader, Tick tick) {
+  LocalInfo l;
+  l.troop = troop;
+  l.leader = leader;
+  l.tick = tick;
+  l.leader_pose = {1.0 * troop, 2.0, 0.5};
+  return to_msg(l);
+}
+
+std::set<std::uint32_t> troops_of(const std::vector<msg::LocalInfo>& v) {
+  std::set<std::uint32_t> out;
+  for (const auto& m : v) out.insert(m.troop_id());
+  return out;
+}
+
+TEST(Partitions, TroopReaderHearsNothingFromAnotherTroop) {
+  Probe<msg::RobotState> isolated, control;
+  Participant sub(options("partitions-sub"));
+  Participant pub(options("partitions-pub"));
+  isolated.open(sub, topics::kRobotState, topics::troop_partition(1), "state_reader");
+  control.open(sub, topics::kRobotState, topics::troop_partition(2), "state_reader");
+
+  auto troop2 =
+      pub.writer<msg::RobotState>(topics::kRobotState, topics::troop_partition(2), "state_writer");
+  constexpr std::size_t kSent = 5;
+  for (Tick k = 0; k < kSent; ++k) ASSERT_TRUE(troop2->write(state_msg(10, 2, k)));
+
+  ASSERT_TRUE(wait_for([&] { return control.drain() >= kSent; }, kArrival))
+      << "the control reader in shoal/troop/2 got " << control.got.size() << " of " << kSent;
+  EXPECT_FALSE(wait_for([&] { return isolated.drain() > 0; }, kSilence))
+      << "a reader in shoal/troop/1 received a RobotState published in shoal/troop/2";
+  EXPECT_EQ(isolated.matched_writers(), 0);
+  EXPECT_EQ(control.matched_writers(), 1);
+  for (const auto& m : control.got) EXPECT_EQ(m.troop_id(), 2u);
+
+  // The isolated reader is alive: a writer in its own partition reaches it,
+  // and that sample in turn stays out of shoal/troop/2.
+  auto troop1 =
+      pub.writer<msg::RobotState>(topics::kRobotState, topics::troop_partition(1), "state_writer");
+  ASSERT_TRUE(troop1->write(state_msg(1, 1, 100)));
+  ASSERT_TRUE(wait_for([&] { return isolated.drain() >= 1; }, kArrival));
+  EXPECT_FALSE(wait_for(
+      [&] {
+        const std::size_t mine = isolated.drain();
+        return control.drain() > kSent || mine > 1;
+      },
+      kSilence));
+  ASSERT_EQ(isolated.got.size(), 1u);
+  EXPECT_EQ(isolated.got[0].robot_id(), 1u);
+  EXPECT_EQ(isolated.got[0].troop_id(), 1u);
+  EXPECT_EQ(isolated.got[0].tick(), 100u);
+  EXPECT_EQ(control.got.size(), kSent);
+}
+
+TEST(Partitions, LeaderGroupInfoReachesGlobalAndNotTheTroop) {
+  // The leader's GroupInfo at tick 0, from a real TroopBrain on the World's
+  // initial states of scenarios/one-troop.yaml.
+  const Scenario s =
+      load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/one-troop.yaml");
+  const World world = World::from_scenario(s);
+  TroopBrain leader(s, s.troops.at(0).robots.front());
+  Observation obs;
+  obs.tick = world.tick();
+  for (RobotId id : leader.troop_robots())
+    obs.troop.push_back(world.states().at(world.index_of(id)));
+  ASSERT_TRUE(leader.needs(obs.tick, obs.troop).leads);
+  const Decision d = leader.step(obs);
+  ASSERT_TRUE(d.group.has_value()) << "the leader published no GroupInfo";
+  ASSERT_FALSE(d.group->hull.empty());
+
+  Probe<msg::GroupInfo> global, troop1;
+  Participant sub(options("group-sub"));
+  Participant pub(options("group-pub"));
+  global.open(sub, topics::kGroupInfo, topics::kGlobalPartition, "info_reader");
+  troop1.open(sub, topics::kGroupInfo, topics::troop_partition(1), "info_reader");
+  // As the agent does (agents/agent_node.cpp): shoal/group_info in shoal/global.
+  auto out =
+      pub.writer<msg::GroupInfo>(topics::kGroupInfo, topics::kGlobalPartition, "info_writer");
+  ASSERT_TRUE(out->write(to_msg(*d.group)));
+
+  ASSERT_TRUE(wait_for([&] { return global.drain() >= 1; }, kArrival))
+      << "the leaders' network did not receive the GroupInfo";
+  EXPECT_FALSE(wait_for([&] { return troop1.drain() > 0; }, kSilence))
+      << "a GroupInfo reader in shoal/troop/1 received the leader's GroupInfo";
+  EXPECT_EQ(troop1.matched_writers(), 0);
+  ASSERT_EQ(global.got.size(), 1u);
+
+  // What arrived is that GroupInfo, and it passes the boundary checks.
+  RejectCounter rejects;
+  const WireContext ctx{&s, &rejects};
+  const auto g = from_msg(global.got[0], ctx);
+  ASSERT_TRUE(g.has_value());
+  EXPECT_EQ(rejects.total(), 0u);
+  EXPECT_EQ(g->troop, 1u);
+  EXPECT_EQ(g->leader, s.troops[0].robots.front());
+  EXPECT_EQ(g->tick, 0u);
+  EXPECT_EQ(g->size, s.troops[0].robots.size());
+  EXPECT_EQ(g->leader_pose, d.group->leader_pose);
+  ASSERT_EQ(g->hull.size(), d.group->hull.size());
+  for (std::size_t i = 0; i < g->hull.size(); ++i) {
+    EXPECT_EQ(g->hull[i].robot, d.group->hull[i].robot);
+    EXPECT_EQ(g->hull[i].pose, d.group->hull[i].pose);
+  }
+}
+
+TEST(Partitions, WildcardSubscriberHearsEveryTroopButNotGlobal) {
+  Probe<msg::LocalInfo> any_troop, global;
+  Participant sub(options("wildcard-sub"));
+  Participant pub(options("wildcard-pub"));
+  // The simulator's LocalInfo subscriber (simulator/sim_node.cpp).
+  any_troop.open(sub, topics::kLocalInfo, topics::kAnyTroopPartition, "info_reader");
+  global.open(sub, topics::kLocalInfo, topics::kGlobalPartition, "info_reader");
+
+  auto troop1 =
+      pub.writer<msg::LocalInfo>(topics::kLocalInfo, topics::troop_partition(1), "info_writer");
+  auto troop2 =
+      pub.writer<msg::LocalInfo>(topics::kLocalInfo, topics::troop_partition(2), "info_writer");
+  auto in_global =
+      pub.writer<msg::LocalInfo>(topics::kLocalInfo, topics::kGlobalPartition, "info_writer");
+  constexpr TroopId kGlobalMark = 77;  // troop id of the sample published in shoal/global
+  ASSERT_TRUE(troop1->write(local_msg(1, 1, 0)));
+  ASSERT_TRUE(troop2->write(local_msg(2, 8, 0)));
+  ASSERT_TRUE(in_global->write(local_msg(kGlobalMark, 50, 0)));
+
+  ASSERT_TRUE(wait_for(
+      [&] {
+        const std::size_t troops = any_troop.drain();
+        return global.drain() >= 1 && troops >= 2;
+      },
+      kArrival))
+      << "wildcard reader got " << any_troop.got.size() << " of 2, control got "
+      << global.got.size() << " of 1";
+  EXPECT_FALSE(wait_for([&] { return any_troop.drain() > 2; }, kSilence))
+      << "the shoal/troop/* reader received a LocalInfo published in shoal/global";
+  EXPECT_EQ(troops_of(any_troop.got), (std::set<std::uint32_t>{1, 2}));
+  EXPECT_EQ(any_troop.got.size(), 2u);
+  EXPECT_EQ(any_troop.matched_writers(), 2);
+  EXPECT_EQ(troops_of(global.got), (std::set<std::uint32_t>{kGlobalMark}));
+}
+
+}  // namespace
+}  // namespace shoal

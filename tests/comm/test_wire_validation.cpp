@@ -1,0 +1,542 @@
+// The wire boundary (ARCHITECTURE.md "Layers and the one rule", "Bad input"):
+// a sample with a non-finite number, an unknown robot, a robot in the wrong
+// troop, a negative ray, an oversized sequence or an out-of-range enum is
+// rejected by from_msg and counted, never acted on; valid samples pass through
+// to_msg/from_msg bit for bit; the Scenario message checks its hash.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "convert.h"
+#include "method/troop_brain.h"
+#include "participant.h"
+#include "run_protocol.h"
+#include "scenario/scenario_loader.h"
+#include "test_domain.h"
+#include "topics.h"
+#include "world/recording.h"
+#include "world/world.h"
+
+namespace shoal {
+namespace {
+
+using namespace std::chrono_literals;
+using test::test_domain_id;
+using test::wait_for;
+
+constexpr auto kArrival = 3000ms;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string one_troop_path() {
+  return std::string(SHOAL_SOURCE_DIR) + "/scenarios/one-troop.yaml";
+}
+
+DdsOptions options(const std::string& name) {
+  DdsOptions o;
+  o.domain = static_cast<std::uint32_t>(test_domain_id());
+  o.profile_file = std::string(SHOAL_SOURCE_DIR) + "/deploy/profiles/default.xml";
+  o.name = name;
+  return o;
+}
+
+// A reader and everything it received. Declared before the Participant it
+// reads from: the Participant's DataReader calls into Reader and Wakeup until
+// the Participant is destroyed.
+template <class M>
+struct Probe {
+  Wakeup wake;
+  std::shared_ptr<Reader<M>> reader;
+  std::vector<M> got;
+
+  void open(Participant& p, const std::string& topic, const std::string& partition,
+            const std::string& profile) {
+    reader = p.reader<M>(topic, partition, profile, &wake);
+  }
+  std::size_t drain() {
+    reader->take([&](const M& m) { got.push_back(m); });
+    return got.size();
+  }
+};
+
+template <class M>
+bool matched(const Writer<M>& w) {
+  eprosima::fastdds::dds::PublicationMatchedStatus st;
+  w.raw()->get_publication_matched_status(st);
+  return st.current_count >= 1;
+}
+
+/// The one-troop scenario at tick 0: the World's initial states of the troop
+/// (in the troop's order) and the leader's Decision on them.
+struct Tick0 {
+  std::vector<RobotState> troop;
+  Decision leader;
+};
+Tick0 tick0(const Scenario& s) {
+  const World world = World::from_scenario(s);
+  TroopBrain brain(s, s.troops.at(0).robots.front());
+  Observation obs;
+  obs.tick = world.tick();
+  for (RobotId id : brain.troop_robots())
+    obs.troop.push_back(world.states().at(world.index_of(id)));
+  Decision d = brain.step(obs);
+  return {obs.troop, d};
+}
+
+/// A message through CDR and back, as the wire carries it (no network).
+template <class M>
+M through_cdr(const M& m) {
+  typename TopicType<M>::Support ts;
+  M& in = const_cast<M&>(m);
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(ts.getSerializedSizeProvider(&in)());
+  EXPECT_TRUE(ts.serialize(&in, &payload));
+  M out;
+  EXPECT_TRUE(ts.deserialize(&payload, &out));
+  return out;
+}
+
+// --- bit-for-bit comparison of core values ---------------------------------
+
+::testing::AssertionResult same_bits(const char* a_expr, const char* b_expr, double a, double b) {
+  if (std::memcmp(&a, &b, sizeof a) == 0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << a_expr << " = " << a << " and " << b_expr << " = " << b << " differ in their bits";
+}
+#define EXPECT_BITS(a, b) EXPECT_PRED_FORMAT2(same_bits, a, b)
+
+void expect_bits(const Pose2& a, const Pose2& b) {
+  EXPECT_BITS(a.x, b.x);
+  EXPECT_BITS(a.y, b.y);
+  EXPECT_BITS(a.theta, b.theta);
+}
+void expect_bits(const Twist& a, const Twist& b) {
+  EXPECT_BITS(a.v, b.v);
+  EXPECT_BITS(a.w, b.w);
+}
+void expect_bits(const Vec2& a, const Vec2& b) {
+  EXPECT_BITS(a.x(), b.x());
+  EXPECT_BITS(a.y(), b.y());
+}
+void expect_bits(const RobotState& a, const RobotState& b) {
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_EQ(a.troop, b.troop);
+  EXPECT_EQ(a.tick, b.tick);
+  expect_bits(a.pose, b.pose);
+  expect_bits(a.applied, b.applied);
+  EXPECT_BITS(a.energy, b.energy);
+  for (std::size_t i = 0; i < a.rays.size(); ++i) EXPECT_BITS(a.rays[i], b.rays[i]) << "ray " << i;
+  EXPECT_EQ(a.arrived, b.arrived);
+  EXPECT_EQ(a.lost, b.lost);
+}
+void expect_bits(const WheelCommand& a, const WheelCommand& b) {
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_EQ(a.tick, b.tick);
+  EXPECT_BITS(a.wheels.left, b.wheels.left);
+  EXPECT_BITS(a.wheels.right, b.wheels.right);
+  EXPECT_EQ(a.avoiding, b.avoiding);
+}
+void expect_bits(const LocalInfo& a, const LocalInfo& b) {
+  EXPECT_EQ(a.troop, b.troop);
+  EXPECT_EQ(a.tick, b.tick);
+  EXPECT_EQ(a.leader, b.leader);
+  expect_bits(a.leader_pose, b.leader_pose);
+  expect_bits(a.leader_twist, b.leader_twist);
+  EXPECT_EQ(a.mode, b.mode);
+  EXPECT_EQ(a.priority, b.priority);
+  EXPECT_EQ(a.risk, b.risk);
+}
+void expect_bits(const GroupInfo& a, const GroupInfo& b) {
+  EXPECT_EQ(a.troop, b.troop);
+  EXPECT_EQ(a.tick, b.tick);
+  EXPECT_EQ(a.leader, b.leader);
+  expect_bits(a.target, b.target);
+  EXPECT_BITS(a.initial_distance, b.initial_distance);
+  EXPECT_BITS(a.remaining_distance, b.remaining_distance);
+  EXPECT_BITS(a.energy, b.energy);
+  EXPECT_BITS(a.cruise_speed, b.cruise_speed);
+  EXPECT_EQ(a.size, b.size);
+  expect_bits(a.leader_pose, b.leader_pose);
+  expect_bits(a.leader_twist, b.leader_twist);
+  ASSERT_EQ(a.hull.size(), b.hull.size());
+  for (std::size_t i = 0; i < a.hull.size(); ++i) {
+    EXPECT_EQ(a.hull[i].robot, b.hull[i].robot) << "hull " << i;
+    expect_bits(a.hull[i].pose, b.hull[i].pose);
+  }
+  expect_bits(a.centroid, b.centroid);
+  EXPECT_BITS(a.hull_radius, b.hull_radius);
+  EXPECT_EQ(a.decision_epoch, b.decision_epoch);
+}
+
+/// core -> to_msg -> CDR -> from_msg -> core, which must accept it.
+template <class T>
+void expect_round_trip(const T& v, const WireContext& ctx) {
+  const auto back = from_msg(through_cdr(to_msg(v)), ctx);
+  ASSERT_TRUE(back.has_value());
+  expect_bits(v, *back);
+}
+
+// --- rejected samples through real DDS -------------------------------------
+
+/// A GroupInfo with `n` hull postures, each naming a robot of the troop.
+msg::GroupInfo with_hull(msg::GroupInfo m, std::size_t n, const std::vector<RobotState>& troop,
+                         Tick tick) {
+  m.tick(tick);
+  m.hull().clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    msg::Posture p;
+    p.robot_id(troop[i % troop.size()].id);
+    p.pose().x(0.001 * static_cast<double>(i));
+    p.pose().y(troop[i % troop.size()].pose.y);
+    m.hull().push_back(p);
+  }
+  return m;
+}
+
+TEST(WireValidation, BadSamplesAreRejectedAndCountedThroughDds) {
+  const Scenario s = load_scenario_file(one_troop_path());
+  const Tick0 t0 = tick0(s);
+  ASSERT_EQ(t0.troop.size(), 7u);
+  ASSERT_TRUE(t0.leader.local.has_value());
+  ASSERT_TRUE(t0.leader.group.has_value());
+  RejectCounter rejects;
+  const WireContext ctx{&s, &rejects};
+
+  Probe<msg::RobotState> states;
+  Probe<msg::GroupInfo> groups;
+  Probe<msg::LocalInfo> locals;
+  Probe<msg::WheelCommand> commands;
+  Participant sub(options("wire-sub"));
+  Participant pub(options("wire-pub"));
+  const std::string troop = topics::troop_partition(1);
+  states.open(sub, topics::kRobotState, troop, "state_reader");
+  groups.open(sub, topics::kGroupInfo, topics::kGlobalPartition, "info_reader");
+  locals.open(sub, topics::kLocalInfo, troop, "info_reader");
+  commands.open(sub, topics::kWheelCommand, topics::kActuationPartition, "command_reader");
+  auto states_out = pub.writer<msg::RobotState>(topics::kRobotState, troop, "state_writer");
+  auto groups_out =
+      pub.writer<msg::GroupInfo>(topics::kGroupInfo, topics::kGlobalPartition, "info_writer");
+  auto locals_out = pub.writer<msg::LocalInfo>(topics::kLocalInfo, troop, "info_writer");
+  auto commands_out = pub.writer<msg::WheelCommand>(topics::kWheelCommand,
+                                                    topics::kActuationPartition, "command_writer");
+  // WheelCommand is volatile: a sample written before the match is lost.
+  ASSERT_TRUE(wait_for(
+      [&] {
+        return matched(*states_out) && matched(*groups_out) && matched(*locals_out) &&
+               matched(*commands_out);
+      },
+      kArrival));
+
+  // Every sample carries a distinct tick, by which the verdicts are checked
+  // (take() visits instances in key order, not in publication order).
+  std::map<Tick, bool> state_ok, group_ok, local_ok, command_ok;  // tick -> must be accepted
+
+  // RobotState, valid ones interleaved with the bad ones.
+  auto state = [&](std::size_t i, Tick k) {
+    msg::RobotState m = to_msg(t0.troop.at(i));
+    m.tick(k);
+    return m;
+  };
+  auto send_state = [&](const msg::RobotState& m, bool ok) {
+    state_ok[m.tick()] = ok;
+    return states_out->write(m);
+  };
+  ASSERT_TRUE(send_state(state(1, 1), true));
+  msg::RobotState nan_pose = state(1, 2);
+  nan_pose.pose().x(kNaN);
+  ASSERT_TRUE(send_state(nan_pose, false));
+  ASSERT_TRUE(send_state(state(2, 3), true));
+  msg::RobotState unknown = state(3, 4);
+  unknown.robot_id(99);
+  ASSERT_TRUE(send_state(unknown, false));
+  msg::RobotState wrong_troop = state(4, 5);
+  wrong_troop.troop_id(2);
+  ASSERT_TRUE(send_state(wrong_troop, false));
+  msg::RobotState negative_ray = state(5, 6);
+  negative_ray.rays()[3] = -0.01;
+  ASSERT_TRUE(send_state(negative_ray, false));
+  ASSERT_TRUE(send_state(state(6, 7), true));
+
+  // GroupInfo: the leader's, then 40 and 64 hull postures (within the IDL
+  // bound of 64), then 65 and 100 (beyond it). Measured with Fast DDS 2.9.1: the writer
+  // refuses the oversized two. GroupInfo is generated as a bounded type, so the
+  // DataWriter serializes into a payload sized for 64 postures, serialization
+  // runs out of room and write() returns false: nothing goes on the wire. The
+  // receive side checks no bound (deserialize takes 100 postures, below), so a
+  // peer built from another IDL could still send them: those two cases go
+  // through from_msg directly, on messages deserialized from CDR as a reader
+  // deserializes them.
+  const msg::GroupInfo group = to_msg(*t0.leader.group);
+  ASSERT_TRUE(groups_out->write(group));
+  group_ok[group.tick()] = true;
+  ASSERT_TRUE(groups_out->write(with_hull(group, 40, t0.troop, 1)));
+  group_ok[1] = true;
+  ASSERT_TRUE(groups_out->write(with_hull(group, 64, t0.troop, 5)));  // exactly the bound
+  group_ok[5] = true;
+  EXPECT_FALSE(groups_out->write(with_hull(group, 65, t0.troop, 2)));
+  EXPECT_FALSE(groups_out->write(with_hull(group, 100, t0.troop, 3)));
+  ASSERT_TRUE(groups_out->write(with_hull(group, 7, t0.troop, 4)));
+  group_ok[4] = true;
+
+  // LocalInfo with mode 9 (TroopMode has five values).
+  msg::LocalInfo local = to_msg(*t0.leader.local);
+  ASSERT_TRUE(locals_out->write(local));
+  local_ok[local.tick()] = true;
+  msg::LocalInfo bad_mode = local;
+  bad_mode.tick(1);
+  bad_mode.mode(9);
+  ASSERT_TRUE(locals_out->write(bad_mode));
+  local_ok[1] = false;
+  local.tick(2);
+  ASSERT_TRUE(locals_out->write(local));
+  local_ok[2] = true;
+
+  // WheelCommand with an infinite wheel speed.
+  msg::WheelCommand command = to_msg(t0.leader.command);
+  ASSERT_TRUE(commands_out->write(command));
+  command_ok[command.tick()] = true;
+  msg::WheelCommand infinite = command;
+  infinite.tick(1);
+  infinite.v_left(kInf);
+  ASSERT_TRUE(commands_out->write(infinite));
+  command_ok[1] = false;
+  command.tick(2);
+  ASSERT_TRUE(commands_out->write(command));
+  command_ok[2] = true;
+
+  ASSERT_TRUE(wait_for(
+      [&] {
+        const bool a = states.drain() >= state_ok.size();
+        const bool b = groups.drain() >= group_ok.size();
+        const bool c = locals.drain() >= local_ok.size();
+        const bool d = commands.drain() >= command_ok.size();
+        return a && b && c && d;
+      },
+      kArrival))
+      << "received " << states.got.size() << "/" << state_ok.size() << " RobotState, "
+      << groups.got.size() << "/" << group_ok.size() << " GroupInfo, " << locals.got.size() << "/"
+      << local_ok.size() << " LocalInfo, " << commands.got.size() << "/" << command_ok.size()
+      << " WheelCommand";
+  EXPECT_EQ(rejects.total(), 0u) << "nothing is judged before from_msg";
+
+  // Each received sample through the boundary; what is accepted is what was sent.
+  std::map<Tick, bool> state_verdict, group_verdict, local_verdict, command_verdict;
+  for (const auto& m : states.got) {
+    const auto v = from_msg(m, ctx);
+    state_verdict[m.tick()] = v.has_value();
+    if (!v) continue;
+    const auto sent = std::find_if(t0.troop.begin(), t0.troop.end(),
+                                   [&](const RobotState& x) { return x.id == v->id; });
+    ASSERT_NE(sent, t0.troop.end());
+    EXPECT_EQ(v->pose, sent->pose);
+    EXPECT_EQ(v->rays, sent->rays);
+  }
+  for (const auto& m : groups.got) {
+    const auto v = from_msg(m, ctx);
+    group_verdict[m.tick()] = v.has_value();
+    if (v) {
+      EXPECT_EQ(v->hull.size(), m.hull().size());
+    }
+  }
+  for (const auto& m : locals.got) local_verdict[m.tick()] = from_msg(m, ctx).has_value();
+  for (const auto& m : commands.got) {
+    const auto v = from_msg(m, ctx);
+    command_verdict[m.tick()] = v.has_value();
+    if (v) {
+      EXPECT_TRUE(std::isfinite(v->wheels.left) && std::isfinite(v->wheels.right));
+    }
+  }
+  EXPECT_EQ(state_verdict, state_ok);
+  EXPECT_EQ(group_verdict, group_ok);
+  EXPECT_EQ(local_verdict, local_ok);
+  EXPECT_EQ(command_verdict, command_ok);
+
+  // The two hulls beyond the bound, as a reader would deserialize them.
+  for (std::size_t n : {65u, 100u}) {
+    const msg::GroupInfo oversized = through_cdr(with_hull(group, n, t0.troop, 10 + n));
+    ASSERT_EQ(oversized.hull().size(), n) << "the receive side enforced the bound after all";
+    EXPECT_FALSE(from_msg(oversized, ctx).has_value()) << n << " hull postures";
+  }
+
+  const std::map<std::string, std::uint64_t> causes{
+      {"robot_state: non-finite pose", 1},
+      {"robot_state: unknown robot id in robot_id", 1},
+      {"robot_state: robot in the wrong troop", 1},
+      {"robot_state: negative ray distance", 1},
+      {"group_info: hull longer than its bound", 2},
+      {"local_info: mode out of range", 1},
+      {"wheel_command: non-finite v_left", 1},
+  };
+  EXPECT_EQ(rejects.total(), 8u);
+  EXPECT_EQ(rejects.by_cause(), causes);
+}
+
+// --- round trip ---------------------------------------------------------------
+
+TEST(WireValidation, RoundTripIsBitIdentical) {
+  const Scenario s = load_scenario_file(one_troop_path());
+  const Tick0 t0 = tick0(s);
+  ASSERT_TRUE(t0.leader.local.has_value());
+  ASSERT_TRUE(t0.leader.group.has_value());
+  RejectCounter rejects;
+  const WireContext ctx{&s, &rejects};
+  // Doubles that a decimal or float detour would change.
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const double third = 1.0 / 3.0;
+  const double after_pi = std::nextafter(std::numbers::pi, 4.0);
+  const double huge = std::numeric_limits<double>::max();
+
+  {
+    SCOPED_TRACE("RobotState");
+    for (const RobotState& st : t0.troop) expect_round_trip(st, ctx);
+    RobotState st;
+    st.id = 7;
+    st.troop = 1;
+    st.tick = Tick{1} << 40;
+    st.pose = {0.1, -0.0, after_pi};
+    st.applied = {tiny, -third};
+    st.energy = 1e300;
+    st.rays = {0.0, tiny, 0.1, third, 0.09999999999999999, huge, 2.5e-17, 0.07};
+    st.arrived = true;
+    st.lost = true;
+    expect_round_trip(st, ctx);
+  }
+  {
+    SCOPED_TRACE("WheelCommand");
+    expect_round_trip(t0.leader.command, ctx);
+    WheelCommand c;
+    c.id = 4;
+    c.tick = 123456789;
+    c.wheels = {-0.0, -tiny};
+    c.avoiding = true;
+    expect_round_trip(c, ctx);
+    c.wheels = {third, -huge};
+    expect_round_trip(c, ctx);
+  }
+  {
+    SCOPED_TRACE("LocalInfo");
+    expect_round_trip(*t0.leader.local, ctx);
+    LocalInfo l = *t0.leader.local;
+    l.leader_pose = {-third, tiny, -after_pi};
+    l.leader_twist = {0.1, -0.0};
+    l.priority = true;
+    l.risk = true;
+    for (std::uint8_t m = 0; m < kTroopModeCount; ++m) {
+      l.mode = static_cast<TroopMode>(m);
+      l.tick = m;
+      expect_round_trip(l, ctx);
+    }
+  }
+  {
+    SCOPED_TRACE("GroupInfo");
+    expect_round_trip(*t0.leader.group, ctx);
+    GroupInfo g = *t0.leader.group;
+    g.target = {third, -0.0};
+    g.initial_distance = after_pi;
+    g.remaining_distance = tiny;
+    g.energy = 1e-300;
+    g.cruise_speed = 0.08;
+    g.leader_twist = {-third, huge};
+    g.centroid = {0.1, 0.2};
+    g.hull_radius = 0.30000000000000004;
+    g.decision_epoch = ~std::uint64_t{0};
+    g.hull.clear();
+    for (std::size_t i = 0; i < kMaxHullPostures; ++i)  // exactly the bound
+      g.hull.push_back({t0.troop[i % t0.troop.size()].id,
+                        {third * static_cast<double>(i), -tiny, after_pi / (1.0 + i)}});
+    expect_round_trip(g, ctx);
+  }
+  EXPECT_EQ(rejects.total(), 0u);
+}
+
+// --- run protocol -------------------------------------------------------------
+
+TEST(RunProtocol, ScenarioTextRoundTrip) {
+  const std::string text = read_text_file(one_troop_path());
+  const Scenario direct = parse_scenario(text, one_troop_path());
+  for (const run::Mode mode : {run::Mode::lockstep, run::Mode::realtime}) {
+    const msg::ScenarioText m = run::make_scenario_text("one-troop", text, mode, 12.5, "run-7");
+    const run::ReceivedScenario r = run::from_msg(through_cdr(m));
+    EXPECT_EQ(r.text, text);
+    EXPECT_EQ(r.hash, fnv1a64_hex(text));
+    EXPECT_EQ(r.run_id, "run-7");
+    EXPECT_EQ(r.mode, mode);
+    EXPECT_BITS(r.rate_hz, 12.5);
+    EXPECT_EQ(r.scenario.name, "one-troop");
+    EXPECT_BITS(r.scenario.dt, direct.dt);
+    EXPECT_EQ(r.scenario.domain, direct.domain);
+    ASSERT_EQ(r.scenario.troops.size(), 1u);
+    EXPECT_EQ(r.scenario.troops[0].robots, direct.troops[0].robots);
+    expect_bits(r.scenario.troops[0].target, direct.troops[0].target);
+    EXPECT_BITS(r.scenario.troops[0].cruise_speed, direct.troops[0].cruise_speed);
+  }
+}
+
+TEST(RunProtocol, TamperedTextThrows) {
+  const std::string text = read_text_file(one_troop_path());
+  const msg::ScenarioText good =
+      run::make_scenario_text("one-troop", text, run::Mode::lockstep, 20, "run-1");
+  ASSERT_NO_THROW(run::from_msg(good));
+
+  // A change that leaves a valid scenario: only the hash can catch it.
+  std::string tampered = text;
+  const auto at = tampered.find("cruise_speed: 0.08");
+  ASSERT_NE(at, std::string::npos);
+  tampered.replace(at, 18, "cruise_speed: 0.09");
+  ASSERT_NO_THROW(parse_scenario(tampered, "tampered"));
+  msg::ScenarioText m = good;
+  m.text(tampered);
+  EXPECT_THROW(run::from_msg(m), std::runtime_error);
+  EXPECT_THROW(run::from_msg(through_cdr(m)), std::runtime_error);
+
+  // The right text under another hash.
+  m = good;
+  m.hash(fnv1a64_hex(text + " "));
+  EXPECT_THROW(run::from_msg(m), std::runtime_error);
+
+  // An unknown mode, with text and hash intact.
+  m = good;
+  m.mode(2);
+  EXPECT_THROW(run::from_msg(m), std::runtime_error);
+
+  // A text that matches its hash but is no valid scenario.
+  const std::string invalid = "name: broken\ndt: -1\ntroops: []\n";
+  EXPECT_THROW(
+      run::from_msg(run::make_scenario_text("broken", invalid, run::Mode::lockstep, 20, "run-1")),
+      ScenarioInvalid);
+}
+
+TEST(RunProtocol, OversizedTextIsRefused) {
+  // A valid scenario padded with a YAML comment to one character beyond the
+  // bound of ScenarioText::text (60000). fixed_string would cut it silently,
+  // so the sender refuses it, with the sizes in the message.
+  std::string text = read_text_file(one_troop_path());
+  text += "# ";
+  text.append(60001 - text.size() - 1, 'x');
+  text += "\n";
+  ASSERT_EQ(text.size(), 60001u);
+  ASSERT_NO_THROW(parse_scenario(text, "padded"));
+  try {
+    run::make_scenario_text("padded", text, run::Mode::lockstep, 20, "run-1");
+    ADD_FAILURE() << "an oversized text was accepted";
+  } catch (const std::length_error& e) {
+    EXPECT_NE(std::string(e.what()).find("60001"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(run::make_scenario_text("ok", "name: x\n", run::Mode::lockstep, 20,
+                                       std::string(65, 'r')),
+               std::length_error);
+}
+
+}  // namespace
+}  // namespace shoal

@@ -1,0 +1,93 @@
+#include "run_support.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "test_domain.h"
+
+namespace fs = std::filesystem;
+
+namespace shoal::test {
+namespace {
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string fresh_dir(const std::string& tag) {
+  static int counter = 0;
+  const fs::path d = fs::temp_directory_path() / ("shoal-test-" + std::to_string(getpid()) + "-" +
+                                                  tag + "-" + std::to_string(counter++));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+RunResult execute(const std::vector<std::string>& args, const std::string& dir) {
+  std::string cmd = quote(std::string(SHOAL_BINARY_DIR) + "/shoal");
+  for (const auto& a : args) cmd += " " + quote(a);
+  cmd += " 2>&1";
+  RunResult r;
+  r.dir = dir;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while (p && (n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int st = p ? ::pclose(p) : -1;
+  r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  if (!dir.empty() && fs::exists(dir + "/report.json"))
+    r.report = nlohmann::json::parse(read_file(dir + "/report.json"));
+  return r;
+}
+
+}  // namespace
+
+RunResult shoal_run(const std::vector<std::string>& args) {
+  const std::string dir = fresh_dir("run");
+  std::vector<std::string> full = {"run"};
+  full.insert(full.end(), args.begin(), args.end());
+  full.insert(full.end(), {"--domain", std::to_string(test_domain_id()), "--out", dir, "-q"});
+  // Tests share two cores: unless a test is about losses, a slow tick must not
+  // pass for a lost robot.
+  if (std::find(args.begin(), args.end(), "--loss-timeout") == args.end())
+    full.insert(full.end(), {"--loss-timeout", "20"});
+  return execute(full, dir);
+}
+
+RunResult shoal_cmd(const std::vector<std::string>& args) {
+  return execute(args, "");
+}
+
+std::string write_temp_file(const std::string& name, const std::string& text) {
+  const std::string path = fresh_dir("file") + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::string source_path(const std::string& relative) {
+  return std::string(SHOAL_SOURCE_DIR) + "/" + relative;
+}
+
+nlohmann::json deterministic_part(nlohmann::json report) {
+  report.erase("wall_clock");
+  report.erase("meta");
+  return report;
+}
+
+}  // namespace shoal::test

@@ -1,0 +1,30 @@
+#pragma once
+// Launches `shoal` as a user would and reads what it leaves in the run folder.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace shoal::test {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;     ///< stdout and stderr of the launcher
+  std::string dir;        ///< the run folder
+  nlohmann::json report;  ///< report.json, or null when absent
+};
+
+/// Runs `shoal <args>` with --domain set to this test's own domain (for `run`)
+/// and --out to a fresh folder; returns exit code, output and the parsed report.
+RunResult shoal_run(const std::vector<std::string>& args);
+/// Runs `shoal <args>` as given (validate, bad flags ...).
+RunResult shoal_cmd(const std::vector<std::string>& args);
+
+/// A scenario file written to a fresh temporary folder; returns its path.
+std::string write_temp_file(const std::string& name, const std::string& text);
+std::string read_file(const std::string& path);
+std::string source_path(const std::string& relative);
+
+/// The report without what depends on the machine or the moment.
+nlohmann::json deterministic_part(nlohmann::json report);
+
+}  // namespace shoal::test

@@ -1,0 +1,117 @@
+// Bad input: rejected before anything starts, with file:line:col: key: what was expected, exit 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+
+#include "run_support.h"
+
+using shoal::test::shoal_cmd;
+using shoal::test::write_temp_file;
+
+namespace {
+
+// A valid two-robot scenario, with one line replaced by the case under test.
+std::string scenario_with(const std::string& from, const std::string& to) {
+  std::string s =
+      "name: probe\n"                                    // line 1
+      "troops:\n"                                        // 2
+      "  - id: 1\n"                                      // 3
+      "    robots: [1, 2, 3]\n"                          // 4
+      "    start: {x: 0, y: 0}\n"                        // 5
+      "    target: {x: 1, y: 0}\n"                       // 6
+      "    cruise_speed: 0.08\n"                         // 7
+      "    formation: {shape: wedge, spacing: 0.12}\n";  // 8
+  if (!from.empty()) {
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    s.replace(at, from.size(), to);
+  }
+  return s;
+}
+
+struct Case {
+  const char* name;
+  std::string from, to;
+  std::string expected;  // regex over the error line, after the file name
+};
+
+// gtest prints the case by its name, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
+
+class BadScenario : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BadScenario, ValidateAndRunRejectItWithALocatedMessage) {
+  const Case& c = GetParam();
+  const std::string file = write_temp_file("bad.yaml", scenario_with(c.from, c.to));
+  const std::regex expected(
+      std::regex_replace(file, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") + ":" + c.expected);
+  const auto v = shoal_cmd({"validate", file});
+  EXPECT_EQ(v.exit_code, 2) << v.output;
+  EXPECT_TRUE(std::regex_search(v.output, expected)) << v.output;
+
+  // `shoal run` rejects it too, before starting anything: no run folder appears.
+  const std::string out = std::filesystem::path(file).parent_path().string() + "/run";
+  const auto r = shoal_cmd({"run", file, "--out", out, "--domain", "1"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, expected)) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadScenario,
+    ::testing::Values(
+        Case{"MissingKey", "    cruise_speed: 0.08\n", "",
+             R"(3:\d+: troops\[0\]\.cruise_speed: missing)"},
+        Case{"WrongType", "cruise_speed: 0.08", "cruise_speed: fast",
+             R"(7:19: troops\[0\]\.cruise_speed: expected a number)"},
+        Case{"UnknownKey", "name: probe\n", "name: probe\ncolour: blue\n",
+             R"(2:1: colour: unknown key)"},
+        Case{"ZeroSpeed", "cruise_speed: 0.08", "cruise_speed: 0",
+             R"(7:19: troops\[0\]\.cruise_speed: expected a number > 0)"},
+        Case{"NegativeSize", "spacing: 0.12", "spacing: -0.12",
+             R"(8:\d+: troops\[0\]\.formation\.spacing: expected a number > 0)"},
+        Case{"DuplicateRobot", "robots: [1, 2, 3]", "robots: [1, 2, 2]",
+             R"(4:\d+: troops\[0\]\.robots\[2\]: duplicate robot id 2)"},
+        Case{"DuplicateTroop", "    formation: {shape: wedge, spacing: 0.12}\n",
+             "    formation: {shape: wedge, spacing: 0.12}\n  - id: 1\n    robots: [9]\n"
+             "    start: {x: 0, y: 2}\n    target: {x: 1, y: 2}\n    cruise_speed: 0.08\n",
+             R"(9:\d+: troops\[1\]\.id: duplicate troop id 1)"},
+        Case{"TargetEqualsStart", "target: {x: 1, y: 0}", "target: {x: 0, y: 0}",
+             R"(6:\d+: troops\[0\]\.target: expected a target at least 1 mm from start)"},
+        Case{"OverlappingSlots", "spacing: 0.12", "spacing: 0.05",
+             R"(8:\d+: troops\[0\]\.formation\.spacing: .*overlap)"}),
+    [](const auto& p) { return std::string(p.param.name); });
+
+TEST(BadInput, UnknownFlagPrintsUsageAndExitsTwo) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"run", "--bogus"}, {"validate"}, {"frobnicate"}, {}}) {
+    const auto r = shoal_cmd(args);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("Usage:"), std::string::npos) << r.output;
+  }
+}
+
+TEST(BadInput, UnreadableFileIsNamed) {
+  const auto r = shoal_cmd({"validate", "/nonexistent/scenario.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/scenario.yaml"), std::string::npos) << r.output;
+}
+
+TEST(BadInput, ProcessesRejectBadFlagsWithUsage) {
+  for (const char* exe : {"shoal-sim", "shoal-agent"}) {
+    const std::string cmd = std::string(SHOAL_BINARY_DIR) + "/" + exe + " --no-such-flag 2>&1";
+    FILE* p = ::popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[1024];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+    const int st = ::pclose(p);
+    EXPECT_EQ(WEXITSTATUS(st), 2) << exe << ": " << out;
+    EXPECT_NE(out.find("Usage:"), std::string::npos) << exe << ": " << out;
+  }
+}
+
+}  // namespace

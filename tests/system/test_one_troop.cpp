@@ -1,0 +1,82 @@
+// Done-when 2: one troop of 7, one process per robot, over DDS.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+#include <set>
+
+#include "run_support.h"
+
+using shoal::test::shoal_run;
+
+TEST(OneTroop, SevenProcessesArriveInFormationWithoutCollision) {
+  const auto r = shoal_run({shoal::test::source_path("scenarios/one-troop.yaml")});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto& rep = r.report;
+  ASSERT_FALSE(rep.is_null()) << r.output;
+  const auto& s = rep["summary"];
+  EXPECT_TRUE(s["all_arrived"].get<bool>());
+  EXPECT_EQ(s["collisions"].get<int>(), 0);
+  EXPECT_TRUE(s["min_distance_inter_troop"].is_null());
+  EXPECT_GT(s["min_distance_intra_troop"].get<double>(), 2 * 0.037);
+  ASSERT_FALSE(s["formation_rms"].is_null());
+  EXPECT_LT(s["formation_rms"].get<double>(), 0.02);
+  EXPECT_GT(s["makespan"].get<double>(), 2.0 / 0.08);  // it cannot beat cruise speed
+
+  // The cruise window spans most of the route, so the rms is not taken over a few ticks.
+  const auto& win = rep["troops"][0]["cruise_window"];
+  ASSERT_FALSE(win.is_null());
+  EXPECT_GT(win["to"].get<int>() - win["from"].get<int>(), 300);
+
+  ASSERT_EQ(rep["robots"].size(), 7u);
+  for (const auto& b : rep["robots"]) {
+    EXPECT_TRUE(b["arrived"].get<bool>()) << b.dump();
+    EXPECT_FALSE(b["lost"].get<bool>());
+    EXPECT_LT(b["goal_distance"].get<double>(), 0.03);
+    EXPECT_NEAR(b["path_length"].get<double>(), 2.0, 0.05);
+    EXPECT_GT(b["energy"].get<double>(), 0.0);
+  }
+
+  // Seven distinct agent processes and participants, plus the simulator's.
+  std::set<long> pids;
+  std::set<std::string> guids;
+  for (const auto& [id, p] : rep["meta"]["robots"].items()) {
+    pids.insert(p["pid"].get<long>());
+    guids.insert(p["participant"].get<std::string>());
+  }
+  EXPECT_EQ(pids.size(), 7u);
+  EXPECT_EQ(guids.size(), 7u);
+  EXPECT_EQ(pids.count(rep["meta"]["simulator"]["pid"].get<long>()), 0u);
+
+  // The run folder: recording, picture, and every process's log.
+  namespace fs = std::filesystem;
+  for (const char* f : {"recording.csv", "trajectories.svg", "sim.log", "scenario.yaml"})
+    EXPECT_TRUE(fs::exists(r.dir + "/" + f)) << f;
+  for (int id = 1; id <= 7; ++id)
+    EXPECT_TRUE(fs::exists(r.dir + "/agent-" + std::to_string(id) + ".log")) << id;
+  const std::string svg = shoal::test::read_file(r.dir + "/trajectories.svg");
+  const auto count = [&](const std::string& cls) {
+    const std::regex re("class=\"" + cls + "\"");
+    return std::distance(std::sregex_iterator(svg.begin(), svg.end(), re), std::sregex_iterator());
+  };
+  EXPECT_EQ(count("path"), 7);
+  EXPECT_EQ(count("start"), 7);
+  EXPECT_EQ(count("goal"), 7);
+  // recording: header + 7 lines per tick, ticks 0..N
+  const std::string rec = shoal::test::read_file(r.dir + "/recording.csv");
+  EXPECT_EQ(static_cast<long>(std::count(rec.begin(), rec.end(), '\n')),
+            1 + 7 * (s["ticks"].get<long>() + 1));
+}
+
+TEST(OneTroop, OneProcessHostingTheWholeTroopGivesTheSameRun) {
+  const auto per_robot = shoal_run({shoal::test::source_path("scenarios/one-troop.yaml")});
+  const auto per_troop =
+      shoal_run({shoal::test::source_path("scenarios/one-troop.yaml"), "--agent-per-troop"});
+  ASSERT_EQ(per_troop.exit_code, 0) << per_troop.output;
+  ASSERT_EQ(per_robot.exit_code, 0) << per_robot.output;
+  std::set<long> pids;
+  for (const auto& [id, p] : per_troop.report["meta"]["robots"].items())
+    pids.insert(p["pid"].get<long>());
+  EXPECT_EQ(pids.size(), 1u);
+  EXPECT_EQ(per_troop.report["recording_digest"], per_robot.report["recording_digest"]);
+}
