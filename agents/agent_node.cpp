@@ -3,8 +3,10 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 
+#include "method/input_book.h"
 #include "scenario/scenario_loader.h"
 #include "topics.h"
 #include "wire_limits.h"
@@ -16,18 +18,15 @@ using Clock = std::chrono::steady_clock;
 namespace tp = topics;
 
 struct AgentNode::Robot {
-  Robot(const Scenario& s, RobotId id) : brain(s, id) {}
+  Robot(const Scenario& s, RobotId id) : brain(s, id), book(s) {}
   TroopBrain brain;
+  InputBook book;  ///< samples filed by tick: a peer may publish k before we used k-1
   std::shared_ptr<Reader<msg::RobotState>> states_in;
   std::shared_ptr<Reader<msg::LocalInfo>> local_in;
   std::shared_ptr<Reader<msg::GroupInfo>> groups_in;
   std::unique_ptr<Writer<msg::WheelCommand>> command_out;
   std::unique_ptr<Writer<msg::LocalInfo>> local_out;
   std::unique_ptr<Writer<msg::GroupInfo>> group_out;
-  // Samples filed by tick: a peer may publish tick k before we have used k-1.
-  std::map<Tick, std::map<RobotId, RobotState>> states;
-  std::map<Tick, LocalInfo> local;
-  std::map<Tick, std::map<TroopId, GroupInfo>> groups;
   std::optional<Tick> next;  ///< the tick this robot computes next
   bool retired = false;      ///< lost: it computes nothing more
 };
@@ -116,113 +115,54 @@ void AgentNode::publish_ready() {
 }
 
 void AgentNode::drain() {
+  std::optional<Tick> status_tick;
   status_in_->take([&](const msg::RunStatus& m) {
     if (m.lost().size() > wire::kMaxLost || m.phase() > 3) {
       rejects_.reject("run_status", "out of bounds");
       return;
     }
     phase_ = static_cast<run::Phase>(m.phase());
-    status_tick_ = m.tick();
+    if (phase_ == run::Phase::running) status_tick = std::max(status_tick.value_or(0), m.tick());
     for (const auto& l : m.lost()) lost_at_.emplace(l.robot_id(), l.tick());
   });
   for (auto& r : robots_) {
+    if (status_tick) r->book.set_status(*status_tick, lost_at_);
     r->states_in->take([&](const msg::RobotState& m) {
-      if (auto s = from_msg(m, ctx_)) {
-        if (!r->next || s->tick >= *r->next) r->states[s->tick][s->id] = *s;
-      }
+      if (auto st = from_msg(m, ctx_); st && (!r->next || st->tick >= *r->next)) r->book.add(*st);
     });
     r->local_in->take([&](const msg::LocalInfo& m) {
-      if (auto l = from_msg(m, ctx_)) r->local[l->tick] = *l;
+      if (auto l = from_msg(m, ctx_)) r->book.add(*l);
     });
     if (r->groups_in)
       r->groups_in->take([&](const msg::GroupInfo& m) {
-        if (auto g = from_msg(m, ctx_)) r->groups[g->tick][g->troop] = *g;
+        if (auto g = from_msg(m, ctx_)) r->book.add(*g);
       });
   }
 }
 
-std::optional<std::vector<RobotState>> AgentNode::troop_states(Robot& r, Tick k) const {
-  auto it = r.states.find(k);
-  if (it == r.states.end()) return std::nullopt;
-  std::vector<RobotState> out;
-  for (RobotId id : r.brain.troop_robots()) {
-    auto s = it->second.find(id);
-    if (s == it->second.end()) return std::nullopt;
-    out.push_back(s->second);
-  }
-  return out;
-}
-
 bool AgentNode::try_step(Robot& r) {
-  if (r.retired || r.states.empty()) return false;
-  const Scenario& s = scenario_->scenario;
+  if (r.retired) return false;
   const bool lockstep = scenario_->mode == run::Mode::lockstep;
-  Tick k;
-  std::optional<std::vector<RobotState>> troop;
-  if (lockstep) {
-    k = r.next.value_or(r.states.begin()->first);
-    troop = troop_states(r, k);
-  } else {
-    // Realtime: the newest complete tick; older ones are stale already.
-    for (auto it = r.states.rbegin(); it != r.states.rend() && !troop; ++it) {
-      k = it->first;
-      troop = troop_states(r, k);
-    }
-  }
-  if (!troop) return false;
-  const Needs needs = r.brain.needs(k, *troop);
-  Observation obs;
-  obs.tick = k;
-  obs.troop = *troop;
-  if (needs.local_prev) {
-    const LocalInfo* li = nullptr;
-    if (lockstep) {
-      if (auto it = r.local.find(k - 1); it != r.local.end()) li = &it->second;
-    } else if (auto it = r.local.upper_bound(k - 1); it != r.local.begin()) {
-      li = &std::prev(it)->second;  // realtime: the newest one not after k-1
-    }
-    if (li)
-      obs.local_prev = *li;
-    else if (lockstep)
-      return false;
-  }
-  if (needs.groups_prev) {
-    // Which troops are live at k is known from RunStatus(k), published before RobotState(k).
-    if (lockstep && (!status_tick_ || *status_tick_ < k)) return false;
-    std::set<TroopId> live;
-    for (const auto& t : s.troops)
-      for (RobotId id : t.robots) {
-        auto l = lost_at_.find(id);
-        if (l == lost_at_.end() || l->second >= k) live.insert(t.id);
-      }
-    live.erase(r.brain.troop());
-    auto g = r.groups.find(k - 1);
-    for (TroopId t : live) {
-      if (g != r.groups.end() && g->second.count(t))
-        obs.groups_prev.push_back(g->second.at(t));
-      else if (lockstep)
-        return false;
-    }
-  }
-  std::size_t mine = 0;
-  while (obs.troop[mine].id != r.brain.self()) ++mine;
-  const RobotState& me = obs.troop[mine];
+  // Lockstep: the next tick in order. Realtime: the newest one; older ones are stale.
+  const auto k =
+      lockstep ? (r.next ? r.next : r.book.oldest_state_tick()) : r.book.newest_state_tick();
+  if (!k) return false;
+  const auto obs = r.book.assemble(r.brain, *k, lockstep);
+  if (!obs) return false;
+  const RobotState& me =
+      *std::find_if(obs->troop.begin(), obs->troop.end(),
+                    [&](const RobotState& st) { return st.id == r.brain.self(); });
   if (me.lost) {
     spdlog::warn("robot {} was declared lost by the simulator; it stops computing", me.id);
     r.retired = true;
     return false;
   }
-  const Decision d = r.brain.step(obs);
+  const Decision d = r.brain.step(*obs);
   if (d.local) r.local_out->write(to_msg(*d.local));
   if (d.group) r.group_out->write(to_msg(*d.group));
   r.command_out->write(to_msg(d.command));
-  r.next = k + 1;
-  // Keep one tick of history for LocalInfo(k-1) and GroupInfo(k-1).
-  r.states.erase(r.states.begin(), r.states.upper_bound(k));
-  if (k >= 1) {
-    r.local.erase(r.local.begin(), r.local.lower_bound(k - 1));
-    r.groups.erase(r.groups.begin(), r.groups.lower_bound(k - 1));
-  }
+  r.next = *k + 1;
+  r.book.forget_through(*k);
   return true;
 }
 

@@ -48,7 +48,6 @@ class AgentNode {
   void publish_ready();
   void drain();
   bool try_step(Robot& r);
-  std::optional<std::vector<RobotState>> troop_states(Robot& r, Tick k) const;
 
   AgentOptions opt_;
   Wakeup wake_;
@@ -61,7 +60,6 @@ class AgentNode {
   RejectCounter rejects_;
   WireContext ctx_;
   std::vector<std::unique_ptr<Robot>> robots_;
-  std::optional<Tick> status_tick_;
   std::map<RobotId, Tick> lost_at_;
   run::Phase phase_ = run::Phase::waiting;
 };

@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
   run->add_option("--profile", ro.profile, "Fast DDS XML profiles file")->check(CLI::ExistingFile);
   run->add_option("--log-level", ro.log_level, "log level of the child processes");
   run->add_flag("--quiet,-q", ro.quiet, "print nothing but errors");
+  run->add_flag("--in-process", ro.in_process,
+                "step the World and every robot's brain in this process, without DDS");
 
   std::vector<std::string> files;
   auto* val = app.add_subcommand("validate", "check scenario files without running anything");

@@ -14,11 +14,13 @@
 #include <nlohmann/json.hpp>
 
 #include "child_process.h"
+#include "in_process.h"
 #include "participant.h"
 #include "paths.h"
 #include "scenario/scenario_loader.h"
 #include "summary.h"
 #include "wire_limits.h"
+#include "world/recording.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -80,6 +82,27 @@ std::string join_ids(const std::vector<RobotId>& ids) {
   return s;
 }
 
+// Prints the summary and gives the exit code for a finished run's report.
+int conclude(const nlohmann::json& report, const std::string& dir, bool quiet, bool crashed) {
+  if (!quiet) {
+    std::cout << "\n";
+    print_summary(std::cout, report);
+    std::cout << "  report              " << dir << "/report.json\n";
+  }
+  return report_succeeded(report) && !crashed ? 0 : 1;
+}
+
+int run_in_process(const Scenario& s, const std::string& path, const std::string& dir, bool quiet) {
+  if (!quiet)
+    std::cout << "shoal run " << s.name << " in-process: " << s.robot_count() << " robots in "
+              << s.troops.size() << " troop(s), no DDS\n  run folder " << dir << "\n";
+  InProcessRun run(s, fnv1a64_hex(read_text_file(path)));
+  run.run();
+  const nlohmann::json report = run.report();
+  run.recorder().write(dir, run.world(), report);
+  return conclude(report, dir, quiet, false);
+}
+
 }  // namespace
 
 int run_scenario(const RunOptions& o) {
@@ -111,6 +134,7 @@ int run_scenario(const RunOptions& o) {
   const std::string dir = run_folder(o, s.name);
   fs::create_directories(dir);
   fs::copy_file(path, dir + "/scenario.yaml", fs::copy_options::overwrite_existing);
+  if (o.in_process) return run_in_process(s, path, dir, o.quiet);
   const std::string bin = executable_dir();
   const std::string run_id = std::to_string(getpid()) + "-" + std::to_string(std::time(nullptr));
   std::vector<std::string> common = {"--domain", std::to_string(domain)};
@@ -228,12 +252,7 @@ int run_scenario(const RunOptions& o) {
     std::cerr << "shoal run: cannot read " << dir << "/report.json: " << e.what() << "\n";
     return 1;
   }
-  if (!o.quiet) {
-    std::cout << "\n";
-    print_summary(std::cout, report);
-    std::cout << "  report              " << dir << "/report.json\n";
-  }
-  return report_succeeded(report) && !crashed ? 0 : 1;
+  return conclude(report, dir, o.quiet, crashed);
 }
 
 }  // namespace shoal

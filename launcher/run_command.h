@@ -18,6 +18,7 @@ struct RunOptions {
   std::string profile;
   std::string log_level;
   bool quiet = false;
+  bool in_process = false;  ///< step World and brains in this process, no DDS
 };
 
 /// `shoal run`: validates, starts the simulator and the agents, shows progress,

@@ -13,7 +13,6 @@
 
 #include "topics.h"
 #include "wire_limits.h"
-#include "world/trajectory_svg.h"
 
 namespace shoal {
 
@@ -24,12 +23,6 @@ namespace tp = topics;
 namespace {
 std::chrono::duration<double> seconds(double s) {
   return std::chrono::duration<double>(s);
-}
-
-void write_file(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary);
-  f << text;
-  if (!f) throw std::runtime_error("cannot write " + p.string());
 }
 
 std::string utc_now() {
@@ -55,8 +48,7 @@ SimNode::SimNode(SimOptions o, Scenario s, std::string scenario_text)
       text_(std::move(scenario_text)),
       hash_(fnv1a64_hex(text_)),
       world_(World::from_scenario(scenario_)),
-      formation_(scenario_),
-      trail_(world_.states().size()) {
+      recorder_(scenario_) {
   ctx_ = WireContext{&scenario_, &rejects_};
   DdsOptions d = opt_.dds;
   if (d.name.empty()) d.name = "shoal-sim";
@@ -164,13 +156,7 @@ void SimNode::take_commands(std::map<std::size_t, WheelCommand>& into) {
 
 void SimNode::drain_side_channels() {
   local_in_->take([&](const msg::LocalInfo& m) {
-    const auto l = from_msg(m, ctx_);
-    if (!l) return;
-    auto& timeline = phases_[l->troop];
-    const std::string mode = to_string(l->mode);
-    if (timeline.empty() || (timeline.back().first != mode && l->tick > phase_tick_[l->troop]))
-      timeline.emplace_back(mode, l->tick);
-    phase_tick_[l->troop] = std::max(phase_tick_[l->troop], l->tick);
+    if (const auto l = from_msg(m, ctx_)) recorder_.observe(*l);
   });
 }
 
@@ -250,14 +236,7 @@ int SimNode::run() {
   const auto period = seconds(1.0 / opt_.rate_hz);
   const Tick limit = static_cast<Tick>(scenario_.time_limit / scenario_.dt);
   auto record = [&] {
-    recording_.record(world_.states(), [&] {
-      std::vector<WheelCommand> held;
-      for (std::size_t i = 0; i < world_.states().size(); ++i) held.push_back(world_.command(i));
-      return held;
-    }());
-    formation_.record(world_);
-    for (std::size_t i = 0; i < trail_.size(); ++i)
-      trail_[i].push_back(world_.states()[i].pose.position());
+    recorder_.record(world_);
     history_.push_back(world_.states());
     if (history_.size() > 64) history_.erase(history_.begin());
   };
@@ -310,27 +289,7 @@ void SimNode::finish(EndReason why) {
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   drain_side_channels();
 
-  const std::filesystem::path out(opt_.out_dir);
-  json report = build_report(scenario_, hash_, run::to_string(opt_.mode), world_, formation_,
-                             recording_, why);
-  for (auto& t : report["troops"]) {
-    const TroopId id = t["id"].get<TroopId>();
-    json timeline = json::array();
-    for (const auto& [mode, tick] : phases_[id])
-      timeline.push_back({{"phase", mode}, {"tick", tick}});
-    // The troop's arrival is the simulator's to judge: the tick its last robot arrived.
-    bool all_arrived = true;
-    Tick arrived_at = 0;
-    for (std::size_t i = 0; i < world_.states().size(); ++i) {
-      if (world_.states()[i].troop != id) continue;
-      const auto& at = world_.tallies()[i].arrival_tick;
-      all_arrived = all_arrived && at.has_value();
-      if (at) arrived_at = std::max(arrived_at, *at);
-    }
-    if (all_arrived && (timeline.empty() || timeline.back()["phase"] != "arrived"))
-      timeline.push_back({{"phase", "arrived"}, {"tick", arrived_at}});
-    t["phases"] = timeline;
-  }
+  json report = recorder_.report(world_, hash_, run::to_string(opt_.mode), why);
   const double ticks = static_cast<double>(world_.tick());
   report["wall_clock"] = {
       {"seconds", wall},
@@ -345,17 +304,16 @@ void SimNode::finish(EndReason why) {
   json rejected = json::object();
   for (const auto& [cause, n] : rejects_.by_cause()) rejected[cause] = n;
   report["meta"] = {{"date", utc_now()},
+                    {"runner", "dds"},
                     {"run_id", opt_.run_id},
                     {"domain", opt_.dds.domain},
                     {"simulator", {{"pid", getpid()}, {"participant", part_->guid()}}},
                     {"processes", processes_},
                     {"robots", robots},
                     {"rejected_samples", rejected}};
-  write_file(out / "recording.csv", recording_.text());
-  write_file(out / "trajectories.svg", trajectory_svg(scenario_, world_, trail_));
-  write_file(out / "report.json", report.dump(2) + "\n");
+  recorder_.write(opt_.out_dir, world_, report);
   spdlog::info("run over ({}) after {} ticks; report in {}", to_string(why), world_.tick(),
-               (out / "report.json").string());
+               opt_.out_dir + "/report.json");
   std::printf("done: %s after %llu ticks, %zu/%zu arrived, %llu collisions\n", to_string(why),
               static_cast<unsigned long long>(world_.tick()), world_.arrived_count(),
               world_.states().size(), static_cast<unsigned long long>(world_.metrics().collisions));

@@ -12,9 +12,7 @@
 #include "convert.h"
 #include "participant.h"
 #include "run_protocol.h"
-#include "world/formation_tracker.h"
-#include "world/recording.h"
-#include "world/report.h"
+#include "world/run_recorder.h"
 #include "world/world.h"
 
 namespace shoal {
@@ -60,9 +58,7 @@ class SimNode {
   Scenario scenario_;
   std::string text_, hash_;
   World world_;
-  Recording recording_;
-  FormationTracker formation_;
-  std::vector<std::vector<Vec2>> trail_;
+  RunRecorder recorder_;
   std::vector<std::vector<RobotState>> history_;  ///< for tracking delay
   Wakeup wake_;
   std::atomic<bool> stop_{false};
@@ -81,8 +77,6 @@ class SimNode {
   std::map<std::size_t, std::chrono::steady_clock::time_point> last_heard_;
   nlohmann::json processes_ = nlohmann::json::array();
   std::map<RobotId, nlohmann::json> robot_process_;
-  std::map<TroopId, std::vector<std::pair<std::string, Tick>>> phases_;
-  std::map<TroopId, Tick> phase_tick_;
   std::uint64_t held_ = 0, late_ = 0;
   // Control-loop latency: RobotState(k) published -> WheelCommand(k) received.
   Tick published_tick_ = 0;

@@ -1,0 +1,113 @@
+#include "in_process.h"
+
+#include <chrono>
+#include <ctime>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "method/input_book.h"
+#include "method/troop_brain.h"
+
+namespace shoal {
+namespace {
+
+template <class T>
+T through_wire(const T& value, const WireContext& ctx) {
+  auto back = from_msg(to_msg(value), ctx);
+  if (!back) throw std::logic_error("a sample the core produced was rejected at the wire boundary");
+  return *back;
+}
+
+struct Agent {
+  Agent(const Scenario& s, RobotId id) : brain(s, id), book(s) {}
+  TroopBrain brain;
+  InputBook book;
+};
+
+}  // namespace
+
+InProcessRun::InProcessRun(const Scenario& s, std::string scenario_hash)
+    : s_(s), hash_(std::move(scenario_hash)), world_(World::from_scenario(s)), recorder_(s) {
+  ctx_ = WireContext{&s_, &rejects_};
+}
+
+void InProcessRun::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::unique_ptr<Agent>> agents;
+  for (const auto& setup : world_.setups()) agents.push_back(std::make_unique<Agent>(s_, setup.id));
+  const bool many_troops = s_.troops.size() > 1;
+  const Tick limit = static_cast<Tick>(s_.time_limit / s_.dt);
+  recorder_.record(world_);
+  for (;;) {
+    // The same end conditions, in the same order, as the simulator's loop.
+    if (world_.all_settled()) {
+      end_ = world_.arrived_count() > 0 ? EndReason::all_settled : EndReason::agents_gone;
+      break;
+    }
+    if (world_.tick() >= limit) {
+      end_ = EndReason::time_limit;
+      break;
+    }
+    const Tick k = world_.tick();
+    // RunStatus(k), then RobotState(k) into each robot's troop partition.
+    std::map<RobotId, Tick> lost_at;
+    for (std::size_t i = 0; i < world_.states().size(); ++i)
+      if (const auto& lt = world_.tallies()[i].lost_tick) lost_at[world_.states()[i].id] = *lt;
+    std::vector<RobotState> sent;
+    for (const auto& st : world_.states()) sent.push_back(through_wire(st, ctx_));
+    for (auto& a : agents) {
+      a->book.set_status(k, lost_at);
+      for (const auto& st : sent)
+        if (st.troop == a->brain.troop()) a->book.add(st);
+    }
+    // Every live robot computes tick k from exactly the inputs it would wait for.
+    std::vector<LocalInfo> locals;
+    std::vector<GroupInfo> groups;
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (world_.states()[i].lost) continue;
+      Agent& a = *agents[i];
+      const auto obs = a.book.assemble(a.brain, k, true);
+      if (!obs)
+        throw std::logic_error("robot " + std::to_string(a.brain.self()) +
+                               " lacks an input for tick " + std::to_string(k));
+      const Decision d = a.brain.step(*obs);
+      if (d.local) locals.push_back(through_wire(*d.local, ctx_));
+      if (d.group) groups.push_back(through_wire(*d.group, ctx_));
+      world_.set_command(i, through_wire(d.command, ctx_));
+    }
+    for (auto& a : agents) {
+      a->book.forget_through(k);
+      for (const auto& l : locals)
+        if (l.troop == a->brain.troop()) a->book.add(l);
+      if (many_troops)
+        for (const auto& g : groups) a->book.add(g);
+    }
+    for (const auto& l : locals) recorder_.observe(l);
+    world_.step();
+    recorder_.record(world_);
+  }
+  seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+nlohmann::json InProcessRun::report() const {
+  nlohmann::json r = recorder_.report(world_, hash_, "lockstep", end_);
+  const double ticks = static_cast<double>(world_.tick());
+  r["wall_clock"] = {
+      {"seconds", seconds_},
+      {"ticks_per_second", seconds_ > 0 ? ticks / seconds_ : 0.0},
+      {"target_rate_hz", nullptr},
+      {"held_commands", 0},
+      {"late_commands", 0},
+      {"commands_expected", static_cast<std::uint64_t>(ticks) * world_.states().size()},
+      {"loop_latency_us", nullptr}};
+  char date[32];
+  const std::time_t t = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  nlohmann::json rejected = nlohmann::json::object();
+  for (const auto& [cause, n] : rejects_.by_cause()) rejected[cause] = n;
+  r["meta"] = {{"date", date}, {"runner", "in-process"}, {"rejected_samples", rejected}};
+  return r;
+}
+
+}  // namespace shoal

@@ -1,0 +1,92 @@
+#include "method/input_book.h"
+
+#include <set>
+
+namespace shoal {
+
+void InputBook::set_status(Tick k, const std::map<RobotId, Tick>& lost_at) {
+  if (!status_tick_ || k > *status_tick_) status_tick_ = k;
+  for (const auto& [id, t] : lost_at) lost_at_.emplace(id, t);
+}
+
+std::optional<Tick> InputBook::oldest_state_tick() const {
+  if (states_.empty()) return std::nullopt;
+  return states_.begin()->first;
+}
+
+std::optional<Tick> InputBook::newest_state_tick() const {
+  if (states_.empty()) return std::nullopt;
+  return states_.rbegin()->first;
+}
+
+std::optional<std::vector<RobotState>> InputBook::troop_states(const TroopBrain& b, Tick k) const {
+  auto it = states_.find(k);
+  if (it == states_.end()) return std::nullopt;
+  std::vector<RobotState> out;
+  out.reserve(b.troop_robots().size());
+  for (RobotId id : b.troop_robots()) {
+    auto s = it->second.find(id);
+    if (s == it->second.end()) return std::nullopt;
+    out.push_back(s->second);
+  }
+  return out;
+}
+
+std::optional<Observation> InputBook::assemble(const TroopBrain& b, Tick k, bool strict) const {
+  auto troop = troop_states(b, k);
+  if (!troop) return std::nullopt;
+  const Needs needs = b.needs(k, *troop);
+  Observation obs;
+  obs.tick = k;
+  obs.troop = std::move(*troop);
+  if (needs.local_prev) {
+    const LocalInfo* li = nullptr;
+    if (strict) {
+      if (auto it = local_.find(k - 1); it != local_.end()) li = &it->second;
+    } else if (auto it = local_.upper_bound(k - 1); it != local_.begin()) {
+      li = &std::prev(it)->second;
+    }
+    if (li)
+      obs.local_prev = *li;
+    else if (strict)
+      return std::nullopt;
+  }
+  if (needs.groups_prev) {
+    // Which troops are live at k is known from RunStatus(k), which the
+    // simulator publishes before RobotState(k).
+    if (strict && (!status_tick_ || *status_tick_ < k)) return std::nullopt;
+    std::set<TroopId> live;
+    for (const auto& t : s_.troops)
+      for (RobotId id : t.robots) {
+        auto l = lost_at_.find(id);
+        if (l == lost_at_.end() || l->second >= k) live.insert(t.id);
+      }
+    live.erase(b.troop());
+    for (TroopId t : live) {
+      const GroupInfo* g = nullptr;
+      if (strict) {
+        auto it = groups_.find(k - 1);
+        if (it != groups_.end())
+          if (auto j = it->second.find(t); j != it->second.end()) g = &j->second;
+      } else {
+        for (auto it = groups_.upper_bound(k - 1); it != groups_.begin() && !g;) {
+          --it;
+          if (auto j = it->second.find(t); j != it->second.end()) g = &j->second;
+        }
+      }
+      if (g)
+        obs.groups_prev.push_back(*g);
+      else if (strict)
+        return std::nullopt;
+    }
+  }
+  return obs;
+}
+
+void InputBook::forget_through(Tick k) {
+  states_.erase(states_.begin(), states_.upper_bound(k));
+  local_.erase(local_.begin(), local_.lower_bound(k));
+  groups_.erase(groups_.begin(), groups_.lower_bound(k));
+}
+
+}  // namespace shoal

@@ -1,0 +1,47 @@
+#pragma once
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "method/troop_brain.h"
+
+namespace shoal {
+
+/// The tick-stamped inputs one robot has received, filed by tick, and the rule
+/// that says when it holds exactly what it needs for tick k (ARCHITECTURE.md
+/// "Ticks, start and loss"). The agent process and the in-process runner both
+/// use it, so both build the same Observation from the same samples.
+class InputBook {
+ public:
+  explicit InputBook(const Scenario& s) : s_(s) {}
+
+  void add(const RobotState& st) { states_[st.tick][st.id] = st; }
+  void add(const LocalInfo& l) { local_[l.tick] = l; }
+  void add(const GroupInfo& g) { groups_[g.tick][g.troop] = g; }
+  /// RunStatus(k): the robots lost so far, each with the tick it was declared lost.
+  void set_status(Tick k, const std::map<RobotId, Tick>& lost_at);
+
+  /// The oldest and newest ticks with any state filed.
+  std::optional<Tick> oldest_state_tick() const;
+  std::optional<Tick> newest_state_tick() const;
+
+  /// The observation for tick k, or nullopt while something it needs is
+  /// missing. strict (lockstep): exactly the samples of k and k - 1; otherwise
+  /// (realtime) the newest ones not after k - 1, and no wait for RunStatus.
+  std::optional<Observation> assemble(const TroopBrain& b, Tick k, bool strict) const;
+
+  /// Drops what no tick after k can need (keeps k's LocalInfo and GroupInfo).
+  void forget_through(Tick k);
+
+ private:
+  std::optional<std::vector<RobotState>> troop_states(const TroopBrain& b, Tick k) const;
+
+  const Scenario& s_;
+  std::map<Tick, std::map<RobotId, RobotState>> states_;
+  std::map<Tick, LocalInfo> local_;
+  std::map<Tick, std::map<TroopId, GroupInfo>> groups_;
+  std::optional<Tick> status_tick_;
+  std::map<RobotId, Tick> lost_at_;
+};
+
+}  // namespace shoal

@@ -1,0 +1,76 @@
+#include "world/run_recorder.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include "world/trajectory_svg.h"
+
+namespace shoal {
+namespace {
+
+void write_file(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+  if (!f) throw std::runtime_error("cannot write " + p.string());
+}
+
+}  // namespace
+
+RunRecorder::RunRecorder(const Scenario& s) : s_(s), formation_(s) {}
+
+void RunRecorder::record(const World& w) {
+  std::vector<WheelCommand> held;
+  held.reserve(w.states().size());
+  for (std::size_t i = 0; i < w.states().size(); ++i) held.push_back(w.command(i));
+  recording_.record(w.states(), held);
+  formation_.record(w);
+  trail_.resize(w.states().size());
+  for (std::size_t i = 0; i < trail_.size(); ++i)
+    trail_[i].push_back(w.states()[i].pose.position());
+}
+
+void RunRecorder::observe(const LocalInfo& l) {
+  auto& timeline = phases_[l.troop];
+  auto& newest = newest_local_[l.troop];
+  // Samples of one writer arrive in order; an older one changes nothing.
+  if (!timeline.empty() && l.tick <= newest) return;
+  newest = l.tick;
+  if (timeline.empty() || timeline.back().first != l.mode) timeline.emplace_back(l.mode, l.tick);
+}
+
+nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_hash,
+                                   const std::string& mode, EndReason end) const {
+  using nlohmann::json;
+  json report = build_report(s_, scenario_hash, mode, w, formation_, recording_, end);
+  for (auto& t : report["troops"]) {
+    const TroopId id = t["id"].get<TroopId>();
+    json timeline = json::array();
+    if (auto it = phases_.find(id); it != phases_.end())
+      for (const auto& [m, tick] : it->second)
+        timeline.push_back({{"phase", to_string(m)}, {"tick", tick}});
+    // The troop's arrival is the simulator's to judge: the tick its last robot arrived.
+    bool all_arrived = true;
+    Tick arrived_at = 0;
+    for (std::size_t i = 0; i < w.states().size(); ++i) {
+      if (w.states()[i].troop != id) continue;
+      const auto& at = w.tallies()[i].arrival_tick;
+      all_arrived = all_arrived && at.has_value();
+      if (at) arrived_at = std::max(arrived_at, *at);
+    }
+    if (all_arrived && (timeline.empty() || timeline.back()["phase"] != "arrived"))
+      timeline.push_back({{"phase", "arrived"}, {"tick", arrived_at}});
+    t["phases"] = timeline;
+  }
+  return report;
+}
+
+void RunRecorder::write(const std::string& dir, const World& w,
+                        const nlohmann::json& report) const {
+  const std::filesystem::path out(dir);
+  std::filesystem::create_directories(out);
+  write_file(out / "recording.csv", recording_.text());
+  write_file(out / "trajectories.svg", trajectory_svg(s_, w, trail_));
+  write_file(out / "report.json", report.dump(2) + "\n");
+}
+
+}  // namespace shoal

@@ -1,0 +1,48 @@
+#pragma once
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "method/messages.h"
+#include "world/formation_tracker.h"
+#include "world/recording.h"
+#include "world/report.h"
+#include "world/world.h"
+
+namespace shoal {
+
+/// Everything a run keeps while it steps — the per-tick recording, the
+/// formation error, each robot's trail, each troop's phase timeline — and the
+/// run folder it writes at the end. The simulator and the in-process runner
+/// both use it, so both write the same report for the same run.
+class RunRecorder {
+ public:
+  explicit RunRecorder(const Scenario& s);
+
+  /// Call at tick 0 and after every step.
+  void record(const World& w);
+  /// A troop's LocalInfo, for its phase timeline (any order within a writer's ticks).
+  void observe(const LocalInfo& l);
+
+  /// The deterministic report (build_report plus phases): everything but
+  /// `wall_clock` and `meta`, which the caller adds.
+  nlohmann::json report(const World& w, const std::string& scenario_hash, const std::string& mode,
+                        EndReason end) const;
+
+  /// Writes report.json, recording.csv and trajectories.svg into dir.
+  void write(const std::string& dir, const World& w, const nlohmann::json& report) const;
+
+  const Recording& recording() const { return recording_; }
+
+ private:
+  const Scenario& s_;
+  Recording recording_;
+  FormationTracker formation_;
+  std::vector<std::vector<Vec2>> trail_;
+  std::map<TroopId, std::vector<std::pair<TroopMode, Tick>>> phases_;
+  std::map<TroopId, Tick> newest_local_;
+};
+
+}  // namespace shoal
