@@ -29,7 +29,7 @@ test-unit: build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS) -L unit
 
 bench: build
-	@$(BUILD)/bin/shoal-bench-all $(BUILD) bench/results
+	@bench/run.sh $(BUILD) bench/results
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.h')
