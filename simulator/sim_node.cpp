@@ -129,14 +129,15 @@ void SimNode::publish_tick() {
       l.tick(*lt);
       st.lost().push_back(l);
     }
+  // The loop's clock starts before the first state of the tick goes out.
+  published_at_[world_.tick()] = Clock::now();
+  if (published_at_.size() > 64) published_at_.erase(published_at_.begin());
   // RunStatus(k) goes first: a leader learns who is lost at k before it uses k.
   status_out_->write(st);
   for (std::size_t i = 0; i < world_.states().size(); ++i) {
     const RobotState s = tracked(i);
     state_out_.at(s.troop)->write(to_msg(s));
   }
-  published_tick_ = world_.tick();
-  published_at_ = Clock::now();
 }
 
 void SimNode::take_commands(std::map<std::size_t, WheelCommand>& into) {
@@ -146,9 +147,10 @@ void SimNode::take_commands(std::map<std::size_t, WheelCommand>& into) {
     const std::size_t i = world_.index_of(c->id);
     last_heard_[i] = Clock::now();
     if (c->tick < world_.tick()) ++late_;  // its step is past: it can only be held over
-    if (c->tick == published_tick_)
+    // Every command counts, late ones too, so a slow tail is not dropped from p99.
+    if (auto at = published_at_.find(c->tick); at != published_at_.end())
       latency_us_.push_back(
-          std::chrono::duration<double, std::micro>(last_heard_[i] - published_at_).count());
+          std::chrono::duration<double, std::micro>(last_heard_[i] - at->second).count());
     auto it = into.find(i);
     if (it == into.end() || it->second.tick <= c->tick) into[i] = *c;
   });

@@ -79,8 +79,7 @@ class SimNode {
   std::map<RobotId, nlohmann::json> robot_process_;
   std::uint64_t held_ = 0, late_ = 0;
   // Control-loop latency: RobotState(k) published -> WheelCommand(k) received.
-  Tick published_tick_ = 0;
-  std::chrono::steady_clock::time_point published_at_;
+  std::map<Tick, std::chrono::steady_clock::time_point> published_at_;  ///< recent ticks
   std::vector<double> latency_us_;
   std::chrono::steady_clock::time_point started_, last_progress_;
 };

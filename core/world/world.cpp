@@ -127,15 +127,22 @@ void World::sense() {
     pts[i] = states_[i].pose.position();
     states_[i].rays.fill(range);
   }
-  const SpatialGrid grid(pts, range + 2 * r);
+  const double reach = range + 2 * r;
+  const SpatialGrid grid(pts, reach);
+  std::vector<std::size_t> near;
   for (std::size_t i = 0; i < pts.size(); ++i) {
+    // One grid look-up per robot, then every ray against the few bodies in reach.
+    near.clear();
+    grid.near(pts[i], [&](std::size_t j) {
+      if (j != i && (pts[j] - pts[i]).squaredNorm() < reach * reach) near.push_back(j);
+    });
+    if (near.empty()) continue;
     RobotState& st = states_[i];
     for (std::size_t k = 0; k < kRayBearings.size(); ++k) {
       const double a = st.pose.theta + kRayBearings[k];
       const Vec2 u(std::cos(a), std::sin(a));
-      grid.near(pts[i], [&](std::size_t j) {
-        if (j != i) st.rays[k] = std::min(st.rays[k], ray_hit(pts[i], u, pts[j], r, range));
-      });
+      for (std::size_t j : near)
+        st.rays[k] = std::min(st.rays[k], ray_hit(pts[i], u, pts[j], r, range));
     }
   }
 }
