@@ -1,0 +1,108 @@
+// Congestion risk between troops (ALGORITHM.md section 4) and the priority
+// group (section 5): virtual circles, their closest approach, the meeting angle
+// and the priority score.
+#include "method/risk.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "geometry/angle.h"
+
+namespace shoal {
+namespace {
+
+/// Below this speed (m/s) a troop counts as not moving.
+constexpr double kStillSpeed = 1e-6;
+
+/// The positions of a troop's hull robots; the leader's when the hull is empty.
+std::vector<Vec2> hull_points(const GroupInfo& g) {
+  std::vector<Vec2> pts;
+  pts.reserve(std::max<std::size_t>(g.hull.size(), 1));
+  for (const Posture& p : g.hull) pts.push_back(p.pose.position());
+  if (pts.empty()) pts.push_back(g.leader_pose.position());
+  return pts;
+}
+
+/// a / b, or 0 when b is not positive (a missing or meaningless normaliser).
+double ratio_or_zero(double a, double b) {
+  return b > 0 ? a / b : 0.0;
+}
+
+}  // namespace
+
+VirtualCircle virtual_circle(const GroupInfo& g, double r_g) {
+  VirtualCircle c;
+  c.centre = g.centroid;
+  c.radius = g.hull_radius + r_g;
+  c.velocity = g.leader_twist.v * g.leader_pose.heading();
+  return c;
+}
+
+Approach closest_approach(const VirtualCircle& a, const VirtualCircle& b, double horizon) {
+  // d(t) = d0 + t w; |d(t)|^2 is smallest at t* = -d0.w / |w|^2, clamped to
+  // [0, horizon]. With no relative velocity the distance is constant: t = 0.
+  const Vec2 d0 = b.centre - a.centre;
+  const Vec2 w = b.velocity - a.velocity;
+  const double ww = w.squaredNorm();
+  const double t_end = std::max(horizon, 0.0);
+  double t = 0;
+  if (ww > 0) t = std::clamp(-d0.dot(w) / ww, 0.0, t_end);
+  return {t, (d0 + t * w).norm()};
+}
+
+bool circles_overlap(const VirtualCircle& a, const VirtualCircle& b) {
+  return (b.centre - a.centre).norm() < a.radius + b.radius;
+}
+
+bool approaching(const VirtualCircle& a, const VirtualCircle& b) {
+  // d/dt |d| = d.w / |d| < 0.
+  return (b.centre - a.centre).dot(b.velocity - a.velocity) < 0;
+}
+
+bool risk_raised(const GroupInfo& a, const GroupInfo& b, const RiskParams& p) {
+  const VirtualCircle ca = virtual_circle(a, p.r_g), cb = virtual_circle(b, p.r_g);
+  if (!approaching(ca, cb)) return false;
+  if (circles_overlap(ca, cb)) return true;
+  return closest_approach(ca, cb, p.horizon).distance < ca.radius + cb.radius;
+}
+
+bool risk_cleared(const GroupInfo& a, const GroupInfo& b, const RiskParams& p) {
+  const VirtualCircle ca = virtual_circle(a, p.r_g), cb = virtual_circle(b, p.r_g);
+  return !circles_overlap(ca, cb) && !approaching(ca, cb);
+}
+
+bool priority_has_passed(const GroupInfo& p, const GroupInfo& n, double clearance) {
+  const Vec2 v = p.leader_twist.v * p.leader_pose.heading();
+  const double speed = v.norm();
+  if (!(speed > kStillSpeed)) return false;
+  const Vec2 u = v / speed;
+  double p_rear = std::numeric_limits<double>::infinity();
+  for (const Vec2& q : hull_points(p)) p_rear = std::min(p_rear, u.dot(q));
+  double n_front = -std::numeric_limits<double>::infinity();
+  for (const Vec2& q : hull_points(n)) n_front = std::max(n_front, u.dot(q));
+  return p_rear >= n_front + clearance;
+}
+
+double meeting_angle(const GroupInfo& i, const GroupInfo& j) {
+  return wrap_2pi(j.leader_pose.theta - i.leader_pose.theta);
+}
+
+double priority_score(const GroupInfo& g, double v_ceiling, double e0, const PriorityWeights& w) {
+  const double speed_term = ratio_or_zero(g.cruise_speed, v_ceiling);
+  const double distance_term = ratio_or_zero(g.remaining_distance, g.initial_distance);
+  const double energy_term =
+      g.size > 0 ? ratio_or_zero(g.energy, static_cast<double>(g.size) * e0) : 0.0;
+  return w.w_v * speed_term + w.w_d * distance_term + w.w_e * energy_term;
+}
+
+TroopId priority_troop(const GroupInfo& a, const GroupInfo& b, double v_ceiling, double e0,
+                       const PriorityWeights& w) {
+  const double fa = priority_score(a, v_ceiling, e0, w);
+  const double fb = priority_score(b, v_ceiling, e0, w);
+  if (fa > fb) return a.troop;
+  if (fb > fa) return b.troop;
+  return std::min(a.troop, b.troop);
+}
+
+}  // namespace shoal

@@ -1,0 +1,59 @@
+#pragma once
+#include <optional>
+
+#include "method/messages.h"
+
+namespace shoal {
+
+/// A troop's virtual circle (ALGORITHM.md section 4): centre at the hull
+/// centroid, radius hull radius + R_g, moving with its leader's velocity.
+struct VirtualCircle {
+  Vec2 centre = Vec2::Zero();
+  double radius = 0;
+  Vec2 velocity = Vec2::Zero();  ///< m/s
+};
+
+struct RiskParams {
+  double r_g = 0.30;           ///< m, the paper's value
+  double horizon = 10.0;       ///< s, T_h
+  double clearance = 0.124;    ///< m, 2 body radii + 0.05
+};
+
+VirtualCircle virtual_circle(const GroupInfo& g, double r_g);
+
+/// Closest approach of two constant-velocity centres over t in [0, horizon]:
+/// the time and the centre distance then.
+struct Approach {
+  double t = 0;
+  double distance = 0;
+};
+Approach closest_approach(const VirtualCircle& a, const VirtualCircle& b, double horizon);
+
+bool circles_overlap(const VirtualCircle& a, const VirtualCircle& b);
+/// True when the centres' distance is decreasing (relative velocity against relative position).
+bool approaching(const VirtualCircle& a, const VirtualCircle& b);
+
+/// Raised: (overlap now, or overlap at the closest approach within the horizon)
+/// and approaching.
+bool risk_raised(const GroupInfo& a, const GroupInfo& b, const RiskParams& p);
+/// Cleared by geometry: the circles do not overlap and the distance grows.
+bool risk_cleared(const GroupInfo& a, const GroupInfo& b, const RiskParams& p);
+/// P has passed N: every hull robot of P is ahead of every hull robot of N
+/// along P's velocity by at least the clearance. False when P is not moving.
+bool priority_has_passed(const GroupInfo& p, const GroupInfo& n, double clearance);
+
+/// alpha = wrap_[0, 2pi)(heading_j - heading_i) of the troops' velocity
+/// directions (their leaders' headings).
+double meeting_angle(const GroupInfo& i, const GroupInfo& j);
+
+struct PriorityWeights {
+  double w_v = 1.0 / 3, w_d = 1.0 / 3, w_e = 1.0 / 3;
+};
+/// f_i = w_v (v_i / V_m) + w_d (d_i / d_mi) + w_e (E_i / (n_i e_0)), with v_i the
+/// troop's cruise speed and V_m the straight-line speed ceiling (section 5).
+double priority_score(const GroupInfo& g, double v_ceiling, double e0, const PriorityWeights& w);
+/// The troop of larger f; ties go to the lower troop id.
+TroopId priority_troop(const GroupInfo& a, const GroupInfo& b, double v_ceiling, double e0,
+                       const PriorityWeights& w);
+
+}  // namespace shoal
