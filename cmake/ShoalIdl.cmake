@@ -12,8 +12,9 @@ function(shoal_idl_target name idl)
   add_custom_command(
     OUTPUT ${generated}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${out}
-    COMMAND ${FASTDDSGEN} -cs -typeobject -replace -d ${out} ${idl}
-    DEPENDS ${idl}
+    COMMAND ${CMAKE_COMMAND} -DFASTDDSGEN=${FASTDDSGEN} -DIDL=${idl} -DOUT=${out} -DBASE=${base}
+            -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/RunFastddsgen.cmake
+    DEPENDS ${idl} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/RunFastddsgen.cmake
     COMMENT "fastddsgen ${base}.idl"
     VERBATIM)
   add_library(${name} STATIC ${generated})

@@ -167,6 +167,40 @@ msg::LocalInfo to_msg(const LocalInfo& l) {
   m.mode(static_cast<std::uint8_t>(l.mode));
   m.priority(l.priority);
   m.risk(l.risk);
+  m.maneuver(static_cast<std::uint8_t>(l.maneuver));
+  m.peer(l.peer);
+  m.epoch(l.epoch);
+  m.alpha(l.alpha);
+  m.sigma(l.sigma);
+  m.forward_x(l.forward.x());
+  m.forward_y(l.forward.y());
+  m.split_tick(l.split_tick);
+  m.speed_cap(l.speed_cap);
+  m.route_shift(l.route_shift);
+  for (const SubLeaderPlan& p : l.subleaders) {
+    msg::SubLeaderPlan mp;
+    mp.robot_id(p.robot);
+    mp.side(p.side);
+    mp.origin_x(p.origin.x());
+    mp.origin_y(p.origin.y());
+    mp.k(p.k);
+    mp.i_start(p.i_start);
+    mp.i_end(p.i_end);
+    mp.speed(p.speed);
+    mp.apogee_x(p.apogee.x());
+    mp.apogee_y(p.apogee.y());
+    m.subleaders().push_back(mp);
+  }
+  for (const Assignment& a : l.assignments) {
+    msg::Assignment ma;
+    ma.robot_id(a.robot);
+    ma.role(static_cast<std::uint8_t>(a.role));
+    ma.ref_id(a.ref);
+    ma.l_d(a.l_d);
+    ma.psi_d(a.psi_d);
+    ma.set_index(a.set);
+    m.assignments().push_back(ma);
+  }
   return m;
 }
 
@@ -178,7 +212,51 @@ std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ct
   c.finite(m.leader_pose(), "leader_pose");
   c.finite(m.leader_twist(), "leader_twist");
   c.fail_if(m.mode() >= kTroopModeCount, "mode out of range");
+  c.fail_if(m.maneuver() >= kManeuverCount, "maneuver out of range");
+  c.fail_if(m.subleaders().size() > wire::kMaxSubLeaders, "subleaders longer than its bound");
+  c.fail_if(m.assignments().size() > wire::kMaxAssignments, "assignments longer than its bound");
+  for (double v :
+       {m.alpha(), m.sigma(), m.forward_x(), m.forward_y(), m.speed_cap(), m.route_shift()})
+    c.finite(v, "plan field");
   LocalInfo l;
+  if (m.subleaders().size() <= wire::kMaxSubLeaders)
+    for (const auto& p : m.subleaders()) {
+      for (double v : {p.origin_x(), p.origin_y(), p.k(), p.speed(), p.apogee_x(), p.apogee_y()})
+        c.finite(v, "subleader field");
+      const TroopSpec* pt = c.robot(p.robot_id(), "subleader robot_id");
+      c.fail_if(pt && pt->id != m.troop_id(), "subleader of another troop");
+      c.fail_if(p.side() != 1 && p.side() != -1, "subleader side not +1 or -1");
+      c.fail_if(p.i_end() < p.i_start(), "subleader path indices reversed");
+      l.subleaders.push_back({p.robot_id(),
+                              p.side(),
+                              {p.origin_x(), p.origin_y()},
+                              p.k(),
+                              p.i_start(),
+                              p.i_end(),
+                              p.speed(),
+                              {p.apogee_x(), p.apogee_y()}});
+    }
+  if (m.assignments().size() <= wire::kMaxAssignments)
+    for (const auto& a : m.assignments()) {
+      c.finite(a.l_d(), "assignment l_d");
+      c.finite(a.psi_d(), "assignment psi_d");
+      c.fail_if(a.role() >= kRoleCount, "assignment role out of range");
+      const TroopSpec* at = c.robot(a.robot_id(), "assignment robot_id");
+      c.fail_if(at && at->id != m.troop_id(), "assignment of another troop");
+      const TroopSpec* rt = c.robot(a.ref_id(), "assignment ref_id");
+      c.fail_if(rt && rt->id != m.troop_id(), "assignment ref of another troop");
+      l.assignments.push_back({a.robot_id(), static_cast<Role>(a.role() % kRoleCount), a.ref_id(),
+                               a.l_d(), a.psi_d(), a.set_index()});
+    }
+  l.maneuver = static_cast<Maneuver>(m.maneuver() % kManeuverCount);
+  l.peer = m.peer();
+  l.epoch = m.epoch();
+  l.alpha = m.alpha();
+  l.sigma = m.sigma();
+  l.forward = {m.forward_x(), m.forward_y()};
+  l.split_tick = m.split_tick();
+  l.speed_cap = m.speed_cap();
+  l.route_shift = m.route_shift();
   l.troop = m.troop_id();
   l.tick = m.tick();
   l.leader = m.leader_id();
@@ -214,6 +292,9 @@ msg::GroupInfo to_msg(const GroupInfo& g) {
   m.centroid_y(g.centroid.y());
   m.hull_radius(g.hull_radius);
   m.decision_epoch(g.decision_epoch);
+  m.decision_peer(g.decision_peer);
+  m.decision_priority(g.decision_priority);
+  m.mode(static_cast<std::uint8_t>(g.mode));
   return m;
 }
 
@@ -250,6 +331,10 @@ std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ct
   g.centroid = {m.centroid_x(), m.centroid_y()};
   g.hull_radius = m.hull_radius();
   g.decision_epoch = m.decision_epoch();
+  g.decision_peer = m.decision_peer();
+  g.decision_priority = m.decision_priority();
+  c.fail_if(m.mode() >= kTroopModeCount, "mode out of range");
+  g.mode = static_cast<TroopMode>(m.mode() % kTroopModeCount);
   return c.result(g);
 }
 

@@ -18,4 +18,24 @@ const char* to_string(TroopMode m) {
   return "unknown";
 }
 
+const char* to_string(Maneuver m) {
+  switch (m) {
+    case Maneuver::none:
+      return "none";
+    case Maneuver::pending:
+      return "pending";
+    case Maneuver::split:
+      return "split";
+    case Maneuver::one_lobe:
+      return "one_lobe";
+    case Maneuver::yield:
+      return "yield";
+    case Maneuver::follow:
+      return "follow";
+    case Maneuver::keep_right:
+      return "keep_right";
+  }
+  return "unknown";
+}
+
 }  // namespace shoal

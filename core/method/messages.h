@@ -18,7 +18,51 @@ enum class TroopMode : std::uint8_t {
 inline constexpr std::uint8_t kTroopModeCount = 5;
 const char* to_string(TroopMode m);
 
-/// L_i: what a leader tells its own troop each tick (section 3).
+/// How a troop answers a conflict (ALGORITHM.md sections 5 and 6).
+enum class Maneuver : std::uint8_t {
+  none = 0,        ///< no conflict, or the priority troop (it never changes)
+  pending = 1,     ///< non-priority, frontal or overtaken: bypass planned, not started
+  split = 2,       ///< two subgroups along mirrored Lorenz paths
+  one_lobe = 3,    ///< the whole troop along one Lorenz lobe
+  yield = 4,       ///< crossing: stop short of the priority troop's corridor
+  follow = 5,      ///< same direction behind the priority troop: keep the gap
+  keep_right = 6,  ///< baseline strategy: shift right while the risk lasts
+};
+inline constexpr std::uint8_t kManeuverCount = 7;
+const char* to_string(Maneuver m);
+
+/// One sub-leader's bypass, as parameters every robot rebuilds the path from.
+struct SubLeaderPlan {
+  RobotId robot = 0;
+  std::int32_t side = 1;  ///< +1 left of the corridor's centre line, -1 right
+  Vec2 origin = Vec2::Zero();
+  double k = 0;  ///< m per Lorenz unit
+  std::uint32_t i_start = 0, i_end = 0;
+  double speed = 0;  ///< m/s, the synchronised speed for the next tick
+  Vec2 apogee = Vec2::Zero();
+};
+
+/// What one robot does in the current phase.
+enum class Role : std::uint8_t {
+  route = 0,     ///< the troop's leader on its route
+  slot = 1,      ///< SBC to its slot behind the original leader
+  bypass = 2,    ///< a sub-leader on its Lorenz path
+  flock = 3,     ///< modified SBC behind a sub-leader or set leader
+  set_lead = 4,  ///< leads a proximity set back to its slot (unification)
+};
+inline constexpr std::uint8_t kRoleCount = 5;
+
+struct Assignment {
+  RobotId robot = 0;
+  Role role = Role::slot;
+  RobotId ref = 0;            ///< the robot it flocks behind (flock)
+  double l_d = 0, psi_d = 0;  ///< frozen separation and world-frame bearing (flock)
+  std::uint32_t set = 0;      ///< proximity set index (unification)
+};
+
+/// L_i: what a leader tells its own troop each tick (section 3): its pose and
+/// speeds, the troop's phase, and, while it avoids, the plan every robot
+/// executes at the next tick.
 struct LocalInfo {
   TroopId troop = 0;
   Tick tick = 0;
@@ -28,6 +72,17 @@ struct LocalInfo {
   TroopMode mode = TroopMode::maintenance;
   bool priority = false;
   bool risk = false;
+  Maneuver maneuver = Maneuver::none;
+  TroopId peer = 0;              ///< the troop it is in conflict with (risk)
+  std::uint64_t epoch = 0;       ///< decision epoch: the tick it was taken + 1; 0 none
+  double alpha = 0;              ///< meeting angle (rad)
+  double sigma = 0;              ///< Lorenz sigma(alpha)
+  Vec2 forward = Vec2::UnitX();  ///< f of the bypass
+  Tick split_tick = 0;
+  double speed_cap = -1;                  ///< m/s ceiling on the leader's speed; < 0: none
+  double route_shift = 0;                 ///< m, lateral shift of the route (keep-right), + left
+  std::vector<SubLeaderPlan> subleaders;  ///< at most 2
+  std::vector<Assignment> assignments;    ///< one per robot while not in maintenance
 };
 
 struct Posture {
@@ -52,10 +107,16 @@ struct GroupInfo {
   std::vector<Posture> hull;  ///< V_Convex(P_i)
   Vec2 centroid = Vec2::Zero();
   double hull_radius = 0;
-  std::uint64_t decision_epoch = 0;
+  /// The decision this leader obeys, echoed so a peer or a fallback can inherit it.
+  std::uint64_t decision_epoch = 0;  ///< tick it was taken + 1; 0: none
+  TroopId decision_peer = 0;
+  TroopId decision_priority = 0;
+  TroopMode mode = TroopMode::maintenance;
 };
 
 /// Limit of GroupInfo::hull on the wire (the IDL bound).
 inline constexpr std::size_t kMaxHullPostures = 64;
+inline constexpr std::size_t kMaxSubLeaders = 2;
+inline constexpr std::size_t kMaxAssignments = 64;
 
 }  // namespace shoal
