@@ -170,6 +170,8 @@ msg::LocalInfo to_msg(const LocalInfo& l) {
   m.maneuver(static_cast<std::uint8_t>(l.maneuver));
   m.peer(l.peer);
   m.epoch(l.epoch);
+  m.f_self(l.f_self);
+  m.f_peer(l.f_peer);
   m.alpha(l.alpha);
   m.sigma(l.sigma);
   m.forward_x(l.forward.x());
@@ -215,8 +217,8 @@ std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ct
   c.fail_if(m.maneuver() >= kManeuverCount, "maneuver out of range");
   c.fail_if(m.subleaders().size() > wire::kMaxSubLeaders, "subleaders longer than its bound");
   c.fail_if(m.assignments().size() > wire::kMaxAssignments, "assignments longer than its bound");
-  for (double v :
-       {m.alpha(), m.sigma(), m.forward_x(), m.forward_y(), m.speed_cap(), m.route_shift()})
+  for (double v : {m.f_self(), m.f_peer(), m.alpha(), m.sigma(), m.forward_x(), m.forward_y(),
+                   m.speed_cap(), m.route_shift()})
     c.finite(v, "plan field");
   LocalInfo l;
   if (m.subleaders().size() <= wire::kMaxSubLeaders)
@@ -243,14 +245,18 @@ std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ct
       c.fail_if(a.role() >= kRoleCount, "assignment role out of range");
       const TroopSpec* at = c.robot(a.robot_id(), "assignment robot_id");
       c.fail_if(at && at->id != m.troop_id(), "assignment of another troop");
-      const TroopSpec* rt = c.robot(a.ref_id(), "assignment ref_id");
-      c.fail_if(rt && rt->id != m.troop_id(), "assignment ref of another troop");
+      if (a.role() == static_cast<std::uint8_t>(Role::flock)) {
+        const TroopSpec* rt = c.robot(a.ref_id(), "assignment ref_id");
+        c.fail_if(rt && rt->id != m.troop_id(), "assignment ref of another troop");
+      }
       l.assignments.push_back({a.robot_id(), static_cast<Role>(a.role() % kRoleCount), a.ref_id(),
                                a.l_d(), a.psi_d(), a.set_index()});
     }
   l.maneuver = static_cast<Maneuver>(m.maneuver() % kManeuverCount);
   l.peer = m.peer();
   l.epoch = m.epoch();
+  l.f_self = m.f_self();
+  l.f_peer = m.f_peer();
   l.alpha = m.alpha();
   l.sigma = m.sigma();
   l.forward = {m.forward_x(), m.forward_y()};

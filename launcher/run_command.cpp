@@ -97,7 +97,13 @@ int run_in_process(const Scenario& s, const std::string& path, const std::string
     std::cout << "shoal run " << s.name << " in-process: " << s.robot_count() << " robots in "
               << s.troops.size() << " troop(s), no DDS\n  run folder " << dir << "\n";
   InProcessRun run(s, fnv1a64_hex(read_text_file(path)));
-  run.run();
+  try {
+    run.run();
+  } catch (const std::exception& e) {
+    std::cerr << "shoal run --in-process: the run failed at tick " << run.world().tick() << ": "
+              << e.what() << "\n";
+    return 1;
+  }
   const nlohmann::json report = run.report();
   run.recorder().write(dir, run.world(), report);
   return conclude(report, dir, quiet, false);

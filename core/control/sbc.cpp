@@ -31,12 +31,11 @@ Twist sbc_law(const Pose2& leader, const Twist& leader_u, const Pose2& follower,
   return {A * cg - B * sg, (A * sg + B * cg) / g.d};
 }
 
-Twist sbc_command(const Pose2& leader, const Twist& leader_u, const Pose2& follower,
-                  const Slot& slot, const SbcGains& g, const DriveLimits& lim) {
-  Twist u = sbc_law(leader, leader_u, follower, slot, g);
+Twist no_reverse(const Twist& law, const Pose2& follower, const Vec2& demanded, const SbcGains& g,
+                 const DriveLimits& lim) {
+  Twist u = law;
   if (u.v < 0) {
-    const Vec2 p = control_point(follower, g.d);
-    const Vec2 err = slot_point(leader, slot) - p;
+    const Vec2 err = demanded - control_point(follower, g.d);
     if (err.norm() > g.reverse_radius) {
       // Forward turn on the tightest arc toward the demanded point: the side is
       // the sign of its bearing from the follower's heading. A point dead
@@ -50,6 +49,12 @@ Twist sbc_command(const Pose2& leader, const Twist& leader_u, const Pose2& follo
     }
   }
   return saturate(u, lim);
+}
+
+Twist sbc_command(const Pose2& leader, const Twist& leader_u, const Pose2& follower,
+                  const Slot& slot, const SbcGains& g, const DriveLimits& lim) {
+  return no_reverse(sbc_law(leader, leader_u, follower, slot, g), follower,
+                    slot_point(leader, slot), g, lim);
 }
 
 }  // namespace shoal

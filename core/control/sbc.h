@@ -28,6 +28,12 @@ Vec2 slot_point(const Pose2& leader, const Slot& slot);
 Twist sbc_law(const Pose2& leader, const Twist& leader_u, const Pose2& follower, const Slot& slot,
               const SbcGains& g);
 
+/// The rule of ALGORITHM.md section 0 for a law demanding v < 0: turn forward
+/// on the tightest arc toward `demanded` (the point the law wants the control
+/// point at) when it is more than reverse_radius away, else stop; then saturate().
+Twist no_reverse(const Twist& law, const Pose2& follower, const Vec2& demanded, const SbcGains& g,
+                 const DriveLimits& lim);
+
 /// The follower's full command: the SBC law, then the forward-turn rule for a
 /// v < 0 demand (tightest forward arc toward the demanded point when the control
 /// point is more than reverse_radius from it, stop otherwise), then saturate().

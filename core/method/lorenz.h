@@ -25,9 +25,9 @@ const char* to_string(Sector s);
 
 /// What one sub-leader's bypass must achieve.
 struct BypassRequest {
-  Vec2 origin = Vec2::Zero();   ///< the sub-leader's position o (m)
-  Vec2 forward = Vec2::UnitX(); ///< f: unit, along P's velocity line, the way N heads
-  int side = +1;                ///< +1: left of the corridor's centre line (n = f turned +90 deg); -1 right
+  Vec2 origin = Vec2::Zero();    ///< the sub-leader's position o (m)
+  Vec2 forward = Vec2::UnitX();  ///< f: unit, along P's velocity line, the way N heads
+  int side = +1;  ///< +1: left of the corridor's centre line (n = f turned +90 deg); -1 right
   double sigma = 30;
   Vec2 corridor_point = Vec2::Zero();  ///< any point on P's velocity line (the centre line)
   double corridor_half_width = 0;      ///< w_P (m)
@@ -45,15 +45,15 @@ struct BypassRequest {
 /// below kappa_max and t1 the last sample before the scaled curvature exceeds
 /// it again near the apogee; the point at t1 is treated as the apogee.
 struct Bypass {
-  double k = 0;                    ///< chosen scale (m per Lorenz unit)
+  double k = 0;                        ///< chosen scale (m per Lorenz unit)
   std::size_t i_start = 0, i_end = 0;  ///< sample indices t0, t1 in lorenz_to_first_apogee(sigma)
-  Vec2 apogee = Vec2::Zero();      ///< world point at t1
-  double lateral_clearance = 0;    ///< smallest distance of the subgroup at the apogee beyond w_P (m)
-  bool feasible = false;           ///< the clearance is met with k <= k_max
-  std::vector<Vec2> points;        ///< world points t0..t1, distinct consecutive points
+  Vec2 apogee = Vec2::Zero();          ///< world point at t1
+  double lateral_clearance = 0;  ///< smallest distance of the subgroup at the apogee beyond w_P (m)
+  bool feasible = false;         ///< the clearance is met with k <= k_max
+  std::vector<Vec2> points;      ///< world points t0..t1, distinct consecutive points
   Polyline path() const { return Polyline(points); }
-  double length() const;           ///< arc length of points (m)
-  double max_curvature() const;    ///< largest |kappa| along points (1/m)
+  double length() const;         ///< arc length of points (m)
+  double max_curvature() const;  ///< largest |kappa| along points (1/m)
 };
 
 /// Chooses the smallest k >= k_min that puts the whole subgroup at the apogee at

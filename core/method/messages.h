@@ -73,11 +73,12 @@ struct LocalInfo {
   bool priority = false;
   bool risk = false;
   Maneuver maneuver = Maneuver::none;
-  TroopId peer = 0;              ///< the troop it is in conflict with (risk)
-  std::uint64_t epoch = 0;       ///< decision epoch: the tick it was taken + 1; 0 none
-  double alpha = 0;              ///< meeting angle (rad)
-  double sigma = 0;              ///< Lorenz sigma(alpha)
-  Vec2 forward = Vec2::UnitX();  ///< f of the bypass
+  TroopId peer = 0;               ///< the troop it is in conflict with (risk)
+  std::uint64_t epoch = 0;        ///< decision epoch: the tick it was taken + 1; 0 none
+  double f_self = 0, f_peer = 0;  ///< priority scores of the decision (section 5)
+  double alpha = 0;               ///< meeting angle (rad)
+  double sigma = 0;               ///< Lorenz sigma(alpha)
+  Vec2 forward = Vec2::UnitX();   ///< f of the bypass
   Tick split_tick = 0;
   double speed_cap = -1;                  ///< m/s ceiling on the leader's speed; < 0: none
   double route_shift = 0;                 ///< m, lateral shift of the route (keep-right), + left

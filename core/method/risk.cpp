@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "geometry/angle.h"
 
@@ -60,15 +61,54 @@ bool approaching(const VirtualCircle& a, const VirtualCircle& b) {
   return (b.centre - a.centre).dot(b.velocity - a.velocity) < 0;
 }
 
+Approach closest_approach_with_stops(const VirtualCircle& a, double stop_a, const VirtualCircle& b,
+                                     double stop_b, double horizon) {
+  // Piecewise constant velocities: each centre moves until its stop time, then
+  // stands. On each piece the closest approach is the clamped quadratic minimum.
+  const double h = std::max(horizon, 0.0);
+  double cuts[4] = {0.0, std::clamp(stop_a, 0.0, h), std::clamp(stop_b, 0.0, h), h};
+  std::sort(cuts, cuts + 4);
+  Approach best{0, (b.centre - a.centre).norm()};
+  Vec2 pa = a.centre, pb = b.centre;
+  for (int i = 0; i < 3; ++i) {
+    const double t0 = cuts[i], t1 = cuts[i + 1];
+    if (t1 <= t0) continue;
+    const double mid = 0.5 * (t0 + t1);
+    const Vec2 va = mid < stop_a ? a.velocity : Vec2::Zero();
+    const Vec2 vb = mid < stop_b ? b.velocity : Vec2::Zero();
+    VirtualCircle ca{pa, a.radius, va}, cb{pb, b.radius, vb};
+    const Approach piece = closest_approach(ca, cb, t1 - t0);
+    if (piece.distance < best.distance) best = {t0 + piece.t, piece.distance};
+    pa += (t1 - t0) * va;
+    pb += (t1 - t0) * vb;
+  }
+  return best;
+}
+
+std::pair<VirtualCircle, VirtualCircle> risk_circles(const GroupInfo& a, const GroupInfo& b,
+                                                     const RiskParams& p) {
+  // R_g is the margin for two troops whose motions are both uncertain; next to
+  // a troop standing still (arrived, or halted), which is an obstacle of known
+  // extent, both keep only half the clearance.
+  const bool still = std::abs(a.leader_twist.v) < 1e-6 || std::abs(b.leader_twist.v) < 1e-6;
+  const double margin = still ? p.clearance / 2 : p.r_g;
+  return {virtual_circle(a, margin), virtual_circle(b, margin)};
+}
+
 bool risk_raised(const GroupInfo& a, const GroupInfo& b, const RiskParams& p) {
-  const VirtualCircle ca = virtual_circle(a, p.r_g), cb = virtual_circle(b, p.r_g);
+  const auto stop_time = [](const GroupInfo& g) {
+    const double v = std::abs(g.leader_twist.v);
+    return v > 1e-6 ? g.remaining_distance / v : 0.0;
+  };
+  const auto [ca, cb] = risk_circles(a, b, p);
   if (!approaching(ca, cb)) return false;
   if (circles_overlap(ca, cb)) return true;
-  return closest_approach(ca, cb, p.horizon).distance < ca.radius + cb.radius;
+  return closest_approach_with_stops(ca, stop_time(a), cb, stop_time(b), p.horizon).distance <
+         ca.radius + cb.radius;
 }
 
 bool risk_cleared(const GroupInfo& a, const GroupInfo& b, const RiskParams& p) {
-  const VirtualCircle ca = virtual_circle(a, p.r_g), cb = virtual_circle(b, p.r_g);
+  const auto [ca, cb] = risk_circles(a, b, p);
   return !circles_overlap(ca, cb) && !approaching(ca, cb);
 }
 

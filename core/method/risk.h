@@ -1,5 +1,6 @@
 #pragma once
 #include <optional>
+#include <utility>
 
 #include "method/messages.h"
 
@@ -14,12 +15,16 @@ struct VirtualCircle {
 };
 
 struct RiskParams {
-  double r_g = 0.30;           ///< m, the paper's value
-  double horizon = 10.0;       ///< s, T_h
-  double clearance = 0.124;    ///< m, 2 body radii + 0.05
+  double r_g = 0.30;         ///< m, the paper's value
+  double horizon = 10.0;     ///< s, T_h
+  double clearance = 0.124;  ///< m, 2 body radii + 0.05
 };
 
 VirtualCircle virtual_circle(const GroupInfo& g, double r_g);
+/// The two circles the risk tests use: R_g as margin while both troops move,
+/// half the clearance each when either stands still (an obstacle of known extent).
+std::pair<VirtualCircle, VirtualCircle> risk_circles(const GroupInfo& a, const GroupInfo& b,
+                                                     const RiskParams& p);
 
 /// Closest approach of two constant-velocity centres over t in [0, horizon]:
 /// the time and the centre distance then.
@@ -29,12 +34,17 @@ struct Approach {
 };
 Approach closest_approach(const VirtualCircle& a, const VirtualCircle& b, double horizon);
 
+/// The same when each centre stops after stop_a / stop_b seconds (it reaches its target).
+Approach closest_approach_with_stops(const VirtualCircle& a, double stop_a, const VirtualCircle& b,
+                                     double stop_b, double horizon);
+
 bool circles_overlap(const VirtualCircle& a, const VirtualCircle& b);
 /// True when the centres' distance is decreasing (relative velocity against relative position).
 bool approaching(const VirtualCircle& a, const VirtualCircle& b);
 
-/// Raised: (overlap now, or overlap at the closest approach within the horizon)
-/// and approaching.
+/// Raised: (overlap now, or overlap at the closest approach within the horizon,
+/// each troop stopping at its target) and approaching. A troop standing still
+/// gets half the clearance as margin instead of R_g.
 bool risk_raised(const GroupInfo& a, const GroupInfo& b, const RiskParams& p);
 /// Cleared by geometry: the circles do not overlap and the distance grows.
 bool risk_cleared(const GroupInfo& a, const GroupInfo& b, const RiskParams& p);

@@ -1,22 +1,54 @@
 #include "method/troop_brain.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "control/avoidance.h"
+#include "control/flocking.h"
 #include "control/sbc.h"
+#include "geometry/angle.h"
 #include "geometry/hull.h"
+#include "method/lorenz.h"
+#include "method/risk.h"
+#include "method/troop_plan.h"
+#include "method/unification.h"
 
 namespace shoal {
+namespace {
+
+// Closer than this to its goal a robot's final-approach speed is below the
+// arrival speed anyway: it stops.
+constexpr double kStopDistance = 0.002;
+
+bool plan_has_roles(const LocalInfo& p) {
+  return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
+}
+
+RiskParams risk_params(const Scenario& s) {
+  RiskParams r;
+  r.clearance = 2 * s.drive.body_radius + 0.05;
+  return r;
+}
+
+}  // namespace
 
 TroopBrain::TroopBrain(const Scenario& s, RobotId self) : scenario_(s), self_(self) {
   troop_ = s.troop_of(self, &index_);
   if (!troop_) throw std::invalid_argument("robot " + std::to_string(self) + " is in no troop");
+  plan_.troop = troop_->id;
+  plan_.leader = troop_->robots.front();
 }
 
 std::size_t TroopBrain::leader_index(const std::vector<RobotState>& troop) const {
   for (std::size_t i = 0; i < troop.size(); ++i)
     if (!troop[i].lost) return i;
   return 0;
+}
+
+std::size_t TroopBrain::index_of(RobotId id) const {
+  const auto& r = troop_->robots;
+  return static_cast<std::size_t>(std::find(r.begin(), r.end(), id) - r.begin());
 }
 
 Needs TroopBrain::needs(Tick k, const std::vector<RobotState>& troop) const {
@@ -34,7 +66,17 @@ Decision TroopBrain::step(const Observation& obs) {
   if (obs.troop.size() != troop_->robots.size())
     throw std::invalid_argument("observation holds the wrong number of troop states");
   const std::size_t leader = leader_index(obs.troop);
-  Decision d = leader == index_ ? lead(obs, index_) : follow(obs, index_, leader);
+  const bool leads = leader == index_;
+  if (!leads && obs.local_prev) plan_ = *obs.local_prev;
+  Decision d;
+  d.command = finish(execute(obs, leader), obs.troop[index_], obs.tick);
+  if (leads) {
+    const Twist applied = from_wheels(d.command.wheels, scenario_.drive.half_axle);
+    plan_ = coordinate(obs, applied);
+    d.local = plan_;
+    d.group = group_info(obs, applied, plan_);
+    own_group_ = d.group;
+  }
   prev_leader_ = leader;
   return d;
 }
@@ -50,48 +92,307 @@ WheelCommand TroopBrain::finish(const Twist& desired, const RobotState& me, Tick
   return c;
 }
 
-Decision TroopBrain::lead(const Observation& obs, std::size_t me) {
-  const RobotState& st = obs.troop[me];
-  const Pose2 goal = goal_pose(scenario_, *troop_, me);
-  if (route_for_ != me) {
-    // A new leader (at start, or by succession) drives straight to its own goal.
-    route_ = PathFollower(Polyline::straight(st.pose.position(), goal.position()).resampled(0.05),
-                          scenario_.frenet);
-    route_for_ = me;
-  }
-  const double dist = std::hypot(goal.x - st.pose.x, goal.y - st.pose.y);
-  const double v = std::min(troop_->cruise_speed, scenario_.method.final_gain * dist);
-  Twist u{};
-  // Closer than this the final-approach speed is below the arrival speed anyway.
-  constexpr double kStopDistance = 0.002;
-  if (dist > kStopDistance) u = route_->step(st.pose, v, scenario_.dt);
-  if (u.v < 0) u = {};  // a leader that would need v < 0 stops
+// ---------------------------------------------------------------- motion
 
-  Decision d;
-  d.command = finish(u, st, obs.tick);
-  const Twist applied = from_wheels(d.command.wheels, scenario_.drive.half_axle);
-  LocalInfo li;
-  li.troop = troop_->id;
-  li.tick = obs.tick;
-  li.leader = self_;
-  li.leader_pose = st.pose;
-  li.leader_twist = applied;
-  li.mode = st.arrived ? TroopMode::arrived : TroopMode::maintenance;
-  d.local = li;
-  d.group = group_info(obs, me, applied);
-  return d;
+Twist TroopBrain::execute(const Observation& obs, std::size_t leader) {
+  const RobotState& me = obs.troop[index_];
+  const LocalInfo& p = plan_;
+  const Assignment* mine = nullptr;
+  std::size_t anchor = leader;  // the robot on the route: every slot is relative to it
+  if (plan_has_roles(p))
+    for (const Assignment& a : p.assignments) {
+      if (a.robot == self_) mine = &a;
+      if (a.role == Role::route) {
+        const std::size_t i = index_of(a.robot);
+        if (i < obs.troop.size() && !obs.troop[i].lost) anchor = i;
+      }
+    }
+  const Role role = mine ? mine->role : (index_ == anchor ? Role::route : Role::slot);
+  const auto slot_or_route = [&]() -> Twist {
+    if (index_ == anchor) return drive_route(me, p.speed_cap, p.route_shift);
+    on_route_ = false;
+    const RobotState& ref = obs.troop[anchor];
+    const Slot slot = slot_relative(troop_->formation, anchor, index_, scenario_.sbc.d);
+    return sbc_command(ref.pose, ref.applied, me.pose, slot, scenario_.sbc, scenario_.drive);
+  };
+  switch (role) {
+    case Role::route:
+    case Role::slot:
+    case Role::set_lead:
+      return slot_or_route();
+    case Role::bypass:
+      for (const SubLeaderPlan& sp : p.subleaders)
+        if (sp.robot == self_) {
+          on_route_ = false;
+          return drive_bypass(me, sp, p.split_tick);
+        }
+      return slot_or_route();
+    case Role::flock: {
+      const std::size_t ref = index_of(mine->ref);
+      if (ref >= obs.troop.size() || obs.troop[ref].lost) return slot_or_route();
+      on_route_ = false;
+      const double theta_f = std::atan2(p.forward.y(), p.forward.x());
+      return flock_command(obs.troop[ref].pose, obs.troop[ref].applied, me.pose, mine->l_d,
+                           mine->psi_d, theta_f, scenario_.sbc, scenario_.drive);
+    }
+  }
+  return {};
 }
 
-GroupInfo TroopBrain::group_info(const Observation& obs, std::size_t me, const Twist& u) const {
+Twist TroopBrain::drive_route(const RobotState& st, double speed_cap, double shift) {
+  const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+  if (route_for_ != index_) {
+    // A new leader (at start, or by succession) drives straight to its own goal.
+    route_from_ = st.pose.position();
+    route_for_ = index_;
+    route_.reset();
+  }
+  if (!route_ || shift != route_shift_) {
+    // keep-right drives the same line shifted sideways (+ left).
+    const Vec2 along = (goal.position() - route_from_).normalized();
+    const Vec2 n(-along.y(), along.x());
+    route_ = PathFollower(
+        Polyline::straight(route_from_ + shift * n, goal.position() + shift * n).resampled(0.05),
+        scenario_.frenet);
+    route_shift_ = shift;
+    on_route_ = false;
+  }
+  if (!on_route_) {
+    // Back on the route (after a bypass, a shift or a succession): the virtual
+    // target restarts at the robot's projection, not where it was left.
+    route_->reset(route_->path().project(st.pose.position()));
+    on_route_ = true;
+  }
+  const double dist = std::hypot(goal.x - st.pose.x, goal.y - st.pose.y);
+  double v = std::min(troop_->cruise_speed, scenario_.method.final_gain * dist);
+  if (speed_cap >= 0) v = std::min(v, speed_cap);
+  Twist u{};
+  if (dist > kStopDistance) u = route_->step(st.pose, v, scenario_.dt);
+  if (u.v < 0) u = {};  // a leader that would need v < 0 stops
+  return u;
+}
+
+Twist TroopBrain::drive_bypass(const RobotState& st, const SubLeaderPlan& sp, Tick split_tick) {
+  if (bypass_for_ != split_tick || !bypass_) {
+    const Bypass b =
+        rebuild_bypass(sp.origin, plan_.forward, sp.side, plan_.sigma, sp.k, sp.i_start, sp.i_end);
+    bypass_ = PathFollower(b.path(), scenario_.frenet);
+    bypass_->reset(bypass_->path().project(st.pose.position(), 0, 0.1));
+    bypass_for_ = split_tick;
+  }
+  const double remaining = bypass_->remaining();
+  // Hold at the apogee (the path's end) until the troop's leader calls unification.
+  if (remaining < kStopDistance) return {};
+  const double v =
+      std::min(sp.speed, scenario_.method.final_gain * remaining + scenario_.drive.v_min);
+  Twist u = bypass_->step(st.pose, std::min(v, sp.speed), scenario_.dt);
+  if (u.v < 0) u = {};
+  return u;
+}
+
+// ---------------------------------------------------------- coordination
+
+LocalInfo TroopBrain::coordinate(const Observation& obs, const Twist& applied) {
+  LocalInfo p = plan_;
+  const RobotState& me = obs.troop[index_];
+  p.troop = troop_->id;
+  p.tick = obs.tick;
+  p.leader = self_;
+  p.leader_pose = me.pose;
+  p.leader_twist = applied;
+  decide(p, obs);
+  if (p.mode == TroopMode::unification) unify(p, obs);
+  if (me.arrived && (p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching))
+    p.mode = TroopMode::arrived;
+  return p;
+}
+
+void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
+  if (!own_group_) return;
+  const GroupInfo& own = *own_group_;
+  const RiskParams rp = risk_params(scenario_);
+  const double v_ceiling = speed_ceiling(0, scenario_.drive);
+  const PriorityWeights w;
+  const GroupInfo* peer = nullptr;
+  if (!p.risk) {
+    for (const GroupInfo& g : obs.groups_prev) {
+      // A decision the peer already obeys about us is inherited, not retaken.
+      const bool echoed = g.decision_epoch > 0 && g.decision_peer == troop_->id &&
+                          g.decision_epoch > cleared_epoch_;
+      if (!echoed && !risk_raised(own, g, rp)) continue;
+      peer = &g;
+      p.risk = true;
+      p.peer = g.troop;
+      p.f_self = priority_score(own, v_ceiling, scenario_.energy.e0, w);
+      p.f_peer = priority_score(g, v_ceiling, scenario_.energy.e0, w);
+      if (echoed) {
+        p.epoch = g.decision_epoch;
+        p.priority = g.decision_priority == troop_->id;
+      } else {
+        p.epoch = obs.tick + 1;
+        // A troop that has arrived cannot move aside: it keeps priority.
+        TroopId pr = priority_troop(own, g, v_ceiling, scenario_.energy.e0, w);
+        if (g.mode == TroopMode::arrived) pr = g.troop;
+        if (own.mode == TroopMode::arrived) pr = own.troop;
+        p.priority = pr == troop_->id;
+      }
+      const GroupInfo& P = p.priority ? own : g;
+      const GroupInfo& N = p.priority ? g : own;
+      p.alpha = meeting_angle(P, N);
+      p.maneuver = Maneuver::none;
+      p.speed_cap = -1;
+      break;
+    }
+  } else {
+    for (const GroupInfo& g : obs.groups_prev)
+      if (g.troop == p.peer) peer = &g;
+    if (!peer) return;  // no sample of the peer for k - 1: hold, decide nothing
+    const GroupInfo& P = p.priority ? own : *peer;
+    const GroupInfo& N = p.priority ? *peer : own;
+    // A troop following P in the same direction stays behind it by design: for
+    // it, P being ahead is the manoeuvre, not its end.
+    const bool passed = p.maneuver != Maneuver::follow && priority_has_passed(P, N, rp.clearance);
+    if (risk_cleared(own, *peer, rp) || passed) {
+      cleared_epoch_ = p.epoch;
+      p.risk = false;
+      p.priority = false;
+      p.epoch = 0;
+      p.speed_cap = -1;
+      p.route_shift = 0;
+      p.maneuver = Maneuver::none;
+      if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
+      return;
+    }
+  }
+  if (p.risk && peer) maneuver(p, obs, *peer);
+}
+
+void TroopBrain::maneuver(LocalInfo& p, const Observation& obs, const GroupInfo& peer) {
+  const GroupInfo& own = *own_group_;
+  const double r = scenario_.drive.body_radius;
+  const double clearance = 2 * r + 0.05;
+  switch (scenario_.strategy) {
+    case Strategy::none:
+      return;
+    case Strategy::keep_right:
+      p.maneuver = Maneuver::keep_right;
+      p.route_shift = -(own.hull_radius + peer.hull_radius + 2 * r + clearance) / 2;
+      return;
+    case Strategy::lorenz:
+      break;
+  }
+  if (p.priority) return;  // the priority troop never changes its behaviour
+  const Corridor c = corridor_of(peer, r);
+  if (p.mode == TroopMode::bifurcation) {
+    for (SubLeaderPlan& sp : p.subleaders) {
+      const std::size_t i = index_of(sp.robot);
+      if (i >= obs.troop.size() || obs.troop[i].lost) continue;
+      const Bypass b =
+          rebuild_bypass(sp.origin, p.forward, sp.side, p.sigma, sp.k, sp.i_start, sp.i_end);
+      const Polyline path = b.path();
+      const double remaining = path.length() - path.project(obs.troop[i].pose.position());
+      const bool overtaken = sector_of(p.alpha) == Sector::same_direction;
+      sp.speed = synchronised_speed(scenario_, remaining, b.max_curvature(), c, sp.apogee,
+                                    overtaken ? troop_->cruise_speed : scenario_.drive.v_min);
+    }
+    return;
+  }
+  if (p.mode == TroopMode::unification) return;
+  if (p.maneuver == Maneuver::none || p.maneuver == Maneuver::pending) {
+    const Sector sector = sector_of(p.alpha);
+    if (sector == Sector::crossing) {
+      p.maneuver = Maneuver::yield;
+    } else if (sector == Sector::same_direction && c.dir.dot(own.centroid - peer.centroid) < 0) {
+      p.maneuver = Maneuver::follow;
+    } else {
+      BypassSettings settings;
+      settings.overtaken = sector == Sector::same_direction;
+      const BypassCandidate cand =
+          plan_troop_bypass(scenario_, *troop_, obs.troop, peer, p.alpha, settings);
+      p.sigma = cand.sigma;
+      p.forward = cand.forward;
+      p.maneuver = Maneuver::pending;
+      if (cand.start_now) {
+        p.mode = TroopMode::bifurcation;
+        p.maneuver = cand.maneuver;
+        p.subleaders = cand.subleaders;
+        p.assignments = cand.assignments;
+        p.split_tick = obs.tick;
+      }
+    }
+  }
+  if (p.maneuver == Maneuver::yield)
+    p.speed_cap = yield_speed_cap(scenario_, *troop_, obs.troop, peer, clearance);
+  if (p.maneuver == Maneuver::follow)
+    p.speed_cap = follow_speed_cap(scenario_, *troop_, own, peer, risk_params(scenario_));
+}
+
+void TroopBrain::unify(LocalInfo& p, const Observation& obs) {
+  const auto& troop = obs.troop;
+  const std::vector<int> sets = proximity_sets(troop, scenario_.method.r_proximity);
+  if (set_count(sets) <= 1) {
+    // One troop again: back to the original leader and slots, on the route.
+    p.mode = TroopMode::reaching;
+    p.assignments.clear();
+    p.subleaders.clear();
+    p.speed_cap = -1;
+    return;
+  }
+  const std::size_t l0 = leader_index(troop);
+  const double theta = troop[l0].pose.theta;
+  p.forward = {std::cos(theta), std::sin(theta)};
+  // The original leader slows so that the other sets can catch up.
+  p.speed_cap = 0.5 * troop_->cruise_speed;
+  p.assignments.clear();
+  for (int si = 0; si < set_count(sets); ++si) {
+    std::vector<std::size_t> members;
+    for (std::size_t i = 0; i < troop.size(); ++i)
+      if (sets[i] == si) members.push_back(i);
+    const bool has_l0 = std::find(members.begin(), members.end(), l0) != members.end();
+    std::optional<std::size_t> lead;
+    if (!has_l0 && members.size() > 1) {
+      // A set that holds exactly one sub-leader keeps it; a merged one elects.
+      std::vector<std::size_t> subs;
+      for (const SubLeaderPlan& sp : p.subleaders)
+        for (std::size_t i : members)
+          if (troop[i].id == sp.robot) subs.push_back(i);
+      lead = subs.size() == 1 ? subs.front() : elect_set_leader(troop, members, troop_->target);
+    }
+    for (std::size_t i : members) {
+      Assignment a;
+      a.robot = troop[i].id;
+      a.set = static_cast<std::uint32_t>(si);
+      if (i == l0) {
+        a.role = Role::route;
+      } else if (!lead) {
+        a.role = Role::slot;  // the leader's own set, and singletons: straight to the slot
+      } else if (i == *lead) {
+        a.role = Role::set_lead;
+      } else {
+        // Flock behind the set leader where the formation puts it relative to
+        // that leader, measured against the original leader's heading.
+        a.role = Role::flock;
+        a.ref = troop[*lead].id;
+        const Slot rel = slot_relative(troop_->formation, *lead, i, scenario_.sbc.d);
+        a.l_d = rel.l;
+        a.psi_d = rel.psi;
+      }
+      p.assignments.push_back(a);
+    }
+  }
+}
+
+GroupInfo TroopBrain::group_info(const Observation& obs, const Twist& u, const LocalInfo& p) const {
   GroupInfo g;
+  const RobotState& me = obs.troop[index_];
   g.troop = troop_->id;
   g.tick = obs.tick;
   g.leader = self_;
   g.target = troop_->target;
   g.initial_distance = (troop_->target - troop_->start.position()).norm();
-  g.remaining_distance = (troop_->target - obs.troop[me].pose.position()).norm();
+  g.remaining_distance = (troop_->target - me.pose.position()).norm();
   g.cruise_speed = troop_->cruise_speed;
-  g.leader_pose = obs.troop[me].pose;
+  g.leader_pose = me.pose;
   g.leader_twist = u;
   std::vector<Vec2> pts;
   std::vector<std::size_t> which;
@@ -109,17 +410,11 @@ GroupInfo TroopBrain::group_info(const Observation& obs, std::size_t me, const T
   }
   g.centroid = h.centroid;
   g.hull_radius = h.radius;
+  g.decision_epoch = p.risk ? p.epoch : 0;
+  g.decision_peer = p.risk ? p.peer : 0;
+  g.decision_priority = p.risk ? (p.priority ? troop_->id : p.peer) : 0;
+  g.mode = p.mode;
   return g;
-}
-
-Decision TroopBrain::follow(const Observation& obs, std::size_t me, std::size_t leader) {
-  const RobotState& st = obs.troop[me];
-  const RobotState& ls = obs.troop[leader];
-  const Slot slot = slot_relative(troop_->formation, leader, me, scenario_.sbc.d);
-  const Twist u = sbc_command(ls.pose, ls.applied, st.pose, slot, scenario_.sbc, scenario_.drive);
-  Decision d;
-  d.command = finish(u, st, obs.tick);
-  return d;
 }
 
 }  // namespace shoal

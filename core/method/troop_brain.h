@@ -16,7 +16,7 @@ struct Observation {
   Tick tick = 0;
   std::vector<RobotState> troop;        ///< own troop at k, in the troop's robot order
   std::optional<LocalInfo> local_prev;  ///< own troop's LocalInfo(k-1), when required
-  std::vector<GroupInfo> groups_prev;   ///< GroupInfo(k-1) of the other live leaders
+  std::vector<GroupInfo> groups_prev;   ///< GroupInfo(k-1) of the other live leaders, by troop id
 };
 
 /// What one robot does at tick k: its wheel command and, when it leads, the
@@ -34,8 +34,12 @@ struct Needs {
   bool groups_prev = false;  ///< GroupInfo(k-1) of every other live leader
 };
 
-/// One robot's controller (leader or follower by the scenario and by losses):
-/// a pure state machine, the same object in an agent process and in-process.
+/// One robot's controller: a pure state machine, the same object in an agent
+/// process and in-process. Every robot acts at tick k on its troop's plan of
+/// k - 1 (the leader's LocalInfo; the leader its own), so a decision reaches
+/// the whole troop at the same tick. The troop's leader (the first robot not
+/// lost) also runs the troop's side of the method: risk, priority, the
+/// bypass, unification (ALGORITHM.md sections 4 to 7), and publishes the plan.
 class TroopBrain {
  public:
   TroopBrain(const Scenario& s, RobotId self);
@@ -50,20 +54,35 @@ class TroopBrain {
   Decision step(const Observation& obs);
 
  private:
-  /// Index in the troop of its current leader: the first robot not lost.
   std::size_t leader_index(const std::vector<RobotState>& troop) const;
-  Decision lead(const Observation& obs, std::size_t me);
-  Decision follow(const Observation& obs, std::size_t me, std::size_t leader);
+  std::size_t index_of(RobotId id) const;
+  Twist execute(const Observation& obs, std::size_t leader);
+  Twist drive_route(const RobotState& st, double speed_cap, double shift);
+  Twist drive_bypass(const RobotState& st, const SubLeaderPlan& sp, Tick split_tick);
   WheelCommand finish(const Twist& desired, const RobotState& me, Tick k) const;
-  GroupInfo group_info(const Observation& obs, std::size_t me, const Twist& u) const;
+  LocalInfo coordinate(const Observation& obs, const Twist& applied);
+  void decide(LocalInfo& p, const Observation& obs);
+  void maneuver(LocalInfo& p, const Observation& obs, const GroupInfo& peer);
+  void unify(LocalInfo& p, const Observation& obs);
+  GroupInfo group_info(const Observation& obs, const Twist& u, const LocalInfo& p) const;
 
   const Scenario& scenario_;
   const TroopSpec* troop_ = nullptr;
   RobotId self_;
-  std::size_t index_ = 0;                 ///< own index in the troop
-  std::optional<std::size_t> route_for_;  ///< the leader index the route was built for
-  std::optional<PathFollower> route_;
+  std::size_t index_ = 0;               ///< own index in the troop
+  LocalInfo plan_;                      ///< the plan this robot acts on at its next tick
+  std::optional<GroupInfo> own_group_;  ///< as leader: its GroupInfo(k-1)
+  std::uint64_t cleared_epoch_ = 0;     ///< the last decision whose risk cleared
   std::optional<std::size_t> prev_leader_;
+  // Route following (as the troop's leader).
+  std::optional<PathFollower> route_;
+  std::optional<std::size_t> route_for_;
+  Vec2 route_from_ = Vec2::Zero();
+  double route_shift_ = 0;
+  bool on_route_ = false;
+  // Bypass following (as a sub-leader).
+  std::optional<PathFollower> bypass_;
+  std::optional<Tick> bypass_for_;
 };
 
 }  // namespace shoal

@@ -61,4 +61,23 @@ double route_heading(const TroopSpec& t) {
   return std::atan2(r.y(), r.x());
 }
 
+const char* to_string(Strategy s) {
+  switch (s) {
+    case Strategy::lorenz:
+      return "lorenz";
+    case Strategy::none:
+      return "none";
+    case Strategy::keep_right:
+      return "keep-right";
+  }
+  return "unknown";
+}
+
+std::optional<Strategy> parse_strategy(const std::string& name) {
+  if (name == "lorenz") return Strategy::lorenz;
+  if (name == "none") return Strategy::none;
+  if (name == "keep-right") return Strategy::keep_right;
+  return std::nullopt;
+}
+
 }  // namespace shoal

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,16 @@ struct MethodParams {
   double r_proximity = 0.12;    ///< m (unification, formation connectivity)
 };
 
+/// How troops answer a congestion risk (ALGORITHM.md sections 4 to 7).
+enum class Strategy : std::uint8_t {
+  lorenz,      ///< the paper's method: priority troop, Lorenz bypass, reunification
+  none,        ///< formation and local avoidance only
+  keep_right,  ///< both troops shift to their right while the risk lasts
+};
+const char* to_string(Strategy s);
+/// "lorenz", "none" or "keep-right"; nullopt for anything else.
+std::optional<Strategy> parse_strategy(const std::string& name);
+
 /// A whole run's description, validated (see scenario_loader.h).
 struct Scenario {
   std::string name;
@@ -41,6 +52,7 @@ struct Scenario {
   double time_limit = 120.0;  ///< simulated s before the run gives up
   std::uint32_t domain = 0;   ///< DDS domain id (overridable by --domain / SHOAL_DOMAIN)
   std::uint64_t seed = 1;
+  Strategy strategy = Strategy::lorenz;
   DriveLimits drive;
   SbcGains sbc;
   FrenetGains frenet;

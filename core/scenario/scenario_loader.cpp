@@ -740,8 +740,8 @@ void read_troops(Checker& c, TroopContext& ctx, const Value& v, std::vector<Troo
 void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
   const Value top{root, root.Mark(), ""};
   const MapReader m(c, top,
-                    {"name", "dt", "time_limit", "domain", "seed", "robot", "control", "sensing",
-                     "energy", "method", "troops"},
+                    {"name", "dt", "time_limit", "domain", "seed", "strategy", "robot", "control",
+                     "sensing", "energy", "method", "troops"},
                     "a scenario map");
   if (!m.ok()) return;
 
@@ -761,6 +761,14 @@ void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
     if (const auto d =
             integer(c, *vs, "an integer >= 0", 0, std::numeric_limits<std::uint64_t>::max()))
       s->seed = *d;
+
+  if (const auto vs = m.get("strategy")) {
+    const auto st = vs->node.IsScalar() ? parse_strategy(vs->node.Scalar()) : std::nullopt;
+    if (!st)
+      c.error(*vs, "expected one of lorenz, none, keep-right, got " + describe(vs->node));
+    else
+      s->strategy = *st;
+  }
 
   TroopContext ctx;
   ctx.s = s;

@@ -36,6 +36,40 @@ void RunRecorder::observe(const LocalInfo& l) {
   if (!timeline.empty() && l.tick <= newest) return;
   newest = l.tick;
   if (timeline.empty() || timeline.back().first != l.mode) timeline.emplace_back(l.mode, l.tick);
+  auto& moves = maneuvers_[l.troop];
+  if (moves.empty() || moves.back().first != l.maneuver) moves.emplace_back(l.maneuver, l.tick);
+  const auto prev = last_local_.find(l.troop);
+  const bool had = prev != last_local_.end();
+  using nlohmann::json;
+  if (l.risk && l.epoch > 0 && (!had || prev->second.epoch != l.epoch)) {
+    auto& d = decisions_[l.troop];
+    if (d.is_null()) d = json::array();
+    d.push_back({{"tick", l.tick},
+                 {"epoch", l.epoch},
+                 {"peer", l.peer},
+                 {"priority", l.priority},
+                 {"f_self", l.f_self},
+                 {"f_peer", l.f_peer},
+                 {"alpha", l.alpha}});
+  }
+  if (l.mode == TroopMode::bifurcation && (!had || prev->second.mode != TroopMode::bifurcation)) {
+    auto& b = bypasses_[l.troop];
+    if (b.is_null()) b = json::array();
+    json subs = json::array();
+    for (const auto& sp : l.subleaders)
+      subs.push_back({{"robot", sp.robot},
+                      {"side", sp.side},
+                      {"k", sp.k},
+                      {"apogee", {{"x", sp.apogee.x()}, {"y", sp.apogee.y()}}}});
+    b.push_back({{"split_tick", l.split_tick},
+                 {"kind", to_string(l.maneuver)},
+                 {"sigma", l.sigma},
+                 {"alpha", l.alpha},
+                 {"forward", {{"x", l.forward.x()}, {"y", l.forward.y()}}},
+                 {"subgroups", l.subleaders.size()},
+                 {"subleaders", subs}});
+  }
+  last_local_[l.troop] = l;
 }
 
 nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_hash,
@@ -60,6 +94,15 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
     if (all_arrived && (timeline.empty() || timeline.back()["phase"] != "arrived"))
       timeline.push_back({{"phase", "arrived"}, {"tick", arrived_at}});
     t["phases"] = timeline;
+    json moves = json::array();
+    if (auto it = maneuvers_.find(id); it != maneuvers_.end())
+      for (const auto& [m, tick] : it->second)
+        moves.push_back({{"maneuver", to_string(m)}, {"tick", tick}});
+    t["maneuvers"] = moves;
+    const auto d = decisions_.find(id);
+    t["decisions"] = d == decisions_.end() ? json::array() : d->second;
+    const auto b = bypasses_.find(id);
+    t["bypasses"] = b == bypasses_.end() ? json::array() : b->second;
   }
   return report;
 }

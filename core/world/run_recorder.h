@@ -43,6 +43,10 @@ class RunRecorder {
   std::vector<std::vector<Vec2>> trail_;
   std::map<TroopId, std::vector<std::pair<TroopMode, Tick>>> phases_;
   std::map<TroopId, Tick> newest_local_;
+  std::map<TroopId, LocalInfo> last_local_;
+  std::map<TroopId, std::vector<std::pair<Maneuver, Tick>>> maneuvers_;
+  std::map<TroopId, nlohmann::json> decisions_;  ///< arrays of decisions, in order
+  std::map<TroopId, nlohmann::json> bypasses_;   ///< arrays of splits, in order
 };
 
 }  // namespace shoal

@@ -21,6 +21,7 @@ GroupInfo troop(TroopId id, Vec2 centre, double theta, double v, double hull_rad
   g.leader_twist = {v, 0};
   g.centroid = centre;
   g.hull_radius = hull_radius;
+  g.remaining_distance = 100;  // far from its target: it keeps moving over the horizon
   return g;
 }
 
@@ -253,6 +254,29 @@ TEST(Priority, MoreRemainingDistanceGetsPriority) {
   const GroupInfo long_route = scored(5, 0.05, 3.0, 12, 3, 3);  // 25 % left
   const GroupInfo short_route = scored(2, 0.05, 1.0, 2, 3, 3);  // 50 % left
   EXPECT_EQ(priority_troop(long_route, short_route, 0.1, 10, w), 2u);
+}
+
+
+TEST(Risk, ATroopThatStopsAtItsTargetShortOfTheOtherRaisesNothing) {
+  RiskParams p;
+  // b stands still 1.2 m ahead of a; a stops after 0.3 m, at its target.
+  GroupInfo a = troop(1, {0, 0}, 0, 0.1, 0.15);
+  a.remaining_distance = 0.3;
+  const GroupInfo b = troop(2, {1.2, 0}, 0, 0.0, 0.15);
+  EXPECT_FALSE(risk_raised(a, b, p));
+  // Driving on, it would run into b.
+  a.remaining_distance = 2.0;
+  EXPECT_TRUE(risk_raised(a, b, p));
+}
+
+TEST(Risk, ClosestApproachWithStopsMatchesPiecewiseMotion) {
+  // a moves +x at 1 m/s for 1 s then stops; b stands at (3, 0): closest at t = 1, d = 2.
+  const VirtualCircle a{{0, 0}, 0.1, {1, 0}}, b{{3, 0}, 0.1, {0, 0}};
+  const Approach c = closest_approach_with_stops(a, 1.0, b, 0.0, 10.0);
+  EXPECT_NEAR(c.t, 1.0, 1e-12);
+  EXPECT_NEAR(c.distance, 2.0, 1e-12);
+  // Without the stop it would reach b at t = 3.
+  EXPECT_NEAR(closest_approach(a, b, 10.0).distance, 0.0, 1e-12);
 }
 
 }  // namespace

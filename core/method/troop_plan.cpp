@@ -1,0 +1,170 @@
+#include "method/troop_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "control/drive.h"
+#include "control/flocking.h"
+#include "geometry/angle.h"
+#include "method/lorenz.h"
+
+namespace shoal {
+
+Corridor corridor_of(const GroupInfo& p, double body_radius) {
+  Corridor c;
+  c.centre = p.centroid;
+  c.speed = std::abs(p.leader_twist.v);
+  const double th = p.leader_pose.theta + (p.leader_twist.v < 0 ? kPi : 0.0);
+  c.dir = {std::cos(th), std::sin(th)};
+  const Vec2 n(-c.dir.y(), c.dir.x());
+  double front = -std::numeric_limits<double>::infinity(), rear = -front, half = 0;
+  auto take = [&](const Vec2& q) {
+    const Vec2 rel = q - c.centre;
+    front = std::max(front, c.dir.dot(rel));
+    rear = std::min(rear, c.dir.dot(rel));
+    half = std::max(half, std::abs(n.dot(rel)));
+  };
+  for (const auto& h : p.hull) take(h.pose.position());
+  if (p.hull.empty()) take(p.leader_pose.position());
+  c.half_width = half + body_radius;
+  c.front = c.dir.dot(c.centre) + front + body_radius;
+  c.rear = c.dir.dot(c.centre) + rear - body_radius;
+  return c;
+}
+
+double synchronised_speed(const Scenario& s, double remaining_arc, double max_curvature,
+                          const Corridor& c, const Vec2& apogee, double floor) {
+  const double ceiling = 0.8 * speed_ceiling(max_curvature, s.drive);
+  const double gap = c.dir.dot(apogee) - c.front;
+  if (c.speed < 1e-6 || gap <= 0) return ceiling;
+  const double time_left = gap / c.speed;
+  return std::clamp(remaining_arc / time_left, std::min(floor, ceiling), ceiling);
+}
+
+BypassCandidate plan_troop_bypass(const Scenario& s, const TroopSpec& t,
+                                  const std::vector<RobotState>& troop, const GroupInfo& p,
+                                  double alpha, const BypassSettings& settings) {
+  BypassCandidate out;
+  const double r = s.drive.body_radius;
+  const Corridor c = corridor_of(p, r);
+  // f runs along P's line, the way N heads: sign(v_N . v_P) v_P.
+  const double n_heading = troop.front().pose.theta;
+  const Vec2 vn(std::cos(n_heading), std::sin(n_heading));
+  out.forward = vn.dot(c.dir) >= 0 ? c.dir : Vec2(-c.dir);
+  const Vec2 n(-out.forward.y(), out.forward.x());
+  out.sigma = sigma_of_alpha(alpha);
+
+  // Sides are fixed from positions now; within 1 mm of the centre line counts as left.
+  std::vector<std::size_t> side_of[2];  // [0] left, [1] right
+  for (std::size_t i = 0; i < troop.size(); ++i) {
+    if (troop[i].lost) continue;
+    const double lateral = n.dot(troop[i].pose.position() - c.centre);
+    side_of[lateral >= -0.001 ? 0 : 1].push_back(i);
+  }
+  const bool one_lobe = side_of[0].empty() || side_of[1].empty();
+  out.maneuver = one_lobe ? Maneuver::one_lobe : Maneuver::split;
+  const double theta_f = std::atan2(out.forward.y(), out.forward.x());
+  const double clearance = 2 * r + 0.05 + s.sbc.d;
+  out.time_left = std::numeric_limits<double>::infinity();
+  for (int side_index = 0; side_index < 2; ++side_index) {
+    const auto& members = side_of[side_index];
+    if (members.empty()) continue;
+    // The sub-leader: the front-most robot of that side along f (lower id on a tie).
+    std::size_t lead = members.front();
+    for (std::size_t i : members) {
+      const double a = out.forward.dot(troop[i].pose.position());
+      const double b = out.forward.dot(troop[lead].pose.position());
+      if (a > b || (a == b && troop[i].id < troop[lead].id)) lead = i;
+    }
+    BypassRequest req;
+    req.origin = troop[lead].pose.position();
+    req.forward = out.forward;
+    req.side = side_index == 0 ? +1 : -1;
+    req.sigma = out.sigma;
+    req.corridor_point = c.centre;
+    req.corridor_half_width = c.half_width;
+    req.clearance = clearance;
+    req.kappa_max = 0.8 / s.drive.half_axle;
+    for (std::size_t i : members)
+      if (i != lead) req.subgroup_offsets.push_back(troop[i].pose.position() - req.origin);
+    const Bypass b = plan_bypass(req);
+    out.feasible = out.feasible && b.feasible && b.points.size() >= 2;
+    SubLeaderPlan sp;
+    sp.robot = troop[lead].id;
+    sp.side = req.side;
+    sp.origin = req.origin;
+    sp.k = b.k;
+    sp.i_start = static_cast<std::uint32_t>(b.i_start);
+    sp.i_end = static_cast<std::uint32_t>(b.i_end);
+    sp.apogee = b.apogee;
+    const double floor = settings.overtaken ? t.cruise_speed : s.drive.v_min;
+    const double kmax = b.points.size() >= 2 ? b.max_curvature() : 0.0;
+    sp.speed =
+        synchronised_speed(s, b.points.size() >= 2 ? b.length() : 0.0, kmax, c, b.apogee, floor);
+    out.subleaders.push_back(sp);
+    const double planned = std::min(t.cruise_speed, 0.8 * speed_ceiling(kmax, s.drive));
+    const double length = b.points.size() >= 2 ? b.length() : 0.0;
+    out.time_needed = std::max(out.time_needed, length / std::max(planned, 1e-6));
+    const double gap = c.dir.dot(b.apogee) - c.front;
+    out.time_left = std::min(
+        out.time_left, c.speed > 1e-6 ? gap / c.speed : std::numeric_limits<double>::infinity());
+    for (std::size_t i : members) {
+      Assignment a;
+      a.robot = troop[i].id;
+      if (i == lead) {
+        a.role = Role::bypass;
+      } else {
+        a.role = Role::flock;
+        a.ref = troop[lead].id;
+        const Slot frozen = flock_slot_now(troop[lead].pose, troop[i].pose, theta_f, s.sbc.d);
+        a.l_d = frozen.l;
+        a.psi_d = frozen.psi;
+      }
+      a.set = static_cast<std::uint32_t>(side_index);
+      out.assignments.push_back(a);
+    }
+  }
+  std::sort(out.assignments.begin(), out.assignments.end(),
+            [](const Assignment& a, const Assignment& b) { return a.robot < b.robot; });
+  out.start_now = out.time_left <= out.time_needed + settings.margin;
+  return out;
+}
+
+double yield_speed_cap(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
+                       const GroupInfo& p, double clearance) {
+  const Corridor c = corridor_of(p, s.drive.body_radius);
+  const Vec2 n(-c.dir.y(), c.dir.x());
+  const double heading = troop.front().pose.theta;
+  const Vec2 u(std::cos(heading), std::sin(heading));
+  const double closing = n.dot(u);  // lateral rate per metre travelled
+  // Which side of the centre line the troop is on (its centroid).
+  Vec2 centroid = Vec2::Zero();
+  std::size_t live = 0;
+  for (const auto& st : troop)
+    if (!st.lost) centroid += st.pose.position(), ++live;
+  if (live == 0) return 0;
+  centroid /= static_cast<double>(live);
+  const double side = n.dot(centroid - c.centre) >= 0 ? 1.0 : -1.0;
+  if (side * closing >= -1e-6) return -1;  // moving along or away from the corridor
+  double gap = std::numeric_limits<double>::infinity();
+  for (const auto& st : troop) {
+    if (st.lost) continue;
+    const double lateral = side * n.dot(st.pose.position() - c.centre);
+    gap = std::min(gap, lateral - (c.half_width + s.drive.body_radius + clearance));
+  }
+  if (gap <= 0) return -1;  // already in the corridor's edge: go through, do not stop in it
+  const double distance = gap / std::abs(closing);
+  return std::min(t.cruise_speed, s.method.final_gain * distance);
+}
+
+double follow_speed_cap(const Scenario& s, const TroopSpec& t, const GroupInfo& self,
+                        const GroupInfo& p, const RiskParams& rp) {
+  const auto [cp, cs] = risk_circles(p, self, rp);
+  const double needed = cp.radius + cs.radius;
+  const double gap = (p.centroid - self.centroid).norm();
+  const double v_p = std::abs(p.leader_twist.v);
+  return std::clamp(v_p + s.method.final_gain * (gap - needed), 0.0, t.cruise_speed);
+}
+
+}  // namespace shoal

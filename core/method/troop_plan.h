@@ -1,0 +1,62 @@
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "method/messages.h"
+#include "method/risk.h"
+#include "scenario/scenario.h"
+
+namespace shoal {
+
+/// P's swept corridor as N sees it (ALGORITHM.md section 6 "Geometry").
+struct Corridor {
+  Vec2 centre = Vec2::Zero();  ///< P's hull centroid, on the centre line
+  Vec2 dir = Vec2::UnitX();    ///< v_P / |v_P| (P's heading when it stands still)
+  double speed = 0;            ///< |v_P|
+  double half_width = 0;       ///< w_P: hull extent across dir, plus a body radius
+  double front = 0, rear = 0;  ///< extreme projections of P's bodies on dir
+};
+Corridor corridor_of(const GroupInfo& p, double body_radius);
+
+/// A candidate bypass for the non-priority troop at this tick: sides from the
+/// robots' current positions, sub-leaders, their Lorenz paths, the assignment
+/// of every robot, and whether it is time to start (section 6 "When").
+struct BypassCandidate {
+  Maneuver maneuver = Maneuver::split;  ///< split or one_lobe
+  Vec2 forward = Vec2::UnitX();
+  double sigma = 0;
+  std::vector<SubLeaderPlan> subleaders;
+  std::vector<Assignment> assignments;
+  double time_left = 0;    ///< s before P's front reaches the first apogee station
+  double time_needed = 0;  ///< s for the slowest sub-leader to reach its apogee
+  bool start_now = false;
+  bool feasible = true;
+};
+
+struct BypassSettings {
+  double margin = 2.0;     ///< s added to the time needed
+  bool overtaken = false;  ///< same direction, P behind: sub-leaders keep at least cruise speed
+};
+
+BypassCandidate plan_troop_bypass(const Scenario& s, const TroopSpec& t,
+                                  const std::vector<RobotState>& troop, const GroupInfo& p,
+                                  double alpha, const BypassSettings& settings);
+
+/// The synchronised speed of a sub-leader (section 6 "Temporal synchronisation"):
+/// remaining arc over the time before P's front reaches its apogee station,
+/// clamped to [floor, 0.8 V_m(kappa)].
+double synchronised_speed(const Scenario& s, double remaining_arc, double max_curvature,
+                          const Corridor& c, const Vec2& apogee, double floor);
+
+/// The speed ceiling of a troop that yields at a crossing: it stops short of
+/// P's corridor (plus clearance) along its own route; -1 when it is clear of
+/// the corridor's path already or must cross ahead (already inside it).
+double yield_speed_cap(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
+                       const GroupInfo& p, double clearance);
+
+/// The speed ceiling of a troop following P in the same direction: keep the
+/// centre distance at least rho_P + rho_N.
+double follow_speed_cap(const Scenario& s, const TroopSpec& t, const GroupInfo& self,
+                        const GroupInfo& p, const RiskParams& rp);
+
+}  // namespace shoal

@@ -1,0 +1,67 @@
+#include "method/unification.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "geometry/angle.h"
+
+namespace shoal {
+
+std::vector<int> proximity_sets(const std::vector<RobotState>& robots, double r_p) {
+  const std::size_t n = robots.size();
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (robots[i].lost || robots[j].lost) continue;
+      const double d = (robots[i].pose.position() - robots[j].pose.position()).norm();
+      if (d < 2 * r_p) parent[find(j)] = find(i);
+    }
+  std::vector<int> set(n, -1);
+  std::vector<int> index_of_root(n, -1);
+  int next = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (robots[i].lost) continue;
+    const std::size_t r = find(i);
+    if (index_of_root[r] < 0) index_of_root[r] = next++;
+    set[i] = index_of_root[r];
+  }
+  return set;
+}
+
+int set_count(const std::vector<int>& sets) {
+  int m = -1;
+  for (int s : sets) m = std::max(m, s);
+  return m + 1;
+}
+
+std::size_t elect_set_leader(const std::vector<RobotState>& robots,
+                             const std::vector<std::size_t>& members, const Vec2& target) {
+  double max_d = 0;
+  for (std::size_t i : members)
+    max_d = std::max(max_d, (target - robots[i].pose.position()).norm());
+  const double n = static_cast<double>(members.size());
+  std::size_t best = members.front();
+  double best_f = 0;
+  bool first = true;
+  for (std::size_t i : members) {
+    const Vec2 to = target - robots[i].pose.position();
+    const double d = to.norm();
+    const double heading_err =
+        d > 0 ? std::abs(wrap_pi(robots[i].pose.theta - std::atan2(to.y(), to.x()))) : 0.0;
+    const double f = (1 / n) * ((max_d > 0 ? d / max_d : 0.0) + heading_err / kPi);
+    if (first || f < best_f || (f == best_f && robots[i].id < robots[best].id)) {
+      best = i;
+      best_f = f;
+      first = false;
+    }
+  }
+  return best;
+}
+
+}  // namespace shoal

@@ -1,0 +1,22 @@
+#pragma once
+#include <vector>
+
+#include "world/robot_state.h"
+
+namespace shoal {
+
+/// Proximity sets (ALGORITHM.md section 7): robots whose proximity circles of
+/// radius r_p overlap (centre distance < 2 r_p) are in one set, transitively
+/// (union-find). Lost robots are left out. Returns, for each input robot, its
+/// set index (sets numbered by their first member's position in the input), or
+/// -1 for a lost robot.
+std::vector<int> proximity_sets(const std::vector<RobotState>& robots, double r_p);
+int set_count(const std::vector<int>& sets);
+
+/// The leader of a merged set: the smallest selection factor
+/// f_j = (1/n)(d_j / max d + |wrap(theta_j - theta_to_target_j)| / pi), d_j the
+/// robot's distance to the target; ties to the lower robot id. `members` index robots.
+std::size_t elect_set_leader(const std::vector<RobotState>& robots,
+                             const std::vector<std::size_t>& members, const Vec2& target);
+
+}  // namespace shoal
