@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
 
   shoal::RunOptions ro;
   auto* run = app.add_subcommand("run", "run a scenario: simulator + one agent process per robot");
-  run->add_option("scenario", ro.scenario, "scenario file or built-in name (default: one-troop)");
+  run->add_option("scenario", ro.scenario,
+                  "scenario file or built-in name (default: paper-head-on)");
   run->add_option("--mode", ro.mode, "lockstep (default) or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   run->add_option("--rate", ro.rate_hz, "realtime tick rate (Hz, default 20)")
@@ -71,6 +72,8 @@ int main(int argc, char** argv) {
   run->add_option("--profile", ro.profile, "Fast DDS XML profiles file")->check(CLI::ExistingFile);
   run->add_option("--log-level", ro.log_level, "log level of the child processes");
   run->add_flag("--quiet,-q", ro.quiet, "print nothing but errors");
+  run->add_option("--strategy", ro.strategy, "lorenz (default), none or keep-right")
+      ->check(CLI::IsMember({"lorenz", "none", "keep-right"}));
   run->add_flag("--in-process", ro.in_process,
                 "step the World and every robot's brain in this process, without DDS");
 

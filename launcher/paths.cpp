@@ -30,7 +30,7 @@ std::string resolve_scenario(const std::string& name_or_path) {
 }
 
 std::string default_scenario() {
-  return scenarios_dir() + "/one-troop.yaml";
+  return scenarios_dir() + "/paper-head-on.yaml";
 }
 
 std::vector<std::string> builtin_scenarios() {

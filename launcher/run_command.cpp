@@ -12,11 +12,13 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "child_process.h"
 #include "in_process.h"
 #include "participant.h"
 #include "paths.h"
+#include "priority_check.h"
 #include "scenario/scenario_loader.h"
 #include "summary.h"
 #include "wire_limits.h"
@@ -82,6 +84,20 @@ std::string join_ids(const std::vector<RobotId>& ids) {
   return s;
 }
 
+// The scenario text as run: with --strategy, the file's strategy key replaced.
+std::string scenario_text_for_run(const std::string& text, const std::string& strategy) {
+  if (strategy.empty()) return text;
+  const std::regex key("^strategy:.*$", std::regex::multiline);
+  if (std::regex_search(text, key)) return std::regex_replace(text, key, "strategy: " + strategy);
+  return text + (text.empty() || text.back() == '\n' ? "" : "\n") + "strategy: " + strategy + "\n";
+}
+
+// Adds the priority troop's deviation and delay (its solo run) and rewrites report.json.
+void finish_report(nlohmann::json& report, const Scenario& s, const std::string& dir) {
+  add_priority_figures(report, s, read_text_file(dir + "/recording.csv"));
+  std::ofstream(dir + "/report.json") << report.dump(2) << "\n";
+}
+
 // Prints the summary and gives the exit code for a finished run's report.
 int conclude(const nlohmann::json& report, const std::string& dir, bool quiet, bool crashed) {
   if (!quiet) {
@@ -104,19 +120,24 @@ int run_in_process(const Scenario& s, const std::string& path, const std::string
               << e.what() << "\n";
     return 1;
   }
-  const nlohmann::json report = run.report();
+  nlohmann::json report = run.report();
   run.recorder().write(dir, run.world(), report);
+  finish_report(report, s, dir);
   return conclude(report, dir, quiet, false);
 }
 
 }  // namespace
 
 int run_scenario(const RunOptions& o) {
-  const std::string path = resolve_scenario(o.scenario.empty() ? default_scenario() : o.scenario);
+  const std::string given = resolve_scenario(o.scenario.empty() ? default_scenario() : o.scenario);
+  std::string path = given;
   Scenario s;
   std::vector<Kill> kills;
   std::uint32_t domain = 0;
   try {
+    if (!o.strategy.empty() && !parse_strategy(o.strategy))
+      throw std::invalid_argument("--strategy " + o.strategy +
+                                  ": expected lorenz, none or keep-right");
     s = load_scenario_file(path);
     if (const auto size = fs::file_size(path); size > wire::kMaxScenarioText)
       throw std::invalid_argument(path + ": " + std::to_string(size) +
@@ -139,7 +160,10 @@ int run_scenario(const RunOptions& o) {
 
   const std::string dir = run_folder(o, s.name);
   fs::create_directories(dir);
-  fs::copy_file(path, dir + "/scenario.yaml", fs::copy_options::overwrite_existing);
+  // Every process reads the run folder's copy, so --strategy reaches them all.
+  path = dir + "/scenario.yaml";
+  std::ofstream(path) << scenario_text_for_run(read_text_file(given), o.strategy);
+  s = load_scenario_file(path);
   if (o.in_process) return run_in_process(s, path, dir, o.quiet);
   const std::string bin = executable_dir();
   const std::string run_id = std::to_string(getpid()) + "-" + std::to_string(std::time(nullptr));
@@ -258,6 +282,7 @@ int run_scenario(const RunOptions& o) {
     std::cerr << "shoal run: cannot read " << dir << "/report.json: " << e.what() << "\n";
     return 1;
   }
+  finish_report(report, s, dir);
   return conclude(report, dir, o.quiet, crashed);
 }
 

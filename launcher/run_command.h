@@ -19,6 +19,7 @@ struct RunOptions {
   std::string log_level;
   bool quiet = false;
   bool in_process = false;  ///< step World and brains in this process, no DDS
+  std::string strategy;     ///< overrides the scenario's strategy when set
 };
 
 /// `shoal run`: validates, starts the simulator and the agents, shows progress,

@@ -94,6 +94,7 @@ nlohmann::json build_report(const Scenario& s, const std::string& scenario_hash,
   report["scenario"] = {{"name", s.name},          {"hash", scenario_hash},     {"dt", s.dt},
                         {"robots", states.size()}, {"troops", s.troops.size()}, {"seed", s.seed}};
   report["mode"] = mode;
+  report["strategy"] = to_string(s.strategy);
   report["summary"] = summary;
   report["robots"] = robots;
   report["troops"] = troops;

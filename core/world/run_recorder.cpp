@@ -107,12 +107,44 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
   return report;
 }
 
+Vec2 RunRecorder::troop_centroid(const World& w, TroopId t, Tick k) const {
+  Vec2 sum = Vec2::Zero();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < w.setups().size(); ++i) {
+    if (w.setups()[i].troop != t || trail_[i].empty()) continue;
+    sum += trail_[i][std::min<std::size_t>(k, trail_[i].size() - 1)];
+    ++n;
+  }
+  return n ? Vec2(sum / static_cast<double>(n)) : Vec2::Zero();
+}
+
+std::vector<SvgMark> RunRecorder::marks(const World& w) const {
+  std::vector<SvgMark> out;
+  for (const auto& [troop, splits] : bypasses_)
+    for (const auto& b : splits) {
+      const Tick k = b.at("split_tick").get<Tick>();
+      out.push_back({"split", troop_centroid(w, troop, k),
+                     "troop " + std::to_string(troop) + " " + b.at("kind").get<std::string>()});
+      for (const auto& sl : b.at("subleaders"))
+        out.push_back(
+            {"apogee",
+             {sl.at("apogee").at("x").get<double>(), sl.at("apogee").at("y").get<double>()},
+             "apogee " + std::to_string(sl.at("robot").get<RobotId>())});
+    }
+  for (const auto& [troop, timeline] : phases_)
+    for (std::size_t i = 1; i < timeline.size(); ++i)
+      if (timeline[i].first == TroopMode::reaching)
+        out.push_back({"reunion", troop_centroid(w, troop, timeline[i].second),
+                       "troop " + std::to_string(troop) + " reunited"});
+  return out;
+}
+
 void RunRecorder::write(const std::string& dir, const World& w,
                         const nlohmann::json& report) const {
   const std::filesystem::path out(dir);
   std::filesystem::create_directories(out);
   write_file(out / "recording.csv", recording_.text());
-  write_file(out / "trajectories.svg", trajectory_svg(s_, w, trail_));
+  write_file(out / "trajectories.svg", trajectory_svg(s_, w, trail_, marks(w)));
   write_file(out / "report.json", report.dump(2) + "\n");
 }
 

@@ -9,6 +9,7 @@
 #include "world/formation_tracker.h"
 #include "world/recording.h"
 #include "world/report.h"
+#include "world/trajectory_svg.h"
 #include "world/world.h"
 
 namespace shoal {
@@ -35,8 +36,11 @@ class RunRecorder {
   void write(const std::string& dir, const World& w, const nlohmann::json& report) const;
 
   const Recording& recording() const { return recording_; }
+  /// The phase markers of the picture: each split, each sub-leader's apogee, each reunion.
+  std::vector<SvgMark> marks(const World& w) const;
 
  private:
+  Vec2 troop_centroid(const World& w, TroopId t, Tick k) const;
   const Scenario& s_;
   Recording recording_;
   FormationTracker formation_;

@@ -17,7 +17,8 @@ const char* troop_colour(std::size_t i) {
 }  // namespace
 
 std::string trajectory_svg(const Scenario& s, const World& w,
-                           const std::vector<std::vector<Vec2>>& poses) {
+                           const std::vector<std::vector<Vec2>>& poses,
+                           const std::vector<SvgMark>& marks) {
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   auto grow = [&](const Vec2& p) {
     x0 = std::min(x0, p.x());
@@ -70,6 +71,20 @@ std::string trajectory_svg(const Scenario& s, const World& w,
         << "\" fill=\"black\" opacity=\"0.6\"/>\n";
     }
     o << "</g>\n";
+  }
+  for (const SvgMark& m : marks) {
+    const double x = X(m.at.x()), y = Y(m.at.y());
+    const char* colour = m.cls == "split" ? "#000000" : (m.cls == "apogee" ? "#9467bd" : "#2ca02c");
+    if (m.cls == "apogee")
+      o << "<path class=\"apogee\" d=\"M" << x << "," << y - 7 << " L" << x + 6 << "," << y + 5
+        << " L" << x - 6 << "," << y + 5 << " Z\" fill=\"" << colour << "\" opacity=\"0.8\"/>\n";
+    else
+      o << "<rect class=\"" << m.cls << "\" x=\"" << x - 5 << "\" y=\"" << y - 5
+        << "\" width=\"10\" height=\"10\" fill=\"none\" stroke=\"" << colour
+        << "\" stroke-width=\"2\"/>\n";
+    o << "<text class=\"label\" x=\"" << x + 8 << "\" y=\"" << y - 6
+      << "\" font-family=\"sans-serif\" font-size=\"11\" fill=\"" << colour << "\">" << m.label
+      << "</text>\n";
   }
   o << "</svg>\n";
   return o.str();

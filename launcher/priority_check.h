@@ -1,0 +1,19 @@
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "scenario/scenario.h"
+
+namespace shoal {
+
+/// The priority troop must not notice the other troop (ALGORITHM.md section 5:
+/// it never changes its behaviour). This runs the priority troop of the run's
+/// first decision alone, in-process, and adds to report["summary"]:
+/// `priority_troop`, `priority_deviation` (m: the largest distance, over its
+/// robots and every tick, between where each robot is in the run and where it
+/// is alone) and `priority_delay` (ticks: its arrival in the run minus alone).
+/// They are null when no troop took priority.
+void add_priority_figures(nlohmann::json& report, const Scenario& s,
+                          const std::string& recording_csv);
+
+}  // namespace shoal
