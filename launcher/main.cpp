@@ -9,6 +9,7 @@
 #include "run_command.h"
 #include "scenario/scenario_loader.h"
 #include "summary.h"
+#include "sweep_command.h"
 
 namespace {
 
@@ -81,6 +82,20 @@ int main(int argc, char** argv) {
   auto* val = app.add_subcommand("validate", "check scenario files without running anything");
   val->add_option("files", files, "scenario files or built-in names")->required();
 
+  shoal::SweepOptions so;
+  auto* sweep = app.add_subcommand(
+      "sweep",
+      "every meeting angle x speed ratio x troop size x strategy, in-process, with a "
+      "seeded sample confirmed through DDS processes");
+  sweep->add_option("--out", so.out_dir,
+                    "folder for sweep.md and sweep.json (default bench/results)");
+  sweep->add_option("--jobs", so.jobs, "threads (default: one per core)");
+  sweep->add_option("--confirm", so.confirm, "cells re-run through DDS processes (default 9)");
+  sweep->add_option("--domain", so.domain, "DDS domain of the confirmation runs")
+      ->check(CLI::Range(0, 232));
+  sweep->add_option("--seed", so.seed, "seed of the confirmation sample (default 42)");
+  sweep->add_flag("--quick", so.quick, "90-degree steps and one speed ratio: a smoke test");
+
   auto* list = app.add_subcommand("list", "list the built-in scenarios");
 
   std::string dir;
@@ -94,6 +109,7 @@ int main(int argc, char** argv) {
   }
   if (*run) return shoal::run_scenario(ro);
   if (*val) return validate(files);
+  if (*sweep) return shoal::run_sweep(so);
   if (*list) {
     for (const auto& n : shoal::builtin_scenarios()) std::cout << n << "\n";
     return 0;

@@ -36,6 +36,8 @@ class RunRecorder {
   void write(const std::string& dir, const World& w, const nlohmann::json& report) const;
 
   const Recording& recording() const { return recording_; }
+  /// Each robot's position at every tick, in World setup order.
+  const std::vector<std::vector<Vec2>>& trails() const { return trail_; }
   /// The phase markers of the picture: each split, each sub-leader's apogee, each reunion.
   std::vector<SvgMark> marks(const World& w) const;
 
