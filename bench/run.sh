@@ -368,6 +368,12 @@ with open(os.path.join(out, "foundation.md"), "w") as fh:
     fh.write("\n".join(md))
 PY
 
+# (d) Two troops meeting at every angle, speed ratio, size and strategy
+# (in-process over the cores, a seeded sample confirmed through DDS processes).
+step "sweep: shoal sweep --out $OUT"
+RC[sweep]=0
+"$BIN/shoal" sweep --out "$OUT" --domain "$D0" || RC[sweep]=$?
+
 failed=0
 for k in "${!RC[@]}"; do
   if [[ "${RC[$k]}" != 0 ]]; then

@@ -1,5 +1,6 @@
 #include "world/formation_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace shoal {
@@ -42,13 +43,13 @@ std::optional<FormationTracker::Window> FormationTracker::cruise_window(TroopId 
   return w;
 }
 
-std::optional<double> FormationTracker::rms(TroopId t) const {
+std::optional<double> FormationTracker::rms(TroopId t, const InFormation& held) const {
   const auto w = cruise_window(t);
   if (!w) return std::nullopt;
   double sum = 0;
   std::size_t n = 0;
   for (const Sample& smp : samples_.at(t))
-    if (smp.tick >= w->from && smp.tick <= w->to) {
+    if (smp.tick >= w->from && smp.tick <= w->to && (!held || held(t, smp.tick))) {
       sum += smp.sum_sq;
       n += smp.n;
     }
@@ -56,14 +57,14 @@ std::optional<double> FormationTracker::rms(TroopId t) const {
   return std::sqrt(sum / static_cast<double>(n));
 }
 
-std::optional<double> FormationTracker::rms_all() const {
+std::optional<double> FormationTracker::rms_all(const InFormation& held) const {
   double sum = 0;
   std::size_t n = 0;
   for (const auto& [t, smps] : samples_) {
     const auto w = cruise_window(t);
     if (!w) continue;
     for (const Sample& smp : smps)
-      if (smp.tick >= w->from && smp.tick <= w->to) {
+      if (smp.tick >= w->from && smp.tick <= w->to && (!held || held(t, smp.tick))) {
         sum += smp.sum_sq;
         n += smp.n;
       }

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <map>
 #include <optional>
 #include <vector>
@@ -11,20 +12,25 @@ namespace shoal {
 /// distance from its control point to where SBC wants it behind the troop's
 /// current leader. The report's formation_rms is taken over the cruise window:
 /// from the tick the leader first reaches cruise speed to the last tick it
-/// holds it, before it slows for the target.
+/// holds it, before it slows for the target, and only while the troop holds
+/// its formation (not while it is split by a bypass or reuniting).
 class FormationTracker {
  public:
   explicit FormationTracker(const Scenario& s);
   void record(const World& w);
+
+  /// Says whether troop t held its formation at tick k (not split by a bypass,
+  /// not reuniting); samples where it did not count for nothing. Empty: always.
+  using InFormation = std::function<bool(TroopId, Tick)>;
 
   struct Window {
     Tick from = 0, to = 0;
   };
   std::optional<Window> cruise_window(TroopId t) const;
   /// RMS (m) over the troop's cruise window; nullopt without a window or followers.
-  std::optional<double> rms(TroopId t) const;
+  std::optional<double> rms(TroopId t, const InFormation& held = {}) const;
   /// RMS over every troop's cruise window together.
-  std::optional<double> rms_all() const;
+  std::optional<double> rms_all(const InFormation& held = {}) const;
 
  private:
   struct Sample {

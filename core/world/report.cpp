@@ -24,8 +24,8 @@ nlohmann::json number_or_null(double v) {
 
 nlohmann::json build_report(const Scenario& s, const std::string& scenario_hash,
                             const std::string& mode, const World& w,
-                            const FormationTracker& formation, const Recording& rec,
-                            EndReason end) {
+                            const FormationTracker& formation, const Recording& rec, EndReason end,
+                            const FormationTracker::InFormation& held) {
   using nlohmann::json;
   const auto& states = w.states();
   json robots = json::array();
@@ -67,7 +67,7 @@ nlohmann::json build_report(const Scenario& s, const std::string& scenario_hash,
     j["leader"] = t.robots.front();
     j["cruise_speed"] = t.cruise_speed;
     j["formation"] = t.formation.shape;
-    const auto rms = formation.rms(t.id);
+    const auto rms = formation.rms(t.id, held);
     j["formation_rms"] = rms ? json(*rms) : json(nullptr);
     const auto win = formation.cruise_window(t.id);
     j["cruise_window"] = win ? json{{"from", win->from}, {"to", win->to}} : json(nullptr);
@@ -83,7 +83,7 @@ nlohmann::json build_report(const Scenario& s, const std::string& scenario_hash,
   summary["min_distance_inter_troop"] =
       s.troops.size() > 1 ? number_or_null(m.min_distance_inter) : json(nullptr);
   summary["makespan"] = all_arrived ? json(makespan) : json(nullptr);
-  const auto rms = formation.rms_all();
+  const auto rms = formation.rms_all(held);
   summary["formation_rms"] = rms ? json(*rms) : json(nullptr);
   summary["ticks"] = w.tick();
   summary["lost"] = lost;

@@ -17,7 +17,8 @@ const char* to_string(EndReason r);
 /// and the moment). Two lockstep runs of one scenario give equal objects.
 nlohmann::json build_report(const Scenario& s, const std::string& scenario_hash,
                             const std::string& mode, const World& w,
-                            const FormationTracker& formation, const Recording& rec, EndReason end);
+                            const FormationTracker& formation, const Recording& rec, EndReason end,
+                            const FormationTracker::InFormation& held = {});
 
 /// A JSON number, or null for a non-finite value (min distances with one troop).
 nlohmann::json number_or_null(double v);

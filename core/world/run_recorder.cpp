@@ -75,7 +75,17 @@ void RunRecorder::observe(const LocalInfo& l) {
 nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_hash,
                                    const std::string& mode, EndReason end) const {
   using nlohmann::json;
-  json report = build_report(s_, scenario_hash, mode, w, formation_, recording_, end);
+  // The state at tick k results from the plan of k - 1: it holds its formation
+  // unless the troop's mode at k - 1 was a bypass or a reunion.
+  const FormationTracker::InFormation held = [this](TroopId t, Tick k) {
+    const auto it = phases_.find(t);
+    if (it == phases_.end() || k == 0) return true;
+    TroopMode then = TroopMode::maintenance;
+    for (const auto& [m, from] : it->second)
+      if (from <= k - 1) then = m;
+    return then != TroopMode::bifurcation && then != TroopMode::unification;
+  };
+  json report = build_report(s_, scenario_hash, mode, w, formation_, recording_, end, held);
   for (auto& t : report["troops"]) {
     const TroopId id = t["id"].get<TroopId>();
     json timeline = json::array();
