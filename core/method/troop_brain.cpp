@@ -214,8 +214,15 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
   const double v_ceiling = speed_ceiling(0, scenario_.drive);
   const PriorityWeights w;
   const GroupInfo* peer = nullptr;
+  // Only the pair stamped k - 1 decides (section 5): the peer decides from the
+  // very same pair. An older sample (realtime delivers the newest it has) decides
+  // nothing: the leader holds.
+  const auto fresh = [&](const GroupInfo& g) {
+    return g.tick + 1 == obs.tick && own.tick + 1 == obs.tick;
+  };
   if (!p.risk) {
     for (const GroupInfo& g : obs.groups_prev) {
+      if (!fresh(g)) continue;
       // A decision the peer already obeys about us is inherited, not retaken.
       const bool echoed = g.decision_epoch > 0 && g.decision_peer == troop_->id &&
                           g.decision_epoch > cleared_epoch_;
@@ -245,13 +252,18 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
     }
   } else {
     for (const GroupInfo& g : obs.groups_prev)
-      if (g.troop == p.peer) peer = &g;
+      if (g.troop == p.peer && fresh(g)) peer = &g;
     if (!peer) return;  // no sample of the peer for k - 1: hold, decide nothing
     const GroupInfo& P = p.priority ? own : *peer;
     const GroupInfo& N = p.priority ? *peer : own;
     // A troop following P in the same direction stays behind it by design: for
-    // it, P being ahead is the manoeuvre, not its end.
-    const bool passed = p.maneuver != Maneuver::follow && priority_has_passed(P, N, rp.clearance);
+    // it, P being ahead is the manoeuvre, not its end. Both leaders must clear
+    // by the same rule, so it is decided from the pair and the latched angle
+    // alone, never from either troop's own manoeuvre.
+    const Corridor cp = corridor_of(P, scenario_.drive.body_radius);
+    const bool following =
+        sector_of(p.alpha) == Sector::same_direction && cp.dir.dot(N.centroid - P.centroid) < 0;
+    const bool passed = !following && priority_has_passed(P, N, rp.clearance);
     if (risk_cleared(own, *peer, rp) || passed) {
       cleared_epoch_ = p.epoch;
       p.risk = false;

@@ -11,6 +11,16 @@
 
 namespace shoal {
 
+namespace {
+
+const RobotState& live_leader(const std::vector<RobotState>& troop) {
+  for (const RobotState& st : troop)
+    if (!st.lost) return st;
+  return troop.front();
+}
+
+}  // namespace
+
 Corridor corridor_of(const GroupInfo& p, double body_radius) {
   Corridor c;
   c.centre = p.centroid;
@@ -48,8 +58,9 @@ BypassCandidate plan_troop_bypass(const Scenario& s, const TroopSpec& t,
   BypassCandidate out;
   const double r = s.drive.body_radius;
   const Corridor c = corridor_of(p, r);
-  // f runs along P's line, the way N heads: sign(v_N . v_P) v_P.
-  const double n_heading = troop.front().pose.theta;
+  // f runs along P's line, the way N heads: sign(v_N . v_P) v_P; N heads as
+  // its leader, the first robot not lost.
+  const double n_heading = live_leader(troop).pose.theta;
   const Vec2 vn(std::cos(n_heading), std::sin(n_heading));
   out.forward = vn.dot(c.dir) >= 0 ? c.dir : Vec2(-c.dir);
   const Vec2 n(-out.forward.y(), out.forward.x());
@@ -135,7 +146,7 @@ double yield_speed_cap(const Scenario& s, const TroopSpec& t, const std::vector<
                        const GroupInfo& p, double clearance) {
   const Corridor c = corridor_of(p, s.drive.body_radius);
   const Vec2 n(-c.dir.y(), c.dir.x());
-  const double heading = troop.front().pose.theta;
+  const double heading = live_leader(troop).pose.theta;
   const Vec2 u(std::cos(heading), std::sin(heading));
   const double closing = n.dot(u);  // lateral rate per metre travelled
   // Which side of the centre line the troop is on (its centroid).

@@ -256,7 +256,6 @@ TEST(Priority, MoreRemainingDistanceGetsPriority) {
   EXPECT_EQ(priority_troop(long_route, short_route, 0.1, 10, w), 2u);
 }
 
-
 TEST(Risk, ATroopThatStopsAtItsTargetShortOfTheOtherRaisesNothing) {
   RiskParams p;
   // b stands still 1.2 m ahead of a; a stops after 0.3 m, at its target.
