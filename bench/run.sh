@@ -371,8 +371,11 @@ PY
 # (d) Two troops meeting at every angle, speed ratio, size and strategy
 # (in-process over the cores, a seeded sample confirmed through DDS processes).
 step "sweep: shoal sweep --out $OUT"
-RC[sweep]=0
-"$BIN/shoal" sweep --out "$OUT" --domain "$D0" || RC[sweep]=$?
+# SHOAL_BENCH_SKIP_SWEEP=1 leaves it out (it takes about 25 minutes on 2 cores).
+if [[ "${SHOAL_BENCH_SKIP_SWEEP:-0}" != 1 ]]; then
+  RC[sweep]=0
+  "$BIN/shoal" sweep --out "$OUT" --domain "$D0" || RC[sweep]=$?
+fi
 
 failed=0
 for k in "${!RC[@]}"; do

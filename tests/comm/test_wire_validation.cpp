@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "convert.h"
+#include "dds_probe.h"
 #include "method/troop_brain.h"
 #include "participant.h"
 #include "run_protocol.h"
@@ -33,6 +34,8 @@ namespace shoal {
 namespace {
 
 using namespace std::chrono_literals;
+using test::options;
+using test::Probe;
 using test::test_domain_id;
 using test::wait_for;
 
@@ -43,33 +46,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 std::string one_troop_path() {
   return std::string(SHOAL_SOURCE_DIR) + "/scenarios/one-troop.yaml";
 }
-
-DdsOptions options(const std::string& name) {
-  DdsOptions o;
-  o.domain = static_cast<std::uint32_t>(test_domain_id());
-  o.profile_file = std::string(SHOAL_SOURCE_DIR) + "/deploy/profiles/default.xml";
-  o.name = name;
-  return o;
-}
-
-// A reader and everything it received. Declared before the Participant it
-// reads from: the Participant's DataReader calls into Reader and Wakeup until
-// the Participant is destroyed.
-template <class M>
-struct Probe {
-  Wakeup wake;
-  std::shared_ptr<Reader<M>> reader;
-  std::vector<M> got;
-
-  void open(Participant& p, const std::string& topic, const std::string& partition,
-            const std::string& profile) {
-    reader = p.reader<M>(topic, partition, profile, &wake);
-  }
-  std::size_t drain() {
-    reader->take([&](const M& m) { got.push_back(m); });
-    return got.size();
-  }
-};
 
 template <class M>
 bool matched(const Writer<M>& w) {
@@ -533,9 +509,9 @@ TEST(RunProtocol, OversizedTextIsRefused) {
   } catch (const std::length_error& e) {
     EXPECT_NE(std::string(e.what()).find("60001"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(run::make_scenario_text("ok", "name: x\n", run::Mode::lockstep, 20,
-                                       std::string(65, 'r')),
-               std::length_error);
+  EXPECT_THROW(
+      run::make_scenario_text("ok", "name: x\n", run::Mode::lockstep, 20, std::string(65, 'r')),
+      std::length_error);
 }
 
 }  // namespace
