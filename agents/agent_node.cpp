@@ -66,9 +66,7 @@ void AgentNode::receive_scenario() {
       throw std::runtime_error("no Scenario from the simulator on domain " +
                                std::to_string(opt_.dds.domain) + " after " +
                                std::to_string(opt_.scenario_wait_s) + " s");
-    wake_.wait_until(
-        std::min<Clock::time_point>(std::chrono::time_point_cast<Clock::duration>(deadline),
-                                    Clock::now() + std::chrono::milliseconds(200)));
+    wake_.wait_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
   }
   if (!scenario_) return;
   if (!opt_.scenario_file.empty()) {

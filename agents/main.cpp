@@ -2,18 +2,9 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
-#include <csignal>
-
 #include "agent_node.h"
 #include "process_setup.h"
 #include "scenario/scenario_loader.h"
-
-namespace {
-shoal::AgentNode* g_node = nullptr;
-void on_signal(int) {
-  if (g_node) g_node->stop();
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -51,12 +42,8 @@ int main(int argc, char** argv) {
   o.dds.domain = shoal::resolve_domain(domain, 0);
   try {
     shoal::AgentNode node(o);
-    g_node = &node;
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    const int rc = node.run();
-    g_node = nullptr;
-    return rc;
+    const shoal::StopOnSignal on_signal([&] { node.stop(); });
+    return node.run();
   } catch (const shoal::AgentUsageError& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -3,6 +3,8 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
 
@@ -32,6 +34,32 @@ int usage_exit(const CLI::App& app, const CLI::ParseError& e) {
   }
   std::cerr << app.get_name() << ": " << e.what() << "\n\n" << app.help();
   return 2;
+}
+
+namespace {
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int) {
+  g_stop_signal = 1;
+}
+}  // namespace
+
+StopOnSignal::StopOnSignal(std::function<void()> stop) {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  watcher_ = std::thread([this, stop = std::move(stop)] {
+    while (!done_) {
+      if (g_stop_signal) {
+        stop();
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+}
+
+StopOnSignal::~StopOnSignal() {
+  done_ = true;
+  watcher_.join();
 }
 
 }  // namespace shoal

@@ -1,6 +1,9 @@
 #pragma once
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <functional>
 #include <string>
+#include <thread>
 
 namespace shoal {
 
@@ -11,5 +14,20 @@ void setup_logging(const std::string& process, const std::string& level_flag);
 /// Handles a CLI11 parse error as Shoal's executables do: --help prints usage
 /// and returns 0; anything else prints the error and the usage and returns 2.
 int usage_exit(const CLI::App& app, const CLI::ParseError& e);
+
+/// Calls `stop` once SIGINT or SIGTERM arrives. The handler only sets a flag
+/// (the one thing a signal handler may safely do); a watcher thread calls stop,
+/// which may lock and notify. Handlers stay installed for the process's life.
+class StopOnSignal {
+ public:
+  explicit StopOnSignal(std::function<void()> stop);
+  ~StopOnSignal();
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+
+ private:
+  std::atomic<bool> done_{false};
+  std::thread watcher_;
+};
 
 }  // namespace shoal

@@ -2,19 +2,10 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
-#include <csignal>
-
 #include "process_setup.h"
 #include "scenario/scenario_loader.h"
 #include "sim_node.h"
 #include "wire_limits.h"
-
-namespace {
-shoal::SimNode* g_node = nullptr;
-void on_signal(int) {
-  if (g_node) g_node->stop();
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -85,12 +76,8 @@ int main(int argc, char** argv) {
       }
     o.dds.domain = shoal::resolve_domain(domain, s.domain);
     shoal::SimNode node(o, std::move(s), text);
-    g_node = &node;
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    const int rc = node.run();
-    g_node = nullptr;
-    return rc;
+    const shoal::StopOnSignal on_signal([&] { node.stop(); });
+    return node.run();
   } catch (const shoal::ScenarioInvalid& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

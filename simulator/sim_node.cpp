@@ -98,9 +98,7 @@ bool SimNode::wait_for_ready() {
                     list);
       return false;
     }
-    wake_.wait_until(
-        std::min<Clock::time_point>(std::chrono::time_point_cast<Clock::duration>(deadline),
-                                    Clock::now() + std::chrono::milliseconds(200)));
+    wake_.wait_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
   }
   return !stop_;
 }
