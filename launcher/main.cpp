@@ -95,6 +95,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 232));
   sweep->add_option("--seed", so.seed, "seed of the confirmation sample (default 42)");
   sweep->add_flag("--quick", so.quick, "90-degree steps and one speed ratio: a smoke test");
+  sweep->add_option("--only", so.only,
+                    "regex on cell names (e.g. 'a90-r2.0-6x6-lorenz'): run only those cells, "
+                    "print one line each, write no tables");
+  sweep->add_option("--scenarios", so.scenarios, "write every cell's scenario YAML into DIR");
 
   auto* list = app.add_subcommand("list", "list the built-in scenarios");
 

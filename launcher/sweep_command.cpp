@@ -12,7 +12,9 @@
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -38,7 +40,24 @@ constexpr double kMeetAfter = 12.0;  // s, unchanged, each centroid reaches the 
 constexpr double kBeyond = 1.5;      // m, each target lies this far past the meeting point
 constexpr double kSpacing = 0.12;
 
-enum class Status { run, no_meeting, degenerate };
+// Cells left out of the rates: straight lines that never meet, troops that
+// start inside each other's clearance, and targets that ask two robots of
+// different troops to park closer than that clearance.
+enum class Status { run, no_meeting, degenerate, conflicting_targets };
+
+const char* status_name(Status s) {
+  switch (s) {
+    case Status::run:
+      return "run";
+    case Status::no_meeting:
+      return "no meeting";
+    case Status::degenerate:
+      return "degenerate start";
+    case Status::conflicting_targets:
+      return "conflicting targets";
+  }
+  return "?";
+}
 
 struct Cell {
   int angle_deg = 0;
@@ -120,6 +139,11 @@ Status classify(const Scenario& s) {
   for (const auto& a : pts[0])
     for (const auto& b : pts[1])
       if ((a - b).norm() < 2 * r + 0.05) return Status::degenerate;
+  for (std::size_t i = 0; i < s.troops[0].robots.size(); ++i)
+    for (std::size_t j = 0; j < s.troops[1].robots.size(); ++j)
+      if ((goal_pose(s, s.troops[0], i).position() - goal_pose(s, s.troops[1], j).position())
+              .norm() < 2 * r + 0.05)
+        return Status::conflicting_targets;
   const Approach ap = closest_approach_with_stops(circle[0], stop[0], circle[1], stop[1], 1e4);
   return ap.distance < circle[0].radius + circle[1].radius ? Status::run : Status::no_meeting;
 }
@@ -174,10 +198,37 @@ json deterministic(json r) {
   return r;
 }
 
+void print_cell(std::ostream& os, const Cell& c) {
+  os << c.name << ": ";
+  if (c.status != Status::run) {
+    os << status_name(c.status) << "\n";
+    return;
+  }
+  if (!c.error.empty()) {
+    os << "error: " << c.error << "\n";
+    return;
+  }
+  const auto& sm = c.report["summary"];
+  os << (c.success ? "ok" : (c.deadlock ? "DEADLOCK" : "FAILED")) << "  arrived " << sm["arrived"]
+     << "/" << c.report["robots"].size() << ", collisions " << sm["collisions"]
+     << ", min inter-troop " << sm["min_distance_inter_troop"] << ", makespan " << sm["makespan"]
+     << ", priority deviation " << sm["priority_deviation"] << "\n";
+}
+
 }  // namespace
 
 int run_sweep(const SweepOptions& o) {
   std::vector<Cell> cells;
+  std::optional<std::regex> filter;
+  if (!o.only.empty()) {
+    try {
+      filter.emplace(o.only);
+    } catch (const std::regex_error& e) {
+      std::cerr << "shoal sweep: --only '" << o.only << "': not a valid regular expression ("
+                << e.what() << ")\n";
+      return 2;
+    }
+  }
   const std::vector<double> ratios =
       o.quick ? std::vector<double>{1.0} : std::vector<double>{0.5, 1.0, 2.0};
   const int step = o.quick ? 90 : 15;
@@ -192,8 +243,18 @@ int run_sweep(const SweepOptions& o) {
           c.n_b = nb;
           c.strategy = st;
           build_cell(c);
+          if (filter && !std::regex_search(c.name, *filter)) continue;
           cells.push_back(std::move(c));
         }
+  if (cells.empty()) {
+    std::cerr << "shoal sweep: --only '" << o.only << "' matches no cell (names look like "
+              << "sweep-a90-r2.0-6x6-lorenz)\n";
+    return 2;
+  }
+  if (!o.scenarios.empty()) {
+    fs::create_directories(o.scenarios);
+    for (const Cell& c : cells) std::ofstream(fs::path(o.scenarios) / (c.name + ".yaml")) << c.yaml;
+  }
   const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::cout << "shoal sweep: " << cells.size() << " cells on " << jobs << " thread(s)\n"
             << std::flush;
@@ -215,6 +276,11 @@ int run_sweep(const SweepOptions& o) {
   for (auto& t : pool) t.join();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (filter) {
+    for (const Cell& c : cells) print_cell(std::cout, c);
+    std::cout << cells.size() << " cell(s) in " << fmt(seconds, 1) << " s\n";
+    return 0;
+  }
 
   // Confirmation: a fixed seeded sample, at least one cell per strategy and per
   // sector, re-run through DDS processes; the reports must be equal.
@@ -272,7 +338,8 @@ int run_sweep(const SweepOptions& o) {
   out["cells"] = json::array();
   json per = json::object();
   for (Strategy st : {Strategy::lorenz, Strategy::none, Strategy::keep_right}) {
-    std::size_t meeting = 0, ok = 0, no_meeting = 0, degenerate = 0, deadlocks = 0, errors = 0;
+    std::size_t meeting = 0, ok = 0, no_meeting = 0, degenerate = 0, conflicting = 0, deadlocks = 0,
+                errors = 0;
     std::uint64_t collisions = 0, avoidance = 0;
     double min_inter = INFINITY, max_dev = 0;
     std::vector<double> makespans;
@@ -280,6 +347,7 @@ int run_sweep(const SweepOptions& o) {
       if (c.strategy != st) continue;
       if (c.status == Status::no_meeting) ++no_meeting;
       if (c.status == Status::degenerate) ++degenerate;
+      if (c.status == Status::conflicting_targets) ++conflicting;
       if (c.status != Status::run) continue;
       if (!c.error.empty()) {
         ++errors;
@@ -310,6 +378,7 @@ int run_sweep(const SweepOptions& o) {
         {"max_priority_deviation", max_dev},
         {"no_meeting", no_meeting},
         {"degenerate_start", degenerate},
+        {"conflicting_targets", conflicting},
         {"errors", errors}};
   }
   for (const Cell& c : cells) {
@@ -318,9 +387,7 @@ int run_sweep(const SweepOptions& o) {
            {"ratio", c.ratio},
            {"sizes", std::to_string(c.n_a) + "+" + std::to_string(c.n_b)},
            {"strategy", to_string(c.strategy)},
-           {"status", c.status == Status::run
-                          ? "run"
-                          : (c.status == Status::no_meeting ? "no meeting" : "degenerate start")}};
+           {"status", status_name(c.status)}};
     if (!c.error.empty()) j["error"] = c.error;
     if (c.status == Status::run && c.error.empty()) {
       const auto& sm = c.report["summary"];
@@ -353,16 +420,20 @@ int run_sweep(const SweepOptions& o) {
      << "meeting point after 12 s, and its target lies 1.5 m beyond that point. Angles 0-345 "
      << "deg in 15 deg steps x ratios {0.5, 1, 2} x sizes {3+4, 6+6} x every strategy. A cell "
      << "whose straight-line motion never brings the virtual circles together is \"no meeting\"; "
-     << "one whose troops start closer than 2 body radii + 0.05 m is a \"degenerate start\" "
-     << "(both are listed and left out of the rates). Success: every robot arrived and 0 "
+     << "one whose troops start closer than 2 body radii + 0.05 m is a \"degenerate start\", "
+     << "and one whose targets put two robots of different troops closer than that clearance is "
+     << "\"conflicting targets\" (near 0 deg both targets lie 1.5 m past the meeting point in "
+     << "nearly the same direction: no method can park both troops there) -- all three are listed "
+        "and left out of the "
+     << "rates. Success: every robot arrived and 0 "
      << "collisions. Deadlock: not all arrived and none of those left got 1 cm closer to its "
      << "goal in the last 20 s.\n\n"
      << "| strategy | meeting cells | success rate | collisions | smallest inter-troop distance "
         "(m) "
         "| median makespan (s) | ticks with local avoidance | deadlocks | max priority deviation "
         "(m) "
-        "| no meeting | degenerate start "
-        "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| no meeting | degenerate start | conflicting targets "
+        "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const char* st : {"lorenz", "none", "keep-right"}) {
     const auto& p = per[st];
     md << "| " << st << " | " << p["meeting_cells"] << " | "
@@ -375,10 +446,11 @@ int run_sweep(const SweepOptions& o) {
        << (p["median_makespan"].is_null() ? "-" : fmt(p["median_makespan"].get<double>(), 1))
        << " | " << p["avoidance_ticks"] << " | " << p["deadlocks"] << " | "
        << fmt(p["max_priority_deviation"].get<double>(), 4) << " | " << p["no_meeting"] << " | "
-       << p["degenerate_start"] << " |\n";
+       << p["degenerate_start"] << " | " << p["conflicting_targets"] << " |\n";
   }
   md << "\n## lorenz by angle\n\nOne mark per cell: `ok` success, `C` collision, `A` not all "
-        "arrived, `D` deadlock, `-` degenerate start or no meeting.\n\n| angle |";
+        "arrived, `D` deadlock, `-` no meeting, degenerate start or conflicting targets.\n\n| "
+        "angle |";
   std::vector<std::pair<double, std::pair<int, int>>> columns;
   for (auto sz : {std::pair{3, 4}, std::pair{6, 6}})
     for (double r : ratios) columns.push_back({r, sz});

@@ -112,6 +112,16 @@ bool risk_cleared(const GroupInfo& a, const GroupInfo& b, const RiskParams& p) {
   return !circles_overlap(ca, cb) && !approaching(ca, cb);
 }
 
+GroupInfo as_resumed(const GroupInfo& n) {
+  GroupInfo r = n;
+  const Vec2 to_target = n.target - n.centroid;
+  if (n.mode == TroopMode::arrived || to_target.norm() < 1e-9) return r;
+  r.leader_pose.theta = std::atan2(to_target.y(), to_target.x());
+  r.leader_twist = {n.cruise_speed, 0.0};
+  r.remaining_distance = to_target.norm();
+  return r;
+}
+
 bool priority_has_passed(const GroupInfo& p, const GroupInfo& n, double clearance) {
   const Vec2 v = p.leader_twist.v * p.leader_pose.heading();
   const double speed = v.norm();

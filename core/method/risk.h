@@ -48,6 +48,12 @@ bool approaching(const VirtualCircle& a, const VirtualCircle& b);
 bool risk_raised(const GroupInfo& a, const GroupInfo& b, const RiskParams& p);
 /// Cleared by geometry: the circles do not overlap and the distance grows.
 bool risk_cleared(const GroupInfo& a, const GroupInfo& b, const RiskParams& p);
+/// n as it will move once a risk clears: from its centroid straight toward its
+/// target at its cruise speed (unchanged when it has arrived). The clearing
+/// test uses it, so that a troop halted for P is not cleared only to raise
+/// the same risk again as soon as it moves.
+GroupInfo as_resumed(const GroupInfo& n);
+
 /// P has passed N: every hull robot of P is ahead of every hull robot of N
 /// along P's velocity by at least the clearance. False when P is not moving.
 bool priority_has_passed(const GroupInfo& p, const GroupInfo& n, double clearance);

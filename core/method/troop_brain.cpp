@@ -226,7 +226,7 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
       // A decision the peer already obeys about us is inherited, not retaken.
       const bool echoed = g.decision_epoch > 0 && g.decision_peer == troop_->id &&
                           g.decision_epoch > cleared_epoch_;
-      if (!echoed && !risk_raised(own, g, rp)) continue;
+      if (!echoed && (!risk_raised(own, g, rp) || still_passed(own, g))) continue;
       peer = &g;
       p.risk = true;
       p.peer = g.troop;
@@ -239,6 +239,30 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
         p.epoch = obs.tick + 1;
         // A troop that has arrived cannot move aside: it keeps priority.
         TroopId pr = priority_troop(own, g, v_ceiling, scenario_.energy.e0, w);
+        // At a crossing, a troop that can no longer stop short of the other's
+        // corridor cannot yield: the other one, if it can, does.
+        // (The angle is taken lower id first, so both leaders see the same sector.)
+        const bool own_first = own.troop < g.troop;
+        if (sector_of(meeting_angle(own_first ? own : g, own_first ? g : own)) ==
+            Sector::crossing) {
+          const double r = scenario_.drive.body_radius;
+          const bool own_can = can_stop_short(own, g, r, rp.clearance);
+          const bool peer_can = can_stop_short(g, own, r, rp.clearance);
+          if (own_can != peer_can) pr = own_can ? g.troop : own.troop;
+        }
+        // Same direction, the other troop ahead in P's corridor and unable to
+        // get out of it before P catches up: the troop ahead goes on, the one
+        // behind follows.
+        if (sector_of(meeting_angle(own_first ? own : g, own_first ? g : own)) ==
+            Sector::same_direction) {
+          const GroupInfo& P0 = pr == own.troop ? own : g;
+          const GroupInfo& N0 = pr == own.troop ? g : own;
+          const double a0 = meeting_angle(P0, N0);
+          if (resolution_of(P0, N0, a0, scenario_.drive.body_radius, rp.clearance) ==
+                  Resolution::bypass &&
+              !can_clear_ahead(N0, P0, a0, scenario_.drive, rp.clearance))
+            pr = N0.troop;
+        }
         if (g.mode == TroopMode::arrived) pr = g.troop;
         if (own.mode == TroopMode::arrived) pr = own.troop;
         p.priority = pr == troop_->id;
@@ -246,8 +270,16 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
       const GroupInfo& P = p.priority ? own : g;
       const GroupInfo& N = p.priority ? g : own;
       p.alpha = meeting_angle(P, N);
-      p.maneuver = Maneuver::none;
       p.speed_cap = -1;
+      // Both leaders latch how N answers, from this very pair.
+      const Resolution res =
+          resolution_of(P, N, p.alpha, scenario_.drive.body_radius, rp.clearance);
+      follows_ = res == Resolution::follow;
+      p.maneuver = Maneuver::none;
+      if (!p.priority && scenario_.strategy == Strategy::lorenz) {
+        if (res == Resolution::yield) p.maneuver = Maneuver::yield;
+        if (res == Resolution::follow) p.maneuver = Maneuver::follow;
+      }
       break;
     }
   } else {
@@ -257,15 +289,19 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
     const GroupInfo& P = p.priority ? own : *peer;
     const GroupInfo& N = p.priority ? *peer : own;
     // A troop following P in the same direction stays behind it by design: for
-    // it, P being ahead is the manoeuvre, not its end. Both leaders must clear
-    // by the same rule, so it is decided from the pair and the latched angle
-    // alone, never from either troop's own manoeuvre.
-    const Corridor cp = corridor_of(P, scenario_.drive.body_radius);
-    const bool following =
-        sector_of(p.alpha) == Sector::same_direction && cp.dir.dot(N.centroid - P.centroid) < 0;
-    const bool passed = !following && priority_has_passed(P, N, rp.clearance);
-    if (risk_cleared(own, *peer, rp) || passed) {
+    // it, P being ahead is the manoeuvre, not its end. Both leaders latched
+    // that from the decision pair.
+    const bool passed = !follows_ && priority_has_passed(P, N, rp.clearance);
+    // Cleared when P has passed N; or when the circles part and the pair
+    // raises no risk, neither as N moves now (so the raise test does not fire
+    // again at once) nor as it will move on toward its target; or when P has
+    // arrived clear of N's way.
+    const bool free =
+        risk_cleared(P, N, rp) && !risk_raised(P, N, rp) && !risk_raised(P, as_resumed(N), rp);
+    const bool parked_aside = P.mode == TroopMode::arrived && path_clear_of(N, P, rp.clearance);
+    if (passed || free || parked_aside) {
       cleared_epoch_ = p.epoch;
+      cleared_priority_[p.peer] = P.troop;
       p.risk = false;
       p.priority = false;
       p.epoch = 0;
@@ -277,6 +313,18 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
     }
   }
   if (p.risk && peer) maneuver(p, obs, *peer);
+}
+
+// Once P has passed N, the circles of two troops that go on side by side or
+// one behind the other may still overlap for a while; while the last priority
+// troop of the pair stays ahead of the other, that is the old risk, already
+// answered, not a new one (both leaders remember the same cleared decision).
+bool TroopBrain::still_passed(const GroupInfo& own, const GroupInfo& peer) const {
+  const auto it = cleared_priority_.find(peer.troop);
+  if (it == cleared_priority_.end()) return false;
+  const bool own_was_priority = it->second == own.troop;
+  return priority_has_passed(own_was_priority ? own : peer, own_was_priority ? peer : own,
+                             risk_params(scenario_).clearance);
 }
 
 void TroopBrain::maneuver(LocalInfo& p, const Observation& obs, const GroupInfo& peer) {
@@ -310,27 +358,22 @@ void TroopBrain::maneuver(LocalInfo& p, const Observation& obs, const GroupInfo&
     return;
   }
   if (p.mode == TroopMode::unification) return;
+  // Yield and follow were latched at the decision; only a bypass is planned
+  // anew every tick until it starts.
   if (p.maneuver == Maneuver::none || p.maneuver == Maneuver::pending) {
-    const Sector sector = sector_of(p.alpha);
-    if (sector == Sector::crossing) {
-      p.maneuver = Maneuver::yield;
-    } else if (sector == Sector::same_direction && c.dir.dot(own.centroid - peer.centroid) < 0) {
-      p.maneuver = Maneuver::follow;
-    } else {
-      BypassSettings settings;
-      settings.overtaken = sector == Sector::same_direction;
-      const BypassCandidate cand =
-          plan_troop_bypass(scenario_, *troop_, obs.troop, peer, p.alpha, settings);
-      p.sigma = cand.sigma;
-      p.forward = cand.forward;
-      p.maneuver = Maneuver::pending;
-      if (cand.start_now) {
-        p.mode = TroopMode::bifurcation;
-        p.maneuver = cand.maneuver;
-        p.subleaders = cand.subleaders;
-        p.assignments = cand.assignments;
-        p.split_tick = obs.tick;
-      }
+    BypassSettings settings;
+    settings.overtaken = sector_of(p.alpha) == Sector::same_direction;
+    const BypassCandidate cand =
+        plan_troop_bypass(scenario_, *troop_, obs.troop, peer, p.alpha, settings);
+    p.sigma = cand.sigma;
+    p.forward = cand.forward;
+    p.maneuver = Maneuver::pending;
+    if (cand.start_now) {
+      p.mode = TroopMode::bifurcation;
+      p.maneuver = cand.maneuver;
+      p.subleaders = cand.subleaders;
+      p.assignments = cand.assignments;
+      p.split_tick = obs.tick;
     }
   }
   if (p.maneuver == Maneuver::yield)

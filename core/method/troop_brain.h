@@ -1,4 +1,5 @@
 #pragma once
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -64,6 +65,7 @@ class TroopBrain {
   void decide(LocalInfo& p, const Observation& obs);
   void maneuver(LocalInfo& p, const Observation& obs, const GroupInfo& peer);
   void unify(LocalInfo& p, const Observation& obs);
+  bool still_passed(const GroupInfo& own, const GroupInfo& peer) const;
   GroupInfo group_info(const Observation& obs, const Twist& u, const LocalInfo& p) const;
 
   const Scenario& scenario_;
@@ -73,6 +75,9 @@ class TroopBrain {
   LocalInfo plan_;                      ///< the plan this robot acts on at its next tick
   std::optional<GroupInfo> own_group_;  ///< as leader: its GroupInfo(k-1)
   std::uint64_t cleared_epoch_ = 0;     ///< the last decision whose risk cleared
+  std::map<TroopId, TroopId>
+      cleared_priority_;  ///< peer -> priority troop of the last cleared decision
+  bool follows_ = false;  ///< the latched decision: N follows P (clears by geometry only)
   std::optional<std::size_t> prev_leader_;
   // Route following (as the troop's leader).
   std::optional<PathFollower> route_;

@@ -169,6 +169,87 @@ double yield_speed_cap(const Scenario& s, const TroopSpec& t, const std::vector<
   return std::min(t.cruise_speed, s.method.final_gain * distance);
 }
 
+CorridorApproach approach_to_corridor(const GroupInfo& n, const GroupInfo& p, double body_radius,
+                                      double clearance) {
+  const Corridor c = corridor_of(p, body_radius);
+  const Vec2 normal(-c.dir.y(), c.dir.x());
+  const double th = n.leader_pose.theta + (n.leader_twist.v < 0 ? kPi : 0.0);
+  const double lateral_rate = normal.dot(Vec2(std::cos(th), std::sin(th)));
+  const double side = normal.dot(n.centroid - c.centre) >= 0 ? 1.0 : -1.0;
+  CorridorApproach a;
+  a.closing = side * lateral_rate < -1e-6;
+  a.gap = std::numeric_limits<double>::infinity();
+  auto take = [&](const Vec2& q) {
+    a.gap =
+        std::min(a.gap, side * normal.dot(q - c.centre) - (c.half_width + body_radius + clearance));
+  };
+  for (const auto& h : n.hull) take(h.pose.position());
+  if (n.hull.empty()) take(n.leader_pose.position());
+  return a;
+}
+
+bool can_stop_short(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance) {
+  const CorridorApproach a = approach_to_corridor(n, p, body_radius, clearance);
+  return !a.closing || a.gap > 0;
+}
+
+bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const DriveLimits& drive,
+                     double clearance) {
+  const double r = drive.body_radius;
+  const CorridorApproach a = approach_to_corridor(n, p, r, clearance);
+  if (a.gap > 0) return true;  // clear of the corridor already
+  const Corridor c = corridor_of(p, r);
+  double n_rear = std::numeric_limits<double>::infinity();
+  for (const auto& h : n.hull) n_rear = std::min(n_rear, c.dir.dot(h.pose.position()));
+  if (n.hull.empty()) n_rear = c.dir.dot(n.leader_pose.position());
+  const double gap = n_rear - r - c.front;
+  const double n_along = n.leader_twist.v * c.dir.dot(n.leader_pose.heading());
+  const double closing = c.speed - n_along;
+  if (closing <= 1e-9) return true;  // p never reaches n
+  if (gap <= 0) return false;
+  // The lobe's mean heading off f, from its apogee (Lorenz x lateral, y forward).
+  const auto lobe = lorenz_to_first_apogee(sigma_of_alpha(alpha));
+  const Vec2 apex = lobe.back() - lobe.front();
+  const double lateral_share = std::abs(apex.x()) / std::max(apex.norm(), 1e-12);
+  const double lateral_speed = speed_ceiling(0, drive) * lateral_share;
+  // The estimate is rough (the whole hull's depth, though a split moves each
+  // half only to its own side): only an escape needing more than twice the
+  // time before contact counts as hopeless.
+  return -a.gap / lateral_speed <= 2 * gap / closing;
+}
+
+bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance) {
+  const Vec2 move = n.target - n.centroid;
+  const double len2 = move.squaredNorm();
+  std::vector<Vec2> ns, ps;
+  for (const auto& h : n.hull) ns.push_back(h.pose.position());
+  if (ns.empty()) ns.push_back(n.leader_pose.position());
+  for (const auto& h : p.hull) ps.push_back(h.pose.position());
+  if (ps.empty()) ps.push_back(p.leader_pose.position());
+  for (const Vec2& a : ns)
+    for (const Vec2& q : ps) {
+      const double t = len2 > 0 ? std::clamp((q - a).dot(move) / len2, 0.0, 1.0) : 0.0;
+      if ((a + t * move - q).norm() < clearance) return false;
+    }
+  return true;
+}
+
+Resolution resolution_of(const GroupInfo& p, const GroupInfo& n, double alpha, double body_radius,
+                         double clearance) {
+  switch (sector_of(alpha)) {
+    case Sector::crossing:
+      return Resolution::yield;
+    case Sector::frontal:
+      return Resolution::bypass;
+    case Sector::same_direction:
+      break;
+  }
+  const CorridorApproach a = approach_to_corridor(n, p, body_radius, clearance);
+  if (a.closing && a.gap > 0) return Resolution::yield;
+  const Corridor c = corridor_of(p, body_radius);
+  return c.dir.dot(n.centroid - p.centroid) < 0 ? Resolution::follow : Resolution::bypass;
+}
+
 double follow_speed_cap(const Scenario& s, const TroopSpec& t, const GroupInfo& self,
                         const GroupInfo& p, const RiskParams& rp) {
   const auto [cp, cs] = risk_circles(p, self, rp);

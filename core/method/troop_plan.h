@@ -54,6 +54,43 @@ double synchronised_speed(const Scenario& s, double remaining_arc, double max_cu
 double yield_speed_cap(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
                        const GroupInfo& p, double clearance);
 
+/// How troop n approaches p's corridor: whether it closes on P's line, and
+/// the smallest lateral gap of its hull to the corridor's edge plus clearance
+/// (negative: some robot is inside already).
+struct CorridorApproach {
+  bool closing = false;
+  double gap = 0;
+};
+CorridorApproach approach_to_corridor(const GroupInfo& n, const GroupInfo& p, double body_radius,
+                                      double clearance);
+
+/// Whether troop n, at a crossing, can still stop with its whole hull (plus
+/// clearance) outside p's corridor, or is moving along or away from it. From
+/// the two GroupInfo samples alone, so both leaders get the same answer.
+bool can_stop_short(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance);
+
+/// Same direction, n ahead of p in its corridor: whether n, moving sideways as
+/// fast as a Lorenz lobe for sigma(alpha) lets it at V_m, gets its hull out of
+/// p's corridor in less than twice the time before p's front reaches n's rear.
+/// From the pair alone.
+bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const DriveLimits& drive,
+                     double clearance);
+
+/// Whether n, translating its hull straight to its target, keeps every one of
+/// its hull robots at least `clearance` (centre to centre) from every hull
+/// robot of p where p stands. For a p that has arrived: circles are too
+/// coarse to tell a troop parked beside n's route from one parked on it.
+bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance);
+
+/// How the non-priority troop n answers p (ALGORITHM.md section 6 "Sectors",
+/// and docs/algorithm.md): a function of the decision pair and the latched
+/// angle alone, so both leaders know it. Crossing: yield. Same direction: yield
+/// when n converges on p's line and can still stop short of its corridor,
+/// else follow when n is behind p, else bypass (n is overtaken). Frontal: bypass.
+enum class Resolution { bypass, yield, follow };
+Resolution resolution_of(const GroupInfo& p, const GroupInfo& n, double alpha, double body_radius,
+                         double clearance);
+
 /// The speed ceiling of a troop following P in the same direction: keep the
 /// centre distance at least rho_P + rho_N.
 double follow_speed_cap(const Scenario& s, const TroopSpec& t, const GroupInfo& self,

@@ -279,4 +279,37 @@ TEST(Risk, ClosestApproachWithStopsMatchesPiecewiseMotion) {
 }
 
 }  // namespace
+
+TEST(Risk, AsResumedHeadsForTheTargetAtCruiseSpeed) {
+  GroupInfo g = troop(2, {1.0, 1.0}, 0.3, 0.0);
+  g.cruise_speed = 0.07;
+  g.target = {1.0, 3.0};
+  const GroupInfo r = as_resumed(g);
+  EXPECT_NEAR(r.leader_pose.theta, kPi / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(r.leader_twist.v, 0.07);
+  EXPECT_DOUBLE_EQ(r.remaining_distance, 2.0);
+  EXPECT_EQ(r.centroid, g.centroid);
+  // An arrived troop stays as it is.
+  g.mode = TroopMode::arrived;
+  EXPECT_DOUBLE_EQ(as_resumed(g).leader_twist.v, 0.0);
+  EXPECT_DOUBLE_EQ(as_resumed(g).leader_pose.theta, 0.3);
+}
+
+TEST(Risk, AHaltedTroopIsNotClearedWhileResumingWouldMeetPAgain) {
+  // P heads east; N waits north of P's line, its target south of it.
+  const RiskParams rp;
+  GroupInfo p = troop(1, {0.0, 0.0}, 0.0, 0.1, 0.1);
+  GroupInfo n = troop(2, {0.3, 0.6}, -kPi / 2, 0.0, 0.1);
+  n.cruise_speed = 0.1;
+  n.target = {0.3, -1.5};
+  p.remaining_distance = 1.5;
+  // Halted, N is no risk (P drives past), but moving on it would cut across P.
+  EXPECT_FALSE(risk_raised(p, n, rp));
+  EXPECT_TRUE(risk_raised(p, as_resumed(n), rp));
+  // Once P is well past N's line, moving on raises nothing.
+  p.centroid = {1.6, 0.0};
+  p.leader_pose = {1.65, 0.0, 0.0};
+  EXPECT_FALSE(risk_raised(p, as_resumed(n), rp));
+}
+
 }  // namespace shoal

@@ -498,4 +498,62 @@ TEST(TroopPlan, FollowSpeedCapKeepsTheCirclesApart) {
 }
 
 }  // namespace
+
+/// N as three robots (a wedge, as priority_troop_at draws it) at `centre`, heading theta.
+GroupInfo non_priority_at(Vec2 centre, double theta, double v) {
+  GroupInfo g = priority_troop_at(centre, theta, v);
+  g.troop = 1;
+  for (auto& h : g.hull) h.robot -= 4;
+  g.leader = 1;
+  return g;
+}
+
+TEST(TroopPlan, CanStopShortOnlyWhileTheWholeHullIsOutsideTheCorridorsEdge) {
+  const double r = 0.037, clearance = 2 * r + 0.05;
+  // P moves east along y = 0; N comes from the south heading north.
+  const GroupInfo p = priority_troop_at({0.0, 0.0}, 0.0, 0.1);
+  const Corridor c = corridor_of(p, r);
+  const double edge = c.half_width + r + clearance;
+  const GroupInfo far = non_priority_at({0.0, -0.8}, kPi / 2, 0.05);
+  EXPECT_TRUE(can_stop_short(far, p, r, clearance));
+  double front = -1e9;
+  for (const auto& h : far.hull) front = std::max(front, h.pose.y);
+  const double lead = front + 0.8;  // how far the nearest (front) robot is ahead of `centre`
+  EXPECT_TRUE(
+      can_stop_short(non_priority_at({0.0, -edge - lead - 0.01}, kPi / 2, 0.05), p, r, clearance));
+  EXPECT_FALSE(
+      can_stop_short(non_priority_at({0.0, -edge - lead + 0.01}, kPi / 2, 0.05), p, r, clearance));
+  // Inside the corridor already, from either side.
+  EXPECT_FALSE(can_stop_short(non_priority_at({0.0, -0.1}, kPi / 2, 0.05), p, r, clearance));
+  EXPECT_FALSE(can_stop_short(non_priority_at({0.0, 0.1}, -kPi / 2, 0.05), p, r, clearance));
+  // Moving away from P's line, or along it: nothing to stop for.
+  EXPECT_TRUE(can_stop_short(non_priority_at({0.0, -0.1}, -kPi / 2, 0.05), p, r, clearance));
+  EXPECT_TRUE(can_stop_short(non_priority_at({0.5, -0.1}, kPi, 0.05), p, r, clearance));
+}
+
+TEST(TroopPlan, ResolutionBySectorAndPlace) {
+  const double r = 0.037, clearance = 2 * r + 0.05;
+  const GroupInfo p = priority_troop_at({0.0, 0.0}, 0.0, 0.1);
+  const auto res = [&](Vec2 at, double theta) {
+    const GroupInfo n = non_priority_at(at, theta, 0.08);
+    return resolution_of(p, n, meeting_angle(p, n), r, clearance);
+  };
+  // Crossing: yield, even from inside the corridor (the priority rule keeps
+  // such a troop from being N when the other can stop instead).
+  EXPECT_EQ(res({1.0, -0.8}, kPi / 2), Resolution::yield);
+  EXPECT_EQ(res({1.0, -0.1}, kPi / 2), Resolution::yield);
+  // Frontal: bypass.
+  EXPECT_EQ(res({1.5, 0.05}, kPi), Resolution::bypass);
+  EXPECT_EQ(res({1.5, 0.5}, kPi + 0.6), Resolution::bypass);
+  // Same direction, converging from outside the corridor: yield (stop short).
+  EXPECT_EQ(res({0.5, -0.9}, kPi / 4), Resolution::yield);
+  EXPECT_EQ(res({-0.5, 0.9}, -kPi / 4), Resolution::yield);
+  // Same direction inside the corridor, or not closing on P's line: behind P
+  // follows, ahead of P bypasses.
+  EXPECT_EQ(res({-0.6, 0.02}, 0.1), Resolution::follow);
+  EXPECT_EQ(res({-0.6, 0.02}, -0.1), Resolution::follow);
+  EXPECT_EQ(res({-0.6, -0.5}, -0.3), Resolution::follow);
+  EXPECT_EQ(res({0.6, 0.02}, 0.1), Resolution::bypass);
+}
+
 }  // namespace shoal
