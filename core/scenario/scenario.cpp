@@ -80,4 +80,37 @@ std::optional<Strategy> parse_strategy(const std::string& name) {
   return std::nullopt;
 }
 
+const char* to_string(CoordinatorMode m) {
+  switch (m) {
+    case CoordinatorMode::automatic:
+      return "auto";
+    case CoordinatorMode::on:
+      return "on";
+    case CoordinatorMode::off:
+      return "off";
+  }
+  return "unknown";
+}
+
+std::optional<CoordinatorMode> parse_coordinator_mode(const std::string& name) {
+  if (name == "auto") return CoordinatorMode::automatic;
+  if (name == "on") return CoordinatorMode::on;
+  if (name == "off") return CoordinatorMode::off;
+  return std::nullopt;
+}
+
+bool wants_coordinator(const Scenario& s) {
+  switch (s.coordinator) {
+    case CoordinatorMode::on:
+      return true;
+    case CoordinatorMode::off:
+      return false;
+    case CoordinatorMode::automatic:
+      break;
+  }
+  // Two troops settle priority between their leaders; a third one is where
+  // clusters, standby and re-arbitration begin.
+  return s.troops.size() > 2;
+}
+
 }  // namespace shoal

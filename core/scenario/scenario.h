@@ -45,6 +45,17 @@ const char* to_string(Strategy s);
 /// "lorenz", "none" or "keep-right"; nullopt for anything else.
 std::optional<Strategy> parse_strategy(const std::string& name);
 
+/// Whether a run starts the coordinator process, which arbitrates risk
+/// clusters of more than two troops (ALGORITHM.md section 5).
+enum class CoordinatorMode : std::uint8_t {
+  automatic,  ///< "auto": only when the scenario has more than two troops
+  on,         ///< always, even for two troops (to exercise it)
+  off,        ///< never: the leaders apply the decentralised rule on their own
+};
+const char* to_string(CoordinatorMode m);
+/// "auto", "on" or "off"; nullopt for anything else.
+std::optional<CoordinatorMode> parse_coordinator_mode(const std::string& name);
+
 /// A whole run's description, validated (see scenario_loader.h).
 struct Scenario {
   std::string name;
@@ -53,6 +64,7 @@ struct Scenario {
   std::uint32_t domain = 0;   ///< DDS domain id (overridable by --domain / SHOAL_DOMAIN)
   std::uint64_t seed = 1;
   Strategy strategy = Strategy::lorenz;
+  CoordinatorMode coordinator = CoordinatorMode::automatic;
   DriveLimits drive;
   SbcGains sbc;
   FrenetGains frenet;
@@ -67,6 +79,9 @@ struct Scenario {
   const TroopSpec* troop(TroopId id) const;
   std::vector<RobotId> all_robots() const;  ///< troop order, then robot order
 };
+
+/// Whether a run of s starts a coordinator (`on`, or `auto` with more than two troops).
+bool wants_coordinator(const Scenario& s);
 
 /// Where a robot starts: the leader at start, followers at their slot behind it.
 Pose2 start_pose(const Scenario& s, const TroopSpec& t, std::size_t index);

@@ -740,8 +740,8 @@ void read_troops(Checker& c, TroopContext& ctx, const Value& v, std::vector<Troo
 void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
   const Value top{root, root.Mark(), ""};
   const MapReader m(c, top,
-                    {"name", "dt", "time_limit", "domain", "seed", "strategy", "robot", "control",
-                     "sensing", "energy", "method", "troops"},
+                    {"name", "dt", "time_limit", "domain", "seed", "strategy", "coordinator",
+                     "robot", "control", "sensing", "energy", "method", "troops"},
                     "a scenario map");
   if (!m.ok()) return;
 
@@ -768,6 +768,14 @@ void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
       c.error(*vs, "expected one of lorenz, none, keep-right, got " + describe(vs->node));
     else
       s->strategy = *st;
+  }
+  if (const auto vc = m.get("coordinator")) {
+    const auto mode =
+        vc->node.IsScalar() ? parse_coordinator_mode(vc->node.Scalar()) : std::nullopt;
+    if (!mode)
+      c.error(*vc, "expected one of auto, on, off, got " + describe(vc->node));
+    else
+      s->coordinator = *mode;
   }
 
   TroopContext ctx;

@@ -257,6 +257,68 @@ TEST(ScenarioLoader, ErrorFormat) {
   EXPECT_EQ(all.errors().size(), 2u);
 }
 
+// ------------------------------------------------------------ coordinator ---
+
+// Line 2 is free for the key under test.
+const std::string kTwoLoneRobots = R"(name: t
+
+troops:
+  - {id: 1, robots: [1], start: {x: 0, y: 0}, target: {x: 1, y: 0}, cruise_speed: 0.08}
+  - {id: 2, robots: [2], start: {x: 0, y: 1}, target: {x: 1, y: 1}, cruise_speed: 0.08}
+)";
+const std::string kThirdLoneRobot =
+    "  - {id: 3, robots: [3], start: {x: 0, y: 2}, target: {x: 1, y: 2}, cruise_speed: 0.08}\n";
+
+Scenario with_coordinator(const std::string& value, bool third = false) {
+  std::string text = with("\n\n", "\ncoordinator: " + value + "\n", kTwoLoneRobots);
+  if (third) text += kThirdLoneRobot;
+  return parse_scenario(text, "t.yaml");
+}
+
+TEST(ScenarioCoordinator, DefaultIsAutoAndRunsOneForMoreThanTwoTroops) {
+  const Scenario two = parse_scenario(kTwoLoneRobots, "t.yaml");
+  EXPECT_EQ(two.coordinator, CoordinatorMode::automatic);
+  EXPECT_FALSE(wants_coordinator(two));
+  const Scenario three = parse_scenario(kTwoLoneRobots + kThirdLoneRobot, "t.yaml");
+  EXPECT_EQ(three.coordinator, CoordinatorMode::automatic);
+  EXPECT_TRUE(wants_coordinator(three));
+}
+
+TEST(ScenarioCoordinator, OnAndOffOverrideTheTroopCount) {
+  EXPECT_EQ(with_coordinator("auto").coordinator, CoordinatorMode::automatic);
+  EXPECT_FALSE(wants_coordinator(with_coordinator("auto")));
+  EXPECT_TRUE(wants_coordinator(with_coordinator("auto", true)));
+  // on and off are YAML 1.1 booleans; the loader reads them as the words.
+  EXPECT_EQ(with_coordinator("on").coordinator, CoordinatorMode::on);
+  EXPECT_TRUE(wants_coordinator(with_coordinator("on")));
+  EXPECT_EQ(with_coordinator("off", true).coordinator, CoordinatorMode::off);
+  EXPECT_FALSE(wants_coordinator(with_coordinator("off", true)));
+  EXPECT_EQ(with_coordinator("\"off\"").coordinator, CoordinatorMode::off);
+}
+
+TEST(ScenarioCoordinator, NamesRoundTrip) {
+  for (const auto m : {CoordinatorMode::automatic, CoordinatorMode::on, CoordinatorMode::off})
+    EXPECT_EQ(parse_coordinator_mode(to_string(m)), m);
+  EXPECT_STREQ(to_string(CoordinatorMode::automatic), "auto");
+  EXPECT_EQ(parse_coordinator_mode("automatic"), std::nullopt);
+  EXPECT_EQ(parse_coordinator_mode("true"), std::nullopt);
+  EXPECT_EQ(parse_coordinator_mode(""), std::nullopt);
+}
+
+TEST(ScenarioCoordinator, BadValuesAreLocated) {
+  const auto bad = [](const std::string& value) {
+    return only_error(with("\n\n", "\ncoordinator: " + value + "\n", kTwoLoneRobots));
+  };
+  EXPECT_EQ(bad("maybe").format(),
+            "t.yaml:2:14: coordinator: expected one of auto, on, off, got 'maybe'");
+  EXPECT_CONTAINS(bad("yes").message, "got 'yes'");
+  EXPECT_CONTAINS(bad("1").message, "got 1");
+  EXPECT_CONTAINS(bad("[on]").message, "got a list");
+  const auto empty = bad("");
+  EXPECT_EQ(empty.key, "coordinator");
+  EXPECT_CONTAINS(empty.message, "got nothing");
+}
+
 // --------------------------------------------------------- the whole file ---
 
 TEST(ScenarioLoader, EmptyFileIsAnErrorAt1_1) {
@@ -478,7 +540,7 @@ TEST(ScenarioLoader, UnknownKeysAtEveryLevel) {
   const auto top = only_error(with("name: t\n", "name: t\nspeed: 1\n"));
   EXPECT_EQ(top.format(),
             "t.yaml:2:1: speed: unknown key; expected one of: name, dt, time_limit, domain, seed, "
-            "strategy, robot, control, sensing, energy, method, troops");
+            "strategy, coordinator, robot, control, sensing, energy, method, troops");
   const auto troop = only_error(with("    cruise_speed", "    colour: red\n    cruise_speed"));
   EXPECT_EQ(troop.key, "troops[0].colour");
   EXPECT_EQ(troop.line, 7);
