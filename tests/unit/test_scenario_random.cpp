@@ -1,0 +1,328 @@
+// The seeded random_troops generator.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "scenario/random_troops.h"
+#include "scenario/scenario.h"
+#include "scenario/scenario_loader.h"
+
+namespace shoal {
+namespace {
+
+std::string joined(const std::vector<ScenarioError>& errors) {
+  std::string out;
+  for (const auto& e : errors) out += e.format() + "\n";
+  return out;
+}
+
+std::vector<ScenarioError> errors_of(const std::string& yaml) {
+  try {
+    parse_scenario(yaml, "t.yaml");
+  } catch (const ScenarioInvalid& e) {
+    EXPECT_FALSE(e.errors().empty());
+    return e.errors();
+  }
+  ADD_FAILURE() << "accepted:\n" << yaml;
+  return {};
+}
+
+ScenarioError only_error(const std::string& yaml) {
+  const auto errors = errors_of(yaml);
+  EXPECT_EQ(errors.size(), 1u) << joined(errors);
+  return errors.empty() ? ScenarioError{} : errors.front();
+}
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+#define EXPECT_CONTAINS(s, part) EXPECT_TRUE(contains((s), (part))) << (s)
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "'" << from << "' not in:\n" << text;
+    return text;
+  }
+  return text.replace(at, from.size(), to);
+}
+
+// ---------------------------------------------------------- random troops ---
+
+const std::string kRandom = R"(name: r
+seed: 1
+random_troops: {count: 8, robots: 3, arena: {width: 4.0, height: 4.0}, cruise_speed: {min: 0.07, max: 0.10}, spacing: 0.12}
+)";
+
+std::string random_yaml(std::uint64_t seed, int count = 8, int robots = 3, double side = 4.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "name: r\nseed: %llu\nrandom_troops: {count: %d, robots: %d, arena: {width: %g, "
+                "height: %g}, cruise_speed: {min: 0.07, max: 0.10}, spacing: 0.12}\n",
+                static_cast<unsigned long long>(seed), count, robots, side, side);
+  return buf;
+}
+
+void expect_same_troops(const Scenario& a, const Scenario& b) {
+  ASSERT_EQ(a.troops.size(), b.troops.size());
+  for (std::size_t k = 0; k < a.troops.size(); ++k) {
+    const TroopSpec &x = a.troops[k], &y = b.troops[k];
+    EXPECT_EQ(x.id, y.id);
+    EXPECT_EQ(x.robots, y.robots);
+    EXPECT_EQ(x.start, y.start) << "troop " << x.id;  // exact, not near
+    EXPECT_EQ(x.target, y.target) << "troop " << x.id;
+    EXPECT_EQ(x.cruise_speed, y.cruise_speed) << "troop " << x.id;
+    EXPECT_EQ(x.formation.shape, y.formation.shape);
+    ASSERT_EQ(x.formation.slots.size(), y.formation.slots.size());
+    for (std::size_t i = 0; i < x.formation.slots.size(); ++i) {
+      EXPECT_EQ(x.formation.slots[i].l, y.formation.slots[i].l);
+      EXPECT_EQ(x.formation.slots[i].psi, y.formation.slots[i].psi);
+    }
+  }
+}
+
+TEST(RandomTroops, SameSeedSameTroops) {
+  const Scenario a = parse_scenario(kRandom, "a.yaml");
+  const Scenario b = parse_scenario(kRandom, "b.yaml");
+  ASSERT_EQ(a.troops.size(), 8u);
+  expect_same_troops(a, b);
+  for (std::uint64_t seed : {2u, 17u, 123456789u})
+    expect_same_troops(parse_scenario(random_yaml(seed), "a.yaml"),
+                       parse_scenario(random_yaml(seed), "b.yaml"));
+}
+
+TEST(RandomTroops, DifferentSeedDifferentTroops) {
+  const Scenario a = parse_scenario(random_yaml(1), "t.yaml");
+  for (std::uint64_t seed : {2u, 3u, 1000u}) {
+    const Scenario b = parse_scenario(random_yaml(seed), "t.yaml");
+    ASSERT_EQ(b.troops.size(), a.troops.size());
+    for (std::size_t k = 0; k < a.troops.size(); ++k)
+      EXPECT_NE(a.troops[k].start, b.troops[k].start) << "seed " << seed << " troop " << k + 1;
+  }
+}
+
+// Pins the generator's output across machines, compilers and standard
+// libraries: a change here changes every random scenario ever shared.
+TEST(RandomTroops, SeedOneIsPinned) {
+  const Scenario s = parse_scenario(kRandom, "t.yaml");
+  const TroopSpec& t = s.troops.at(0);
+  EXPECT_EQ(t.start.x, -1.4033573358043883);
+  EXPECT_EQ(t.start.y, -1.393658296904231);
+  EXPECT_EQ(t.target.x(), 1.3448152204178339);
+  EXPECT_EQ(t.target.y(), 0.81888737100430353);
+  EXPECT_EQ(t.cruise_speed, 0.080526943413487595);
+  EXPECT_NEAR(t.start.theta, 0.67784119229425066, 1e-12);  // atan2: libm may differ by an ulp
+}
+
+TEST(RandomTroops, IdsFormationAndHeadingAsWrittenOut) {
+  const Scenario s = parse_scenario(kRandom, "t.yaml");
+  ASSERT_EQ(s.troops.size(), 8u);
+  for (std::size_t k = 0; k < s.troops.size(); ++k) {
+    const TroopSpec& t = s.troops[k];
+    EXPECT_EQ(t.id, k + 1);
+    EXPECT_EQ(t.robots, (std::vector<RobotId>{t.id * 100 + 1, t.id * 100 + 2, t.id * 100 + 3}));
+    EXPECT_EQ(t.formation.shape, "wedge");
+    EXPECT_EQ(t.formation.slots.size(), 2u);
+    EXPECT_DOUBLE_EQ(t.start.theta, route_heading(t));
+    EXPECT_GE(t.cruise_speed, 0.07);
+    EXPECT_LE(t.cruise_speed, 0.10);
+  }
+}
+
+// The troops written out by hand (to 17 digits, which round-trip exactly) load
+// into the very same Scenario.
+TEST(RandomTroops, SameAsTheTroopsWrittenOut) {
+  const Scenario g = parse_scenario(kRandom, "t.yaml");
+  std::string text = "name: r\nseed: 1\ntroops:\n";
+  for (const TroopSpec& t : g.troops) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "  - id: %u\n    robots: [%u, %u, %u]\n    start: {x: %.17g, y: %.17g}\n"
+                  "    target: {x: %.17g, y: %.17g}\n    cruise_speed: %.17g\n"
+                  "    formation: {shape: wedge, spacing: 0.12}\n",
+                  t.id, t.robots[0], t.robots[1], t.robots[2], t.start.x, t.start.y, t.target.x(),
+                  t.target.y(), t.cruise_speed);
+    text += buf;
+  }
+  const Scenario w = parse_scenario(text, "w.yaml");
+  expect_same_troops(g, w);
+  EXPECT_EQ(g.robot_count(), w.robot_count());
+  EXPECT_EQ(g.all_robots(), w.all_robots());
+}
+
+struct Placed {
+  TroopId troop;
+  Vec2 at;
+};
+
+void check_constraints(const Scenario& s, double side) {
+  const double r = s.drive.body_radius;
+  const double near = 2 * r + 0.05;
+  std::vector<Placed> starts, goals;
+  for (const TroopSpec& t : s.troops) {
+    EXPECT_GE((t.target - t.start.position()).norm(), kRandomMinRoute) << "troop " << t.id;
+    // The route passes near the centre (the target is roughly opposite).
+    const Vec2 a = t.start.position(), u = (t.target - a).normalized();
+    const double miss = std::abs(a.x() * u.y() - a.y() * u.x());
+    EXPECT_LE(miss, 0.15 * side) << "troop " << t.id << " misses the middle";
+    for (std::size_t i = 0; i < t.robots.size(); ++i) {
+      starts.push_back({t.id, start_pose(s, t, i).position()});
+      goals.push_back({t.id, goal_pose(s, t, i).position()});
+    }
+  }
+  for (const auto* set : {&starts, &goals}) {
+    for (const Placed& p : *set) {
+      EXPECT_LE(std::abs(p.at.x()) + r, side / 2 + 1e-9) << "troop " << p.troop;
+      EXPECT_LE(std::abs(p.at.y()) + r, side / 2 + 1e-9) << "troop " << p.troop;
+    }
+    for (std::size_t i = 0; i < set->size(); ++i) {
+      for (std::size_t j = i + 1; j < set->size(); ++j) {
+        if ((*set)[i].troop == (*set)[j].troop) continue;
+        EXPECT_GE(((*set)[i].at - (*set)[j].at).norm(), near)
+            << "troops " << (*set)[i].troop << " and " << (*set)[j].troop
+            << (set == &starts ? " start" : " end") << " too close";
+      }
+    }
+  }
+}
+
+TEST(RandomTroops, ConstraintsHoldForManySeeds) {
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Scenario s = parse_scenario(random_yaml(seed), "t.yaml");
+    ASSERT_EQ(s.troops.size(), 8u);
+    check_constraints(s, 4.0);
+  }
+}
+
+TEST(RandomTroops, ConstraintsHoldForOtherSizes) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Scenario big = parse_scenario(random_yaml(seed, 4, 7, 5.0), "t.yaml");
+    ASSERT_EQ(big.troops.size(), 4u);
+    EXPECT_EQ(big.troops[3].robots.back(), 407u);
+    check_constraints(big, 5.0);
+    const Scenario lone = parse_scenario(random_yaml(seed, 12, 1, 4.0), "t.yaml");
+    ASSERT_EQ(lone.troops.size(), 12u);
+    EXPECT_TRUE(lone.troops[0].formation.slots.empty());
+    check_constraints(lone, 4.0);
+  }
+}
+
+TEST(RandomTroops, ScenarioParametersReachTheGenerator) {
+  // A smaller body and a different control point change the formation, not the draws' rules.
+  const Scenario s =
+      parse_scenario(replaced(kRandom, "seed: 1\n",
+                              "seed: 1\nrobot: {body_radius: 0.03}\ncontrol: {sbc: {d: 0.02}}\n"),
+                     "t.yaml");
+  ASSERT_EQ(s.troops.size(), 8u);
+  check_constraints(s, 4.0);
+  const Vec2 follower = start_pose(s, s.troops[0], 1).position() - s.troops[0].start.position();
+  EXPECT_NEAR(follower.norm(), 0.12 * std::sqrt(2.0), 1e-9);
+}
+
+TEST(RandomTroops, GeneratorDirectly) {
+  Scenario s;
+  s.seed = 7;
+  const RandomTroops p{5, 3, 4.0, 4.0, 0.08, 0.08, 0.12};
+  const auto troops = generate_random_troops(p, s);
+  ASSERT_TRUE(troops.has_value());
+  ASSERT_EQ(troops->size(), 5u);
+  for (const TroopSpec& t : *troops) EXPECT_EQ(t.cruise_speed, 0.08);  // min == max
+  EXPECT_NEAR(random_troop_radius(p, 0.037), std::hypot(0.04, 0.12) + 0.037, 1e-12);
+  EXPECT_FALSE(generate_random_troops({100, 3, 4.0, 4.0, 0.08, 0.09, 0.12}, s).has_value());
+  EXPECT_FALSE(generate_random_troops({1, 3, 0.2, 4.0, 0.08, 0.09, 0.12}, s).has_value());
+  EXPECT_FALSE(generate_random_troops({1, 0, 4.0, 4.0, 0.08, 0.09, 0.12}, s).has_value());
+}
+
+// -------------------------------------------------------- random troops: errors ---
+
+TEST(RandomTroopsErrors, BothOrNeitherOfTroopsAndRandomTroops) {
+  const auto neither = only_error("name: r\nseed: 1\n");
+  EXPECT_EQ(neither.key, "troops");
+  EXPECT_CONTAINS(neither.message, "missing required key");
+  EXPECT_CONTAINS(neither.message, "or random_troops");
+  const auto both =
+      only_error(kRandom +
+                 "troops:\n  - {id: 1, robots: [1], start: {x: 0, y: 0}, target: {x: 1, y: 0}, "
+                 "cruise_speed: 0.08}\n");
+  EXPECT_EQ(both.key, "random_troops");
+  EXPECT_EQ(both.line, 3);
+  EXPECT_CONTAINS(both.message, "not allowed together with troops");
+}
+
+TEST(RandomTroopsErrors, BadCounts) {
+  const auto bad = [](const std::string& from, const std::string& to) {
+    return only_error(replaced(kRandom, from, to));
+  };
+  EXPECT_EQ(bad("count: 8", "count: 0").format(),
+            "t.yaml:3:24: random_troops.count: expected an integer in [1, 100], got 0 (out of "
+            "range)");
+  EXPECT_CONTAINS(bad("count: 8", "count: 101").message, "got 101 (out of range)");
+  EXPECT_CONTAINS(bad("count: 8", "count: -3").message, "got -3 (out of range)");
+  EXPECT_CONTAINS(bad("count: 8", "count: 2.5").message, "expected an integer in [1, 100]");
+  EXPECT_CONTAINS(bad("count: 8", "count: eight").message, "got 'eight'");
+  const auto robots = bad("robots: 3", "robots: 0");
+  EXPECT_EQ(robots.key, "random_troops.robots");
+  EXPECT_CONTAINS(robots.message, "expected an integer in [1, 64], got 0 (out of range)");
+  EXPECT_EQ(bad("robots: 3", "robots: 65").key, "random_troops.robots");
+}
+
+TEST(RandomTroopsErrors, BadArenaSpeedsAndSpacing) {
+  const auto bad = [](const std::string& from, const std::string& to) {
+    return only_error(replaced(kRandom, from, to));
+  };
+  EXPECT_EQ(bad("width: 4.0", "width: -4").key, "random_troops.arena.width");
+  EXPECT_EQ(bad("width: 4.0, ", "").key, "random_troops.arena.width");
+  EXPECT_EQ(bad("width: 4.0", "width: 4.0, depth: 4").key, "random_troops.arena.depth");
+  const auto inverted = bad("max: 0.10", "max: 0.06");
+  EXPECT_EQ(inverted.key, "random_troops.cruise_speed.max");
+  EXPECT_EQ(inverted.message, "expected max >= min = 0.07 m/s, got 0.06");
+  const auto fast = bad("max: 0.10", "max: 0.2");
+  EXPECT_CONTAINS(fast.message, "<= v_max = 0.129 m/s, got 0.2");
+  const auto slow_robots =
+      only_error(replaced(kRandom, "seed: 1\n", "seed: 1\nrobot: {v_max: 0.09}\n"));
+  EXPECT_EQ(slow_robots.key, "random_troops.cruise_speed.max");
+  EXPECT_EQ(bad("min: 0.07", "min: 0").key, "random_troops.cruise_speed.min");
+  EXPECT_EQ(bad(", spacing: 0.12", "").key, "random_troops.spacing");
+  const auto tight = bad("spacing: 0.12", "spacing: 0.05");
+  EXPECT_EQ(tight.key, "random_troops.spacing");
+  EXPECT_CONTAINS(tight.message, "slots overlap");
+  EXPECT_CONTAINS(bad("spacing: 0.12", "spacing: 0.5").message, "formation is not connected");
+  EXPECT_EQ(bad("spacing: 0.12", "spacing: 0.12, shape: line").key, "random_troops.shape");
+  EXPECT_CONTAINS(only_error("name: r\nrandom_troops: [8]\n").message,
+                  "expected a random_troops map (keys: count, robots, arena, cruise_speed, "
+                  "spacing), got a list");
+}
+
+TEST(RandomTroopsErrors, ArenaTooSmallOrTooCrowded) {
+  const auto small = only_error(replaced(kRandom, "width: 4.0", "width: 0.3"));
+  EXPECT_EQ(small.key, "random_troops.arena");
+  EXPECT_CONTAINS(small.message, "expected an arena at least 0.326982 m wide and high");
+  const auto crowded = only_error(replaced(kRandom, "count: 8", "count: 60"));
+  EXPECT_EQ(crowded.key, "random_troops");
+  EXPECT_EQ(crowded.line, 3);
+  EXPECT_CONTAINS(crowded.message, "cannot place 60 troops in a 4 x 4 m arena from seed 1");
+  EXPECT_CONTAINS(crowded.message, "0.5 m clear of the others");
+  // The routes alone cannot be 1.5 m long in a 1 m arena.
+  EXPECT_CONTAINS(
+      only_error(replaced(replaced(kRandom, "width: 4.0", "width: 1"), "height: 4.0", "height: 1"))
+          .message,
+      "on a route of at least 1.5 m");
+}
+
+TEST(RandomTroopsErrors, EveryMistakeIsReportedOnce) {
+  const auto errors = errors_of(
+      "name: r\nrandom_troops: {count: 0, robots: 3, arena: {width: 4, height: 4}, "
+      "cruise_speed: {min: 0.07, max: 0.10}, spacing: -1}\n");
+  ASSERT_EQ(errors.size(), 2u) << joined(errors);
+  EXPECT_EQ(errors[0].key, "random_troops.count");
+  EXPECT_EQ(errors[1].key, "random_troops.spacing");
+}
+
+}  // namespace
+}  // namespace shoal
