@@ -1,6 +1,8 @@
 // shoal: the launcher — run, validate, list, report.
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+#include <cstdint>
 #include <fstream>
 #include <iostream>
 
@@ -75,6 +77,17 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet,-q", ro.quiet, "print nothing but errors");
   run->add_option("--strategy", ro.strategy, "lorenz (default), none or keep-right")
       ->check(CLI::IsMember({"lorenz", "none", "keep-right"}));
+  run->add_option("--seed", ro.seed,
+                  "overrides the scenario's seed (random_troops are drawn again from it)")
+      ->check(CLI::Validator(  // CLI11 itself takes -1 and 2^64 for 2^64 - 1
+          [](std::string& v) {
+            std::uint64_t n = 0;
+            const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+            return !v.empty() && ec == std::errc() && end == v.data() + v.size()
+                       ? std::string()
+                       : "expected an integer in [0, 2^64 - 1], got " + v;
+          },
+          ""));
   run->add_flag("--in-process", ro.in_process,
                 "step the World and every robot's brain in this process, without DDS");
 

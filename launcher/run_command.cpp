@@ -84,12 +84,19 @@ std::string join_ids(const std::vector<RobotId>& ids) {
   return s;
 }
 
-// The scenario text as run: with --strategy, the file's strategy key replaced.
-std::string scenario_text_for_run(const std::string& text, const std::string& strategy) {
-  if (strategy.empty()) return text;
-  const std::regex key("^strategy:.*$", std::regex::multiline);
-  if (std::regex_search(text, key)) return std::regex_replace(text, key, "strategy: " + strategy);
-  return text + (text.empty() || text.back() == '\n' ? "" : "\n") + "strategy: " + strategy + "\n";
+// The text with its top-level `key:` line set to `key: value` (appended when absent).
+std::string with_top_level(const std::string& text, const std::string& key,
+                           const std::string& value) {
+  const std::regex line("^" + key + ":.*$", std::regex::multiline);
+  if (std::regex_search(text, line)) return std::regex_replace(text, line, key + ": " + value);
+  return text + (text.empty() || text.back() == '\n' ? "" : "\n") + key + ": " + value + "\n";
+}
+
+// The scenario text as run: with --strategy or --seed, the file's key replaced.
+std::string scenario_text_for_run(std::string text, const RunOptions& o) {
+  if (!o.strategy.empty()) text = with_top_level(text, "strategy", o.strategy);
+  if (o.seed) text = with_top_level(text, "seed", std::to_string(*o.seed));
+  return text;
 }
 
 // Adds the priority troop's deviation and delay (its solo run) and rewrites report.json.
@@ -132,15 +139,19 @@ int run_scenario(const RunOptions& o) {
   const std::string given = resolve_scenario(o.scenario.empty() ? default_scenario() : o.scenario);
   std::string path = given;
   Scenario s;
+  std::string text;
   std::vector<Kill> kills;
   std::uint32_t domain = 0;
   try {
     if (!o.strategy.empty() && !parse_strategy(o.strategy))
       throw std::invalid_argument("--strategy " + o.strategy +
                                   ": expected lorenz, none or keep-right");
-    s = load_scenario_file(path);
-    if (const auto size = fs::file_size(path); size > wire::kMaxScenarioText)
-      throw std::invalid_argument(path + ": " + std::to_string(size) +
+    // The overrides first: a new seed draws other random troops, which the
+    // checks below (--kill's robots) must see, and which may not fit at all.
+    text = scenario_text_for_run(read_text_file(given), o);
+    s = parse_scenario(text, given);
+    if (text.size() > wire::kMaxScenarioText)
+      throw std::invalid_argument(path + ": " + std::to_string(text.size()) +
                                   " bytes; a scenario file must be at most " +
                                   std::to_string(wire::kMaxScenarioText) + " bytes");
     for (const auto& k : o.kills) {
@@ -160,9 +171,9 @@ int run_scenario(const RunOptions& o) {
 
   const std::string dir = run_folder(o, s.name);
   fs::create_directories(dir);
-  // Every process reads the run folder's copy, so --strategy reaches them all.
+  // Every process reads the run folder's copy, so --strategy and --seed reach them all.
   path = dir + "/scenario.yaml";
-  std::ofstream(path) << scenario_text_for_run(read_text_file(given), o.strategy);
+  std::ofstream(path) << text;
   s = load_scenario_file(path);
   if (o.in_process) return run_in_process(s, path, dir, o.quiet);
   const std::string bin = executable_dir();

@@ -1,4 +1,6 @@
 #pragma once
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,8 +20,9 @@ struct RunOptions {
   std::string profile;
   std::string log_level;
   bool quiet = false;
-  bool in_process = false;  ///< step World and brains in this process, no DDS
-  std::string strategy;     ///< overrides the scenario's strategy when set
+  bool in_process = false;            ///< step World and brains in this process, no DDS
+  std::string strategy;               ///< overrides the scenario's strategy when set
+  std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed (re-draws random_troops)
 };
 
 /// `shoal run`: validates, starts the simulator and the agents, shows progress,
