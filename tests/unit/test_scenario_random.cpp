@@ -1,4 +1,5 @@
-// The seeded random_troops generator.
+// The seeded random_troops generator, and the shipped scenarios of more than
+// two troops.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -49,6 +50,10 @@ std::string replaced(std::string text, const std::string& from, const std::strin
     return text;
   }
   return text.replace(at, from.size(), to);
+}
+
+std::string load_path(const std::string& name) {
+  return std::string(SHOAL_SOURCE_DIR) + "/scenarios/" + name;
 }
 
 // ---------------------------------------------------------- random troops ---
@@ -322,6 +327,49 @@ TEST(RandomTroopsErrors, EveryMistakeIsReportedOnce) {
   ASSERT_EQ(errors.size(), 2u) << joined(errors);
   EXPECT_EQ(errors[0].key, "random_troops.count");
   EXPECT_EQ(errors[1].key, "random_troops.spacing");
+}
+
+// ------------------------------------------------------ shipped scenarios ---
+
+TEST(ShippedMultiTroop, FourWayMeetsAtTheCrossroads) {
+  const Scenario s = load_scenario_file(load_path("four-way.yaml"));
+  ASSERT_EQ(s.troops.size(), 4u);
+  EXPECT_TRUE(wants_coordinator(s));
+  std::vector<double> speeds;
+  for (const TroopSpec& t : s.troops) {
+    ASSERT_EQ(t.robots.size(), 3u);
+    EXPECT_NEAR(t.start.position().norm(), 1.5, 0.1) << "troop " << t.id;
+    EXPECT_NEAR(t.target.norm(), 1.5, 0.1) << "troop " << t.id;
+    // Straight across: start, centre and target on one line, target opposite.
+    EXPECT_NEAR(t.start.position().normalized().dot(t.target.normalized()), -1.0, 1e-9);
+    EXPECT_GE(t.cruise_speed, 0.08);
+    EXPECT_LE(t.cruise_speed, 0.10);
+    for (double v : speeds) EXPECT_NE(v, t.cruise_speed) << "a priority tie";
+    speeds.push_back(t.cruise_speed);
+  }
+  EXPECT_GE(s.time_limit, 150.0);
+}
+
+TEST(ShippedMultiTroop, SixRingCrossesTheCentre) {
+  const Scenario s = load_scenario_file(load_path("six-ring.yaml"));
+  ASSERT_EQ(s.troops.size(), 6u);
+  EXPECT_TRUE(wants_coordinator(s));
+  for (const TroopSpec& t : s.troops) {
+    EXPECT_NEAR(t.start.position().norm(), 1.6, 0.1) << "troop " << t.id;
+    EXPECT_NEAR((t.target + t.start.position()).norm(), 0.0, 1e-3) << "troop " << t.id;
+  }
+  for (std::size_t i = 0; i < s.troops.size(); ++i)
+    for (std::size_t j = i + 1; j < s.troops.size(); ++j)
+      EXPECT_GT((s.troops[i].start.position() - s.troops[j].start.position()).norm(), 1.0);
+}
+
+TEST(ShippedMultiTroop, EightRandomIsDrawnFromSeedOne) {
+  const Scenario s = load_scenario_file(load_path("eight-random.yaml"));
+  EXPECT_EQ(s.seed, 1u);
+  ASSERT_EQ(s.troops.size(), 8u);
+  EXPECT_EQ(s.robot_count(), 24u);
+  EXPECT_TRUE(wants_coordinator(s));
+  check_constraints(s, 4.0);
 }
 
 }  // namespace
