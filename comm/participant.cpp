@@ -36,15 +36,16 @@ std::uint32_t resolve_domain(int flag_value, std::uint32_t scenario_domain) {
   return scenario_domain;
 }
 
-namespace {
-
-// Types generated with -typeobject register their TypeObjects lazily; a
-// process that discovers a remote endpoint before it has built a sample can
-// crash (Fast DDS 2.9), so register them before any participant exists.
+// Types generated with -typeobject register their TypeObjects lazily (every
+// message constructor does); a process that discovers a remote endpoint
+// before it has built a sample can crash (Fast DDS 2.9), and threads that
+// build their first samples at once race on the factory's unlocked singleton.
 void register_types_once() {
   static std::once_flag once;
   std::call_once(once, [] { registershoalTypes(); });
 }
+
+namespace {
 
 void load_profiles(const std::string& file) {
   static std::mutex m;

@@ -94,6 +94,10 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* r_ = nullptr;
 };
 
+/// Registers Shoal's IDL TypeObjects with Fast DDS, once per process. Call it
+/// before any participant exists and before threads build messages.
+void register_types_once();
+
 /// One DomainParticipant with Shoal's types registered, and factories for the
 /// typed endpoints of every topic. Entities are torn down in the destructor.
 class Participant {

@@ -298,7 +298,10 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
     // arrived clear of N's way.
     const bool free =
         risk_cleared(P, N, rp) && !risk_raised(P, N, rp) && !risk_raised(P, as_resumed(N), rp);
-    const bool parked_aside = P.mode == TroopMode::arrived && path_clear_of(N, P, rp.clearance);
+    // Past a parked troop robots may come closer than the clearance kept from
+    // a moving one: 2 body radii + 0.02 m, centre to centre.
+    const bool parked_aside =
+        P.mode == TroopMode::arrived && path_clear_of(N, P, 2 * scenario_.drive.body_radius + 0.02);
     if (passed || free || parked_aside) {
       cleared_epoch_ = p.epoch;
       cleared_priority_[p.peer] = P.troop;

@@ -219,7 +219,8 @@ bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const
 }
 
 bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance) {
-  const Vec2 move = n.target - n.centroid;
+  // The troop's target is its leader's: a rigid formation moves by this.
+  const Vec2 move = n.target - n.leader_pose.position();
   const double len2 = move.squaredNorm();
   std::vector<Vec2> ns, ps;
   for (const auto& h : n.hull) ns.push_back(h.pose.position());
