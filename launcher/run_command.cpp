@@ -170,10 +170,19 @@ int run_scenario(const RunOptions& o) {
   }
 
   const std::string dir = run_folder(o, s.name);
-  fs::create_directories(dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    std::cerr << "shoal run: --out " << dir << ": cannot use it as the run folder ("
+              << (ec ? ec.message() : "not a directory") << "); expected a folder path\n";
+    return 2;
+  }
   // Every process reads the run folder's copy, so --strategy and --seed reach them all.
   path = dir + "/scenario.yaml";
-  std::ofstream(path) << text;
+  if (!(std::ofstream(path) << text)) {
+    std::cerr << "shoal run: cannot write " << path << "; expected a writable run folder\n";
+    return 2;
+  }
   s = load_scenario_file(path);
   if (o.in_process) return run_in_process(s, path, dir, o.quiet);
   const std::string bin = executable_dir();

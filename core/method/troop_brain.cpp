@@ -288,21 +288,7 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
     if (!peer) return;  // no sample of the peer for k - 1: hold, decide nothing
     const GroupInfo& P = p.priority ? own : *peer;
     const GroupInfo& N = p.priority ? *peer : own;
-    // A troop following P in the same direction stays behind it by design: for
-    // it, P being ahead is the manoeuvre, not its end. Both leaders latched
-    // that from the decision pair.
-    const bool passed = !follows_ && priority_has_passed(P, N, rp.clearance);
-    // Cleared when P has passed N; or when the circles part and the pair
-    // raises no risk, neither as N moves now (so the raise test does not fire
-    // again at once) nor as it will move on toward its target; or when P has
-    // arrived clear of N's way.
-    const bool free =
-        risk_cleared(P, N, rp) && !risk_raised(P, N, rp) && !risk_raised(P, as_resumed(N), rp);
-    // Past a parked troop robots may come closer than the clearance kept from
-    // a moving one: 2 body radii + 0.02 m, centre to centre.
-    const bool parked_aside =
-        P.mode == TroopMode::arrived && path_clear_of(N, P, 2 * scenario_.drive.body_radius + 0.02);
-    if (passed || free || parked_aside) {
+    if (decision_cleared(P, N, follows_, rp, scenario_.drive.body_radius)) {
       cleared_epoch_ = p.epoch;
       cleared_priority_[p.peer] = P.troop;
       p.risk = false;

@@ -82,6 +82,14 @@ bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const
 /// coarse to tell a troop parked beside n's route from one parked on it.
 bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance);
 
+/// Whether the risk a decision answers has cleared (docs/algorithm.md
+/// "Clearing"): P has passed N (not for a follower, behind P by design); or
+/// the circles part and the pair raises no risk, neither as N moves now nor as
+/// it will move on toward its target; or P has arrived clear of N's way. Both
+/// leaders, a coordinator and a fallback all clear by this one rule.
+bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, const RiskParams& rp,
+                      double body_radius);
+
 /// How the non-priority troop n answers p (ALGORITHM.md section 6 "Sectors",
 /// and docs/algorithm.md): a function of the decision pair and the latched
 /// angle alone, so both leaders know it. Crossing: yield. Same direction: yield

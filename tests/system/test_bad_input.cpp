@@ -114,4 +114,13 @@ TEST(BadInput, ProcessesRejectBadFlagsWithUsage) {
   }
 }
 
+TEST(BadInput, RunFolderThatIsAFileIsRefused) {
+  const std::string scenario = write_temp_file("ok.yaml", scenario_with("", ""));
+  const std::string file = write_temp_file("not-a-folder", "x");
+  const auto r = shoal_cmd({"run", scenario, "--in-process", "--out", file});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--out " + file), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("expected a folder path"), std::string::npos) << r.output;
+}
+
 }  // namespace

@@ -1,0 +1,77 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "method/messages.h"
+#include "method/risk.h"
+
+namespace shoal {
+
+/// One risk cluster's decision when three or more troops meet (ALGORITHM.md
+/// section 5): the priority troop goes on, the active troop avoids it with the
+/// two-troop method, every other troop waits on standby.
+struct Arbitration {
+  std::uint32_t cluster = 0;  ///< the smallest troop id among its members when taken
+  std::uint64_t epoch = 0;    ///< the samples' tick + 1 (as two-troop decisions)
+  Tick tick = 0;              ///< the tick of the samples it was taken from
+  TroopId priority = 0;
+  TroopId active = 0;
+  std::vector<TroopId> standby;  ///< ascending
+  /// The active troop follows the priority troop (latched from the pair the
+  /// arbitration was taken from: it changes how their risk clears).
+  bool follows = false;
+
+  /// Every troop it binds, ascending.
+  std::vector<TroopId> members() const;
+  bool operator==(const Arbitration&) const = default;
+};
+
+/// The connected components of the risk graph (an edge per pair whose risk is
+/// raised) over one tick's samples: each component ascending, components in
+/// the order of their smallest id. Singletons are components too.
+std::vector<std::vector<TroopId>> risk_clusters(const std::vector<GroupInfo>& groups,
+                                                const RiskParams& rp);
+
+struct ArbiterParams {
+  RiskParams risk;
+  double v_ceiling = 0.129;  ///< V_m, the speed term's normaliser
+  double e0 = 18000;         ///< J, one robot's battery
+  PriorityWeights weights;
+  double body_radius = 0.037;
+};
+
+/// The order of a cluster: troops that have arrived first (they cannot move
+/// aside), then by f descending, ties to the lower id. The first is the
+/// priority troop, the first one after it still moving is the active troop,
+/// the rest are on standby.
+Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
+                      const ArbiterParams& p);
+
+/// The arbitration of every cluster of three or more troops, carried from tick
+/// to tick: the coordinator runs one, and so does every leader as its fallback,
+/// on the same tick-stamped samples, so that they agree. A decision is latched
+/// until the risk between its priority and active troops clears (by the
+/// two-troop rule); then the cluster's remaining troops are arbitrated anew.
+class Arbiter {
+ public:
+  explicit Arbiter(ArbiterParams p) : p_(p) {}
+
+  /// Steps on the samples stamped `stamp` of every live troop (`live`: their
+  /// ids). Returns false and changes nothing (hold) when a live troop's sample
+  /// for that tick is missing.
+  bool update(Tick stamp, const std::vector<GroupInfo>& groups, const std::vector<TroopId>& live);
+
+  /// Takes over decisions taken elsewhere (a restarted coordinator, or a
+  /// leader whose coordinator was lost): the last ones it heard.
+  void inherit(std::vector<Arbitration> in_force) { current_ = std::move(in_force); }
+
+  const std::vector<Arbitration>& current() const { return current_; }
+  /// The arbitration that binds troop t, if any.
+  const Arbitration* of(TroopId t) const;
+
+ private:
+  ArbiterParams p_;
+  std::vector<Arbitration> current_;
+};
+
+}  // namespace shoal

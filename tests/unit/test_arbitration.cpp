@@ -1,0 +1,198 @@
+// Unit tests of core/method/arbitration: risk clusters, the order of a
+// cluster (priority, active, standby), latching, re-arbitration once the
+// priority and active troops are clear of each other, and the hold when a
+// sample is missing (ALGORITHM.md section 5, more than two troops).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "geometry/angle.h"
+#include "method/arbitration.h"
+
+namespace shoal {
+namespace {
+
+/// A troop of hull radius 0.15 at `centre`, heading theta at speed v toward a
+/// target 3 m ahead, with f set by its remaining distance.
+GroupInfo troop(TroopId id, Vec2 centre, double theta, double v, Tick tick = 10) {
+  GroupInfo g;
+  g.troop = id;
+  g.tick = tick;
+  g.leader = id * 100 + 1;
+  g.leader_pose = {centre.x(), centre.y(), theta};
+  g.leader_twist = {v, 0};
+  g.centroid = centre;
+  g.hull_radius = 0.15;
+  g.cruise_speed = v;
+  g.size = 3;
+  g.target = centre + 3.0 * Vec2(std::cos(theta), std::sin(theta));
+  g.remaining_distance = 3.0;
+  g.initial_distance = 4.0;
+  return g;
+}
+
+/// Four troops 1 m from a crossroads, each heading through it; speeds (and so
+/// f) 0.10, 0.095, 0.09, 0.085 for troops 1..4.
+std::vector<GroupInfo> crossroads(Tick tick = 10) {
+  return {troop(1, {-1, 0}, 0, 0.10, tick), troop(2, {0, -1}, kPi / 2, 0.095, tick),
+          troop(3, {1, 0}, kPi, 0.09, tick), troop(4, {0, 1}, -kPi / 2, 0.085, tick)};
+}
+
+ArbiterParams params() {
+  return ArbiterParams{};
+}
+
+TEST(Arbitration, ClustersAreTheRiskGraphsComponents) {
+  auto groups = crossroads();
+  groups.push_back(troop(5, {10, 10}, 0, 0.1));   // far away, alone
+  groups.push_back(troop(7, {10, -10}, 0, 0.1));  // a head-on pair, far away
+  groups.push_back(troop(6, {12, -10}, kPi, 0.1));
+  const auto c = risk_clusters(groups, RiskParams{});
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0], (std::vector<TroopId>{1, 2, 3, 4}));
+  EXPECT_EQ(c[1], (std::vector<TroopId>{5}));
+  EXPECT_EQ(c[2], (std::vector<TroopId>{6, 7}));
+}
+
+TEST(Arbitration, ClusterIsConnectedThroughAChainNotOnlyPairs) {
+  // All heading east: 1 (fast) closes on 2 (slow), which closes on 3 (standing);
+  // 1 and 3 are too far apart to meet within the horizon.
+  std::vector<GroupInfo> g = {troop(1, {-1.2, 0}, 0, 0.1), troop(2, {0, 0}, 0, 0.05),
+                              troop(3, {0.8, 0}, 0, 0.0)};
+  const RiskParams rp;
+  ASSERT_FALSE(risk_raised(g[0], g[2], rp));
+  ASSERT_TRUE(risk_raised(g[0], g[1], rp));
+  ASSERT_TRUE(risk_raised(g[1], g[2], rp));
+  const auto c = risk_clusters(g, rp);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0], (std::vector<TroopId>{1, 2, 3}));
+}
+
+TEST(Arbitration, OrderIsArrivedFirstThenFThenLowerId) {
+  auto g = crossroads();
+  std::vector<const GroupInfo*> all;
+  for (const auto& x : g) all.push_back(&x);
+  Arbitration a = arbitrate(all, 10, params());
+  EXPECT_EQ(a.priority, 1u);
+  EXPECT_EQ(a.active, 2u);
+  EXPECT_EQ(a.standby, (std::vector<TroopId>{3, 4}));
+  EXPECT_EQ(a.epoch, 11u);
+  EXPECT_EQ(a.cluster, 1u);
+  EXPECT_EQ(a.members(), (std::vector<TroopId>{1, 2, 3, 4}));
+  // A troop that has arrived cannot move aside: it goes first, whatever f.
+  g[3].mode = TroopMode::arrived;
+  g[3].leader_twist.v = 0;
+  a = arbitrate(all, 10, params());
+  EXPECT_EQ(a.priority, 4u);
+  EXPECT_EQ(a.active, 1u);
+  EXPECT_EQ(a.standby, (std::vector<TroopId>{2, 3}));
+  // Equal f: the lower id.
+  g[3].mode = TroopMode::maintenance;
+  for (auto& x : g) x.cruise_speed = 0.09;
+  a = arbitrate(all, 10, params());
+  EXPECT_EQ(a.priority, 1u);
+  EXPECT_EQ(a.active, 2u);
+}
+
+TEST(Arbitration, ArbiterLatchesUntilThePriorityAndActiveTroopsAreClear) {
+  Arbiter arb(params());
+  const std::vector<TroopId> live = {1, 2, 3, 4};
+  ASSERT_TRUE(arb.update(10, crossroads(10), live));
+  ASSERT_EQ(arb.current().size(), 1u);
+  const Arbitration first = arb.current().front();
+  EXPECT_EQ(first.priority, 1u);
+  EXPECT_EQ(first.active, 2u);
+  // The scores flip (troop 4 suddenly fastest): the decision stands.
+  auto flipped = crossroads(11);
+  flipped[3].cruise_speed = 0.129;
+  flipped[0].cruise_speed = 0.05;
+  ASSERT_TRUE(arb.update(11, flipped, live));
+  ASSERT_EQ(arb.current().size(), 1u);
+  EXPECT_EQ(arb.current().front(), first);
+  EXPECT_EQ(arb.of(3), &arb.current().front());
+}
+
+TEST(Arbitration, ClusterIsArbitratedAgainOnceThePairIsThrough) {
+  Arbiter arb(params());
+  const std::vector<TroopId> live = {1, 2, 3, 4};
+  ASSERT_TRUE(arb.update(10, crossroads(10), live));
+  // Troop 1 (priority) has gone far past troop 2 (active), which is moving on
+  // away from it; troops 3 and 4 still meet 2 at the crossroads.
+  auto later = crossroads(40);
+  later[0] = troop(1, {3, 0}, 0, 0.10, 40);
+  later[1] = troop(2, {0, 0.2}, kPi / 2, 0.095, 40);
+  ASSERT_TRUE(arb.update(40, later, live));
+  ASSERT_EQ(arb.current().size(), 1u);
+  const Arbitration& again = arb.current().front();
+  EXPECT_EQ(again.epoch, 41u);
+  EXPECT_EQ(again.members(), (std::vector<TroopId>{2, 3, 4}));
+  EXPECT_EQ(again.priority, 2u);  // the largest f left
+  EXPECT_EQ(again.active, 3u);
+  EXPECT_EQ(arb.of(1), nullptr);
+}
+
+TEST(Arbitration, MissingSampleHoldsEverything) {
+  Arbiter arb(params());
+  const std::vector<TroopId> live = {1, 2, 3, 4};
+  ASSERT_TRUE(arb.update(10, crossroads(10), live));
+  const auto before = arb.current();
+  // Troop 3's sample for tick 11 is missing (and an older one does not count).
+  auto partial = crossroads(11);
+  partial[2].tick = 10;
+  EXPECT_FALSE(arb.update(11, partial, live));
+  EXPECT_EQ(arb.current(), before);
+  partial.erase(partial.begin() + 2);
+  EXPECT_FALSE(arb.update(11, partial, live));
+  EXPECT_EQ(arb.current(), before);
+  // A fresh arbiter holds too: it decides nothing from a partial tick.
+  Arbiter fresh(params());
+  EXPECT_FALSE(fresh.update(11, partial, live));
+  EXPECT_TRUE(fresh.current().empty());
+}
+
+TEST(Arbitration, LostActiveTroopIsReplacedAndANewcomerWaits) {
+  Arbiter arb(params());
+  ASSERT_TRUE(arb.update(10, crossroads(10), {1, 2, 3, 4}));
+  // Troop 2 (active) is lost: the three left are arbitrated again.
+  auto three = crossroads(11);
+  three.erase(three.begin() + 1);
+  ASSERT_TRUE(arb.update(11, three, {1, 3, 4}));
+  ASSERT_EQ(arb.current().size(), 1u);
+  EXPECT_EQ(arb.current().front().priority, 1u);
+  EXPECT_EQ(arb.current().front().active, 3u);
+  EXPECT_EQ(arb.current().front().epoch, 12u);
+  // A fifth troop runs into the cluster: it joins on standby, the decision stands.
+  auto five = crossroads(12);
+  five.erase(five.begin() + 1);
+  five.push_back(troop(5, {0, -0.6}, kPi / 2, 0.12, 12));
+  ASSERT_TRUE(arb.update(12, five, {1, 3, 4, 5}));
+  ASSERT_EQ(arb.current().size(), 1u);
+  EXPECT_EQ(arb.current().front().epoch, 12u);
+  EXPECT_EQ(arb.current().front().standby, (std::vector<TroopId>{4, 5}));
+}
+
+TEST(Arbitration, TwoTroopsAreLeftToTheTwoTroopRule) {
+  Arbiter arb(params());
+  std::vector<GroupInfo> pair = {troop(1, {-1, 0}, 0, 0.1), troop(2, {1, 0}, kPi, 0.1)};
+  ASSERT_TRUE(arb.update(10, pair, {1, 2}));
+  EXPECT_TRUE(arb.current().empty());
+}
+
+TEST(Arbitration, InheritedDecisionsAreCarriedOn) {
+  Arbiter coordinator(params());
+  ASSERT_TRUE(coordinator.update(10, crossroads(10), {1, 2, 3, 4}));
+  // A leader's fallback takes over the coordinator's last decision, then steps
+  // on the same samples as the coordinator would have: the same result.
+  Arbiter fallback(params());
+  fallback.inherit(coordinator.current());
+  auto next = crossroads(11);
+  next[3].cruise_speed = 0.129;  // would win a fresh arbitration
+  ASSERT_TRUE(coordinator.update(11, next, {1, 2, 3, 4}));
+  ASSERT_TRUE(fallback.update(11, next, {1, 2, 3, 4}));
+  EXPECT_EQ(fallback.current(), coordinator.current());
+  EXPECT_EQ(fallback.current().front().priority, 1u);
+}
+
+}  // namespace
+}  // namespace shoal
