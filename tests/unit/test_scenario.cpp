@@ -11,6 +11,7 @@
 #include "geometry/angle.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_loader.h"
+#include "scenario_errors.h"
 
 namespace shoal {
 namespace {
@@ -39,36 +40,10 @@ std::string with(const std::string& from, const std::string& to, std::string bas
   return base.replace(at, from.size(), to);
 }
 
-std::string joined(const std::vector<ScenarioError>& errors) {
-  std::string out;
-  for (const auto& e : errors) out += e.format() + "\n";
-  return out;
-}
-
-/// Every error parse_scenario reports for `yaml` (a failure when it accepts it).
-std::vector<ScenarioError> errors_of(const std::string& yaml) {
-  try {
-    parse_scenario(yaml, "t.yaml");
-  } catch (const ScenarioInvalid& e) {
-    EXPECT_FALSE(e.errors().empty());
-    return e.errors();
-  }
-  ADD_FAILURE() << "accepted:\n" << yaml;
-  return {};
-}
-
-/// The single error reported for `yaml`.
-ScenarioError only_error(const std::string& yaml) {
-  const auto errors = errors_of(yaml);
-  EXPECT_EQ(errors.size(), 1u) << joined(errors);
-  return errors.empty() ? ScenarioError{} : errors.front();
-}
-
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
-#define EXPECT_CONTAINS(s, part) EXPECT_TRUE(contains((s), (part))) << (s)
+using test::contains;
+using test::errors_of;
+using test::joined;
+using test::only_error;
 
 // ------------------------------------------------------------------ model ---
 
