@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   sweep->add_flag("--quick", so.quick, "90-degree steps and one speed ratio: a smoke test");
   sweep->add_option("--only", so.only,
                     "regex on cell names (e.g. 'a90-r2.0-6x6-lorenz'): run only those cells, "
-                    "print one line each, write no tables");
+                    "print one line each, write no tables; exit 1 if one of them fails");
   sweep->add_option("--scenarios", so.scenarios, "write every cell's scenario YAML into DIR");
 
   auto* list = app.add_subcommand("list", "list the built-in scenarios");

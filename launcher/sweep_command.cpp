@@ -43,7 +43,7 @@ constexpr double kSpacing = 0.12;
 
 // Cells left out of the rates: straight lines that never meet, troops that
 // start inside each other's clearance, and targets that ask two robots of
-// different troops to park closer than that clearance.
+// different troops to park touching each other.
 enum class Status { run, no_meeting, degenerate, conflicting_targets };
 
 const char* status_name(Status s) {
@@ -143,7 +143,7 @@ Status classify(const Scenario& s) {
   for (std::size_t i = 0; i < s.troops[0].robots.size(); ++i)
     for (std::size_t j = 0; j < s.troops[1].robots.size(); ++j)
       if ((goal_pose(s, s.troops[0], i).position() - goal_pose(s, s.troops[1], j).position())
-              .norm() < 2 * r + 0.05)
+              .norm() < 2 * r)
         return Status::conflicting_targets;
   const Approach ap = closest_approach_with_stops(circle[0], stop[0], circle[1], stop[1], 1e4);
   return ap.distance < circle[0].radius + circle[1].radius ? Status::run : Status::no_meeting;
@@ -282,9 +282,13 @@ int run_sweep(const SweepOptions& o) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (filter) {
-    for (const Cell& c : cells) print_cell(std::cout, c);
+    bool all_ok = true;
+    for (const Cell& c : cells) {
+      print_cell(std::cout, c);
+      all_ok = all_ok && (c.status != Status::run || (c.error.empty() && c.success));
+    }
     std::cout << cells.size() << " cell(s) in " << fmt(seconds, 1) << " s\n";
-    return 0;
+    return all_ok ? 0 : 1;  // 1: some cell that ran failed or could not run
   }
 
   // Confirmation: a fixed seeded sample, at least one cell per strategy and per
@@ -426,10 +430,10 @@ int run_sweep(const SweepOptions& o) {
      << "deg in 15 deg steps x ratios {0.5, 1, 2} x sizes {3+4, 6+6} x every strategy. A cell "
      << "whose straight-line motion never brings the virtual circles together is \"no meeting\"; "
      << "one whose troops start closer than 2 body radii + 0.05 m is a \"degenerate start\", "
-     << "and one whose targets put two robots of different troops closer than that clearance is "
-     << "\"conflicting targets\" (near 0 deg both targets lie 1.5 m past the meeting point in "
-     << "nearly the same direction: no method can park both troops there) -- all three are listed "
-        "and left out of the "
+     << "and one whose targets put two robots of different troops closer than 2 body radii "
+     << "(parked there, they would touch: at 0 deg both targets lie 1.5 m past the meeting point "
+     << "in the same direction) is \"conflicting targets\" -- all three are listed and left out "
+        "of the "
      << "rates. Success: every robot arrived and 0 "
      << "collisions. Deadlock: not all arrived and none of those left got 1 cm closer to its "
      << "goal in the last 20 s.\n\n"

@@ -18,7 +18,8 @@ struct SweepOptions {
 /// speed ratios {0.5, 1, 2} x troop sizes {3+4, 6+6} x every strategy, run
 /// in-process over the machine's cores, a seeded sample re-run through DDS
 /// processes to confirm equal reports, and a table per strategy. Returns 0 when
-/// the sweep ran and every confirmation matched (whatever the rates say).
+/// the sweep ran and every confirmation matched (whatever the rates say); with
+/// `only`, 0 when every selected cell that ran succeeded.
 int run_sweep(const SweepOptions& o);
 
 }  // namespace shoal

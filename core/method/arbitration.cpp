@@ -121,13 +121,15 @@ const Arbitration* Arbiter::of(TroopId t) const {
 
 bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
                      const std::vector<TroopId>& live) {
+  // Only live troops count: a troop just declared lost may still have a sample.
   std::map<TroopId, const GroupInfo*> at;
   for (const GroupInfo& g : groups)
-    if (g.tick == stamp) at[g.troop] = &g;
+    if (g.tick == stamp && std::find(live.begin(), live.end(), g.troop) != live.end())
+      at[g.troop] = &g;
   for (TroopId t : live)
     if (!at.count(t)) return false;  // a sample for this tick is missing: hold
   std::vector<GroupInfo> now;
-  for (TroopId t : live) now.push_back(*at.at(t));
+  for (const auto& [t, g] : at) now.push_back(*g);  // once each, even if `live` repeats one
 
   // Decisions still in force: both of the pair alive and their risk not cleared.
   std::vector<Arbitration> kept;

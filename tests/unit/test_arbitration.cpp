@@ -170,6 +170,11 @@ TEST(Arbitration, LostActiveTroopIsReplacedAndANewcomerWaits) {
   ASSERT_EQ(arb.current().size(), 1u);
   EXPECT_EQ(arb.current().front().epoch, 12u);
   EXPECT_EQ(arb.current().front().standby, (std::vector<TroopId>{4, 5}));
+  // Troop 5 is declared lost while its last sample is still in the set: it is
+  // ignored, not an error, and the decision goes on without it.
+  ASSERT_TRUE(arb.update(12, five, {1, 3, 4}));
+  ASSERT_EQ(arb.current().size(), 1u);
+  EXPECT_EQ(arb.current().front().standby, (std::vector<TroopId>{4}));
 }
 
 TEST(Arbitration, TwoTroopsAreLeftToTheTwoTroopRule) {
