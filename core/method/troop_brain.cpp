@@ -237,14 +237,14 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
         p.priority = g.decision_priority == troop_->id;
       } else {
         p.epoch = obs.tick + 1;
-        // A troop that has arrived cannot move aside: it keeps priority.
         TroopId pr = priority_troop(own, g, v_ceiling, scenario_.energy.e0, w);
         // At a crossing, a troop that can no longer stop short of the other's
         // corridor cannot yield: the other one, if it can, does.
         // (The angle is taken lower id first, so both leaders see the same sector.)
         const bool own_first = own.troop < g.troop;
-        if (sector_of(meeting_angle(own_first ? own : g, own_first ? g : own)) ==
-            Sector::crossing) {
+        const Sector pair_sector =
+            sector_of(meeting_angle(own_first ? own : g, own_first ? g : own));
+        if (pair_sector == Sector::crossing) {
           const double r = scenario_.drive.body_radius;
           const bool own_can = can_stop_short(own, g, r, rp.clearance);
           const bool peer_can = can_stop_short(g, own, r, rp.clearance);
@@ -253,8 +253,7 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
         // Same direction, the other troop ahead in P's corridor and unable to
         // get out of it before P catches up: the troop ahead goes on, the one
         // behind follows.
-        if (sector_of(meeting_angle(own_first ? own : g, own_first ? g : own)) ==
-            Sector::same_direction) {
+        if (pair_sector == Sector::same_direction) {
           const GroupInfo& P0 = pr == own.troop ? own : g;
           const GroupInfo& N0 = pr == own.troop ? g : own;
           const double a0 = meeting_angle(P0, N0);
@@ -263,6 +262,7 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
               !can_clear_ahead(N0, P0, a0, scenario_.drive, rp.clearance))
             pr = N0.troop;
         }
+        // A troop that has arrived cannot move aside: it keeps priority.
         if (g.mode == TroopMode::arrived) pr = g.troop;
         if (own.mode == TroopMode::arrived) pr = own.troop;
         p.priority = pr == troop_->id;

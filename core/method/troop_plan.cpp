@@ -240,8 +240,8 @@ bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, cons
   if (!follows && priority_has_passed(p, n, rp.clearance)) return true;
   // "No risk now" alone would clear a troop halted for P only because it
   // stands still: moving on, it raises the same risk again.
-  if (risk_cleared(p, n, rp) && !risk_raised(p, n, rp) && !risk_raised(p, as_resumed(n), rp))
-    return true;
+  // (risk_cleared implies no risk as N moves now: a raised risk needs approaching circles.)
+  if (risk_cleared(p, n, rp) && !risk_raised(p, as_resumed(n), rp)) return true;
   // Past a parked troop robots may come closer than the clearance kept from a
   // moving one: 2 body radii + 0.02 m, centre to centre.
   return p.mode == TroopMode::arrived && path_clear_of(n, p, 2 * body_radius + 0.02);
