@@ -1,0 +1,185 @@
+#include "geometry/clear_path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace shoal {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The standing robots with the distance each one must be kept at.
+struct Field {
+  std::vector<Vec2> centres;
+  std::vector<double> hard;
+  double soft = 0;
+
+  // How much farther than its own hard distance the nearest centre is.
+  double excess(const Vec2& q) const {
+    double e = kInf;
+    for (std::size_t i = 0; i < centres.size(); ++i)
+      e = std::min(e, (q - centres[i]).norm() - hard[i]);
+    return e;
+  }
+  // 0 beyond the soft distance of every centre, 1 at a hard distance.
+  double crowding(const Vec2& q) const {
+    double c = 0;
+    for (std::size_t i = 0; i < centres.size(); ++i) {
+      const double span = soft - hard[i];
+      if (span <= 0) continue;
+      c = std::max(c, std::clamp((soft - (q - centres[i]).norm()) / span, 0.0, 1.0));
+    }
+    return c;
+  }
+  // The smallest excess along a segment.
+  double segment_excess(const Vec2& a, const Vec2& b, double step) const {
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+    double e = kInf;
+    for (int k = 0; k <= n; ++k) e = std::min(e, excess(a + (b - a) * (double(k) / n)));
+    return e;
+  }
+  double path_excess(const std::vector<Vec2>& pts, double step) const {
+    double e = kInf;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+      e = std::min(e, segment_excess(pts[i], pts[i + 1], step));
+    return e;
+  }
+};
+
+std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
+                        const ClearPathParams& p) {
+  Vec2 lo = start.cwiseMin(goal), hi = start.cwiseMax(goal);
+  lo -= Vec2::Constant(p.margin);
+  hi += Vec2::Constant(p.margin);
+  const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / p.cell)) + 1;
+  const int ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / p.cell)) + 1;
+  const auto centre = [&](int i, int j) -> Vec2 { return lo + Vec2(i * p.cell, j * p.cell); };
+  const auto cell_of = [&](const Vec2& q) {
+    return std::pair<int, int>{static_cast<int>(std::lround((q.x() - lo.x()) / p.cell)),
+                               static_cast<int>(std::lround((q.y() - lo.y()) / p.cell))};
+  };
+  const auto [si, sj] = cell_of(start);
+  const auto [gi, gj] = cell_of(goal);
+  const auto index = [nx](int i, int j) { return static_cast<std::size_t>(j) * nx + i; };
+  const std::size_t n = static_cast<std::size_t>(nx) * ny;
+  std::vector<double> cost(n, kInf);
+  std::vector<std::int64_t> from(n, -1);
+  std::vector<signed char> state(n, 0);  // 0 unknown, 1 free, -1 blocked
+  const auto free_cell = [&](int i, int j) {
+    signed char& s = state[index(i, j)];
+    if (s == 0)
+      s = (i == si && j == sj) || (i == gi && j == gj) || f.excess(centre(i, j)) >= 0 ? 1 : -1;
+    return s == 1;
+  };
+  using Item = std::pair<double, std::size_t>;  // (cost + heuristic, cell): ties by cell index
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  cost[index(si, sj)] = 0;
+  open.push({(goal - centre(si, sj)).norm(), index(si, sj)});
+  const std::size_t target = index(gi, gj);
+  while (!open.empty()) {
+    const auto [key, c] = open.top();
+    open.pop();
+    if (c == target) break;
+    const int ci = static_cast<int>(c % nx), cj = static_cast<int>(c / nx);
+    if (key - (goal - centre(ci, cj)).norm() > cost[c] + 1e-12) continue;  // stale entry
+    for (int di = -1; di <= 1; ++di)
+      for (int dj = -1; dj <= 1; ++dj) {
+        if (di == 0 && dj == 0) continue;
+        const int ni = ci + di, nj = cj + dj;
+        if (ni < 0 || nj < 0 || ni >= nx || nj >= ny || !free_cell(ni, nj)) continue;
+        const Vec2 q = centre(ni, nj);
+        const double step = p.cell * std::hypot(di, dj);
+        const double g = cost[c] + step * (1 + p.soft_weight * f.crowding(q));
+        const std::size_t m = index(ni, nj);
+        if (g + 1e-12 >= cost[m]) continue;
+        cost[m] = g;
+        from[m] = static_cast<std::int64_t>(c);
+        open.push({g + (goal - q).norm(), m});
+      }
+  }
+  if (!std::isfinite(cost[target])) return {};
+  std::vector<Vec2> cells;
+  for (std::int64_t c = static_cast<std::int64_t>(target); c >= 0; c = from[c])
+    cells.push_back(centre(static_cast<int>(c % nx), static_cast<int>(c / nx)));
+  std::reverse(cells.begin(), cells.end());
+  cells.front() = start;
+  cells.back() = goal;
+  return cells;
+}
+
+// Straight pieces where they are no tighter than the cells they replace (nor
+// tighter than the soft distance asks).
+std::vector<Vec2> shortcut(const std::vector<Vec2>& cells, const Field& f,
+                           const ClearPathParams& p) {
+  std::vector<Vec2> out{cells.front()};
+  const double step = p.cell / 2;
+  std::size_t i = 0;
+  while (i + 1 < cells.size()) {
+    std::size_t j = i + 1;
+    double replaced = std::min(f.excess(cells[i]), f.excess(cells[j]));
+    while (j + 1 < cells.size()) {
+      const double with_next = std::min(replaced, f.excess(cells[j + 1]));
+      const double wanted = std::min(with_next, p.soft - p.hard);
+      if (f.segment_excess(cells[i], cells[j + 1], step) < wanted) break;
+      replaced = with_next;
+      ++j;
+    }
+    out.push_back(cells[j]);
+    i = j;
+  }
+  return out;
+}
+
+// Chaikin corner cutting, kept only while it costs little clearance.
+std::vector<Vec2> smooth(std::vector<Vec2> pts, const Field& f, const ClearPathParams& p) {
+  for (int pass = 0; pass < 3 && pts.size() > 2; ++pass) {
+    std::vector<Vec2> cut{pts.front()};
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      if (i > 0) cut.push_back(0.75 * pts[i] + 0.25 * pts[i + 1]);
+      if (i + 2 < pts.size()) cut.push_back(0.25 * pts[i] + 0.75 * pts[i + 1]);
+    }
+    cut.push_back(pts.back());
+    const double before = f.path_excess(pts, p.cell / 2);
+    if (f.path_excess(cut, p.cell / 2) < std::min(0.5 * before, before - p.cell)) break;
+    pts = std::move(cut);
+  }
+  // A Polyline needs distinct consecutive points.
+  std::vector<Vec2> out{pts.front()};
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    if ((pts[i] - out.back()).norm() > 1e-9) out.push_back(pts[i]);
+  return out;
+}
+
+}  // namespace
+
+std::optional<Polyline> plan_clear_path(const Vec2& start, const Vec2& goal,
+                                        const std::vector<Vec2>& standing,
+                                        const ClearPathParams& p) {
+  if ((goal - start).norm() < 1e-9) return std::nullopt;
+  Field f;
+  f.soft = p.soft;
+  for (const Vec2& c : standing) {
+    const double d = std::min((start - c).norm(), (goal - c).norm());
+    f.centres.push_back(c);
+    f.hard.push_back(std::min(p.hard, d - p.cell));
+  }
+  const std::vector<Vec2> cells = astar(start, goal, f, p);
+  if (cells.size() < 2) return std::nullopt;
+  std::vector<Vec2> pts = smooth(shortcut(cells, f, p), f, p);
+  if (pts.size() < 2) return std::nullopt;
+  return Polyline(std::move(pts));
+}
+
+double path_clearance(const Polyline& path, const std::vector<Vec2>& centres, double step) {
+  double d = kInf;
+  const int n = std::max(1, static_cast<int>(std::ceil(path.length() / step)));
+  for (int k = 0; k <= n; ++k) {
+    const Vec2 q = path.point(path.length() * k / n);
+    for (const Vec2& c : centres) d = std::min(d, (q - c).norm());
+  }
+  return d;
+}
+
+}  // namespace shoal
