@@ -34,6 +34,8 @@ const char* to_string(Maneuver m) {
       return "follow";
     case Maneuver::keep_right:
       return "keep_right";
+    case Maneuver::park:
+      return "park";
   }
   return "unknown";
 }

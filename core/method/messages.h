@@ -27,8 +27,9 @@ enum class Maneuver : std::uint8_t {
   yield = 4,       ///< crossing: stop short of the priority troop's corridor
   follow = 5,      ///< same direction behind the priority troop: keep the gap
   keep_right = 6,  ///< baseline strategy: shift right while the risk lasts
+  park = 7,        ///< each robot on its own path to its goal among a parked troop (peer)
 };
-inline constexpr std::uint8_t kManeuverCount = 7;
+inline constexpr std::uint8_t kManeuverCount = 8;
 const char* to_string(Maneuver m);
 
 /// One sub-leader's bypass, as parameters every robot rebuilds the path from.

@@ -8,6 +8,7 @@
 #include "control/flocking.h"
 #include "control/sbc.h"
 #include "geometry/angle.h"
+#include "geometry/clear_path.h"
 #include "geometry/hull.h"
 #include "method/lorenz.h"
 #include "method/risk.h"
@@ -20,6 +21,13 @@ namespace {
 // Closer than this to its goal a robot's final-approach speed is below the
 // arrival speed anyway: it stops.
 constexpr double kStopDistance = 0.002;
+
+// Parking among a parked troop: the centre-to-centre distance kept from its
+// robots beyond two body radii, and the speed (slow: the gaps are narrow).
+constexpr double kParkMargin = 0.006;
+constexpr double kParkSpeed = 0.05;
+constexpr double kParkHome = 0.05;   ///< m of path left: steer at the goal itself
+constexpr double kParkStop = 0.015;  ///< m from the goal: stop (arrival is 0.03 m)
 
 bool plan_has_roles(const LocalInfo& p) {
   return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
@@ -107,6 +115,7 @@ Twist TroopBrain::execute(const Observation& obs, std::size_t leader) {
         if (i < obs.troop.size() && !obs.troop[i].lost) anchor = i;
       }
     }
+  if (p.maneuver == Maneuver::park) return drive_park(me, p.peer);
   const Role role = mine ? mine->role : (index_ == anchor ? Role::route : Role::slot);
   const auto slot_or_route = [&]() -> Twist {
     if (index_ == anchor) return drive_route(me, p.speed_cap, p.route_shift);
@@ -190,6 +199,40 @@ Twist TroopBrain::drive_bypass(const RobotState& st, const SubLeaderPlan& sp, Ti
   return u;
 }
 
+Twist TroopBrain::drive_park(const RobotState& st, TroopId parked) {
+  const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+  if (park_for_ != parked) {
+    // Planned once, from where the robot is when its troop starts to park:
+    // around the parked troop's robots and its own troop's other goals.
+    std::vector<Vec2> standing;
+    for (const TroopSpec& t : scenario_.troops) {
+      if (t.id != parked && t.id != troop_->id) continue;
+      for (std::size_t i = 0; i < t.robots.size(); ++i)
+        if (t.id == parked || i != index_)
+          standing.push_back(goal_pose(scenario_, t, i).position());
+    }
+    ClearPathParams cp;
+    cp.hard = 2 * scenario_.drive.body_radius + kParkMargin;
+    const auto path = plan_clear_path(st.pose.position(), goal.position(), standing, cp);
+    park_ = PathFollower(path ? *path : Polyline::straight(st.pose.position(), goal.position()),
+                         scenario_.frenet);
+    park_for_ = parked;
+  }
+  const double dist = std::hypot(goal.x - st.pose.x, goal.y - st.pose.y);
+  // Well inside the arrival radius a parking robot just stops: a path's end
+  // met at an angle would otherwise be circled in a place with no room.
+  if (dist < kParkStop) return {};
+  const double v = std::min({troop_->cruise_speed, kParkSpeed, scenario_.method.final_gain * dist});
+  if (park_->remaining() < kParkHome) {
+    // The last few centimetres: straight at the goal on forward arcs.
+    const double err = wrap_pi(std::atan2(goal.y - st.pose.y, goal.x - st.pose.x) - st.pose.theta);
+    return {std::max(scenario_.drive.v_min, v * std::cos(err)), 4.0 * err};
+  }
+  Twist u = park_->step(st.pose, v, scenario_.dt);
+  if (u.v < 0) u = {};
+  return u;
+}
+
 // ---------------------------------------------------------- coordination
 
 LocalInfo TroopBrain::coordinate(const Observation& obs, const Twist& applied) {
@@ -220,9 +263,25 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
   const auto fresh = [&](const GroupInfo& g) {
     return g.tick + 1 == obs.tick && own.tick + 1 == obs.tick;
   };
+  // Parking robots are on their own paths: nothing to decide for the troop.
+  if (p.maneuver == Maneuver::park) return;
   if (!p.risk) {
     for (const GroupInfo& g : obs.groups_prev) {
       if (!fresh(g)) continue;
+      // Beside a parked troop it must park among, a troop has nothing to go
+      // around (and the parked one nothing to decide): its robots find their
+      // own way in when its formation cannot slide in whole.
+      if (parking_pair(own, g, rp.clearance)) {
+        const bool whole = p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching;
+        if (whole && parks_among(own, g, rp.clearance) &&
+            !path_clear_of(own, g, 2 * scenario_.drive.body_radius + 0.02)) {
+          p.maneuver = Maneuver::park;
+          p.peer = g.troop;
+          p.speed_cap = -1;
+          return;
+        }
+        continue;
+      }
       // A decision the peer already obeys about us is inherited, not retaken.
       const bool echoed = g.decision_epoch > 0 && g.decision_peer == troop_->id &&
                           g.decision_epoch > cleared_epoch_;

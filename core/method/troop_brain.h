@@ -59,6 +59,7 @@ class TroopBrain {
   std::size_t index_of(RobotId id) const;
   Twist execute(const Observation& obs, std::size_t leader);
   Twist drive_route(const RobotState& st, double speed_cap, double shift);
+  Twist drive_park(const RobotState& st, TroopId parked);
   Twist drive_bypass(const RobotState& st, const SubLeaderPlan& sp, Tick split_tick);
   WheelCommand finish(const Twist& desired, const RobotState& me, Tick k) const;
   LocalInfo coordinate(const Observation& obs, const Twist& applied);
@@ -85,6 +86,9 @@ class TroopBrain {
   Vec2 route_from_ = Vec2::Zero();
   double route_shift_ = 0;
   bool on_route_ = false;
+  // Parking among a parked troop: its own path, planned once.
+  std::optional<PathFollower> park_;
+  std::optional<TroopId> park_for_;
   // Bypass following (as a sub-leader).
   std::optional<PathFollower> bypass_;
   std::optional<Tick> bypass_for_;

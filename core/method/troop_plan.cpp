@@ -212,10 +212,19 @@ bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const
   const Vec2 apex = lobe.back() - lobe.front();
   const double lateral_share = std::abs(apex.x()) / std::max(apex.norm(), 1e-12);
   const double lateral_speed = speed_ceiling(0, drive) * lateral_share;
-  // The estimate is rough (the whole hull's depth, though a split moves each
-  // half only to its own side): only an escape needing more than twice the
-  // time before contact counts as hopeless.
-  return -a.gap / lateral_speed <= 2 * gap / closing;
+  // How far it has to go sideways: robots on both sides of P's line split,
+  // each half to its own side; all on one side, the whole hull moves across.
+  const Vec2 normal(-c.dir.y(), c.dir.x());
+  const double need = c.half_width + r + clearance;
+  std::vector<double> lateral;
+  for (const auto& h : n.hull) lateral.push_back(normal.dot(h.pose.position() - c.centre));
+  if (n.hull.empty()) lateral.push_back(normal.dot(n.leader_pose.position() - c.centre));
+  const bool left = std::all_of(lateral.begin(), lateral.end(), [](double l) { return l >= 0; });
+  const bool right = std::all_of(lateral.begin(), lateral.end(), [](double l) { return l < 0; });
+  double escape = 0;
+  for (double l : lateral) escape = std::max(escape, need - (left ? l : right ? -l : std::abs(l)));
+  // Sideways at the lobe's mean slope, it must be out before P's front arrives.
+  return escape / lateral_speed <= gap / closing;
 }
 
 bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance) {
@@ -235,6 +244,15 @@ bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance) {
   return true;
 }
 
+bool parks_among(const GroupInfo& n, const GroupInfo& p, double clearance) {
+  if (p.mode != TroopMode::arrived || n.mode == TroopMode::arrived) return false;
+  return (n.target - p.centroid).norm() < n.hull_radius + p.hull_radius + clearance;
+}
+
+bool parking_pair(const GroupInfo& a, const GroupInfo& b, double clearance) {
+  return parks_among(a, b, clearance) || parks_among(b, a, clearance);
+}
+
 bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, const RiskParams& rp,
                       double body_radius) {
   if (!follows && priority_has_passed(p, n, rp.clearance)) return true;
@@ -244,7 +262,8 @@ bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, cons
   if (risk_cleared(p, n, rp) && !risk_raised(p, as_resumed(n), rp)) return true;
   // Past a parked troop robots may come closer than the clearance kept from a
   // moving one: 2 body radii + 0.02 m, centre to centre.
-  return p.mode == TroopMode::arrived && path_clear_of(n, p, 2 * body_radius + 0.02);
+  return p.mode == TroopMode::arrived &&
+         (parks_among(n, p, rp.clearance) || path_clear_of(n, p, 2 * body_radius + 0.02));
 }
 
 Resolution resolution_of(const GroupInfo& p, const GroupInfo& n, double alpha, double body_radius,

@@ -71,8 +71,9 @@ bool can_stop_short(const GroupInfo& n, const GroupInfo& p, double body_radius, 
 
 /// Same direction, n ahead of p in its corridor: whether n, moving sideways as
 /// fast as a Lorenz lobe for sigma(alpha) lets it at V_m, gets its hull out of
-/// p's corridor in less than twice the time before p's front reaches n's rear.
-/// From the pair alone.
+/// p's corridor before p's front reaches n's rear: each half to its own side
+/// when n's robots lie on both sides of p's line (a split), the whole hull
+/// across when they lie on one (one lobe). From the pair alone.
 bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const DriveLimits& drive,
                      double clearance);
 
@@ -82,10 +83,19 @@ bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const
 /// coarse to tell a troop parked beside n's route from one parked on it.
 bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance);
 
+/// Whether n must park among p: p has arrived and n's formation, once at its
+/// target, would come within `clearance` of p's (their circles about n's
+/// target and p's centroid). Going around p cannot help n then; its robots
+/// have to find their own way in between (Maneuver::park).
+bool parks_among(const GroupInfo& n, const GroupInfo& p, double clearance);
+/// Either of the pair parks among the other: the pair raises no troop risk.
+bool parking_pair(const GroupInfo& a, const GroupInfo& b, double clearance);
+
 /// Whether the risk a decision answers has cleared (docs/algorithm.md
 /// "Clearing"): P has passed N (not for a follower, behind P by design); or
 /// the circles part and the pair raises no risk, neither as N moves now nor as
-/// it will move on toward its target; or P has arrived clear of N's way. Both
+/// it will move on toward its target; or P has arrived clear of N's way, or
+/// where N has to park among it. Both
 /// leaders, a coordinator and a fallback all clear by this one rule.
 bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, const RiskParams& rp,
                       double body_radius);

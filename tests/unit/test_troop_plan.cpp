@@ -557,3 +557,69 @@ TEST(TroopPlan, ResolutionBySectorAndPlace) {
 }
 
 }  // namespace shoal
+
+namespace shoal {
+
+TEST(TroopPlan, CanClearAheadCountsASplitsHalvesAndALobesWholeHull) {
+  const double r = 0.037, clearance = 2 * r + 0.05;
+  DriveLimits drive;
+  drive.body_radius = r;
+  // P moves east along y = 0 at 0.1 m/s; N ahead at 0.05 m/s, same heading.
+  const GroupInfo p = priority_troop_at({0.0, 0.0}, 0.0, 0.1);
+  // N: two robots side by side, 0.2 m apart across P's line, centred at y.
+  const auto clears = [&](double y, double behind_gap) {
+    const Corridor c = corridor_of(p, r);
+    const double x = c.front + r + behind_gap;
+    GroupInfo n = non_priority_at({x, y}, 0.0, 0.05);
+    n.hull = {{1, {x, y + 0.1, 0.0}}, {2, {x, y - 0.1, 0.0}}};
+    n.leader_pose = n.hull.front().pose;
+    n.centroid = {x, y};
+    n.hull_radius = 0.1;
+    return can_clear_ahead(n, p, 0.0, drive, clearance);
+  };
+  // Straddling P's line (a split): each robot clears to its own side, 0.1 m
+  // nearer the edge than the line. On one side only (one lobe, here 0.11 m
+  // right of the line): the robot nearer the line has to cross the rest, 0.01 m
+  // short of the edge's distance from the line.
+  double split_needed = 0, lobe_needed = 0;
+  for (double gap = 0.01; gap < 5.0; gap += 0.01) {
+    if (!split_needed && clears(0.0, gap)) split_needed = gap;
+    if (!lobe_needed && clears(-0.11, gap)) lobe_needed = gap;
+  }
+  ASSERT_GT(split_needed, 0);
+  ASSERT_GT(lobe_needed, 0);
+  // Escape distances need - 0.1 and need - 0.01; the time before contact is
+  // proportional to the gap, so the gaps needed are in the same ratio.
+  const double need = corridor_of(p, r).half_width + r + clearance;
+  EXPECT_NEAR(lobe_needed / split_needed, (need - 0.01) / (need - 0.1), 0.06);
+  // Far enough ahead anything clears; touching, nothing does.
+  EXPECT_TRUE(clears(-0.11, 5.0));
+  EXPECT_FALSE(clears(-0.11, 0.0));
+  // Clear of the corridor already.
+  EXPECT_TRUE(can_clear_ahead(non_priority_at({0.3, -1.0}, 0.0, 0.05), p, 0.0, drive, clearance));
+}
+
+TEST(TroopPlan, ParksAmongAParkedTroopWhoseSpotItsTargetAdjoins) {
+  const double clearance = 2 * 0.037 + 0.05;
+  GroupInfo p = priority_troop_at({1.5, 0.0}, 0.0, 0.0);
+  p.mode = TroopMode::arrived;
+  GroupInfo n = non_priority_at({0.0, 0.3}, 0.0, 0.1);
+  n.target = {1.55, 0.15};  // beside P's parked formation
+  EXPECT_TRUE(parks_among(n, p, clearance));
+  EXPECT_TRUE(parking_pair(n, p, clearance));
+  EXPECT_TRUE(parking_pair(p, n, clearance));  // the same answer for both leaders
+  EXPECT_FALSE(parks_among(p, n, clearance));
+  // A target well away from P: N goes around P, if at all.
+  n.target = {1.5, 1.0};
+  EXPECT_FALSE(parking_pair(n, p, clearance));
+  // P still moving: the ordinary method.
+  n.target = {1.55, 0.15};
+  p.mode = TroopMode::maintenance;
+  EXPECT_FALSE(parking_pair(n, p, clearance));
+  // Both arrived: nothing to do.
+  p.mode = TroopMode::arrived;
+  n.mode = TroopMode::arrived;
+  EXPECT_FALSE(parking_pair(n, p, clearance));
+}
+
+}  // namespace shoal
