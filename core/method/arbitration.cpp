@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <set>
 #include <tuple>
 
 #include "method/troop_plan.h"
@@ -77,30 +78,52 @@ std::vector<std::vector<TroopId>> risk_clusters(const std::vector<GroupInfo>& gr
   return out;
 }
 
+namespace {
+// Whether x's conflict with p is already over (the two-troop clearing rule).
+bool clear_of(const GroupInfo& p, const GroupInfo& x, const ArbiterParams& ap) {
+  const bool follows = resolution_of(p, x, meeting_angle(p, x), ap.body_radius,
+                                     ap.risk.clearance) == Resolution::follow;
+  return decision_cleared(p, x, follows, ap.risk, ap.body_radius);
+}
+}  // namespace
+
 Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
-                      const ArbiterParams& p) {
-  std::vector<const GroupInfo*> order = cluster;
-  const auto key = [&](const GroupInfo* g) {
-    return std::make_tuple(g->mode == TroopMode::arrived ? 0 : 1,
-                           -priority_score(*g, p.v_ceiling, p.e0, p.weights), g->troop);
-  };
-  std::sort(order.begin(), order.end(),
-            [&](const GroupInfo* a, const GroupInfo* b) { return key(a) < key(b); });
+                      const ArbiterParams& p, TroopId keeps_priority,
+                      const std::set<std::pair<TroopId, TroopId>>& through) {
   Arbitration a;
   a.tick = tick;
   a.epoch = tick + 1;
-  a.cluster = order.empty() ? 0 : order.front()->troop;
-  for (const GroupInfo* g : order) a.cluster = std::min(a.cluster, g->troop);
-  if (order.empty()) return a;
-  a.priority = order.front()->troop;
-  const GroupInfo* active = nullptr;
-  for (std::size_t i = 1; i < order.size(); ++i) {
-    if (!active && order[i]->mode != TroopMode::arrived) {
-      active = order[i];
-      continue;
+  if (cluster.empty()) return a;
+  a.cluster = cluster.front()->troop;
+  for (const GroupInfo* g : cluster) a.cluster = std::min(a.cluster, g->troop);
+  const auto ordered = [&](TroopId keeps) {
+    std::vector<const GroupInfo*> order = cluster;
+    const auto key = [&](const GroupInfo* g) {
+      const int rank = g->troop == keeps ? 0 : g->mode == TroopMode::arrived ? 1 : 2;
+      return std::make_tuple(rank, -priority_score(*g, p.v_ceiling, p.e0, p.weights), g->troop);
+    };
+    std::sort(order.begin(), order.end(),
+              [&](const GroupInfo* x, const GroupInfo* y) { return key(x) < key(y); });
+    return order;
+  };
+  // The active troop: the first after the priority one that still moves and
+  // whose conflict with it is not over.
+  const auto active_of = [&](const std::vector<const GroupInfo*>& order) -> const GroupInfo* {
+    for (std::size_t i = 1; i < order.size(); ++i) {
+      const GroupInfo& x = *order[i];
+      if (x.mode == TroopMode::arrived || through.count({order.front()->troop, x.troop})) continue;
+      if (!clear_of(*order.front(), x, p)) return &x;
     }
-    a.standby.push_back(order[i]->troop);
-  }
+    return nullptr;
+  };
+  std::vector<const GroupInfo*> order = ordered(keeps_priority);
+  // A priority troop kept from a cleared decision with nothing left to answer
+  // here has no claim to the cluster any more.
+  if (keeps_priority && !active_of(order)) order = ordered(0);
+  const GroupInfo* active = active_of(order);
+  a.priority = order.front()->troop;
+  for (std::size_t i = 1; i < order.size(); ++i)
+    if (order[i] != active) a.standby.push_back(order[i]->troop);
   std::sort(a.standby.begin(), a.standby.end());
   if (active) {
     a.active = active->troop;
@@ -132,12 +155,18 @@ bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
   for (const auto& [t, g] : at) now.push_back(*g);  // once each, even if `live` repeats one
 
   // Decisions still in force: both of the pair alive and their risk not cleared.
+  // The priority troop of one that clears goes on: if it is still in a cluster,
+  // it keeps priority there (it never changes its behaviour mid-way).
   std::vector<Arbitration> kept;
+  std::vector<std::pair<std::uint64_t, TroopId>> going_on;  // (epoch, priority troop)
   for (Arbitration a : current_) {
     if (!at.count(a.priority) || (a.active && !at.count(a.active))) continue;
-    if (a.active &&
-        decision_cleared(*at.at(a.priority), *at.at(a.active), a.follows, p_.risk, p_.body_radius))
+    if (a.active && decision_cleared(*at.at(a.priority), *at.at(a.active), a.follows, p_.risk,
+                                     p_.body_radius)) {
+      going_on.emplace_back(a.epoch, a.priority);
+      through_.insert({a.priority, a.active});
       continue;
+    }
     std::erase_if(a.standby, [&](TroopId t) { return !at.count(t); });
     if (a.members().size() < 3) continue;  // two troops left: the two-troop rule
     kept.push_back(std::move(a));
@@ -147,10 +176,20 @@ bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
   const auto g = sorted_by_id(now);
   std::map<TroopId, std::size_t> index;
   for (std::size_t i = 0; i < g.size(); ++i) index[g[i]->troop] = i;
+  // A pair whose decision has cleared raises no new risk while its priority
+  // troop stays past the other (the two-troop rule's "still passed").
+  std::erase_if(through_, [&](const std::pair<TroopId, TroopId>& pa) {
+    return !at.count(pa.first) || !at.count(pa.second) ||
+           !priority_has_passed(*at.at(pa.first), *at.at(pa.second), p_.risk.clearance);
+  });
+  const auto passed = [&](TroopId x, TroopId y) {
+    return through_.count({x, y}) > 0 || through_.count({y, x}) > 0;
+  };
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   for (std::size_t i = 0; i < g.size(); ++i)
     for (std::size_t j = i + 1; j < g.size(); ++j)
-      if (risk_raised(*g[i], *g[j], p_.risk)) edges.emplace_back(i, j);
+      if (!passed(g[i]->troop, g[j]->troop) && risk_raised(*g[i], *g[j], p_.risk))
+        edges.emplace_back(i, j);
   for (const Arbitration& a : kept) {
     const auto m = a.members();
     for (TroopId t : m) edges.emplace_back(index.at(m.front()), index.at(t));
@@ -166,7 +205,12 @@ bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
     for (const Arbitration& a : kept)
       if (std::binary_search(ids.begin(), ids.end(), a.priority)) inside.push_back(&a);
     if (inside.empty()) {
-      next.push_back(arbitrate(members, stamp, p_));
+      TroopId keeps = 0;
+      std::uint64_t oldest = 0;
+      for (const auto& [epoch, t] : going_on)
+        if (std::binary_search(ids.begin(), ids.end(), t) && (keeps == 0 || epoch < oldest))
+          keeps = t, oldest = epoch;
+      next.push_back(arbitrate(members, stamp, p_, keeps, through_));
       continue;
     }
     // The oldest decision stands; every other troop of the cluster (newcomers,

@@ -1,5 +1,7 @@
 #pragma once
 #include <cstdint>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "method/messages.h"
@@ -40,18 +42,23 @@ struct ArbiterParams {
   double body_radius = 0.037;
 };
 
-/// The order of a cluster: troops that have arrived first (they cannot move
-/// aside), then by f descending, ties to the lower id. The first is the
-/// priority troop, the first one after it still moving is the active troop,
-/// the rest are on standby.
+/// The order of a cluster: `keeps_priority` first (the priority troop of a
+/// decision that has just cleared, still in the cluster: it goes on as it
+/// did; 0 for none), then troops that have arrived (they cannot move aside),
+/// then by f descending, ties to the lower id. The first is the priority
+/// troop, the first one after it still moving and not already through
+/// against it (`through`: pairs (priority, other) whose decision cleared) is
+/// the active troop, the rest are on standby.
 Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
-                      const ArbiterParams& p);
+                      const ArbiterParams& p, TroopId keeps_priority = 0,
+                      const std::set<std::pair<TroopId, TroopId>>& through = {});
 
 /// The arbitration of every cluster of three or more troops, carried from tick
 /// to tick: the coordinator runs one, and so does every leader as its fallback,
 /// on the same tick-stamped samples, so that they agree. A decision is latched
 /// until the risk between its priority and active troops clears (by the
-/// two-troop rule); then the cluster's remaining troops are arbitrated anew.
+/// two-troop rule); then the cluster's remaining troops are arbitrated anew,
+/// the priority troop keeping priority while it is still in the cluster.
 class Arbiter {
  public:
   explicit Arbiter(ArbiterParams p) : p_(p) {}
@@ -72,6 +79,9 @@ class Arbiter {
  private:
   ArbiterParams p_;
   std::vector<Arbitration> current_;
+  /// (priority, active) of decisions that cleared, while the first stays past
+  /// the second: no new risk between them.
+  std::set<std::pair<TroopId, TroopId>> through_;
 };
 
 }  // namespace shoal

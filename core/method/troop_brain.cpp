@@ -10,6 +10,7 @@
 #include "geometry/angle.h"
 #include "geometry/clear_path.h"
 #include "geometry/hull.h"
+#include "method/arbitration.h"
 #include "method/lorenz.h"
 #include "method/risk.h"
 #include "method/troop_plan.h"
@@ -265,9 +266,12 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
   };
   // Parking robots are on their own paths: nothing to decide for the troop.
   if (p.maneuver == Maneuver::park) return;
+  if (arbitrated(p, obs)) return;
   if (!p.risk) {
     for (const GroupInfo& g : obs.groups_prev) {
       if (!fresh(g)) continue;
+      // A troop bound by a cluster's arbitration is that cluster's business.
+      if (arbiter_ && arbiter_->of(g.troop)) continue;
       // Beside a parked troop it must park among, a troop has nothing to go
       // around (and the parked one nothing to decide): its robots find their
       // own way in when its formation cannot slide in whole.
@@ -361,6 +365,111 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
     }
   }
   if (p.risk && peer) maneuver(p, obs, *peer);
+}
+
+// More than two troops in one risk cluster (ALGORITHM.md section 5): every
+// leader runs the same Arbiter on the same samples stamped k - 1 (the
+// coordinator's rule, as its fallback), so they agree on the priority troop,
+// the active one and those on standby. Returns whether the cluster decided.
+bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
+  if (scenario_.troops.size() < 3 || scenario_.strategy != Strategy::lorenz) return false;
+  const GroupInfo& own = *own_group_;
+  if (!arbiter_) {
+    ArbiterParams ap;
+    ap.risk = risk_params(scenario_);
+    ap.v_ceiling = speed_ceiling(0, scenario_.drive);
+    ap.e0 = scenario_.energy.e0;
+    ap.body_radius = scenario_.drive.body_radius;
+    arbiter_.emplace(ap);
+  }
+  std::vector<GroupInfo> groups = obs.groups_prev;
+  groups.push_back(own);
+  std::vector<TroopId> live;
+  for (const GroupInfo& g : groups) live.push_back(g.troop);
+  // A sample of k - 1 missing (realtime): the arbitrations in force hold.
+  const Tick stamp = obs.tick - 1;
+  if (own.tick == stamp) arbiter_->update(stamp, groups, live);
+  const Arbitration* a = arbiter_->of(troop_->id);
+  const auto sample_of = [&](TroopId t) -> const GroupInfo* {
+    for (const GroupInfo& g : obs.groups_prev)
+      if (g.troop == t) return &g;
+    return nullptr;
+  };
+  if (!a) {
+    if (obeyed_epoch_ == 0) return false;
+    // Through: back to the troop's own way, as when a two-troop risk clears.
+    cleared_epoch_ = std::max(cleared_epoch_, p.epoch);
+    if (obeyed_priority_ != troop_->id) cleared_priority_[obeyed_priority_] = obeyed_priority_;
+    obeyed_epoch_ = 0;
+    p.risk = false;
+    p.priority = false;
+    p.epoch = 0;
+    p.speed_cap = -1;
+    p.route_shift = 0;
+    p.maneuver = Maneuver::none;
+    if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
+    return false;
+  }
+  const bool fresh_decision = obeyed_epoch_ != a->epoch;
+  obeyed_epoch_ = a->epoch;
+  obeyed_priority_ = a->priority;
+  p.risk = true;
+  p.epoch = a->epoch;
+  if (a->priority == troop_->id) {
+    p.priority = true;
+    p.peer = a->active;
+    if (fresh_decision) {
+      p.maneuver = Maneuver::none;
+      p.speed_cap = -1;
+      if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
+    }
+    return true;
+  }
+  p.priority = false;
+  p.peer = a->priority;
+  const GroupInfo* P = sample_of(a->priority);
+  if (!P) return true;  // hold: nothing to steer by this tick
+  const double r = scenario_.drive.body_radius;
+  const RiskParams rp = risk_params(scenario_);
+  // A troop on standby already inside the priority troop's corridor, or too
+  // close to stop short of it, cannot wait safely: it is made active too.
+  const bool made_active =
+      a->active != troop_->id &&
+      (made_active_epoch_ == a->epoch || approach_to_corridor(own, *P, r, rp.clearance).gap <= 0 ||
+       !can_stop_short(own, *P, r, rp.clearance));
+  if (a->active == troop_->id || made_active) {
+    // The two-troop method against the priority troop, priority forced.
+    if (fresh_decision || (made_active && made_active_epoch_ != a->epoch)) {
+      made_active_epoch_ = made_active ? a->epoch : 0;
+      p.alpha = meeting_angle(*P, own);
+      p.f_self = priority_score(own, speed_ceiling(0, scenario_.drive), scenario_.energy.e0, {});
+      p.f_peer = priority_score(*P, speed_ceiling(0, scenario_.drive), scenario_.energy.e0, {});
+      follows_ = a->follows;
+      const Resolution res = resolution_of(*P, own, p.alpha, r, rp.clearance);
+      p.maneuver = res == Resolution::yield    ? Maneuver::yield
+                   : res == Resolution::follow ? Maneuver::follow
+                                               : Maneuver::none;
+      p.speed_cap = -1;
+    }
+    maneuver(p, obs, *P);
+    return true;
+  }
+  // On standby: halt in formation short of the priority troop's corridor and
+  // of the active troop's, or keep behind them in the same direction.
+  if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
+  p.maneuver = Maneuver::yield;
+  double cap = -1;
+  const auto hold_for = [&](const GroupInfo& q) {
+    const double alpha = meeting_angle(q, own);
+    const double c = resolution_of(q, own, alpha, r, rp.clearance) == Resolution::follow
+                         ? follow_speed_cap(scenario_, *troop_, own, q, rp)
+                         : yield_speed_cap(scenario_, *troop_, obs.troop, q, 2 * r + 0.05);
+    if (c >= 0) cap = cap < 0 ? c : std::min(cap, c);
+  };
+  hold_for(*P);
+  if (const GroupInfo* A = a->active ? sample_of(a->active) : nullptr) hold_for(*A);
+  p.speed_cap = cap;
+  return true;
 }
 
 // Once P has passed N, the circles of two troops that go on side by side or
@@ -513,9 +622,11 @@ GroupInfo TroopBrain::group_info(const Observation& obs, const Twist& u, const L
   }
   g.centroid = h.centroid;
   g.hull_radius = h.radius;
-  g.decision_epoch = p.risk ? p.epoch : 0;
-  g.decision_peer = p.risk ? p.peer : 0;
-  g.decision_priority = p.risk ? (p.priority ? troop_->id : p.peer) : 0;
+  // A cluster's arbitration is not a two-troop decision: nothing to inherit.
+  const bool pairwise = p.risk && obeyed_epoch_ == 0;
+  g.decision_epoch = pairwise ? p.epoch : 0;
+  g.decision_peer = pairwise ? p.peer : 0;
+  g.decision_priority = pairwise ? (p.priority ? troop_->id : p.peer) : 0;
   g.mode = p.mode;
   return g;
 }

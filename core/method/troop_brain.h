@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "control/frenet.h"
+#include "method/arbitration.h"
 #include "method/messages.h"
 #include "scenario/scenario.h"
 
@@ -64,6 +65,7 @@ class TroopBrain {
   WheelCommand finish(const Twist& desired, const RobotState& me, Tick k) const;
   LocalInfo coordinate(const Observation& obs, const Twist& applied);
   void decide(LocalInfo& p, const Observation& obs);
+  bool arbitrated(LocalInfo& p, const Observation& obs);
   void maneuver(LocalInfo& p, const Observation& obs, const GroupInfo& peer);
   void unify(LocalInfo& p, const Observation& obs);
   bool still_passed(const GroupInfo& own, const GroupInfo& peer) const;
@@ -79,6 +81,11 @@ class TroopBrain {
   std::map<TroopId, TroopId>
       cleared_priority_;  ///< peer -> priority troop of the last cleared decision
   bool follows_ = false;  ///< the latched decision: N follows P (clears by geometry only)
+  // More than two troops: this leader's Arbiter, and the arbitration it obeys.
+  std::optional<Arbiter> arbiter_;
+  std::uint64_t obeyed_epoch_ = 0;
+  TroopId obeyed_priority_ = 0;
+  std::uint64_t made_active_epoch_ = 0;  ///< on standby, but made active (cannot wait)
   std::optional<std::size_t> prev_leader_;
   // Route following (as the troop's leader).
   std::optional<PathFollower> route_;

@@ -81,12 +81,14 @@ TEST(Arbitration, OrderIsArrivedFirstThenFThenLowerId) {
   EXPECT_EQ(a.cluster, 1u);
   EXPECT_EQ(a.members(), (std::vector<TroopId>{1, 2, 3, 4}));
   // A troop that has arrived cannot move aside: it goes first, whatever f.
+  // The active troop is the first by f whose way it is in: troop 2, heading
+  // north through the spot where 4 stands (1 and 3 pass 1 m from it).
   g[3].mode = TroopMode::arrived;
   g[3].leader_twist.v = 0;
   a = arbitrate(all, 10, params());
   EXPECT_EQ(a.priority, 4u);
-  EXPECT_EQ(a.active, 1u);
-  EXPECT_EQ(a.standby, (std::vector<TroopId>{2, 3}));
+  EXPECT_EQ(a.active, 2u);
+  EXPECT_EQ(a.standby, (std::vector<TroopId>{1, 3}));
   // Equal f: the lower id.
   g[3].mode = TroopMode::maintenance;
   for (auto& x : g) x.cruise_speed = 0.09;
@@ -128,8 +130,32 @@ TEST(Arbitration, ClusterIsArbitratedAgainOnceThePairIsThrough) {
   EXPECT_EQ(again.epoch, 41u);
   EXPECT_EQ(again.members(), (std::vector<TroopId>{2, 3, 4}));
   EXPECT_EQ(again.priority, 2u);  // the largest f left
-  EXPECT_EQ(again.active, 3u);
+  // 3 (f next) goes west behind 2, which heads north away from its line;
+  // 4 comes south head-on at 2: 4 is the one with something to avoid.
+  EXPECT_EQ(again.active, 4u);
   EXPECT_EQ(arb.of(1), nullptr);
+}
+
+TEST(Arbitration, APriorityTroopStillInTheClusterKeepsPriorityWhenItsPairClears) {
+  Arbiter arb(params());
+  const std::vector<TroopId> live = {1, 2, 3, 4};
+  ASSERT_TRUE(arb.update(10, crossroads(10), live));
+  ASSERT_EQ(arb.current().front().priority, 1u);
+  // Troop 2 (active) has turned back south, away from 1: their risk clears.
+  // Troop 1 is at the crossroads, slower now, still meeting 3 and 4 there.
+  auto later = crossroads(30);
+  later[0] = troop(1, {-0.1, 0}, 0, 0.02, 30);
+  later[0].remaining_distance = 0.5;  // f would rank it last
+  later[1] = troop(2, {0, -2.5}, -kPi / 2, 0.095, 30);
+  later[2] = troop(3, {0.5, 0}, kPi, 0.09, 30);
+  later[3] = troop(4, {0, 0.5}, -kPi / 2, 0.085, 30);
+  ASSERT_TRUE(arb.update(30, later, live));
+  ASSERT_EQ(arb.current().size(), 1u);
+  const Arbitration& again = arb.current().front();
+  EXPECT_EQ(again.epoch, 31u);
+  EXPECT_EQ(again.members(), (std::vector<TroopId>{1, 3, 4}));
+  EXPECT_EQ(again.priority, 1u);  // not stopped half-way across
+  EXPECT_EQ(again.active, 3u);
 }
 
 TEST(Arbitration, MissingSampleHoldsEverything) {
