@@ -275,7 +275,8 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
       // Beside a parked troop it must park among, a troop has nothing to go
       // around (and the parked one nothing to decide): its robots find their
       // own way in when its formation cannot slide in whole.
-      if (parking_pair(own, g, rp.clearance)) {
+      // (The baselines keep to formation and local avoidance here too.)
+      if (scenario_.strategy == Strategy::lorenz && parking_pair(own, g, rp.clearance)) {
         const bool whole = p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching;
         if (whole && parks_among(own, g, rp.clearance) &&
             !path_clear_of(own, g, 2 * scenario_.drive.body_radius + 0.02)) {
@@ -351,7 +352,8 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
     if (!peer) return;  // no sample of the peer for k - 1: hold, decide nothing
     const GroupInfo& P = p.priority ? own : *peer;
     const GroupInfo& N = p.priority ? *peer : own;
-    if (decision_cleared(P, N, follows_, rp, scenario_.drive.body_radius)) {
+    if (decision_cleared(P, N, follows_, rp, scenario_.drive.body_radius,
+                         scenario_.strategy == Strategy::lorenz)) {
       cleared_epoch_ = p.epoch;
       cleared_priority_[p.peer] = P.troop;
       p.risk = false;

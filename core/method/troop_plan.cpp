@@ -254,7 +254,7 @@ bool parking_pair(const GroupInfo& a, const GroupInfo& b, double clearance) {
 }
 
 bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, const RiskParams& rp,
-                      double body_radius) {
+                      double body_radius, bool parks) {
   if (!follows && priority_has_passed(p, n, rp.clearance)) return true;
   // "No risk now" alone would clear a troop halted for P only because it
   // stands still: moving on, it raises the same risk again.
@@ -262,8 +262,8 @@ bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, cons
   if (risk_cleared(p, n, rp) && !risk_raised(p, as_resumed(n), rp)) return true;
   // Past a parked troop robots may come closer than the clearance kept from a
   // moving one: 2 body radii + 0.02 m, centre to centre.
-  return p.mode == TroopMode::arrived &&
-         (parks_among(n, p, rp.clearance) || path_clear_of(n, p, 2 * body_radius + 0.02));
+  return p.mode == TroopMode::arrived && ((parks && parks_among(n, p, rp.clearance)) ||
+                                          path_clear_of(n, p, 2 * body_radius + 0.02));
 }
 
 Resolution resolution_of(const GroupInfo& p, const GroupInfo& n, double alpha, double body_radius,

@@ -97,8 +97,10 @@ bool parking_pair(const GroupInfo& a, const GroupInfo& b, double clearance);
 /// it will move on toward its target; or P has arrived clear of N's way, or
 /// where N has to park among it. Both
 /// leaders, a coordinator and a fallback all clear by this one rule.
+/// `parks` says whether N parks among an arrived P (the method does; the
+/// baselines do not, and keep to formation and local avoidance).
 bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, const RiskParams& rp,
-                      double body_radius);
+                      double body_radius, bool parks = true);
 
 /// How the non-priority troop n answers p (ALGORITHM.md section 6 "Sectors",
 /// and docs/algorithm.md): a function of the decision pair and the latched
