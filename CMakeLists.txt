@@ -35,6 +35,7 @@ add_subdirectory(core)
 add_subdirectory(comm)
 add_subdirectory(simulator)
 add_subdirectory(agents)
+add_subdirectory(coordinator)
 add_subdirectory(launcher)
 
 if(SHOAL_BUILD_TESTS)

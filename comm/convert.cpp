@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "wire_limits.h"
@@ -342,6 +343,49 @@ std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ct
   c.fail_if(m.mode() >= kTroopModeCount, "mode out of range");
   g.mode = static_cast<TroopMode>(m.mode() % kTroopModeCount);
   return c.result(g);
+}
+
+msg::Arbitration to_msg(const Arbitration& a, Tick stamp) {
+  msg::Arbitration m;
+  m.cluster_id(a.cluster);
+  m.stamp(stamp);
+  m.epoch(a.epoch);
+  m.tick(a.tick);
+  m.priority(a.priority);
+  m.active(a.active);
+  for (TroopId t : a.standby) m.standby().push_back(t);
+  m.follows(a.follows);
+  return m;
+}
+
+std::optional<StampedArbitration> from_msg(const msg::Arbitration& m, const WireContext& ctx) {
+  Check c(ctx, "arbitration");
+  c.troop(m.cluster_id());
+  c.troop(m.priority());
+  if (m.active() != 0) c.troop(m.active());
+  c.fail_if(m.standby().size() > wire::kMaxStandby, "standby longer than its bound");
+  c.fail_if(m.active() == m.priority(), "priority troop also active");
+  c.fail_if(m.epoch() != m.tick() + 1, "epoch is not tick + 1");
+  c.fail_if(m.stamp() < m.tick(), "stamp before the tick it was taken");
+  StampedArbitration out;
+  out.stamp = m.stamp();
+  Arbitration& a = out.arbitration;
+  a.cluster = m.cluster_id();
+  a.epoch = m.epoch();
+  a.tick = m.tick();
+  a.priority = m.priority();
+  a.active = m.active();
+  a.follows = m.follows();
+  if (m.standby().size() <= wire::kMaxStandby)
+    for (std::uint32_t t : m.standby()) {
+      c.troop(t);
+      a.standby.push_back(t);
+    }
+  std::sort(a.standby.begin(), a.standby.end());
+  const auto members = a.members();
+  c.fail_if(std::adjacent_find(members.begin(), members.end()) != members.end(),
+            "a troop twice in one arbitration");
+  return c.result(out);
 }
 
 }  // namespace shoal

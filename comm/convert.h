@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "method/arbitration.h"
 #include "method/messages.h"
 #include "scenario/scenario.h"
 #include "shoal.h"
@@ -35,6 +36,8 @@ msg::RobotState to_msg(const RobotState& s);
 msg::WheelCommand to_msg(const WheelCommand& c);
 msg::LocalInfo to_msg(const LocalInfo& l);
 msg::GroupInfo to_msg(const GroupInfo& g);
+/// `stamp`: the tick of the GroupInfo samples the arbitration answers.
+msg::Arbitration to_msg(const Arbitration& a, Tick stamp);
 
 /// IDL -> core, validated: a non-finite number, an unknown robot or troop id,
 /// a robot in the wrong troop, an oversized sequence or an out-of-range enum
@@ -43,5 +46,12 @@ std::optional<RobotState> from_msg(const msg::RobotState& m, const WireContext& 
 std::optional<WheelCommand> from_msg(const msg::WheelCommand& m, const WireContext& ctx);
 std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ctx);
 std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ctx);
+/// An Arbitration, with the stamp it answers. Also rejected: a troop twice,
+/// a priority troop that is also active, an epoch that is not tick + 1.
+struct StampedArbitration {
+  Tick stamp = 0;
+  Arbitration arbitration;
+};
+std::optional<StampedArbitration> from_msg(const msg::Arbitration& m, const WireContext& ctx);
 
 }  // namespace shoal

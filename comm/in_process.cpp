@@ -72,6 +72,10 @@ void InProcessRun::run() {
         throw std::logic_error("robot " + std::to_string(a.brain.self()) +
                                " lacks an input for tick " + std::to_string(k));
       const Decision d = a.brain.step(*obs);
+      // The leaders' own arbitrations (the coordinator's rule, run by each).
+      if (d.local && a.brain.arbitrations() && k > 0)
+        for (const Arbitration& arb : *a.brain.arbitrations())
+          recorder_.observe(arb, k - 1, "fallback");
       if (d.local) locals.push_back(through_wire(*d.local, ctx_));
       if (d.group) groups.push_back(through_wire(*d.group, ctx_));
       world_.set_command(i, through_wire(d.command, ctx_));

@@ -7,6 +7,7 @@ namespace shoal::wire {
 inline constexpr std::size_t kMaxHull = 64;
 inline constexpr std::size_t kMaxSubLeaders = 2;
 inline constexpr std::size_t kMaxAssignments = 64;
+inline constexpr std::size_t kMaxStandby = 64;
 inline constexpr std::size_t kMaxLost = 1024;
 inline constexpr std::size_t kMaxReadyRobots = 1024;
 inline constexpr std::size_t kMaxScenarioText = 60000;

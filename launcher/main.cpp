@@ -88,6 +88,8 @@ int main(int argc, char** argv) {
                        : "expected an integer in [0, 2^64 - 1], got " + v;
           },
           ""));
+  run->add_flag("--no-coordinator", ro.no_coordinator,
+                "never start shoal-coordinator: the leaders arbitrate by themselves");
   run->add_flag("--in-process", ro.in_process,
                 "step the World and every robot's brain in this process, without DDS");
 

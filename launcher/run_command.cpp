@@ -206,15 +206,25 @@ int run_scenario(const RunOptions& o) {
                                        std::to_string(o.loss_timeout_s)};
   sim_args.insert(sim_args.end(), common.begin(), common.end());
   for (const auto& d : o.tracking_delays) sim_args.insert(sim_args.end(), {"--tracking-delay", d});
+  // More than two troops (or `coordinator: on`): a coordinator arbitrates clusters.
+  const bool with_coordinator = wants_coordinator(s) && !o.no_coordinator;
+  if (with_coordinator) sim_args.push_back("--coordinator");
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   if (!o.quiet)
     std::cout << "shoal run " << s.name << ": " << s.robot_count() << " robots in "
-              << s.troops.size() << " troop(s), " << o.mode << ", domain " << domain << "\n"
+              << s.troops.size() << " troop(s), " << o.mode << ", domain " << domain
+              << (with_coordinator ? ", with shoal-coordinator" : "") << "\n"
               << "  run folder " << dir << "\n";
   std::ofstream sim_log(dir + "/sim.log", std::ios::app);
   auto sim = std::make_unique<ChildProcess>("shoal-sim", sim_args, dir + "/sim.log", true);
+  std::unique_ptr<ChildProcess> coordinator;
+  if (with_coordinator) {
+    std::vector<std::string> c = {bin + "/shoal-coordinator"};
+    c.insert(c.end(), common.begin(), common.end());
+    coordinator = std::make_unique<ChildProcess>("shoal-coordinator", c, dir + "/coordinator.log");
+  }
   std::vector<std::unique_ptr<ChildProcess>> agents;
   std::map<RobotId, ChildProcess*> host_of;
   for (const auto& g : agent_groups(s, o)) {
@@ -281,6 +291,17 @@ int run_scenario(const RunOptions& o) {
     if (a->exit_code() != 0 && !was_killed) {
       std::cerr << "shoal run: " << a->label() << " exited with code " << a->exit_code()
                 << " (see its log in " << dir << ")\n";
+      crashed = true;
+    }
+  }
+  if (coordinator) {
+    if (!coordinator->wait_for(10.0)) {
+      std::cerr << "shoal run: shoal-coordinator did not exit after the run; terminating it\n";
+      coordinator->terminate(2.0);
+    }
+    if (coordinator->exit_code() != 0) {
+      std::cerr << "shoal run: shoal-coordinator exited with code " << coordinator->exit_code()
+                << " (see " << dir << "/coordinator.log)\n";
       crashed = true;
     }
   }

@@ -23,6 +23,7 @@ struct RunOptions {
   bool in_process = false;            ///< step World and brains in this process, no DDS
   std::string strategy;               ///< overrides the scenario's strategy when set
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed (re-draws random_troops)
+  bool no_coordinator = false;        ///< never start shoal-coordinator (the leaders' fallback)
 };
 
 /// `shoal run`: validates, starts the simulator and the agents, shows progress,

@@ -63,6 +63,9 @@ SimNode::SimNode(SimOptions o, Scenario s, std::string scenario_text)
   ready_in_ = part_->reader<msg::Ready>(tp::kReady, tp::kRunPartition, "run_reader", &wake_);
   local_in_ =
       part_->reader<msg::LocalInfo>(tp::kLocalInfo, tp::kAnyTroopPartition, "info_reader", &wake_);
+  if (scenario_.troops.size() > 2)
+    arbitration_in_ = part_->reader<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition,
+                                                      "info_reader", &wake_);
 }
 
 SimNode::~SimNode() {
@@ -73,9 +76,10 @@ SimNode::~SimNode() {
 bool SimNode::wait_for_ready() {
   std::set<RobotId> missing;
   for (RobotId id : scenario_.all_robots()) missing.insert(id);
+  bool coordinator_missing = opt_.coordinator;
   const auto deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(seconds(opt_.ready_timeout_s));
-  while (!missing.empty() && !stop_) {
+  while ((!missing.empty() || coordinator_missing) && !stop_) {
     ready_in_->take([&](const msg::Ready& m) {
       if (m.run_id().to_string() != opt_.run_id || m.robots().size() > wire::kMaxReadyRobots)
         return;
@@ -84,18 +88,22 @@ bool SimNode::wait_for_ready() {
              {"role", m.role().to_string()},
              {"robots", m.robots()}};
       processes_.push_back(p);
+      if (m.role().to_string() == "coordinator") coordinator_missing = false;
       for (std::uint32_t id : m.robots()) {
         if (!scenario_.troop_of(id)) continue;
         robot_process_[id] = {{"pid", m.pid()}, {"participant", m.participant().to_string()}};
         missing.erase(id);
       }
     });
-    if (missing.empty()) break;
+    if (missing.empty() && !coordinator_missing) break;
     if (Clock::now() > deadline) {
       std::string list;
       for (RobotId id : missing) list += (list.empty() ? "" : ", ") + std::to_string(id);
-      spdlog::error("no agent became Ready within {} s for robot(s) {}", opt_.ready_timeout_s,
-                    list);
+      if (!missing.empty())
+        spdlog::error("no agent became Ready within {} s for robot(s) {}", opt_.ready_timeout_s,
+                      list);
+      if (coordinator_missing)
+        spdlog::error("no shoal-coordinator became Ready within {} s", opt_.ready_timeout_s);
       return false;
     }
     wake_.wait_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
@@ -158,6 +166,11 @@ void SimNode::drain_side_channels() {
   local_in_->take([&](const msg::LocalInfo& m) {
     if (const auto l = from_msg(m, ctx_)) recorder_.observe(*l);
   });
+  if (arbitration_in_)
+    arbitration_in_->take([&](const msg::Arbitration& m) {
+      if (const auto a = from_msg(m, ctx_))
+        recorder_.observe(a->arbitration, a->stamp, "coordinator");
+    });
 }
 
 void SimNode::lockstep_tick() {

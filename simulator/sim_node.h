@@ -28,6 +28,7 @@ struct SimOptions {
   std::map<RobotId, unsigned> tracking_delay;  ///< robot -> ticks of camera delay
   std::string run_id;
   double progress_every_s = 1.0;
+  bool coordinator = false;  ///< a shoal-coordinator takes part: wait for its Ready
 };
 
 /// shoal-sim: owns the World, is the clock and the failure detector, records
@@ -72,6 +73,7 @@ class SimNode {
   std::shared_ptr<Reader<msg::WheelCommand>> commands_in_;
   std::shared_ptr<Reader<msg::Ready>> ready_in_;
   std::shared_ptr<Reader<msg::LocalInfo>> local_in_;
+  std::shared_ptr<Reader<msg::Arbitration>> arbitration_in_;
 
   std::map<std::size_t, WheelCommand> pending_;  ///< newest command per robot index
   std::map<std::size_t, std::chrono::steady_clock::time_point> last_heard_;

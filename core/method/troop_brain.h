@@ -54,6 +54,11 @@ class TroopBrain {
   /// What step() at tick k needs, given the troop's states at k.
   Needs needs(Tick k, const std::vector<RobotState>& troop) const;
   Decision step(const Observation& obs);
+  /// As a leader with more than two troops in the run: the arbitrations its
+  /// own Arbiter holds in force after the last step (null otherwise).
+  const std::vector<Arbitration>* arbitrations() const {
+    return arbiter_ ? &arbiter_->current() : nullptr;
+  }
 
  private:
   std::size_t leader_index(const std::vector<RobotState>& troop) const;

@@ -29,6 +29,21 @@ void RunRecorder::record(const World& w) {
     trail_[i].push_back(w.states()[i].pose.position());
 }
 
+void RunRecorder::observe(const Arbitration& a, Tick stamp, const std::string& by) {
+  // Once per decision and membership (a newcomer on standby is a change).
+  std::string key = by;
+  for (TroopId t : a.members()) key += "," + std::to_string(t);
+  if (!arbitrations_seen_.insert({a.cluster, a.epoch, key}).second) return;
+  arbitrations_.push_back({{"stamp", stamp},
+                           {"tick", a.tick},
+                           {"epoch", a.epoch},
+                           {"cluster", a.cluster},
+                           {"priority", a.priority},
+                           {"active", a.active},
+                           {"standby", a.standby},
+                           {"decided_by", by}});
+}
+
 void RunRecorder::observe(const LocalInfo& l) {
   auto& timeline = phases_[l.troop];
   auto& newest = newest_local_[l.troop];
@@ -114,6 +129,7 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
     const auto b = bypasses_.find(id);
     t["bypasses"] = b == bypasses_.end() ? json::array() : b->second;
   }
+  if (s_.troops.size() > 2) report["arbitrations"] = arbitrations_;
   return report;
 }
 

@@ -1,10 +1,13 @@
 #pragma once
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
+#include "method/arbitration.h"
 #include "method/messages.h"
 #include "world/formation_tracker.h"
 #include "world/recording.h"
@@ -26,6 +29,10 @@ class RunRecorder {
   void record(const World& w);
   /// A troop's LocalInfo, for its phase timeline (any order within a writer's ticks).
   void observe(const LocalInfo& l);
+  /// An arbitration in force for the samples of `stamp`, decided by `by`
+  /// ("coordinator" or "fallback"): the report keeps each decision once per
+  /// membership, when first seen.
+  void observe(const Arbitration& a, Tick stamp, const std::string& by);
 
   /// The deterministic report (build_report plus phases): everything but
   /// `wall_clock` and `meta`, which the caller adds.
@@ -53,6 +60,8 @@ class RunRecorder {
   std::map<TroopId, std::vector<std::pair<Maneuver, Tick>>> maneuvers_;
   std::map<TroopId, nlohmann::json> decisions_;  ///< arrays of decisions, in order
   std::map<TroopId, nlohmann::json> bypasses_;   ///< arrays of splits, in order
+  nlohmann::json arbitrations_ = nlohmann::json::array();
+  std::set<std::tuple<std::uint32_t, std::uint64_t, std::string>> arbitrations_seen_;
 };
 
 }  // namespace shoal

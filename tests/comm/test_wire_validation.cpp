@@ -27,6 +27,7 @@
 #include "scenario/scenario_loader.h"
 #include "test_domain.h"
 #include "topics.h"
+#include "wire_limits.h"
 #include "world/recording.h"
 #include "world/world.h"
 
@@ -434,6 +435,53 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
     expect_round_trip(g, ctx);
   }
   EXPECT_EQ(rejects.total(), 0u);
+}
+
+TEST(WireValidation, ArbitrationRoundTripsAndBadOnesAreRejected) {
+  const Scenario s = load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
+  RejectCounter rejects;
+  const WireContext ctx{&s, &rejects};
+  Arbitration a;
+  a.cluster = 1;
+  a.tick = 40;
+  a.epoch = 41;
+  a.priority = 2;
+  a.active = 4;
+  a.standby = {1, 3};
+  a.follows = true;
+  const auto back = from_msg(to_msg(a, 57), ctx);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->stamp, 57u);
+  EXPECT_EQ(back->arbitration, a);
+  Arbitration none = a;  // no active troop (the rest arrived, say)
+  none.active = 0;
+  EXPECT_TRUE(from_msg(to_msg(none, 40), ctx).has_value());
+  EXPECT_EQ(rejects.total(), 0u);
+
+  const auto rejected = [&](Arbitration bad, Tick stamp, const std::string& cause) {
+    const std::uint64_t before = rejects.by_cause()["arbitration: " + cause];
+    EXPECT_FALSE(from_msg(to_msg(bad, stamp), ctx).has_value()) << cause;
+    EXPECT_EQ(rejects.by_cause()["arbitration: " + cause], before + 1) << cause;
+  };
+  Arbitration bad = a;
+  bad.priority = 9;
+  rejected(bad, 57, "unknown troop id");
+  bad = a;
+  bad.standby = {1, 7};
+  rejected(bad, 57, "unknown troop id");
+  bad = a;
+  bad.active = bad.priority;
+  rejected(bad, 57, "priority troop also active");
+  bad = a;
+  bad.standby = {1, 2};
+  rejected(bad, 57, "a troop twice in one arbitration");
+  bad = a;
+  bad.epoch = 7;
+  rejected(bad, 57, "epoch is not tick + 1");
+  rejected(a, 39, "stamp before the tick it was taken");
+  bad = a;
+  bad.standby.assign(wire::kMaxStandby + 1, 1);
+  rejected(bad, 57, "standby longer than its bound");
 }
 
 // --- run protocol -------------------------------------------------------------

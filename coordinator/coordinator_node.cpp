@@ -1,0 +1,178 @@
+#include "coordinator_node.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "control/drive.h"
+#include "topics.h"
+#include "wire_limits.h"
+
+namespace shoal {
+
+using Clock = std::chrono::steady_clock;
+namespace tp = topics;
+
+CoordinatorNode::CoordinatorNode(CoordinatorOptions o) : opt_(std::move(o)) {
+  DdsOptions d = opt_.dds;
+  if (d.name.empty()) d.name = "shoal-coordinator";
+  part_ = std::make_unique<Participant>(d);
+  scenario_in_ =
+      part_->reader<msg::ScenarioText>(tp::kScenario, tp::kRunPartition, "run_reader", &wake_);
+  status_in_ =
+      part_->reader<msg::RunStatus>(tp::kRunStatus, tp::kRunPartition, "run_reader", &wake_);
+  groups_in_ =
+      part_->reader<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_reader", &wake_);
+  // A restarted coordinator hears what its predecessor published (transient local).
+  inherited_in_ = part_->reader<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition,
+                                                  "info_reader", &wake_);
+  ready_out_ = part_->writer<msg::Ready>(tp::kReady, tp::kRunPartition, "run_writer");
+  arbitration_out_ =
+      part_->writer<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition, "info_writer");
+}
+
+CoordinatorNode::~CoordinatorNode() {
+  arbitration_out_.reset();
+  ready_out_.reset();
+  part_.reset();
+}
+
+void CoordinatorNode::receive_scenario() {
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(opt_.scenario_wait_s));
+  while (!scenario_ && !stop_) {
+    scenario_in_->take([&](const msg::ScenarioText& m) {
+      try {
+        scenario_ = run::from_msg(m);
+      } catch (const std::exception& e) {
+        spdlog::error("ignored a Scenario sample: {}", e.what());
+      }
+    });
+    if (scenario_) break;
+    if (Clock::now() > deadline)
+      throw std::runtime_error("no Scenario from the simulator on domain " +
+                               std::to_string(opt_.dds.domain) + " after " +
+                               std::to_string(opt_.scenario_wait_s) + " s");
+    wake_.wait_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
+  }
+  if (!scenario_) return;
+  const Scenario& s = scenario_->scenario;
+  ctx_ = WireContext{&s, &rejects_};
+  ArbiterParams ap;
+  ap.risk.clearance = 2 * s.drive.body_radius + 0.05;
+  ap.v_ceiling = speed_ceiling(0, s.drive);
+  ap.e0 = s.energy.e0;
+  ap.body_radius = s.drive.body_radius;
+  arbiter_.emplace(ap);
+  spdlog::info("scenario {} ({}): {} troops", s.name, scenario_->hash, s.troops.size());
+}
+
+void CoordinatorNode::publish_ready() {
+  msg::Ready m;
+  m.participant(part_->guid());
+  m.pid(static_cast<std::uint32_t>(getpid()));
+  m.run_id(scenario_->run_id);
+  m.role("coordinator");
+  ready_out_->write(m);
+}
+
+std::vector<TroopId> CoordinatorNode::live_troops() const {
+  std::vector<TroopId> live;
+  for (const TroopSpec& t : scenario_->scenario.troops)
+    for (RobotId r : t.robots)
+      if (!lost_at_.count(r) || lost_at_.at(r) > status_tick_) {
+        live.push_back(t.id);
+        break;
+      }
+  return live;
+}
+
+void CoordinatorNode::drain() {
+  status_in_->take([&](const msg::RunStatus& m) {
+    if (m.lost().size() > wire::kMaxLost || m.phase() > 3) {
+      rejects_.reject("run_status", "out of bounds");
+      return;
+    }
+    phase_ = static_cast<run::Phase>(m.phase());
+    status_tick_ = std::max(status_tick_, m.tick());
+    for (const auto& l : m.lost()) lost_at_.emplace(l.robot_id(), l.tick());
+  });
+  groups_in_->take([&](const msg::GroupInfo& m) {
+    if (auto g = from_msg(m, ctx_); g && (!next_ || g->tick >= *next_))
+      samples_[g->tick][g->troop] = *g;
+  });
+  // Only before the first tick of its own: what a predecessor decided.
+  if (!next_) {
+    std::map<std::uint32_t, StampedArbitration> last;
+    inherited_in_->take([&](const msg::Arbitration& m) {
+      if (auto a = from_msg(m, ctx_)) last[a->arbitration.cluster] = *a;
+    });
+    if (!last.empty()) {
+      std::vector<Arbitration> in_force;
+      Tick stamp = 0;
+      for (const auto& [c, a] : last) stamp = std::max(stamp, a.stamp);
+      for (const auto& [c, a] : last)
+        if (a.stamp == stamp) in_force.push_back(a.arbitration);
+      spdlog::info("inherited {} arbitration(s) of tick {}", in_force.size(), stamp);
+      arbiter_->inherit(std::move(in_force));
+      next_ = stamp + 1;
+    }
+  }
+}
+
+bool CoordinatorNode::try_step() {
+  if (samples_.empty()) return false;
+  // A fresh coordinator starts from the newest tick it has heard anything of.
+  if (!next_) next_ = samples_.rbegin()->first;
+  const auto it = samples_.find(*next_);
+  if (it == samples_.end()) {
+    // Ticks it has missed (realtime, or a restart) are gone: go on from the newest.
+    if (samples_.rbegin()->first > *next_ + 1) next_ = samples_.rbegin()->first;
+    return false;
+  }
+  const std::vector<TroopId> live = live_troops();
+  std::vector<GroupInfo> groups;
+  for (const auto& [t, g] : it->second) groups.push_back(g);
+  // Lockstep: the simulator's RunStatus of the tick says who is lost at it.
+  if (status_tick_ < *next_) return false;
+  if (!arbiter_->update(*next_, groups, live)) return false;  // a live troop's sample missing
+  for (const Arbitration& a : arbiter_->current()) arbitration_out_->write(to_msg(a, *next_));
+  samples_.erase(samples_.begin(), std::next(it));
+  ++*next_;
+  return true;
+}
+
+int CoordinatorNode::run() {
+  receive_scenario();
+  if (stop_) return 0;
+  publish_ready();
+  auto last_data = Clock::now();
+  bool stepped_once = false;
+  while (!stop_) {
+    drain();
+    if (phase_ == run::Phase::finished || phase_ == run::Phase::failed) {
+      spdlog::info("run over (phase {}), {} samples rejected", static_cast<int>(phase_),
+                   rejects_.total());
+      return 0;
+    }
+    bool progressed = false;
+    while (try_step()) progressed = true;
+    const auto now = Clock::now();
+    if (progressed) {
+      last_data = now;
+      stepped_once = true;
+    }
+    const double limit =
+        stepped_once ? opt_.idle_timeout_s : opt_.idle_timeout_s + opt_.scenario_wait_s;
+    if (now - last_data > std::chrono::duration<double>(limit)) {
+      spdlog::error("no new tick for {} s: the simulator is gone", limit);
+      return 1;
+    }
+    wake_.wait_until(now + std::chrono::milliseconds(100));
+  }
+  return 0;
+}
+
+}  // namespace shoal

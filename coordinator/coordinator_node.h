@@ -1,0 +1,68 @@
+#pragma once
+#include <atomic>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "convert.h"
+#include "method/arbitration.h"
+#include "participant.h"
+#include "run_protocol.h"
+
+namespace shoal {
+
+struct CoordinatorOptions {
+  DdsOptions dds;
+  double scenario_wait_s = 60;  ///< how long to wait for the simulator's Scenario
+  double idle_timeout_s = 30;   ///< no new tick this long: the run is gone
+};
+
+/// shoal-coordinator (ARCHITECTURE.md "Processes"): reads every leader's
+/// GroupInfo on shoal/global, runs the Arbiter on each tick's complete set of
+/// live troops' samples, and publishes, for that tick, one Arbitration per
+/// risk cluster of three or more troops. Restarted, it inherits the
+/// arbitrations last published (transient local) and goes on from the newest
+/// tick whose samples it has.
+class CoordinatorNode {
+ public:
+  explicit CoordinatorNode(CoordinatorOptions o);
+  ~CoordinatorNode();
+  /// Runs until the simulator says the run is over (0), or is gone (1).
+  int run();
+  void stop() {
+    stop_ = true;
+    wake_.ring();
+  }
+
+ private:
+  void receive_scenario();
+  void publish_ready();
+  void drain();
+  bool try_step();
+  std::vector<TroopId> live_troops() const;
+
+  CoordinatorOptions opt_;
+  Wakeup wake_;
+  std::atomic<bool> stop_{false};
+  std::unique_ptr<Participant> part_;
+  std::shared_ptr<Reader<msg::ScenarioText>> scenario_in_;
+  std::shared_ptr<Reader<msg::RunStatus>> status_in_;
+  std::shared_ptr<Reader<msg::GroupInfo>> groups_in_;
+  std::shared_ptr<Reader<msg::Arbitration>> inherited_in_;
+  std::unique_ptr<Writer<msg::Ready>> ready_out_;
+  std::unique_ptr<Writer<msg::Arbitration>> arbitration_out_;
+  std::optional<run::ReceivedScenario> scenario_;
+  RejectCounter rejects_;
+  WireContext ctx_;
+  std::optional<Arbiter> arbiter_;
+  std::map<Tick, std::map<TroopId, GroupInfo>> samples_;  ///< by tick, by troop
+  std::map<RobotId, Tick> lost_at_;
+  Tick status_tick_ = 0;
+  std::optional<Tick> next_;  ///< the tick of samples it arbitrates next
+  run::Phase phase_ = run::Phase::waiting;
+};
+
+}  // namespace shoal

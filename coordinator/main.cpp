@@ -1,0 +1,44 @@
+// shoal-coordinator: arbitrates risk clusters of three or more troops.
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include "coordinator_node.h"
+#include "process_setup.h"
+#include "scenario/scenario_loader.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "shoal-coordinator: arbitrates risk clusters of more than two troops over DDS.\n"
+      "It needs nothing else: the scenario comes from the simulator."};
+  shoal::CoordinatorOptions o;
+  int domain = -1;
+  std::string log_level;
+  app.add_option("--domain", domain, "DDS domain id (default $SHOAL_DOMAIN, else 0)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--profile", o.dds.profile_file, "Fast DDS XML profiles file")
+      ->check(CLI::ExistingFile);
+  app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--idle-timeout", o.idle_timeout_s, "seconds without a new tick before giving up")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--log-level", log_level,
+                 "trace|debug|info|warn|error (default $SHOAL_LOG_LEVEL)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return shoal::usage_exit(app, e);
+  }
+  shoal::setup_logging("shoal-coordinator", log_level);
+  o.dds.domain = shoal::resolve_domain(domain, 0);
+  try {
+    shoal::CoordinatorNode node(o);
+    const shoal::StopOnSignal on_signal([&] { node.stop(); });
+    return node.run();
+  } catch (const shoal::ScenarioInvalid& e) {
+    spdlog::error("the simulator's scenario is invalid here:\n{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}
