@@ -38,7 +38,9 @@ TEST(Coordinator, ArbitratesFourWayAsTheLeadersDo) {
     // Well formed: every troop once, the priority troop neither active nor waiting.
     std::set<long> members;
     members.insert(a["priority"].get<long>());
-    if (a["active"].get<long>() != 0) EXPECT_TRUE(members.insert(a["active"].get<long>()).second);
+    if (a["active"].get<long>() != 0) {
+      EXPECT_TRUE(members.insert(a["active"].get<long>()).second) << a;
+    }
     for (const auto& t : a["standby"]) EXPECT_TRUE(members.insert(t.get<long>()).second) << a;
     EXPECT_GE(members.size(), 3u) << a;
     EXPECT_EQ(a["epoch"].get<long>(), a["tick"].get<long>() + 1);
