@@ -139,7 +139,7 @@ Status classify(const Scenario& s) {
   }
   for (const auto& a : pts[0])
     for (const auto& b : pts[1])
-      if ((a - b).norm() < 2 * r + 0.05) return Status::degenerate;
+      if ((a - b).norm() < 2 * r) return Status::degenerate;  // touching at tick 0
   for (std::size_t i = 0; i < s.troops[0].robots.size(); ++i)
     for (std::size_t j = 0; j < s.troops[1].robots.size(); ++j)
       if ((goal_pose(s, s.troops[0], i).position() - goal_pose(s, s.troops[1], j).position())
@@ -429,7 +429,8 @@ int run_sweep(const SweepOptions& o) {
      << "meeting point after 12 s, and its target lies 1.5 m beyond that point. Angles 0-345 "
      << "deg in 15 deg steps x ratios {0.5, 1, 2} x sizes {3+4, 6+6} x every strategy. A cell "
      << "whose straight-line motion never brings the virtual circles together is \"no meeting\"; "
-     << "one whose troops start closer than 2 body radii + 0.05 m is a \"degenerate start\", "
+     << "one whose troops start with two robots closer than 2 body radii (touching: a "
+     << "collision at tick 0) is a \"degenerate start\", "
      << "and one whose targets put two robots of different troops closer than 2 body radii "
      << "(parked there, they would touch: at 0 deg both targets lie 1.5 m past the meeting point "
      << "in the same direction) is \"conflicting targets\" -- all three are listed and left out "
