@@ -8,6 +8,7 @@
 
 #include "method/input_book.h"
 #include "scenario/scenario_loader.h"
+#include "scenario_wait.h"
 #include "topics.h"
 #include "wire_limits.h"
 #include "world/recording.h"
@@ -51,23 +52,7 @@ AgentNode::~AgentNode() {
 }
 
 void AgentNode::receive_scenario() {
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(opt_.scenario_wait_s));
-  while (!scenario_ && !stop_) {
-    scenario_in_->take([&](const msg::ScenarioText& m) {
-      try {
-        scenario_ = run::from_msg(m);
-      } catch (const std::exception& e) {
-        spdlog::error("ignored a Scenario sample: {}", e.what());
-      }
-    });
-    if (scenario_) break;
-    if (Clock::now() > deadline)
-      throw std::runtime_error("no Scenario from the simulator on domain " +
-                               std::to_string(opt_.dds.domain) + " after " +
-                               std::to_string(opt_.scenario_wait_s) + " s");
-    wake_.wait_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
-  }
+  scenario_ = wait_for_scenario(*scenario_in_, wake_, opt_.scenario_wait_s, opt_.dds.domain, stop_);
   if (!scenario_) return;
   if (!opt_.scenario_file.empty()) {
     const std::string mine = fnv1a64_hex(read_text_file(opt_.scenario_file));

@@ -356,17 +356,22 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
                          scenario_.strategy == Strategy::lorenz)) {
       cleared_epoch_ = p.epoch;
       cleared_priority_[p.peer] = P.troop;
-      p.risk = false;
-      p.priority = false;
-      p.epoch = 0;
-      p.speed_cap = -1;
-      p.route_shift = 0;
-      p.maneuver = Maneuver::none;
-      if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
+      clear_risk(p);
       return;
     }
   }
   if (p.risk && peer) maneuver(p, obs, *peer);
+}
+
+// A risk is over: the troop goes back to its own way (a bypass to its reunion).
+void TroopBrain::clear_risk(LocalInfo& p) {
+  p.risk = false;
+  p.priority = false;
+  p.epoch = 0;
+  p.speed_cap = -1;
+  p.route_shift = 0;
+  p.maneuver = Maneuver::none;
+  if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
 }
 
 // More than two troops in one risk cluster (ALGORITHM.md section 5): every
@@ -403,13 +408,7 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
     cleared_epoch_ = std::max(cleared_epoch_, p.epoch);
     if (obeyed_priority_ != troop_->id) cleared_priority_[obeyed_priority_] = obeyed_priority_;
     obeyed_epoch_ = 0;
-    p.risk = false;
-    p.priority = false;
-    p.epoch = 0;
-    p.speed_cap = -1;
-    p.route_shift = 0;
-    p.maneuver = Maneuver::none;
-    if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
+    clear_risk(p);
     return false;
   }
   const bool fresh_decision = obeyed_epoch_ != a->epoch;

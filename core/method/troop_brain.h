@@ -71,6 +71,7 @@ class TroopBrain {
   LocalInfo coordinate(const Observation& obs, const Twist& applied);
   void decide(LocalInfo& p, const Observation& obs);
   bool arbitrated(LocalInfo& p, const Observation& obs);
+  static void clear_risk(LocalInfo& p);
   void maneuver(LocalInfo& p, const Observation& obs, const GroupInfo& peer);
   void unify(LocalInfo& p, const Observation& obs);
   bool still_passed(const GroupInfo& own, const GroupInfo& peer) const;
