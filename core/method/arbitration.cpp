@@ -168,6 +168,12 @@ bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
       continue;
     }
     std::erase_if(a.standby, [&](TroopId t) { return !at.count(t); });
+    // A troop on standby (or made active by its own leader) that the priority
+    // troop has gone past is through against it, as the active one would be.
+    for (TroopId s : a.standby)
+      if (clear_of(*at.at(a.priority), *at.at(s), p_) &&
+          priority_has_passed(*at.at(a.priority), *at.at(s), p_.risk.clearance))
+        through_.insert({a.priority, s});
     if (a.members().size() < 3) continue;  // two troops left: the two-troop rule
     kept.push_back(std::move(a));
   }

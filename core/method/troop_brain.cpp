@@ -40,6 +40,18 @@ RiskParams risk_params(const Scenario& s) {
   return r;
 }
 
+// The radius of a troop's formation about its centroid (its goals are the
+// formation, placed at the target).
+double formation_radius(const Scenario& s, const TroopSpec& t) {
+  Vec2 c = Vec2::Zero();
+  for (std::size_t i = 0; i < t.robots.size(); ++i) c += goal_pose(s, t, i).position();
+  c /= static_cast<double>(std::max<std::size_t>(t.robots.size(), 1));
+  double r = 0;
+  for (std::size_t i = 0; i < t.robots.size(); ++i)
+    r = std::max(r, (goal_pose(s, t, i).position() - c).norm());
+  return r;
+}
+
 }  // namespace
 
 TroopBrain::TroopBrain(const Scenario& s, RobotId self) : scenario_(s), self_(self) {
@@ -403,11 +415,24 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
     return nullptr;
   };
   if (!a) {
+    yield_room_ = 0;
     if (obeyed_epoch_ == 0) return false;
     // Through: back to the troop's own way, as when a two-troop risk clears.
     cleared_epoch_ = std::max(cleared_epoch_, p.epoch);
     if (obeyed_priority_ != troop_->id) cleared_priority_[obeyed_priority_] = obeyed_priority_;
     obeyed_epoch_ = 0;
+    // Half-way round a troop it has not yet cleared, the troop goes on with
+    // that bypass as a two-troop decision (echoed, so that troop inherits it).
+    if (p.mode == TroopMode::bifurcation && bypass_around_ != 0)
+      if (const GroupInfo* B = sample_of(bypass_around_))
+        if (!decision_cleared(*B, own, false, risk_params(scenario_),
+                              scenario_.drive.body_radius)) {
+          p.risk = true;
+          p.priority = false;
+          p.peer = B->troop;
+          follows_ = false;
+          return false;
+        }
     clear_risk(p);
     return false;
   }
@@ -416,6 +441,18 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
   obeyed_priority_ = a->priority;
   p.risk = true;
   p.epoch = a->epoch;
+  const double r = scenario_.drive.body_radius;
+  const RiskParams rp = risk_params(scenario_);
+  // Room for the lobes of a bypass around the priority troop: a troop that
+  // waits for it keeps the widest other troop's hull (plus clearance) farther
+  // back than its corridor's edge, so that nobody's lobe comes down on it.
+  // (The formation's own size, from the scenario: a hull spread by a bypass
+  // would move the line past a troop already waiting.)
+  yield_room_ = 0;
+  for (TroopId t : a->members())
+    if (t != a->priority && t != troop_->id)
+      if (const TroopSpec* spec = scenario_.troop(t))
+        yield_room_ = std::max(yield_room_, 2 * formation_radius(scenario_, *spec) + rp.clearance);
   if (a->priority == troop_->id) {
     p.priority = true;
     p.peer = a->active;
@@ -427,11 +464,19 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
     return true;
   }
   p.priority = false;
+  // Half-way round a troop (the priority one, or one an earlier arbitration
+  // had it avoid), a troop finishes that bypass before it takes another role:
+  // its lobes cannot come back across that troop's corridor.
+  if (p.mode == TroopMode::bifurcation && bypass_around_ != 0)
+    if (const GroupInfo* B = sample_of(bypass_around_))
+      if (!decision_cleared(*B, own, false, rp, r)) {
+        p.peer = B->troop;
+        maneuver(p, obs, *B);
+        return true;
+      }
   p.peer = a->priority;
   const GroupInfo* P = sample_of(a->priority);
   if (!P) return true;  // hold: nothing to steer by this tick
-  const double r = scenario_.drive.body_radius;
-  const RiskParams rp = risk_params(scenario_);
   // A troop on standby already inside the priority troop's corridor, or too
   // close to stop short of it, cannot wait safely: it is made active too.
   const bool made_active =
@@ -462,9 +507,17 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
   double cap = -1;
   const auto hold_for = [&](const GroupInfo& q) {
     const double alpha = meeting_angle(q, own);
-    const double c = resolution_of(q, own, alpha, r, rp.clearance) == Resolution::follow
-                         ? follow_speed_cap(scenario_, *troop_, own, q, rp)
-                         : yield_speed_cap(scenario_, *troop_, obs.troop, q, 2 * r + 0.05);
+    double c = -1;
+    if (resolution_of(q, own, alpha, r, rp.clearance) == Resolution::follow) {
+      c = follow_speed_cap(scenario_, *troop_, own, q, rp);
+    } else {
+      c = yield_speed_cap(scenario_, *troop_, obs.troop, q, rp.clearance + yield_room_);
+      // Outside that line already: it halts where it is, rather than close
+      // in on the crossing, where the next troop to go would need the room.
+      if (c >= 0) c = 0;
+      // Already inside the room left for the lobes: stop short of the corridor itself.
+      if (c < 0) c = yield_speed_cap(scenario_, *troop_, obs.troop, q, rp.clearance);
+    }
     if (c >= 0) cap = cap < 0 ? c : std::min(cap, c);
   };
   hold_for(*P);
@@ -515,7 +568,16 @@ void TroopBrain::maneuver(LocalInfo& p, const Observation& obs, const GroupInfo&
     }
     return;
   }
-  if (p.mode == TroopMode::unification) return;
+  if (p.mode == TroopMode::unification) {
+    // Still reuniting from an earlier bypass when a new troop has priority
+    // (more than two troops): the troop cannot bypass it yet; it keeps short
+    // of its corridor, or behind it, while its sets close up.
+    if (p.maneuver == Maneuver::follow)
+      p.speed_cap = follow_speed_cap(scenario_, *troop_, own, peer, risk_params(scenario_));
+    else
+      p.speed_cap = yield_speed_cap(scenario_, *troop_, obs.troop, peer, clearance);
+    return;
+  }
   // Yield and follow were latched at the decision; only a bypass is planned
   // anew every tick until it starts.
   if (p.maneuver == Maneuver::none || p.maneuver == Maneuver::pending) {
@@ -532,10 +594,14 @@ void TroopBrain::maneuver(LocalInfo& p, const Observation& obs, const GroupInfo&
       p.subleaders = cand.subleaders;
       p.assignments = cand.assignments;
       p.split_tick = obs.tick;
+      bypass_around_ = peer.troop;
     }
   }
-  if (p.maneuver == Maneuver::yield)
-    p.speed_cap = yield_speed_cap(scenario_, *troop_, obs.troop, peer, clearance);
+  if (p.maneuver == Maneuver::yield) {
+    p.speed_cap = yield_speed_cap(scenario_, *troop_, obs.troop, peer, clearance + yield_room_);
+    if (p.speed_cap < 0 && yield_room_ > 0)
+      p.speed_cap = yield_speed_cap(scenario_, *troop_, obs.troop, peer, clearance);
+  }
   if (p.maneuver == Maneuver::follow)
     p.speed_cap = follow_speed_cap(scenario_, *troop_, own, peer, risk_params(scenario_));
 }
@@ -554,8 +620,10 @@ void TroopBrain::unify(LocalInfo& p, const Observation& obs) {
   const std::size_t l0 = leader_index(troop);
   const double theta = troop[l0].pose.theta;
   p.forward = {std::cos(theta), std::sin(theta)};
-  // The original leader slows so that the other sets can catch up.
-  p.speed_cap = 0.5 * troop_->cruise_speed;
+  // The original leader slows so that the other sets can catch up (and stays
+  // under a standby's cap).
+  const double slow = 0.5 * troop_->cruise_speed;
+  p.speed_cap = p.speed_cap >= 0 ? std::min(p.speed_cap, slow) : slow;
   p.assignments.clear();
   for (int si = 0; si < set_count(sets); ++si) {
     std::vector<std::size_t> members;
