@@ -161,8 +161,17 @@ bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
   std::vector<std::pair<std::uint64_t, TroopId>> going_on;  // (epoch, priority troop)
   for (Arbitration a : current_) {
     if (!at.count(a.priority) || (a.active && !at.count(a.active))) continue;
-    if (a.active && decision_cleared(*at.at(a.priority), *at.at(a.active), a.follows, p_.risk,
-                                     p_.body_radius)) {
+    bool done = a.active && decision_cleared(*at.at(a.priority), *at.at(a.active), a.follows,
+                                             p_.risk, p_.body_radius);
+    // It holds until the priority troop is through against every troop of the
+    // cluster and none is still out on its bypass: a new priority troop would
+    // otherwise start across troops that are still reshaping in its way.
+    if (done)
+      for (TroopId s : a.standby)
+        if (at.count(s) && (at.at(s)->mode == TroopMode::bifurcation ||
+                            !clear_of(*at.at(a.priority), *at.at(s), p_)))
+          done = false;
+    if (done) {
       going_on.emplace_back(a.epoch, a.priority);
       through_.insert({a.priority, a.active});
       continue;

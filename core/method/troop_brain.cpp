@@ -479,11 +479,14 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
   if (!P) return true;  // hold: nothing to steer by this tick
   // A troop on standby already inside the priority troop's corridor, or too
   // close to stop short of it, cannot wait safely: it is made active too.
+  // Once the priority troop is through against it, a troop reunites and
+  // waits with the others until the cluster is arbitrated again.
+  const bool through = decision_cleared(*P, own, a->active == troop_->id && a->follows, rp, r);
   const bool made_active =
-      a->active != troop_->id &&
+      !through && a->active != troop_->id &&
       (made_active_epoch_ == a->epoch || approach_to_corridor(own, *P, r, rp.clearance).gap <= 0 ||
        !can_stop_short(own, *P, r, rp.clearance));
-  if (a->active == troop_->id || made_active) {
+  if (!through && (a->active == troop_->id || made_active)) {
     // The two-troop method against the priority troop, priority forced.
     if (fresh_decision || (made_active && made_active_epoch_ != a->epoch)) {
       made_active_epoch_ = made_active ? a->epoch : 0;

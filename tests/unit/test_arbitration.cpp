@@ -136,13 +136,14 @@ TEST(Arbitration, ClusterIsArbitratedAgainOnceThePairIsThrough) {
   EXPECT_EQ(arb.of(1), nullptr);
 }
 
-TEST(Arbitration, APriorityTroopStillInTheClusterKeepsPriorityWhenItsPairClears) {
+TEST(Arbitration, ADecisionHoldsUntilThePriorityTroopIsThroughEveryMember) {
   Arbiter arb(params());
   const std::vector<TroopId> live = {1, 2, 3, 4};
   ASSERT_TRUE(arb.update(10, crossroads(10), live));
   ASSERT_EQ(arb.current().front().priority, 1u);
-  // Troop 2 (active) has turned back south, away from 1: their risk clears.
-  // Troop 1 is at the crossroads, slower now, still meeting 3 and 4 there.
+  // Troop 2 (active) has turned back south, away from 1: their risk clears,
+  // but 1 is at the crossroads, slower now, still meeting 3 and 4 there: the
+  // decision stands (a new priority troop would start across them).
   auto later = crossroads(30);
   later[0] = troop(1, {-0.1, 0}, 0, 0.02, 30);
   later[0].remaining_distance = 0.5;  // f would rank it last
@@ -151,11 +152,18 @@ TEST(Arbitration, APriorityTroopStillInTheClusterKeepsPriorityWhenItsPairClears)
   later[3] = troop(4, {0, 0.5}, -kPi / 2, 0.085, 30);
   ASSERT_TRUE(arb.update(30, later, live));
   ASSERT_EQ(arb.current().size(), 1u);
-  const Arbitration& again = arb.current().front();
-  EXPECT_EQ(again.epoch, 31u);
-  EXPECT_EQ(again.members(), (std::vector<TroopId>{1, 3, 4}));
-  EXPECT_EQ(again.priority, 1u);  // not stopped half-way across
-  EXPECT_EQ(again.active, 3u);
+  EXPECT_EQ(arb.current().front().epoch, 11u);
+  EXPECT_EQ(arb.current().front().priority, 1u);  // not stopped half-way across
+  // Troop 1 is through against 3 (behind it now) and 4 (waiting north of
+  // its corridor): the decision is over; 2, 3 and 4 meet no more.
+  auto past = crossroads(60);
+  past[0] = troop(1, {1.2, 0}, 0, 0.1, 60);
+  past[1] = troop(2, {0, -2.5}, -kPi / 2, 0.095, 60);
+  past[2] = troop(3, {-0.6, 0}, kPi, 0.09, 60);
+  past[3] = troop(4, {0, 0.8}, -kPi / 2, 0.0, 60);
+  ASSERT_TRUE(arb.update(60, past, live));
+  EXPECT_EQ(arb.of(1), nullptr);
+  for (const Arbitration& a : arb.current()) EXPECT_NE(a.epoch, 11u);
 }
 
 TEST(Arbitration, MissingSampleHoldsEverything) {
