@@ -47,6 +47,7 @@ AgentNode::AgentNode(AgentOptions o) : opt_(std::move(o)) {
 
 AgentNode::~AgentNode() {
   robots_.clear();
+  arbitration_out_.reset();
   ready_out_.reset();
   part_.reset();
 }
@@ -85,6 +86,14 @@ void AgentNode::build_robots() {
         part_->writer<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_writer");
     robots_.push_back(std::move(r));
   }
+  if (s.troops.size() > 2) {
+    arbitration_in_ = part_->reader<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition,
+                                                      "info_reader", &wake_);
+    coordinator_tick_in_ = part_->reader<msg::CoordinatorTick>(
+        tp::kCoordinatorTick, tp::kGlobalPartition, "info_reader", &wake_);
+    arbitration_out_ =
+        part_->writer<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition, "info_writer");
+  }
 }
 
 void AgentNode::publish_ready() {
@@ -107,9 +116,28 @@ void AgentNode::drain() {
     phase_ = static_cast<run::Phase>(m.phase());
     if (phase_ == run::Phase::running) status_tick = std::max(status_tick.value_or(0), m.tick());
     for (const auto& l : m.lost()) lost_at_.emplace(l.robot_id(), l.tick());
+    if (m.coordinator() <= 2 && coordinator_ != 2) {
+      coordinator_ = m.coordinator();
+      coordinator_lost_ = m.coordinator_lost();
+    }
   });
+  // The coordinator's own answers only (the leaders' fallback ones are for the record).
+  std::vector<StampedArbitration> answers;
+  std::vector<Tick> answered;
+  if (arbitration_in_) {
+    arbitration_in_->take([&](const msg::Arbitration& m) {
+      if (auto a = from_msg(m, ctx_); a && a->decided_by == 0) answers.push_back(*a);
+    });
+    coordinator_tick_in_->take(
+        [&](const msg::CoordinatorTick& m) { answered.push_back(m.stamp()); });
+  }
+  using C = InputBook::Coordinator;
+  const C state = coordinator_ == 1 ? C::live : coordinator_ == 2 ? C::lost : C::none;
   for (auto& r : robots_) {
     if (status_tick) r->book.set_status(*status_tick, lost_at_);
+    r->book.set_coordinator(state, coordinator_lost_);
+    for (const auto& a : answers) r->book.add_arbitration(a.stamp, a.arbitration);
+    for (Tick t : answered) r->book.add_coordinator_tick(t);
     r->states_in->take([&](const msg::RobotState& m) {
       if (auto st = from_msg(m, ctx_); st && (!r->next || st->tick >= *r->next)) r->book.add(*st);
     });
@@ -141,6 +169,14 @@ bool AgentNode::try_step(Robot& r) {
     return false;
   }
   const Decision d = r.brain.step(*obs);
+  // With no coordinator live, the leader of the smallest troop of each cluster
+  // publishes the decision its fallback obeys, for the record (and for a
+  // coordinator that starts later to inherit).
+  const bool coordinator_live = coordinator_ == 1 || (coordinator_ == 2 && *k < coordinator_lost_);
+  if (d.group && arbitration_out_ && !coordinator_live && *k > 0 && r.brain.arbitrations())
+    for (const Arbitration& a : *r.brain.arbitrations())
+      if (a.members().front() == r.brain.troop())
+        arbitration_out_->write(to_msg(a, *k - 1, r.brain.troop()));
   if (d.local) r.local_out->write(to_msg(*d.local));
   if (d.group) r.group_out->write(to_msg(*d.group));
   r.command_out->write(to_msg(d.command));

@@ -62,6 +62,13 @@ class AgentNode {
   std::vector<std::unique_ptr<Robot>> robots_;
   std::map<RobotId, Tick> lost_at_;
   run::Phase phase_ = run::Phase::waiting;
+  // More than two troops: the coordinator's answers, and where leaders publish
+  // their fallback's decisions when no coordinator is live.
+  std::shared_ptr<Reader<msg::Arbitration>> arbitration_in_;
+  std::shared_ptr<Reader<msg::CoordinatorTick>> coordinator_tick_in_;
+  std::unique_ptr<Writer<msg::Arbitration>> arbitration_out_;
+  std::uint8_t coordinator_ = 0;  ///< RunStatus: 0 none, 1 live, 2 lost
+  Tick coordinator_lost_ = 0;
 };
 
 }  // namespace shoal

@@ -345,8 +345,9 @@ std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ct
   return c.result(g);
 }
 
-msg::Arbitration to_msg(const Arbitration& a, Tick stamp) {
+msg::Arbitration to_msg(const Arbitration& a, Tick stamp, TroopId decided_by) {
   msg::Arbitration m;
+  m.decided_by(decided_by);
   m.cluster_id(a.cluster);
   m.stamp(stamp);
   m.epoch(a.epoch);
@@ -367,8 +368,10 @@ std::optional<StampedArbitration> from_msg(const msg::Arbitration& m, const Wire
   c.fail_if(m.active() == m.priority(), "priority troop also active");
   c.fail_if(m.epoch() != m.tick() + 1, "epoch is not tick + 1");
   c.fail_if(m.stamp() < m.tick(), "stamp before the tick it was taken");
+  if (m.decided_by() != 0) c.troop(m.decided_by());
   StampedArbitration out;
   out.stamp = m.stamp();
+  out.decided_by = m.decided_by();
   Arbitration& a = out.arbitration;
   a.cluster = m.cluster_id();
   a.epoch = m.epoch();

@@ -36,8 +36,9 @@ msg::RobotState to_msg(const RobotState& s);
 msg::WheelCommand to_msg(const WheelCommand& c);
 msg::LocalInfo to_msg(const LocalInfo& l);
 msg::GroupInfo to_msg(const GroupInfo& g);
-/// `stamp`: the tick of the GroupInfo samples the arbitration answers.
-msg::Arbitration to_msg(const Arbitration& a, Tick stamp);
+/// `stamp`: the tick of the GroupInfo samples the arbitration answers;
+/// `decided_by`: 0 for the coordinator, else the troop whose leader's fallback took it.
+msg::Arbitration to_msg(const Arbitration& a, Tick stamp, TroopId decided_by = 0);
 
 /// IDL -> core, validated: a non-finite number, an unknown robot or troop id,
 /// a robot in the wrong troop, an oversized sequence or an out-of-range enum
@@ -50,6 +51,7 @@ std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ct
 /// a priority troop that is also active, an epoch that is not tick + 1.
 struct StampedArbitration {
   Tick stamp = 0;
+  TroopId decided_by = 0;  ///< 0: the coordinator
   Arbitration arbitration;
 };
 std::optional<StampedArbitration> from_msg(const msg::Arbitration& m, const WireContext& ctx);

@@ -50,6 +50,7 @@ SHOAL_TOPIC_TYPE(WheelCommand);
 SHOAL_TOPIC_TYPE(LocalInfo);
 SHOAL_TOPIC_TYPE(GroupInfo);
 SHOAL_TOPIC_TYPE(Arbitration);
+SHOAL_TOPIC_TYPE(CoordinatorTick);
 SHOAL_TOPIC_TYPE(RunStatus);
 SHOAL_TOPIC_TYPE(ScenarioText);
 SHOAL_TOPIC_TYPE(Ready);

@@ -11,6 +11,7 @@ inline constexpr const char* kWheelCommand = "shoal/wheel_command";
 inline constexpr const char* kLocalInfo = "shoal/local_info";
 inline constexpr const char* kGroupInfo = "shoal/group_info";
 inline constexpr const char* kArbitration = "shoal/arbitration";
+inline constexpr const char* kCoordinatorTick = "shoal/coordinator_tick";
 inline constexpr const char* kRunStatus = "shoal/run_status";
 inline constexpr const char* kScenario = "shoal/scenario";
 inline constexpr const char* kReady = "shoal/ready";

@@ -32,9 +32,12 @@ CoordinatorNode::CoordinatorNode(CoordinatorOptions o) : opt_(std::move(o)) {
   ready_out_ = part_->writer<msg::Ready>(tp::kReady, tp::kRunPartition, "run_writer");
   arbitration_out_ =
       part_->writer<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition, "info_writer");
+  tick_out_ = part_->writer<msg::CoordinatorTick>(tp::kCoordinatorTick, tp::kGlobalPartition,
+                                                  "info_writer");
 }
 
 CoordinatorNode::~CoordinatorNode() {
+  tick_out_.reset();
   arbitration_out_.reset();
   ready_out_.reset();
   part_.reset();
@@ -124,6 +127,11 @@ bool CoordinatorNode::try_step() {
   if (status_tick_ < *next_) return false;
   if (!arbiter_->update(*next_, groups, live)) return false;  // a live troop's sample missing
   for (const Arbitration& a : arbiter_->current()) arbitration_out_->write(to_msg(a, *next_));
+  // Then the mark that this stamp is answered: leaders wait for it, and the
+  // simulator tells a live coordinator from a lost one by it.
+  msg::CoordinatorTick done;
+  done.stamp(*next_);
+  tick_out_->write(done);
   samples_.erase(samples_.begin(), std::next(it));
   ++*next_;
   return true;

@@ -54,6 +54,7 @@ class CoordinatorNode {
   std::shared_ptr<Reader<msg::Arbitration>> inherited_in_;
   std::unique_ptr<Writer<msg::Ready>> ready_out_;
   std::unique_ptr<Writer<msg::Arbitration>> arbitration_out_;
+  std::unique_ptr<Writer<msg::CoordinatorTick>> tick_out_;
   std::optional<run::ReceivedScenario> scenario_;
   RejectCounter rejects_;
   WireContext ctx_;

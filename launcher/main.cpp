@@ -68,7 +68,9 @@ int main(int argc, char** argv) {
   run->add_option("--robots-per-agent", ro.robots_per_agent, "robots hosted per agent process")
       ->check(CLI::PositiveNumber);
   run->add_flag("--agent-per-troop", ro.agent_per_troop, "one agent process per troop");
-  run->add_option("--kill", ro.kills, "ROBOT@SECONDS: kill -9 that robot's agent after SECONDS");
+  run->add_option("--kill", ro.kills,
+                  "ROBOT@SECONDS or coordinator@SECONDS: kill -9 that robot's agent (or the "
+                  "coordinator) SECONDS after the start");
   run->add_option("--tracking-delay", ro.tracking_delays, "ROBOT=TICKS: delay that robot's pose");
   run->add_option("--loss-timeout", ro.loss_timeout_s, "seconds of silence before a robot is lost")
       ->check(CLI::PositiveNumber);

@@ -36,8 +36,8 @@ void on_signal(int) {
 }
 
 struct Kill {
-  RobotId robot;
-  double at_s;
+  RobotId robot = 0;  ///< 0: the coordinator
+  double at_s = 0;
 };
 
 Kill parse_kill(const std::string& k) {
@@ -45,13 +45,18 @@ Kill parse_kill(const std::string& k) {
   try {
     if (at == std::string::npos) throw std::invalid_argument(k);
     std::size_t used = 0;
-    const unsigned long robot = std::stoul(k.substr(0, at), &used);
-    if (used != at) throw std::invalid_argument(k);
+    const std::string who = k.substr(0, at);
+    unsigned long robot = 0;
+    if (who != "coordinator") {
+      robot = std::stoul(who, &used);
+      if (used != at || robot == 0) throw std::invalid_argument(k);
+    }
     const double s = std::stod(k.substr(at + 1), &used);
     if (used != k.size() - at - 1 || s < 0) throw std::invalid_argument(k);
     return {static_cast<RobotId>(robot), s};
   } catch (const std::logic_error&) {
-    throw std::invalid_argument("--kill " + k + ": expected ROBOT@SECONDS, e.g. 4@3.5");
+    throw std::invalid_argument("--kill " + k +
+                                ": expected ROBOT@SECONDS or coordinator@SECONDS, e.g. 4@3.5");
   }
 }
 
@@ -156,6 +161,12 @@ int run_scenario(const RunOptions& o) {
                                   std::to_string(wire::kMaxScenarioText) + " bytes");
     for (const auto& k : o.kills) {
       kills.push_back(parse_kill(k));
+      if (kills.back().robot == 0) {
+        if (!wants_coordinator(s) || o.no_coordinator)
+          throw std::invalid_argument("--kill " + k + ": no coordinator runs in scenario " +
+                                      s.name + (o.no_coordinator ? " with --no-coordinator" : ""));
+        continue;
+      }
       if (!s.troop_of(kills.back().robot))
         throw std::invalid_argument("--kill: robot " + std::to_string(kills.back().robot) +
                                     " is not in scenario " + s.name);
@@ -269,7 +280,7 @@ int run_scenario(const RunOptions& o) {
     for (std::size_t i = 0; i < kills.size(); ++i) {
       if (fired[i] || !started) continue;
       if (Clock::now() - *started < std::chrono::duration<double>(kills[i].at_s)) continue;
-      ChildProcess* victim = host_of.at(kills[i].robot);
+      ChildProcess* victim = kills[i].robot == 0 ? coordinator.get() : host_of.at(kills[i].robot);
       if (!o.quiet)
         std::cout << "  fault injection: kill -9 " << victim->label() << " (pid " << victim->pid()
                   << ")\n";
@@ -286,7 +297,7 @@ int run_scenario(const RunOptions& o) {
       a->terminate(2.0);
     }
     const bool was_killed = std::find_if(kills.begin(), kills.end(), [&](const Kill& k) {
-                              return host_of.at(k.robot) == a.get();
+                              return k.robot != 0 && host_of.at(k.robot) == a.get();
                             }) != kills.end();
     if (a->exit_code() != 0 && !was_killed) {
       std::cerr << "shoal run: " << a->label() << " exited with code " << a->exit_code()
@@ -299,7 +310,9 @@ int run_scenario(const RunOptions& o) {
       std::cerr << "shoal run: shoal-coordinator did not exit after the run; terminating it\n";
       coordinator->terminate(2.0);
     }
-    if (coordinator->exit_code() != 0) {
+    const bool was_killed =
+        std::any_of(kills.begin(), kills.end(), [](const Kill& k) { return k.robot == 0; });
+    if (coordinator->exit_code() != 0 && !was_killed) {
       std::cerr << "shoal run: shoal-coordinator exited with code " << coordinator->exit_code()
                 << " (see " << dir << "/coordinator.log)\n";
       crashed = true;

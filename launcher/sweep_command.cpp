@@ -28,6 +28,7 @@
 #include "paths.h"
 #include "priority_check.h"
 #include "scenario/scenario_loader.h"
+#include "sweep_many.h"
 #include "world/recording.h"
 
 namespace fs = std::filesystem;
@@ -65,6 +66,8 @@ struct Cell {
   double ratio = 1;  // v_A / v_B
   int n_a = 3, n_b = 4;
   Strategy strategy = Strategy::lorenz;
+  int troops = 2;  // more than two: seeded random starts and targets (sweep_many.h)
+  unsigned seed = 0;
   Status status = Status::run;
   std::string name, yaml;
   // results
@@ -169,12 +172,13 @@ bool deadlocked(const InProcessRun& run) {
 void run_cell(Cell& c) {
   try {
     const Scenario s = parse_scenario(c.yaml, c.name);
-    c.status = classify(s);
+    // (The generator keeps random troops' starts and targets clear of each other.)
+    c.status = c.troops == 2 ? classify(s) : Status::run;
     if (c.status != Status::run) return;
     InProcessRun run(s, fnv1a64_hex(c.yaml));
     run.run();
     c.report = run.report();
-    add_priority_figures(c.report, s, run.recorder().recording().text());
+    if (c.troops == 2) add_priority_figures(c.report, s, run.recorder().recording().text());
     const auto& sm = c.report["summary"];
     c.success = sm["all_arrived"].get<bool>() && sm["collisions"].get<long>() == 0;
     c.deadlock = deadlocked(run);
@@ -212,8 +216,9 @@ void print_cell(std::ostream& os, const Cell& c) {
   const auto& sm = c.report["summary"];
   os << (c.success ? "ok" : (c.deadlock ? "DEADLOCK" : "FAILED")) << "  arrived " << sm["arrived"]
      << "/" << c.report["robots"].size() << ", collisions " << sm["collisions"]
-     << ", min inter-troop " << sm["min_distance_inter_troop"] << ", makespan " << sm["makespan"]
-     << ", priority deviation " << sm["priority_deviation"] << "\n";
+     << ", min inter-troop " << sm["min_distance_inter_troop"] << ", makespan " << sm["makespan"];
+  if (c.troops == 2) os << ", priority deviation " << sm["priority_deviation"];
+  os << "\n";
 }
 
 }  // namespace
@@ -247,6 +252,19 @@ int run_sweep(const SweepOptions& o) {
           if (filter && !std::regex_search(c.name, *filter)) continue;
           cells.push_back(std::move(c));
         }
+  for (Strategy st : {Strategy::lorenz, Strategy::none})
+    for (int n : kManyTroops)
+      for (unsigned seed = 1; seed <= (o.quick ? 1u : kManySeeds); ++seed) {
+        Cell c;
+        c.troops = n;
+        c.seed = seed;
+        c.n_a = c.n_b = 0;
+        c.strategy = st;
+        c.name = many_troops_name(n, seed, st);
+        c.yaml = many_troops_yaml(n, seed, st);
+        if (filter && !std::regex_search(c.name, *filter)) continue;
+        cells.push_back(std::move(c));
+      }
   if (cells.empty()) {
     std::cerr << "shoal sweep: --only '" << o.only << "' matches no cell (names look like "
               << "sweep-a90-r2.0-6x6-lorenz)\n";
@@ -299,14 +317,14 @@ int run_sweep(const SweepOptions& o) {
     for (Sector sec : {Sector::frontal, Sector::crossing, Sector::same_direction}) {
       std::vector<std::size_t> pool_cells;
       for (std::size_t i = 0; i < cells.size(); ++i)
-        if (cells[i].strategy == st && cell_sector(cells[i]) == sec &&
+        if (cells[i].troops == 2 && cells[i].strategy == st && cell_sector(cells[i]) == sec &&
             cells[i].status == Status::run && cells[i].error.empty())
           pool_cells.push_back(i);
       if (!pool_cells.empty()) sample.push_back(pool_cells[rng() % pool_cells.size()]);
     }
   while (sample.size() < o.confirm) {
     const std::size_t i = rng() % cells.size();
-    if (cells[i].status == Status::run && cells[i].error.empty() &&
+    if (cells[i].troops == 2 && cells[i].status == Status::run && cells[i].error.empty() &&
         std::find(sample.begin(), sample.end(), i) == sample.end())
       sample.push_back(i);
   }
@@ -353,7 +371,7 @@ int run_sweep(const SweepOptions& o) {
     double min_inter = INFINITY, max_dev = 0;
     std::vector<double> makespans;
     for (const Cell& c : cells) {
-      if (c.strategy != st) continue;
+      if (c.strategy != st || c.troops != 2) continue;
       if (c.status == Status::no_meeting) ++no_meeting;
       if (c.status == Status::degenerate) ++degenerate;
       if (c.status == Status::conflicting_targets) ++conflicting;
@@ -397,6 +415,7 @@ int run_sweep(const SweepOptions& o) {
            {"sizes", std::to_string(c.n_a) + "+" + std::to_string(c.n_b)},
            {"strategy", to_string(c.strategy)},
            {"status", status_name(c.status)}};
+    if (c.troops != 2) j["troops"] = c.troops, j["seed"] = c.seed;
     if (!c.error.empty()) j["error"] = c.error;
     if (c.status == Status::run && c.error.empty()) {
       const auto& sm = c.report["summary"];
@@ -413,7 +432,25 @@ int run_sweep(const SweepOptions& o) {
   char date[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  std::vector<ManyTroopsResult> many;
+  for (const Cell& c : cells) {
+    if (c.troops == 2) continue;
+    ManyTroopsResult m;
+    m.troops = c.troops;
+    m.strategy = c.strategy;
+    m.ran = c.error.empty();
+    if (m.ran) {
+      const auto& sm = c.report["summary"];
+      m.success = c.success;
+      m.deadlock = c.deadlock;
+      m.collisions = sm["collisions"].get<std::uint64_t>();
+      m.arrived = sm["arrived"].get<std::size_t>();
+      m.robots = c.report["robots"].size();
+    }
+    many.push_back(m);
+  }
   out["strategies"] = per;
+  out["many_troops"] = many_troops_json(many);
   out["confirmations"] = confirmations;
   out["meta"] = {{"date", date}, {"seconds", seconds}, {"threads", jobs}, {"quick", o.quick}};
   fs::create_directories(o.out_dir);
@@ -490,6 +527,7 @@ int run_sweep(const SweepOptions& o) {
         }
     md << "\n";
   }
+  md << many_troops_markdown(many);
   md << "\n## DDS confirmation\n\nA fixed sample (seed " << o.seed << "), one cell per strategy "
      << "and sector at least, re-run as real processes (`shoal run`, lockstep); its report must "
      << "equal the in-process one outside `wall_clock` and `meta`.\n\n| cell | sector | equal "

@@ -66,6 +66,9 @@ SimNode::SimNode(SimOptions o, Scenario s, std::string scenario_text)
   if (scenario_.troops.size() > 2)
     arbitration_in_ = part_->reader<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition,
                                                       "info_reader", &wake_);
+  if (opt_.coordinator)
+    coordinator_tick_in_ = part_->reader<msg::CoordinatorTick>(
+        tp::kCoordinatorTick, tp::kGlobalPartition, "info_reader", &wake_);
 }
 
 SimNode::~SimNode() {
@@ -124,7 +127,7 @@ RobotState SimNode::tracked(std::size_t i) const {
   return old;
 }
 
-void SimNode::publish_tick() {
+msg::RunStatus SimNode::status_of_tick() const {
   msg::RunStatus st;
   st.tick(world_.tick());
   st.phase(static_cast<std::uint8_t>(run::Phase::running));
@@ -135,6 +138,36 @@ void SimNode::publish_tick() {
       l.tick(*lt);
       st.lost().push_back(l);
     }
+  st.coordinator(coordinator_);
+  st.coordinator_lost(coordinator_lost_);
+  return st;
+}
+
+// A coordinator that has not answered the samples of k - 1 for half the loss
+// timeout is lost from tick k on: RunStatus(k) again says so, and the leaders
+// waiting on it go on with their own fallback (before any robot is lost).
+void SimNode::check_coordinator() {
+  if (!coordinator_tick_in_) return;
+  coordinator_tick_in_->take([&](const msg::CoordinatorTick& m) {
+    if (!coordinator_stamp_ || m.stamp() > *coordinator_stamp_) {
+      coordinator_stamp_ = m.stamp();
+      coordinator_heard_ = Clock::now();
+    }
+  });
+  const Tick k = world_.tick();
+  if (coordinator_ != 1 || k == 0) return;
+  if (coordinator_stamp_ && *coordinator_stamp_ + 1 >= k) return;
+  if (Clock::now() - coordinator_heard_ < seconds(opt_.loss_timeout_s / 2)) return;
+  coordinator_ = 2;
+  coordinator_lost_ = k;
+  spdlog::warn("coordinator lost at tick {}: no answer for tick {} within {} s", k, k - 1,
+               opt_.loss_timeout_s / 2);
+  recorder_.coordinator_lost(k);
+  status_out_->write(status_of_tick());
+}
+
+void SimNode::publish_tick() {
+  const msg::RunStatus st = status_of_tick();
   // The loop's clock starts before the first state of the tick goes out.
   published_at_[world_.tick()] = Clock::now();
   if (published_at_.size() > 64) published_at_.erase(published_at_.begin());
@@ -169,7 +202,8 @@ void SimNode::drain_side_channels() {
   if (arbitration_in_)
     arbitration_in_->take([&](const msg::Arbitration& m) {
       if (const auto a = from_msg(m, ctx_))
-        recorder_.observe(a->arbitration, a->stamp, "coordinator");
+        recorder_.observe(a->arbitration, a->stamp,
+                          a->decided_by == 0 ? "coordinator" : "fallback");
     });
 }
 
@@ -180,6 +214,7 @@ void SimNode::lockstep_tick() {
   for (;;) {
     take_commands(pending_);
     drain_side_channels();
+    check_coordinator();
     std::vector<std::size_t> missing;
     for (std::size_t i = 0; i < world_.states().size(); ++i) {
       if (world_.states()[i].lost) continue;
@@ -188,6 +223,7 @@ void SimNode::lockstep_tick() {
     }
     if (missing.empty() || stop_) break;
     if (Clock::now() > deadline) {
+      check_coordinator();
       for (std::size_t i : missing) {
         spdlog::warn("robot {} lost at tick {}: no command within {} s", world_.states()[i].id, k,
                      opt_.loss_timeout_s);
@@ -195,7 +231,9 @@ void SimNode::lockstep_tick() {
       }
       break;
     }
-    wake_.wait_until(deadline);
+    const Clock::time_point soon = Clock::now() + std::chrono::milliseconds(100);
+    wake_.wait_until(deadline < soon ? std::chrono::time_point_cast<Clock::duration>(deadline)
+                                     : soon);
   }
   for (const auto& [i, c] : pending_)
     if (c.tick == k) world_.set_command(i, c);
@@ -207,6 +245,7 @@ void SimNode::realtime_tick(Clock::time_point deadline) {
   while (Clock::now() < deadline && !stop_) {
     take_commands(pending_);
     drain_side_channels();
+    check_coordinator();
     wake_.wait_until(deadline);
   }
   take_commands(pending_);
@@ -245,7 +284,8 @@ int SimNode::run() {
   }
   std::printf("ready: %zu robots in %zu processes\n", world_.states().size(), processes_.size());
   std::fflush(stdout);
-  started_ = last_progress_ = Clock::now();
+  started_ = last_progress_ = coordinator_heard_ = Clock::now();
+  if (opt_.coordinator) coordinator_ = 1;
   const auto period = seconds(1.0 / opt_.rate_hz);
   const Tick limit = static_cast<Tick>(scenario_.time_limit / scenario_.dt);
   auto record = [&] {

@@ -48,6 +48,8 @@ class SimNode {
  private:
   bool wait_for_ready();
   void publish_tick();
+  msg::RunStatus status_of_tick() const;
+  void check_coordinator();
   void drain_side_channels();
   void lockstep_tick();
   void realtime_tick(std::chrono::steady_clock::time_point deadline);
@@ -74,6 +76,13 @@ class SimNode {
   std::shared_ptr<Reader<msg::Ready>> ready_in_;
   std::shared_ptr<Reader<msg::LocalInfo>> local_in_;
   std::shared_ptr<Reader<msg::Arbitration>> arbitration_in_;
+  std::shared_ptr<Reader<msg::CoordinatorTick>> coordinator_tick_in_;
+  // The coordinator (when one takes part): live until it falls silent for half
+  // the robots' loss timeout while the run waits on its answer.
+  std::uint8_t coordinator_ = 0;  ///< 0 none, 1 live, 2 lost
+  std::optional<Tick> coordinator_stamp_;
+  Tick coordinator_lost_ = 0;
+  std::chrono::steady_clock::time_point coordinator_heard_;
 
   std::map<std::size_t, WheelCommand> pending_;  ///< newest command per robot index
   std::map<std::size_t, std::chrono::steady_clock::time_point> last_heard_;

@@ -134,6 +134,19 @@ Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
   return a;
 }
 
+void Arbiter::adopt(const Arbitration& a) {
+  const auto mine = a.members();
+  // Every decision sharing a troop with it gives way.
+  std::erase_if(current_, [&](const Arbitration& x) {
+    for (TroopId t : x.members())
+      if (std::binary_search(mine.begin(), mine.end(), t)) return true;
+    return false;
+  });
+  current_.push_back(a);
+  std::sort(current_.begin(), current_.end(),
+            [](const Arbitration& x, const Arbitration& y) { return x.cluster < y.cluster; });
+}
+
 const Arbitration* Arbiter::of(TroopId t) const {
   for (const Arbitration& a : current_) {
     const auto m = a.members();

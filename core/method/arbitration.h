@@ -71,6 +71,9 @@ class Arbiter {
   /// Takes over decisions taken elsewhere (a restarted coordinator, or a
   /// leader whose coordinator was lost): the last ones it heard.
   void inherit(std::vector<Arbitration> in_force) { current_ = std::move(in_force); }
+  /// Takes one cluster's decision from a live coordinator, in place of its own
+  /// for that cluster (they agree unless the coordinator knows more history).
+  void adopt(const Arbitration& a);
 
   const std::vector<Arbitration>& current() const { return current_; }
   /// The arbitration that binds troop t, if any.

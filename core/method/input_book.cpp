@@ -9,6 +9,12 @@ void InputBook::set_status(Tick k, const std::map<RobotId, Tick>& lost_at) {
   for (const auto& [id, t] : lost_at) lost_at_.emplace(id, t);
 }
 
+void InputBook::set_coordinator(Coordinator c, Tick lost_at) {
+  if (coordinator_ == Coordinator::lost) return;  // a lost coordinator stays lost
+  coordinator_ = c;
+  coordinator_lost_at_ = lost_at;
+}
+
 std::optional<Tick> InputBook::oldest_state_tick() const {
   if (states_.empty()) return std::nullopt;
   return states_.begin()->first;
@@ -79,6 +85,18 @@ std::optional<Observation> InputBook::assemble(const TroopBrain& b, Tick k, bool
       else if (strict)
         return std::nullopt;
     }
+    // A live coordinator answers the same samples of k - 1: in lockstep the
+    // leader waits for its answer (until the simulator declares it lost).
+    const bool answers = coordinator_ == Coordinator::live ||
+                         (coordinator_ == Coordinator::lost && k < coordinator_lost_at_);
+    if (answers && s_.troops.size() > 2) {
+      if (coordinator_ticks_.count(k - 1)) {
+        auto it = arbitrations_.find(k - 1);
+        obs.arbitrations_prev = it == arbitrations_.end() ? std::vector<Arbitration>{} : it->second;
+      } else if (strict) {
+        return std::nullopt;
+      }
+    }
   }
   return obs;
 }
@@ -87,6 +105,8 @@ void InputBook::forget_through(Tick k) {
   states_.erase(states_.begin(), states_.upper_bound(k));
   local_.erase(local_.begin(), local_.lower_bound(k));
   groups_.erase(groups_.begin(), groups_.lower_bound(k));
+  arbitrations_.erase(arbitrations_.begin(), arbitrations_.lower_bound(k));
+  coordinator_ticks_.erase(coordinator_ticks_.begin(), coordinator_ticks_.lower_bound(k));
 }
 
 }  // namespace shoal

@@ -1,6 +1,7 @@
 #pragma once
 #include <map>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "method/troop_brain.h"
@@ -20,6 +21,14 @@ class InputBook {
   void add(const GroupInfo& g) { groups_[g.tick][g.troop] = g; }
   /// RunStatus(k): the robots lost so far, each with the tick it was declared lost.
   void set_status(Tick k, const std::map<RobotId, Tick>& lost_at);
+  /// RunStatus's word on the coordinator: none in the run, live, or lost from
+  /// tick `lost_at` on (a leader waits for a live coordinator's answer).
+  enum class Coordinator { none, live, lost };
+  void set_coordinator(Coordinator c, Tick lost_at = 0);
+  /// A coordinator's Arbitration answering the GroupInfo samples of `stamp`,
+  /// and its mark that it has published every one for that stamp.
+  void add_arbitration(Tick stamp, const Arbitration& a) { arbitrations_[stamp].push_back(a); }
+  void add_coordinator_tick(Tick stamp) { coordinator_ticks_.insert(stamp); }
 
   /// The oldest and newest ticks with any state filed.
   std::optional<Tick> oldest_state_tick() const;
@@ -42,6 +51,10 @@ class InputBook {
   std::map<Tick, std::map<TroopId, GroupInfo>> groups_;
   std::optional<Tick> status_tick_;
   std::map<RobotId, Tick> lost_at_;
+  Coordinator coordinator_ = Coordinator::none;
+  Tick coordinator_lost_at_ = 0;
+  std::map<Tick, std::vector<Arbitration>> arbitrations_;
+  std::set<Tick> coordinator_ticks_;
 };
 
 }  // namespace shoal

@@ -408,6 +408,13 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
   // A sample of k - 1 missing (realtime): the arbitrations in force hold.
   const Tick stamp = obs.tick - 1;
   if (own.tick == stamp) arbiter_->update(stamp, groups, live);
+  // A live coordinator's word stands over the fallback's (and is carried on by
+  // it, should the coordinator be lost).
+  if (obs.arbitrations_prev)
+    for (const Arbitration& c : *obs.arbitrations_prev) {
+      const auto m = c.members();
+      if (std::binary_search(m.begin(), m.end(), troop_->id)) arbiter_->adopt(c);
+    }
   const Arbitration* a = arbiter_->of(troop_->id);
   const auto sample_of = [&](TroopId t) -> const GroupInfo* {
     for (const GroupInfo& g : obs.groups_prev)

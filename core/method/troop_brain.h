@@ -19,6 +19,10 @@ struct Observation {
   std::vector<RobotState> troop;        ///< own troop at k, in the troop's robot order
   std::optional<LocalInfo> local_prev;  ///< own troop's LocalInfo(k-1), when required
   std::vector<GroupInfo> groups_prev;   ///< GroupInfo(k-1) of the other live leaders, by troop id
+  /// A live coordinator's Arbitrations answering the samples of k-1 (all it
+  /// published for that stamp): a leader obeys the one that binds its troop
+  /// rather than its own fallback's.
+  std::optional<std::vector<Arbitration>> arbitrations_prev;
 };
 
 /// What one robot does at tick k: its wheel command and, when it leads, the
@@ -54,6 +58,7 @@ class TroopBrain {
   /// What step() at tick k needs, given the troop's states at k.
   Needs needs(Tick k, const std::vector<RobotState>& troop) const;
   Decision step(const Observation& obs);
+
   /// As a leader with more than two troops in the run: the arbitrations its
   /// own Arbiter holds in force after the last step (null otherwise).
   const std::vector<Arbitration>* arbitrations() const {

@@ -129,7 +129,17 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
     const auto b = bypasses_.find(id);
     t["bypasses"] = b == bypasses_.end() ? json::array() : b->second;
   }
-  if (s_.troops.size() > 2) report["arbitrations"] = arbitrations_;
+  if (s_.troops.size() > 2) {
+    // In the order of the samples they answer (DDS delivers two writers' in any order).
+    nlohmann::json arbs = arbitrations_;
+    std::stable_sort(arbs.begin(), arbs.end(),
+                     [](const nlohmann::json& a, const nlohmann::json& b) {
+                       return a["stamp"].get<Tick>() < b["stamp"].get<Tick>();
+                     });
+    report["arbitrations"] = arbs;
+    report["coordinator_lost_tick"] =
+        coordinator_lost_ ? nlohmann::json(*coordinator_lost_) : nlohmann::json(nullptr);
+  }
   return report;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <tuple>
@@ -33,6 +34,9 @@ class RunRecorder {
   /// ("coordinator" or "fallback"): the report keeps each decision once per
   /// membership, when first seen.
   void observe(const Arbitration& a, Tick stamp, const std::string& by);
+  /// The simulator declared the coordinator lost at tick k (the leaders'
+  /// fallback decides from then on).
+  void coordinator_lost(Tick k) { coordinator_lost_ = k; }
 
   /// The deterministic report (build_report plus phases): everything but
   /// `wall_clock` and `meta`, which the caller adds.
@@ -62,6 +66,7 @@ class RunRecorder {
   std::map<TroopId, nlohmann::json> bypasses_;   ///< arrays of splits, in order
   nlohmann::json arbitrations_ = nlohmann::json::array();
   std::set<std::tuple<std::uint32_t, std::uint64_t, std::string>> arbitrations_seen_;
+  std::optional<Tick> coordinator_lost_;
 };
 
 }  // namespace shoal
