@@ -53,6 +53,13 @@ void RunRecorder::observe(const LocalInfo& l) {
   if (timeline.empty() || timeline.back().first != l.mode) timeline.emplace_back(l.mode, l.tick);
   auto& moves = maneuvers_[l.troop];
   if (moves.empty() || moves.back().first != l.maneuver) moves.emplace_back(l.maneuver, l.tick);
+  if (l.risk && l.priority) {
+    auto& b = priority_beliefs_[l.troop];
+    if (!b.empty() && b.back().second + 1 == l.tick)
+      b.back().second = l.tick;
+    else
+      b.emplace_back(l.tick, l.tick);
+  }
   const auto prev = last_local_.find(l.troop);
   const bool had = prev != last_local_.end();
   using nlohmann::json;
@@ -139,6 +146,13 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
     report["arbitrations"] = arbs;
     report["coordinator_lost_tick"] =
         coordinator_lost_ ? nlohmann::json(*coordinator_lost_) : nlohmann::json(nullptr);
+    nlohmann::json beliefs = nlohmann::json::object();
+    for (const auto& [t, spans] : priority_beliefs_) {
+      nlohmann::json list = nlohmann::json::array();
+      for (const auto& [from, to] : spans) list.push_back({from, to});
+      beliefs[std::to_string(t)] = list;
+    }
+    report["priority_beliefs"] = beliefs;
   }
   return report;
 }

@@ -67,6 +67,10 @@ class RunRecorder {
   nlohmann::json arbitrations_ = nlohmann::json::array();
   std::set<std::tuple<std::uint32_t, std::uint64_t, std::string>> arbitrations_seen_;
   std::optional<Tick> coordinator_lost_;
+  /// Per troop, the tick intervals [from, to] its leader believed it had
+  /// priority (LocalInfo: a risk in force and priority), for the check that no
+  /// cluster ever has two troops moving as priority.
+  std::map<TroopId, std::vector<std::pair<Tick, Tick>>> priority_beliefs_;
 };
 
 }  // namespace shoal

@@ -1,9 +1,9 @@
 # System tests: real processes through the launcher, asserting on run reports.
-add_library(shoal_system_support STATIC run_support.cpp)
+add_library(shoal_system_support STATIC run_support.cpp priority_beliefs.cpp)
 target_include_directories(shoal_system_support PUBLIC ${PROJECT_SOURCE_DIR}/tests/support
                            ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shoal_system_support PUBLIC nlohmann_json::nlohmann_json GTest::gtest
-                      PRIVATE shoal::warnings)
+                      PRIVATE shoal::core shoal::warnings)
 target_compile_definitions(shoal_system_support PUBLIC
   SHOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHOAL_BINARY_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

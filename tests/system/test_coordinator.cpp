@@ -1,12 +1,14 @@
 // Issue 4 (in part): shoal-coordinator as a real process. It takes part in
 // the start handshake, arbitrates the risk clusters of four-way from the
-// leaders' GroupInfo over DDS, and its arbitrations are the very ones the
-// leaders reach by themselves (the fallback, recorded in-process).
+// leaders' GroupInfo over DDS, the leaders obey it, its arbitrations are the
+// very ones the leaders reach by themselves (the fallback), and when it is
+// killed the leaders go on with their own.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
 
+#include "priority_beliefs.h"
 #include "run_support.h"
 
 using shoal::test::shoal_run;
@@ -25,12 +27,26 @@ bool has_coordinator_process(const nlohmann::json& report) {
   return false;
 }
 
+void expect_all_arrived_safely(const shoal::test::RunResult& r) {
+  const auto& sm = r.report["summary"];
+  EXPECT_TRUE(sm["all_arrived"].get<bool>()) << sm;
+  EXPECT_EQ(sm["collisions"], 0) << sm;
+  unsigned long ticks = 0;
+  const auto two = shoal::test::two_priorities_in_a_cluster(r.dir, &ticks);
+  EXPECT_GT(ticks, 100u);
+  for (const auto& t : two)
+    ADD_FAILURE() << "tick " << t.tick << ": troops " << t.first << " and " << t.second
+                  << " both move as priority in one cluster";
+}
+
 TEST(Coordinator, ArbitratesFourWayAsTheLeadersDo) {
   const std::string file = source_path("scenarios/four-way.yaml");
-  // One agent per troop keeps the run short; the coordinator is its own process.
-  const auto dds = shoal_run({file, "--agent-per-troop", "--quiet"});
+  // One process per robot (12 agents), the coordinator its own process.
+  const auto dds = shoal_run({file, "--quiet"});
   ASSERT_FALSE(dds.report.is_null()) << dds.output;
   EXPECT_TRUE(has_coordinator_process(dds.report));
+  EXPECT_TRUE(dds.report["coordinator_lost_tick"].is_null());
+  expect_all_arrived_safely(dds);
   const auto& arbs = dds.report["arbitrations"];
   ASSERT_FALSE(arbs.empty()) << dds.output;
   for (const auto& a : arbs) {
@@ -61,12 +77,60 @@ TEST(Coordinator, ArbitratesFourWayAsTheLeadersDo) {
             shoal::test::read_file(dds.dir + "/recording.csv"));
 }
 
-TEST(Coordinator, NoCoordinatorFlagStartsNone) {
-  const auto r = shoal_run({source_path("scenarios/four-way.yaml"), "--agent-per-troop",
-                            "--no-coordinator", "--quiet"});
+TEST(Coordinator, WithoutOneTheLeadersArbitrateAlone) {
+  const std::string file = source_path("scenarios/four-way.yaml");
+  const auto r = shoal_run({file, "--agent-per-troop", "--no-coordinator", "--quiet"});
   ASSERT_FALSE(r.report.is_null()) << r.output;
   EXPECT_FALSE(has_coordinator_process(r.report));
-  EXPECT_TRUE(r.report["arbitrations"].empty());
+  expect_all_arrived_safely(r);
+  // The leaders' own decisions, published for the record by each cluster's
+  // first leader: the ones the in-process run records.
+  const auto& arbs = r.report["arbitrations"];
+  ASSERT_FALSE(arbs.empty());
+  for (const auto& a : arbs) EXPECT_EQ(a["decided_by"], "fallback");
+  const auto in = shoal_run({file, "--in-process", "--quiet"});
+  ASSERT_FALSE(in.report.is_null()) << in.output;
+  EXPECT_EQ(in.report["arbitrations"], arbs);
+}
+
+TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
+  const std::string file = source_path("scenarios/four-way.yaml");
+  // 1.5 s after the start: past the first arbitration (tick 12) and long
+  // before the priority troop is through the cluster (tick 482 in-process).
+  const auto r = shoal_run({file, "--agent-per-troop", "--kill", "coordinator@1.5", "--quiet"});
+  ASSERT_FALSE(r.report.is_null()) << r.output;
+  expect_all_arrived_safely(r);
+  EXPECT_TRUE(r.report["summary"]["lost"].empty());  // no robot paid for it
+  ASSERT_FALSE(r.report["coordinator_lost_tick"].is_null()) << r.output;
+  const long lost = r.report["coordinator_lost_tick"].get<long>();
+  const auto& arbs = r.report["arbitrations"];
+  ASSERT_GE(arbs.size(), 2u);
+  // The first decision: taken by the coordinator, then carried on by the
+  // fallback under the same epoch once the coordinator is lost.
+  EXPECT_EQ(arbs[0]["decided_by"], "coordinator");
+  const long first_epoch = arbs[0]["epoch"].get<long>();
+  EXPECT_GT(lost, arbs[0]["stamp"].get<long>());
+  bool handed_over = false;
+  for (const auto& a : arbs) {
+    const long stamp = a["stamp"].get<long>();
+    if (stamp >= lost) {
+      EXPECT_EQ(a["decided_by"], "fallback") << a;
+    }
+    if (stamp + 1 < lost) {
+      EXPECT_EQ(a["decided_by"], "coordinator") << a;
+    }
+    if (a["decided_by"] == "fallback" && a["epoch"].get<long>() == first_epoch) handed_over = true;
+    // Killed before that decision cleared: any later decision is the fallback's.
+    if (a["epoch"].get<long>() != first_epoch) {
+      EXPECT_EQ(a["decided_by"], "fallback") << a;
+    }
+  }
+  EXPECT_TRUE(handed_over) << arbs;
+  // The robots move as they do with a coordinator throughout.
+  const auto in = shoal_run({file, "--in-process", "--quiet"});
+  ASSERT_FALSE(in.report.is_null()) << in.output;
+  EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
+            shoal::test::read_file(r.dir + "/recording.csv"));
 }
 
 }  // namespace
