@@ -453,10 +453,17 @@ TEST(WireValidation, ArbitrationRoundTripsAndBadOnesAreRejected) {
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->stamp, 57u);
   EXPECT_EQ(back->arbitration, a);
-  Arbitration none = a;  // no active troop (the rest arrived, say)
+  EXPECT_EQ(back->decided_by, 0u);  // the coordinator's
+  Arbitration none = a;             // no active troop (the rest arrived, say)
   none.active = 0;
   EXPECT_TRUE(from_msg(to_msg(none, 40), ctx).has_value());
   EXPECT_EQ(rejects.total(), 0u);
+  const auto fallback = from_msg(to_msg(a, 57, 3), ctx);  // troop 3's leader published it
+  ASSERT_TRUE(fallback.has_value());
+  EXPECT_EQ(fallback->decided_by, 3u);
+  const std::uint64_t unknown = rejects.by_cause()["arbitration: unknown troop id"];
+  EXPECT_FALSE(from_msg(to_msg(a, 57, 12), ctx).has_value());  // no troop 12
+  EXPECT_EQ(rejects.by_cause()["arbitration: unknown troop id"], unknown + 1);
 
   const auto rejected = [&](Arbitration bad, Tick stamp, const std::string& cause) {
     const std::uint64_t before = rejects.by_cause()["arbitration: " + cause];

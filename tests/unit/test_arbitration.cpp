@@ -233,5 +233,25 @@ TEST(Arbitration, InheritedDecisionsAreCarriedOn) {
   EXPECT_EQ(fallback.current().front().priority, 1u);
 }
 
+TEST(Arbitration, AdoptedDecisionReplacesTheOwnOneForItsTroops) {
+  Arbiter fallback(params());
+  ASSERT_TRUE(fallback.update(10, crossroads(10), {1, 2, 3, 4}));
+  ASSERT_EQ(fallback.current().size(), 1u);
+  // The coordinator knows more history (it ran when this leader did not): its
+  // word for the cluster stands, and the fallback carries it on from there.
+  Arbitration theirs = fallback.current().front();
+  theirs.priority = 3;
+  theirs.active = 1;
+  theirs.standby = {2, 4};
+  fallback.adopt(theirs);
+  ASSERT_EQ(fallback.current().size(), 1u);
+  EXPECT_EQ(fallback.current().front(), theirs);
+  ASSERT_NE(fallback.of(4), nullptr);
+  EXPECT_EQ(fallback.of(4)->priority, 3u);
+  ASSERT_TRUE(fallback.update(11, crossroads(11), {1, 2, 3, 4}));
+  EXPECT_EQ(fallback.current().front().priority, 3u);  // latched, not retaken
+  EXPECT_EQ(fallback.current().front().epoch, theirs.epoch);
+}
+
 }  // namespace
 }  // namespace shoal

@@ -1,0 +1,99 @@
+// Unit tests of core/method/input_book with a coordinator in the run: in
+// lockstep a leader waits for the coordinator's answer to the samples of
+// k - 1, takes its Arbitrations, and stops waiting once the simulator has
+// declared the coordinator lost (ALGORITHM.md section 5, ARCHITECTURE.md
+// "Ticks, start and loss").
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "method/input_book.h"
+#include "scenario/scenario_loader.h"
+
+namespace shoal {
+namespace {
+
+Scenario four_way() {
+  return load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
+}
+
+// Tick k's inputs for troop 1's leader: its troop's states at k, RunStatus(k)
+// and every other leader's GroupInfo(k - 1).
+void file_tick(InputBook& book, const Scenario& s, Tick k) {
+  for (const TroopSpec& t : s.troops) {
+    for (std::size_t i = 0; i < t.robots.size(); ++i) {
+      RobotState st;
+      st.id = t.robots[i];
+      st.troop = t.id;
+      st.tick = k;
+      st.pose = start_pose(s, t, i);
+      if (t.id == 1) book.add(st);
+    }
+    GroupInfo g;
+    g.troop = t.id;
+    g.tick = k - 1;
+    g.leader = t.robots.front();
+    book.add(g);
+  }
+  book.set_status(k, {});
+}
+
+TEST(InputBook, ALeaderWaitsForALiveCoordinatorsAnswer) {
+  const Scenario s = four_way();
+  const TroopBrain leader(s, 101);
+  InputBook book(s);
+  book.set_coordinator(InputBook::Coordinator::live);
+  file_tick(book, s, 5);
+  EXPECT_FALSE(book.assemble(leader, 5, true));  // no answer for tick 4 yet
+  Arbitration a;
+  a.cluster = 1;
+  a.tick = 3;
+  a.epoch = 4;
+  a.priority = 1;
+  a.active = 2;
+  a.standby = {3, 4};
+  book.add_arbitration(4, a);
+  EXPECT_FALSE(book.assemble(leader, 5, true));  // its answer may hold more: wait for the mark
+  book.add_coordinator_tick(4);
+  const auto obs = book.assemble(leader, 5, true);
+  ASSERT_TRUE(obs);
+  ASSERT_TRUE(obs->arbitrations_prev);
+  ASSERT_EQ(obs->arbitrations_prev->size(), 1u);
+  EXPECT_EQ(obs->arbitrations_prev->front(), a);
+  // Realtime does not wait: without the mark, the leader's fallback decides.
+  file_tick(book, s, 6);
+  const auto rt = book.assemble(leader, 6, false);
+  ASSERT_TRUE(rt);
+  EXPECT_FALSE(rt->arbitrations_prev);
+}
+
+TEST(InputBook, ALostCoordinatorIsNotWaitedForFromTheTickItWasLost) {
+  const Scenario s = four_way();
+  const TroopBrain leader(s, 101);
+  InputBook book(s);
+  book.set_coordinator(InputBook::Coordinator::live);
+  file_tick(book, s, 7);
+  EXPECT_FALSE(book.assemble(leader, 7, true));
+  book.set_coordinator(InputBook::Coordinator::lost, 7);
+  const auto obs = book.assemble(leader, 7, true);
+  ASSERT_TRUE(obs);
+  EXPECT_FALSE(obs->arbitrations_prev);  // the fallback decides alone
+  // Lost stays lost, whatever a stale RunStatus says afterwards.
+  book.set_coordinator(InputBook::Coordinator::live);
+  file_tick(book, s, 8);
+  EXPECT_TRUE(book.assemble(leader, 8, true));
+}
+
+TEST(InputBook, NoCoordinatorNoWait) {
+  const Scenario s = four_way();
+  const TroopBrain leader(s, 101);
+  InputBook book(s);
+  file_tick(book, s, 3);
+  const auto obs = book.assemble(leader, 3, true);
+  ASSERT_TRUE(obs);
+  EXPECT_EQ(obs->groups_prev.size(), 3u);
+  EXPECT_FALSE(obs->arbitrations_prev);
+}
+
+}  // namespace
+}  // namespace shoal
