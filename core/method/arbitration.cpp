@@ -187,6 +187,14 @@ bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
     if (done) {
       going_on.emplace_back(a.epoch, a.priority);
       through_.insert({a.priority, a.active});
+      // The troops that went round the priority troop and are reuniting or on
+      // their way again stand in the middle of the cluster: they go first in
+      // its next arbitration (after the priority troop, if that still meets
+      // anything there), rather than waiting in everybody else's corridor.
+      for (TroopId t : a.members())
+        if (t != a.priority && at.count(t) &&
+            (at.at(t)->mode == TroopMode::unification || at.at(t)->mode == TroopMode::reaching))
+          going_on.emplace_back(a.epoch + 1, t);
       continue;
     }
     std::erase_if(a.standby, [&](TroopId t) { return !at.count(t); });

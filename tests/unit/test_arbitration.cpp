@@ -233,6 +233,31 @@ TEST(Arbitration, InheritedDecisionsAreCarriedOn) {
   EXPECT_EQ(fallback.current().front().priority, 1u);
 }
 
+TEST(Arbitration, ATroopThatWentRoundThePriorityOneGoesFirstNext) {
+  Arbiter arb(params());
+  const std::vector<TroopId> live = {1, 2, 3, 4};
+  ASSERT_TRUE(arb.update(10, crossroads(10), live));
+  ASSERT_EQ(arb.current().front().priority, 1u);
+  // Troop 1 is through them all; 3, which went round it (head-on), has
+  // reunited and heads on west across the crossroads; 2 and 4 crawl toward it.
+  auto past = crossroads(200);
+  past[0] = troop(1, {1.2, 0}, 0, 0.1, 200);
+  past[1] = troop(2, {0, -0.6}, kPi / 2, 0.02, 200);
+  past[2] = troop(3, {0.4, 0}, kPi, 0.09, 200);
+  past[2].mode = TroopMode::reaching;
+  past[3] = troop(4, {0, 0.6}, -kPi / 2, 0.02, 200);
+  past[1].cruise_speed = 0.095;  // held back, not slow: f ranks 2 above 3
+  past[3].cruise_speed = 0.085;
+  ASSERT_GT(priority_score(past[1], params().v_ceiling, params().e0, {}),
+            priority_score(past[2], params().v_ceiling, params().e0, {}));
+  ASSERT_TRUE(arb.update(200, past, live));
+  ASSERT_EQ(arb.current().size(), 1u);
+  const Arbitration& next = arb.current().front();
+  EXPECT_EQ(next.members(), (std::vector<TroopId>{2, 3, 4}));
+  // By f, 2 would go first; 3 stands in both their ways.
+  EXPECT_EQ(next.priority, 3u);
+}
+
 TEST(Arbitration, AdoptedDecisionReplacesTheOwnOneForItsTroops) {
   Arbiter fallback(params());
   ASSERT_TRUE(fallback.update(10, crossroads(10), {1, 2, 3, 4}));
