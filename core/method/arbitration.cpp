@@ -120,6 +120,19 @@ Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
   // A priority troop kept from a cleared decision with nothing left to answer
   // here has no claim to the cluster any more.
   if (keeps_priority && !active_of(order)) order = ordered(0);
+  // Nor has a troop that has arrived, once nothing of the cluster has to go
+  // round it: the first troop that someone has to avoid leads (else the
+  // first that moves), and the arrived one waits where it stands.
+  for (std::size_t i = 0; i + 1 < order.size() && !active_of(order); ++i) {
+    if (order.front()->mode != TroopMode::arrived) break;
+    std::rotate(order.begin(), order.begin() + 1, order.end());
+  }
+  if (!active_of(order) && order.front()->mode == TroopMode::arrived) {
+    const auto mover = std::find_if(order.begin(), order.end(), [](const GroupInfo* g) {
+      return g->mode != TroopMode::arrived;
+    });
+    if (mover != order.end()) std::rotate(order.begin(), mover, mover + 1);
+  }
   const GroupInfo* active = active_of(order);
   a.priority = order.front()->troop;
   for (std::size_t i = 1; i < order.size(); ++i)
@@ -174,19 +187,22 @@ bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
   std::vector<std::pair<std::uint64_t, TroopId>> going_on;  // (epoch, priority troop)
   for (Arbitration a : current_) {
     if (!at.count(a.priority) || (a.active && !at.count(a.active))) continue;
-    bool done = a.active && decision_cleared(*at.at(a.priority), *at.at(a.active), a.follows,
-                                             p_.risk, p_.body_radius);
+    // (A decision with no active troop ends at once: the cluster is arbitrated again.)
+    bool done = !a.active || decision_cleared(*at.at(a.priority), *at.at(a.active), a.follows,
+                                              p_.risk, p_.body_radius);
     // It holds until the priority troop is through against every troop of the
     // cluster and none is still out on its bypass: a new priority troop would
     // otherwise start across troops that are still reshaping in its way.
-    if (done)
+    // (A priority troop that has arrived is an obstacle, no longer a mover:
+    // its decision ends with its active troop's, and the next one avoids it.)
+    if (done && at.at(a.priority)->mode != TroopMode::arrived)
       for (TroopId s : a.standby)
         if (at.count(s) && (at.at(s)->mode == TroopMode::bifurcation ||
                             !clear_of(*at.at(a.priority), *at.at(s), p_)))
           done = false;
     if (done) {
       going_on.emplace_back(a.epoch, a.priority);
-      through_.insert({a.priority, a.active});
+      if (a.active) through_.insert({a.priority, a.active});
       // The troops that went round the priority troop and are reuniting or on
       // their way again stand in the middle of the cluster: they go first in
       // its next arbitration (after the priority troop, if that still meets

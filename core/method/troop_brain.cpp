@@ -188,6 +188,14 @@ Twist TroopBrain::drive_route(const RobotState& st, double speed_cap, double shi
   const double dist = std::hypot(goal.x - st.pose.x, goal.y - st.pose.y);
   double v = std::min(troop_->cruise_speed, scenario_.method.final_gain * dist);
   if (speed_cap >= 0) v = std::min(v, speed_cap);
+  // Pushed past its goal (local avoidance around a troop waiting there), a
+  // leader would follow the route's end on and on: it turns back to the goal.
+  const Vec2 along = (goal.position() - route_from_).normalized();
+  const double beyond = along.dot(st.pose.position() - goal.position());
+  if (dist > scenario_.method.arrive_radius && beyond > scenario_.method.arrive_radius) {
+    const double err = wrap_pi(std::atan2(goal.y - st.pose.y, goal.x - st.pose.x) - st.pose.theta);
+    return {std::max(scenario_.drive.v_min, v * std::max(0.0, std::cos(err))), 4.0 * err};
+  }
   Twist u{};
   if (dist > kStopDistance) u = route_->step(st.pose, v, scenario_.dt);
   if (u.v < 0) u = {};  // a leader that would need v < 0 stops

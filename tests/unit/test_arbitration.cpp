@@ -97,6 +97,20 @@ TEST(Arbitration, OrderIsArrivedFirstThenFThenLowerId) {
   EXPECT_EQ(a.active, 2u);
 }
 
+TEST(Arbitration, AnArrivedTroopNobodyHasToGoRoundDoesNotLead) {
+  auto g = crossroads();
+  // Troop 4 has arrived 2 m north-east of the crossroads, out of everyone's
+  // way: the cluster is led by the first troop by f, 1, and 4 waits.
+  g[3] = troop(4, {1.5, 1.5}, 0, 0.0);
+  g[3].mode = TroopMode::arrived;
+  std::vector<const GroupInfo*> all;
+  for (const auto& x : g) all.push_back(&x);
+  const Arbitration a = arbitrate(all, 10, params());
+  EXPECT_EQ(a.priority, 1u);
+  EXPECT_EQ(a.active, 2u);
+  EXPECT_EQ(a.standby, (std::vector<TroopId>{3, 4}));
+}
+
 TEST(Arbitration, ArbiterLatchesUntilThePriorityAndActiveTroopsAreClear) {
   Arbiter arb(params());
   const std::vector<TroopId> live = {1, 2, 3, 4};
