@@ -459,10 +459,10 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
   const double r = scenario_.drive.body_radius;
   const RiskParams rp = risk_params(scenario_);
   // Room for the lobes of a bypass around the priority troop: a troop that
-  // waits for it keeps the widest other troop's hull (plus clearance) farther
-  // back than its corridor's edge, so that nobody's lobe comes down on it.
-  // (The formation's own size, from the scenario: a hull spread by a bypass
-  // would move the line past a troop already waiting.)
+  // waits for it keeps the widest other member's formation (plus clearance)
+  // farther back than its corridor's edge, so that nobody's lobe comes down on
+  // it. (The formation from the scenario, not the current hull: a hull spread
+  // by a bypass would move the line past a troop already waiting.)
   yield_room_ = 0;
   for (TroopId t : a->members())
     if (t != a->priority && t != troop_->id)
