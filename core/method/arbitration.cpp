@@ -127,12 +127,6 @@ Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
     if (order.front()->mode != TroopMode::arrived) break;
     std::rotate(order.begin(), order.begin() + 1, order.end());
   }
-  if (!active_of(order) && order.front()->mode == TroopMode::arrived) {
-    const auto mover = std::find_if(order.begin(), order.end(), [](const GroupInfo* g) {
-      return g->mode != TroopMode::arrived;
-    });
-    if (mover != order.end()) std::rotate(order.begin(), mover, mover + 1);
-  }
   const GroupInfo* active = active_of(order);
   a.priority = order.front()->troop;
   for (std::size_t i = 1; i < order.size(); ++i)

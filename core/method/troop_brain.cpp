@@ -59,6 +59,8 @@ TroopBrain::TroopBrain(const Scenario& s, RobotId self) : scenario_(s), self_(se
   if (!troop_) throw std::invalid_argument("robot " + std::to_string(self) + " is in no troop");
   plan_.troop = troop_->id;
   plan_.leader = troop_->robots.front();
+  if (s.troops.size() > 2)
+    for (const TroopSpec& t : s.troops) formation_radius_[t.id] = formation_radius(s, t);
 }
 
 std::size_t TroopBrain::leader_index(const std::vector<RobotState>& troop) const {
@@ -438,16 +440,13 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
     obeyed_epoch_ = 0;
     // Half-way round a troop it has not yet cleared, the troop goes on with
     // that bypass as a two-troop decision (echoed, so that troop inherits it).
-    if (p.mode == TroopMode::bifurcation && bypass_around_ != 0)
-      if (const GroupInfo* B = sample_of(bypass_around_))
-        if (!decision_cleared(*B, own, false, risk_params(scenario_),
-                              scenario_.drive.body_radius)) {
-          p.risk = true;
-          p.priority = false;
-          p.peer = B->troop;
-          follows_ = false;
-          return false;
-        }
+    if (const GroupInfo* B = unfinished_bypass(p, obs)) {
+      p.risk = true;
+      p.priority = false;
+      p.peer = B->troop;
+      follows_ = false;
+      return false;
+    }
     clear_risk(p);
     return false;
   }
@@ -466,8 +465,8 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
   yield_room_ = 0;
   for (TroopId t : a->members())
     if (t != a->priority && t != troop_->id)
-      if (const TroopSpec* spec = scenario_.troop(t))
-        yield_room_ = std::max(yield_room_, 2 * formation_radius(scenario_, *spec) + rp.clearance);
+      if (auto f = formation_radius_.find(t); f != formation_radius_.end())
+        yield_room_ = std::max(yield_room_, 2 * f->second + rp.clearance);
   if (a->priority == troop_->id) {
     p.priority = true;
     p.peer = a->active;
@@ -482,13 +481,11 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
   // Half-way round a troop (the priority one, or one an earlier arbitration
   // had it avoid), a troop finishes that bypass before it takes another role:
   // its lobes cannot come back across that troop's corridor.
-  if (p.mode == TroopMode::bifurcation && bypass_around_ != 0)
-    if (const GroupInfo* B = sample_of(bypass_around_))
-      if (!decision_cleared(*B, own, false, rp, r)) {
-        p.peer = B->troop;
-        maneuver(p, obs, *B);
-        return true;
-      }
+  if (const GroupInfo* B = unfinished_bypass(p, obs)) {
+    p.peer = B->troop;
+    maneuver(p, obs, *B);
+    return true;
+  }
   p.peer = a->priority;
   const GroupInfo* P = sample_of(a->priority);
   if (!P) return true;  // hold: nothing to steer by this tick
@@ -529,12 +526,10 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
     if (resolution_of(q, own, alpha, r, rp.clearance) == Resolution::follow) {
       c = follow_speed_cap(scenario_, *troop_, own, q, rp);
     } else {
-      c = yield_speed_cap(scenario_, *troop_, obs.troop, q, rp.clearance + yield_room_);
-      // Outside that line already: it halts where it is, rather than close
-      // in on the crossing, where the next troop to go would need the room.
-      if (c >= 0) c = 0;
-      // Already inside the room left for the lobes: stop short of the corridor itself.
-      if (c < 0) c = yield_speed_cap(scenario_, *troop_, obs.troop, q, rp.clearance);
+      // Outside the room left for the lobes already: it halts where it is,
+      // rather than close in on the crossing, where the next troop to go
+      // would need the room.
+      c = yield_cap(obs, q, true);
     }
     if (c >= 0) cap = cap < 0 ? c : std::min(cap, c);
   };
@@ -542,6 +537,29 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
   if (const GroupInfo* A = a->active ? sample_of(a->active) : nullptr) hold_for(*A);
   p.speed_cap = cap;
   return true;
+}
+
+// The troop this one is half-way round, while that bypass has not cleared.
+const GroupInfo* TroopBrain::unfinished_bypass(const LocalInfo& p, const Observation& obs) const {
+  if (p.mode != TroopMode::bifurcation || bypass_around_ == 0) return nullptr;
+  for (const GroupInfo& g : obs.groups_prev)
+    if (g.troop == bypass_around_)
+      return decision_cleared(g, *own_group_, false, risk_params(scenario_),
+                              scenario_.drive.body_radius)
+                 ? nullptr
+                 : &g;
+  return nullptr;
+}
+
+// The speed cap that stops short of q's corridor, keeping the room left for
+// the lobes of a bypass (in a cluster); `halt_outside`: once outside that
+// line, stop where it stands. Already inside the room: stop short of the
+// corridor itself.
+double TroopBrain::yield_cap(const Observation& obs, const GroupInfo& q, bool halt_outside) const {
+  const double clearance = risk_params(scenario_).clearance;
+  const double wide = yield_speed_cap(scenario_, *troop_, obs.troop, q, clearance + yield_room_);
+  if (wide >= 0) return halt_outside ? 0 : wide;
+  return yield_room_ > 0 ? yield_speed_cap(scenario_, *troop_, obs.troop, q, clearance) : wide;
 }
 
 // Once P has passed N, the circles of two troops that go on side by side or
@@ -616,9 +634,7 @@ void TroopBrain::maneuver(LocalInfo& p, const Observation& obs, const GroupInfo&
     }
   }
   if (p.maneuver == Maneuver::yield) {
-    p.speed_cap = yield_speed_cap(scenario_, *troop_, obs.troop, peer, clearance + yield_room_);
-    if (p.speed_cap < 0 && yield_room_ > 0)
-      p.speed_cap = yield_speed_cap(scenario_, *troop_, obs.troop, peer, clearance);
+    p.speed_cap = yield_cap(obs, peer, false);
   }
   if (p.maneuver == Maneuver::follow)
     p.speed_cap = follow_speed_cap(scenario_, *troop_, own, peer, risk_params(scenario_));

@@ -76,6 +76,8 @@ class TroopBrain {
   LocalInfo coordinate(const Observation& obs, const Twist& applied);
   void decide(LocalInfo& p, const Observation& obs);
   bool arbitrated(LocalInfo& p, const Observation& obs);
+  const GroupInfo* unfinished_bypass(const LocalInfo& p, const Observation& obs) const;
+  double yield_cap(const Observation& obs, const GroupInfo& q, bool halt_outside) const;
   static void clear_risk(LocalInfo& p);
   void maneuver(LocalInfo& p, const Observation& obs, const GroupInfo& peer);
   void unify(LocalInfo& p, const Observation& obs);
@@ -99,6 +101,7 @@ class TroopBrain {
   std::uint64_t made_active_epoch_ = 0;  ///< on standby, but made active (cannot wait)
   double yield_room_ = 0;                ///< m kept beyond a corridor's clearance, in a cluster
   TroopId bypass_around_ = 0;            ///< the troop the current bypass goes around
+  std::map<TroopId, double> formation_radius_;  ///< more than two troops: each formation's radius
   std::optional<std::size_t> prev_leader_;
   // Route following (as the troop's leader).
   std::optional<PathFollower> route_;
