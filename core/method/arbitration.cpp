@@ -98,8 +98,18 @@ Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
   for (const GroupInfo* g : cluster) a.cluster = std::min(a.cluster, g->troop);
   const auto ordered = [&](TroopId keeps) {
     std::vector<const GroupInfo*> order = cluster;
+    // A troop standing where another member is to end goes before it: the
+    // other would wait short of its target for ever.
+    const auto blocks_a_target = [&](const GroupInfo* g) {
+      return std::any_of(cluster.begin(), cluster.end(), [&](const GroupInfo* t) {
+        return t->mode != TroopMode::arrived && stands_on_target(*g, *t, p.risk.clearance);
+      });
+    };
     const auto key = [&](const GroupInfo* g) {
-      const int rank = g->troop == keeps ? 0 : g->mode == TroopMode::arrived ? 1 : 2;
+      const int rank = g->troop == keeps               ? 0
+                       : g->mode == TroopMode::arrived ? 1
+                       : blocks_a_target(g)            ? 2
+                                                       : 3;
       return std::make_tuple(rank, -priority_score(*g, p.v_ceiling, p.e0, p.weights), g->troop);
     };
     std::sort(order.begin(), order.end(),

@@ -45,7 +45,9 @@ struct ArbiterParams {
 /// The order of a cluster: `keeps_priority` first (the priority troop of a
 /// decision that has just cleared, still in the cluster: it goes on as it
 /// did; 0 for none), then troops that have arrived (they cannot move aside),
-/// then by f descending, ties to the lower id. The first is the priority
+/// then troops standing on another not-arrived member's target
+/// (`stands_on_target`: the other could not end before they go), then by f
+/// descending, ties to the lower id. The first is the priority
 /// troop, the first one after it still moving and not already through
 /// against it (`through`: pairs (priority, other) whose decision cleared) is
 /// the active troop, the rest are on standby.

@@ -22,13 +22,16 @@ namespace {
 // Closer than this to its goal a robot's final-approach speed is below the
 // arrival speed anyway: it stops.
 constexpr double kStopDistance = 0.002;
+/// rad: inside the arrival radius a leader goes on only for a goal this near its nose.
+constexpr double kArriveHalfAngle = 0.8;
 
 // Parking among a parked troop: the centre-to-centre distance kept from its
 // robots beyond two body radii, and the speed (slow: the gaps are narrow).
 constexpr double kParkMargin = 0.006;
 constexpr double kParkSpeed = 0.05;
-constexpr double kParkHome = 0.05;   ///< m of path left: steer at the goal itself
-constexpr double kParkStop = 0.015;  ///< m from the goal: stop (arrival is 0.03 m)
+constexpr double kParkHome = 0.05;    ///< m of path left: steer at the goal itself
+constexpr double kParkStop = 0.015;   ///< m from the goal: stop (arrival is 0.03 m)
+constexpr double kHomeRadius = 0.15;  ///< m: a follower of an arrived leader drives home
 
 bool plan_has_roles(const LocalInfo& p) {
   return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
@@ -137,6 +140,17 @@ Twist TroopBrain::execute(const Observation& obs, std::size_t leader) {
     on_route_ = false;
     const RobotState& ref = obs.troop[anchor];
     const Slot slot = slot_relative(troop_->formation, anchor, index_, scenario_.sbc.d);
+    // An arrived leader may stand turned (it stops short rather than circle its
+    // goal): the slots that are the followers' goals hang off its goal pose.
+    if (ref.arrived) {
+      // Near its goal a follower turned away from its leader's heading would
+      // stop with its control point on the slot and its axle up to 2 d off.
+      const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+      if (std::hypot(goal.x - me.pose.x, goal.y - me.pose.y) < kHomeRadius)
+        return drive_home(me, std::min(troop_->cruise_speed, kParkSpeed));
+      return sbc_command(goal_pose(scenario_, *troop_, anchor), Twist{}, me.pose, slot,
+                         scenario_.sbc, scenario_.drive);
+    }
     return sbc_command(ref.pose, ref.applied, me.pose, slot, scenario_.sbc, scenario_.drive);
   };
   switch (role) {
@@ -165,6 +179,8 @@ Twist TroopBrain::execute(const Observation& obs, std::size_t leader) {
 
 Twist TroopBrain::drive_route(const RobotState& st, double speed_cap, double shift) {
   const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+  // On its goal already (a leader elected there): no route to build.
+  if (std::hypot(goal.x - st.pose.x, goal.y - st.pose.y) < kStopDistance) return {};
   if (route_for_ != index_) {
     // A new leader (at start, or by succession) drives straight to its own goal.
     route_from_ = st.pose.position();
@@ -194,10 +210,13 @@ Twist TroopBrain::drive_route(const RobotState& st, double speed_cap, double shi
   // leader would follow the route's end on and on: it turns back to the goal.
   const Vec2 along = (goal.position() - route_from_).normalized();
   const double beyond = along.dot(st.pose.position() - goal.position());
+  const double err = wrap_pi(std::atan2(goal.y - st.pose.y, goal.x - st.pose.x) - st.pose.theta);
   if (dist > scenario_.method.arrive_radius && beyond > scenario_.method.arrive_radius) {
-    const double err = wrap_pi(std::atan2(goal.y - st.pose.y, goal.x - st.pose.x) - st.pose.theta);
     return {std::max(scenario_.drive.v_min, v * std::max(0.0, std::cos(err))), 4.0 * err};
   }
+  // Inside the arrival radius with the goal well off its nose, a leader would
+  // circle it on arcs it cannot tighten (and drag its followers round): it stops.
+  if (dist < scenario_.method.arrive_radius && std::abs(err) > kArriveHalfAngle) return {};
   Twist u{};
   if (dist > kStopDistance) u = route_->step(st.pose, v, scenario_.dt);
   if (u.v < 0) u = {};  // a leader that would need v < 0 stops
@@ -241,19 +260,25 @@ Twist TroopBrain::drive_park(const RobotState& st, TroopId parked) {
                          scenario_.frenet);
     park_for_ = parked;
   }
+  const double v = std::min(troop_->cruise_speed, kParkSpeed);
+  // The last few centimetres: straight at the goal.
+  if (park_->remaining() < kParkHome) return drive_home(st, v);
   const double dist = std::hypot(goal.x - st.pose.x, goal.y - st.pose.y);
-  // Well inside the arrival radius a parking robot just stops: a path's end
-  // met at an angle would otherwise be circled in a place with no room.
-  if (dist < kParkStop) return {};
-  const double v = std::min({troop_->cruise_speed, kParkSpeed, scenario_.method.final_gain * dist});
-  if (park_->remaining() < kParkHome) {
-    // The last few centimetres: straight at the goal on forward arcs.
-    const double err = wrap_pi(std::atan2(goal.y - st.pose.y, goal.x - st.pose.x) - st.pose.theta);
-    return {std::max(scenario_.drive.v_min, v * std::cos(err)), 4.0 * err};
-  }
-  Twist u = park_->step(st.pose, v, scenario_.dt);
+  Twist u = park_->step(st.pose, std::min(v, scenario_.method.final_gain * dist), scenario_.dt);
   if (u.v < 0) u = {};
   return u;
+}
+
+Twist TroopBrain::drive_home(const RobotState& st, double v) const {
+  const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+  const double dist = std::hypot(goal.x - st.pose.x, goal.y - st.pose.y);
+  // Well inside the arrival radius the robot just stops: a goal met at an
+  // angle would otherwise be circled in a place with no room.
+  if (dist < kParkStop) return {};
+  const double err = wrap_pi(std::atan2(goal.y - st.pose.y, goal.x - st.pose.x) - st.pose.theta);
+  if (dist < scenario_.method.arrive_radius && std::abs(err) > kArriveHalfAngle) return {};
+  v = std::min(v, scenario_.method.final_gain * dist);
+  return {std::max(scenario_.drive.v_min, v * std::cos(err)), 4.0 * err};
 }
 
 // ---------------------------------------------------------- coordination
@@ -478,6 +503,13 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
     return true;
   }
   p.priority = false;
+  if (p.mode == TroopMode::arrived) {
+    // An arrived troop stands where it ends, whatever its role: the others go round it.
+    p.peer = a->priority;
+    p.maneuver = Maneuver::none;
+    p.speed_cap = -1;
+    return true;
+  }
   // Half-way round a troop (the priority one, or one an earlier arbitration
   // had it avoid), a troop finishes that bypass before it takes another role:
   // its lobes cannot come back across that troop's corridor.
@@ -494,8 +526,9 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
   // Once the priority troop is through against it, a troop reunites and
   // waits with the others until the cluster is arbitrated again.
   const bool through = decision_cleared(*P, own, a->active == troop_->id && a->follows, rp, r);
+  // (Not one that stands past the end of the priority troop's travel.)
   const bool made_active =
-      !through && a->active != troop_->id &&
+      !through && a->active != troop_->id && !beyond_travel(own, *P, r, rp.clearance) &&
       (made_active_epoch_ == a->epoch || approach_to_corridor(own, *P, r, rp.clearance).gap <= 0 ||
        !can_stop_short(own, *P, r, rp.clearance));
   if (!through && (a->active == troop_->id || made_active)) {

@@ -71,6 +71,9 @@ class TroopBrain {
   Twist execute(const Observation& obs, std::size_t leader);
   Twist drive_route(const RobotState& st, double speed_cap, double shift);
   Twist drive_park(const RobotState& st, TroopId parked);
+  /// Straight at the robot's own goal on forward arcs, at most v; stops well
+  /// inside the arrival radius, or inside it with the goal off its nose.
+  Twist drive_home(const RobotState& st, double v) const;
   Twist drive_bypass(const RobotState& st, const SubLeaderPlan& sp, Tick split_tick);
   WheelCommand finish(const Twist& desired, const RobotState& me, Tick k) const;
   LocalInfo coordinate(const Observation& obs, const Twist& applied);

@@ -138,7 +138,10 @@ BypassCandidate plan_troop_bypass(const Scenario& s, const TroopSpec& t,
   }
   std::sort(out.assignments.begin(), out.assignments.end(),
             [](const Assignment& a, const Assignment& b) { return a.robot < b.robot; });
-  out.start_now = out.time_left <= out.time_needed + settings.margin;
+  // A priority troop that has arrived is not coming: nothing to
+  // time the split against, and waiting would only let N run into it.
+  out.start_now =
+      p.mode == TroopMode::arrived || out.time_left <= out.time_needed + settings.margin;
   return out;
 }
 
@@ -191,6 +194,14 @@ CorridorApproach approach_to_corridor(const GroupInfo& n, const GroupInfo& p, do
 bool can_stop_short(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance) {
   const CorridorApproach a = approach_to_corridor(n, p, body_radius, clearance);
   return !a.closing || a.gap > 0;
+}
+
+bool beyond_travel(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance) {
+  const Corridor c = corridor_of(p, body_radius);
+  double n_rear = std::numeric_limits<double>::infinity();
+  for (const auto& h : n.hull) n_rear = std::min(n_rear, c.dir.dot(h.pose.position()));
+  if (n.hull.empty()) n_rear = c.dir.dot(n.leader_pose.position());
+  return n_rear - body_radius > c.dir.dot(p.target) + body_radius + clearance;
 }
 
 bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const DriveLimits& drive,
@@ -249,6 +260,11 @@ bool parks_among(const GroupInfo& n, const GroupInfo& p, double clearance) {
   return (n.target - p.centroid).norm() < n.hull_radius + p.hull_radius + clearance;
 }
 
+bool stands_on_target(const GroupInfo& g, const GroupInfo& t, double clearance) {
+  if (g.mode == TroopMode::arrived || g.troop == t.troop) return false;
+  return (g.centroid - t.target).norm() < g.hull_radius + 2 * t.hull_radius + clearance;
+}
+
 bool parking_pair(const GroupInfo& a, const GroupInfo& b, double clearance) {
   return parks_among(a, b, clearance) || parks_among(b, a, clearance);
 }
@@ -268,6 +284,8 @@ bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, cons
 
 Resolution resolution_of(const GroupInfo& p, const GroupInfo& n, double alpha, double body_radius,
                          double clearance) {
+  // An arrived troop never moves on: waiting for it, or behind it, is for ever.
+  if (p.mode == TroopMode::arrived) return Resolution::bypass;
   switch (sector_of(alpha)) {
     case Sector::crossing:
       return Resolution::yield;

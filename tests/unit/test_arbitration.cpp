@@ -111,6 +111,22 @@ TEST(Arbitration, AnArrivedTroopNobodyHasToGoRoundDoesNotLead) {
   EXPECT_EQ(a.standby, (std::vector<TroopId>{3, 4}));
 }
 
+TEST(Arbitration, ATroopStandingWhereAnotherEndsGoesBeforeIt) {
+  auto g = crossroads();
+  std::vector<const GroupInfo*> all;
+  for (const auto& x : g) all.push_back(&x);
+  // Troop 1 (first by f) is to end where troop 4 waits: 4 goes first, then
+  // the others by f; 1 would otherwise wait short of its own target for ever.
+  g[3].leader_twist.v = 0;
+  g[0].target = g[3].centroid + Vec2(0.1, 0.0);
+  Arbitration a = arbitrate(all, 10, params());
+  EXPECT_EQ(a.priority, 4u);
+  // A target clear of the troop standing there: the order by f again.
+  g[0].target = g[3].centroid + Vec2(0.8, 0.0);
+  a = arbitrate(all, 10, params());
+  EXPECT_EQ(a.priority, 1u);
+}
+
 TEST(Arbitration, ArbiterLatchesUntilThePriorityAndActiveTroopsAreClear) {
   Arbiter arb(params());
   const std::vector<TroopId> live = {1, 2, 3, 4};

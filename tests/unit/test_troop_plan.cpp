@@ -330,9 +330,12 @@ TEST(TroopPlan, StartNowOnlyWhenPIsClose) {
   wide.margin = far.time_left - far.time_needed + 0.1;
   EXPECT_TRUE(plan_troop_bypass(s, t, troop, priority_troop_at({20.0, 0.0}, kPi, 0.1), kPi, wide)
                   .start_now);
-  // P standing still never forces the split.
-  EXPECT_FALSE(
-      plan_troop_bypass(s, t, troop, priority_troop_at({1.0, 0.0}, kPi, 0.0), kPi, {}).start_now);
+  // P standing still never forces the split...
+  GroupInfo standing = priority_troop_at({1.0, 0.0}, kPi, 0.0);
+  EXPECT_FALSE(plan_troop_bypass(s, t, troop, standing, kPi, {}).start_now);
+  // ...unless it has arrived: it is not coming, so nothing is gained by waiting.
+  standing.mode = TroopMode::arrived;
+  EXPECT_TRUE(plan_troop_bypass(s, t, troop, standing, kPi, {}).start_now);
 }
 
 // ---------------------------------------------------------------- clearance at the apogee
@@ -554,6 +557,45 @@ TEST(TroopPlan, ResolutionBySectorAndPlace) {
   EXPECT_EQ(res({-0.6, 0.02}, -0.1), Resolution::follow);
   EXPECT_EQ(res({-0.6, -0.5}, -0.3), Resolution::follow);
   EXPECT_EQ(res({0.6, 0.02}, 0.1), Resolution::bypass);
+  // An arrived P is never waited for nor followed: it is gone round.
+  GroupInfo arrived = priority_troop_at({0.0, 0.0}, 0.0, 0.0);
+  arrived.mode = TroopMode::arrived;
+  for (const auto& [at, theta] : {std::pair{Vec2(1.0, -0.8), kPi / 2}, {Vec2(-0.6, 0.02), 0.1}}) {
+    const GroupInfo n = non_priority_at(at, theta, 0.08);
+    EXPECT_EQ(resolution_of(arrived, n, meeting_angle(arrived, n), r, clearance),
+              Resolution::bypass);
+  }
+}
+
+TEST(TroopPlan, StandsOnTargetOnlyANotArrivedTroopNearTheTarget) {
+  const double clearance = 2 * 0.037 + 0.05;
+  GroupInfo t = non_priority_at({0.0, 0.0}, 0.0, 0.1);
+  GroupInfo g = priority_troop_at({2.0, 0.1}, kPi, 0.0);
+  t.target = {2.1, 0.0};
+  EXPECT_TRUE(stands_on_target(g, t, clearance));
+  EXPECT_FALSE(stands_on_target(t, t, clearance));  // not itself
+  g.mode = TroopMode::arrived;                      // parked there: parks_among's business
+  EXPECT_FALSE(stands_on_target(g, t, clearance));
+  g.mode = TroopMode::maintenance;
+  // The reach: g's hull, twice t's hull radius (t's formation about its leader's target),
+  // clearance.
+  const double reach = g.hull_radius + 2 * t.hull_radius + clearance;
+  t.target = g.centroid + Vec2(0.0, reach - 0.01);
+  EXPECT_TRUE(stands_on_target(g, t, clearance));
+  t.target = g.centroid + Vec2(0.0, reach + 0.01);
+  EXPECT_FALSE(stands_on_target(g, t, clearance));
+}
+
+TEST(TroopPlan, BeyondTravelIsPastPsTargetAlongItsHeading) {
+  const double r = 0.037, clearance = 2 * r + 0.05;
+  GroupInfo p = priority_troop_at({0.0, 0.0}, 0.0, 0.1);
+  p.target = {1.0, 0.0};
+  // On P's line but past its target (and the clearance): the corridor never gets there.
+  EXPECT_TRUE(beyond_travel(non_priority_at({1.6, 0.0}, kPi, 0.0), p, r, clearance));
+  // On its way: in the corridor.
+  EXPECT_FALSE(beyond_travel(non_priority_at({0.7, 0.0}, kPi, 0.0), p, r, clearance));
+  // Behind P is not beyond its travel either (the corridor test decides there).
+  EXPECT_FALSE(beyond_travel(non_priority_at({-1.0, 0.0}, 0.0, 0.0), p, r, clearance));
 }
 
 }  // namespace shoal
