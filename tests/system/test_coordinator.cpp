@@ -1,8 +1,8 @@
 // Issue 4 (in part): shoal-coordinator as a real process. It takes part in
-// the start handshake, arbitrates the risk clusters of four-way from the
-// leaders' GroupInfo over DDS, the leaders obey it, its arbitrations are the
-// very ones the leaders reach by themselves (the fallback), and when it is
-// killed the leaders go on with their own.
+// the start handshake, arbitrates the risk clusters of four-way (and of
+// eight-random seed 1) from the leaders' GroupInfo over DDS, the leaders obey
+// it, its arbitrations are the very ones the leaders reach by themselves (the
+// fallback), and when it is killed the leaders go on with their own.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -62,10 +62,13 @@ TEST(Coordinator, ArbitratesFourWayAsTheLeadersDo) {
     EXPECT_EQ(a["epoch"].get<long>(), a["tick"].get<long>() + 1);
     EXPECT_GE(a["stamp"].get<long>(), a["tick"].get<long>());
   }
-  // The first: the four troops meeting at the crossroads, troop 1 (the
-  // fastest: largest f) first, troop 2 next; it binds all four.
+  // The first: troops 1, 2 and 3 meeting at the crossroads (4 joins a tick
+  // later), troop 1 (the fastest: largest f) first, then troop 3, which
+  // starts where 1 is to end and 1 where 3 is (such troops go before the
+  // others by f), while 2 waits.
   EXPECT_EQ(arbs[0]["priority"], 1);
-  EXPECT_EQ(arbs[0]["active"], 2);
+  EXPECT_EQ(arbs[0]["active"], 3);
+  EXPECT_EQ(arbs[0]["standby"], nlohmann::json::array({2}));
 
   // The leaders run the same rule on the same samples: the same arbitrations.
   const auto in = shoal_run({file, "--in-process", "--quiet"});
@@ -96,7 +99,7 @@ TEST(Coordinator, WithoutOneTheLeadersArbitrateAlone) {
 TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
   const std::string file = source_path("scenarios/four-way.yaml");
   // 1.5 s after the start: past the first arbitration (tick 12) and long
-  // before the priority troop is through the cluster (tick 482 in-process).
+  // before the priority troop is through the cluster (tick 486 in-process).
   const auto r = shoal_run({file, "--agent-per-troop", "--kill", "coordinator@1.5", "--quiet"});
   ASSERT_FALSE(r.report.is_null()) << r.output;
   expect_all_arrived_safely(r);
@@ -129,6 +132,25 @@ TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
   // The robots move as they do with a coordinator throughout.
   const auto in = shoal_run({file, "--in-process", "--quiet"});
   ASSERT_FALSE(in.report.is_null()) << in.output;
+  EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
+            shoal::test::read_file(r.dir + "/recording.csv"));
+}
+
+TEST(Coordinator, EightRandomSeedOneEndsWithEveryRobotHomeAndNoContact) {
+  // Eight troops of three, seeded random starts and targets: several troops
+  // start where another is to end. One process per troop, the coordinator in
+  // its own; the in-process run (the leaders' fallback) moves the same way.
+  const std::string file = source_path("scenarios/eight-random.yaml");
+  const auto r = shoal_run({file, "--seed", "1", "--agent-per-troop", "--quiet"});
+  ASSERT_FALSE(r.report.is_null()) << r.output;
+  EXPECT_TRUE(has_coordinator_process(r.report));
+  expect_all_arrived_safely(r);
+  const auto& arbs = r.report["arbitrations"];
+  ASSERT_GE(arbs.size(), 3u);
+  for (const auto& a : arbs) EXPECT_EQ(a["decided_by"], "coordinator");
+  const auto in = shoal_run({file, "--seed", "1", "--in-process", "--quiet"});
+  ASSERT_FALSE(in.report.is_null()) << in.output;
+  EXPECT_EQ(without_decided_by(in.report["arbitrations"]), without_decided_by(arbs));
   EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
             shoal::test::read_file(r.dir + "/recording.csv"));
 }
