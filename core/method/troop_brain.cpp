@@ -211,9 +211,8 @@ Twist TroopBrain::drive_route(const RobotState& st, double speed_cap, double shi
   const Vec2 along = (goal.position() - route_from_).normalized();
   const double beyond = along.dot(st.pose.position() - goal.position());
   const double err = wrap_pi(std::atan2(goal.y - st.pose.y, goal.x - st.pose.x) - st.pose.theta);
-  if (dist > scenario_.method.arrive_radius && beyond > scenario_.method.arrive_radius) {
-    return {std::max(scenario_.drive.v_min, v * std::max(0.0, std::cos(err))), 4.0 * err};
-  }
+  if (dist > scenario_.method.arrive_radius && beyond > scenario_.method.arrive_radius)
+    return drive_home(st, v);
   // Inside the arrival radius with the goal well off its nose, a leader would
   // circle it on arcs it cannot tighten (and drag its followers round): it stops.
   if (dist < scenario_.method.arrive_radius && std::abs(err) > kArriveHalfAngle) return {};

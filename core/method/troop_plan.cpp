@@ -196,12 +196,19 @@ bool can_stop_short(const GroupInfo& n, const GroupInfo& p, double body_radius, 
   return !a.closing || a.gap > 0;
 }
 
+namespace {
+/// The rearmost axle of n's hull along unit direction `dir`.
+double rear_along(const GroupInfo& n, const Vec2& dir) {
+  if (n.hull.empty()) return dir.dot(n.leader_pose.position());
+  double rear = std::numeric_limits<double>::infinity();
+  for (const auto& h : n.hull) rear = std::min(rear, dir.dot(h.pose.position()));
+  return rear;
+}
+}  // namespace
+
 bool beyond_travel(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance) {
   const Corridor c = corridor_of(p, body_radius);
-  double n_rear = std::numeric_limits<double>::infinity();
-  for (const auto& h : n.hull) n_rear = std::min(n_rear, c.dir.dot(h.pose.position()));
-  if (n.hull.empty()) n_rear = c.dir.dot(n.leader_pose.position());
-  return n_rear - body_radius > c.dir.dot(p.target) + body_radius + clearance;
+  return rear_along(n, c.dir) - body_radius > c.dir.dot(p.target) + body_radius + clearance;
 }
 
 bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const DriveLimits& drive,
@@ -210,10 +217,7 @@ bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const
   const CorridorApproach a = approach_to_corridor(n, p, r, clearance);
   if (a.gap > 0) return true;  // clear of the corridor already
   const Corridor c = corridor_of(p, r);
-  double n_rear = std::numeric_limits<double>::infinity();
-  for (const auto& h : n.hull) n_rear = std::min(n_rear, c.dir.dot(h.pose.position()));
-  if (n.hull.empty()) n_rear = c.dir.dot(n.leader_pose.position());
-  const double gap = n_rear - r - c.front;
+  const double gap = rear_along(n, c.dir) - r - c.front;
   const double n_along = n.leader_twist.v * c.dir.dot(n.leader_pose.heading());
   const double closing = c.speed - n_along;
   if (closing <= 1e-9) return true;  // p never reaches n
