@@ -4,8 +4,10 @@
 #include <ctime>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
+#include "method/arbitration.h"
 #include "method/input_book.h"
 #include "method/troop_brain.h"
 
@@ -25,10 +27,27 @@ struct Agent {
   InputBook book;
 };
 
+// Troops with a robot not lost at tick k (the coordinator's live troops).
+std::vector<TroopId> live_troops(const Scenario& s, const std::map<RobotId, Tick>& lost_at,
+                                 Tick k) {
+  std::vector<TroopId> live;
+  for (const TroopSpec& t : s.troops)
+    for (RobotId r : t.robots)
+      if (!lost_at.count(r) || lost_at.at(r) > k) {
+        live.push_back(t.id);
+        break;
+      }
+  return live;
+}
+
 }  // namespace
 
-InProcessRun::InProcessRun(const Scenario& s, std::string scenario_hash)
-    : s_(s), hash_(std::move(scenario_hash)), world_(World::from_scenario(s)), recorder_(s) {
+InProcessRun::InProcessRun(const Scenario& s, std::string scenario_hash, bool coordinator)
+    : s_(s),
+      hash_(std::move(scenario_hash)),
+      world_(World::from_scenario(s)),
+      recorder_(s),
+      coordinator_(coordinator) {
   ctx_ = WireContext{&s_, &rejects_};
 }
 
@@ -36,6 +55,11 @@ void InProcessRun::run() {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::unique_ptr<Agent>> agents;
   for (const auto& setup : world_.setups()) agents.push_back(std::make_unique<Agent>(s_, setup.id));
+  std::optional<Arbiter> arbiter;
+  if (coordinator_) {
+    arbiter.emplace(arbiter_params(s_));
+    for (auto& a : agents) a->book.set_coordinator(InputBook::Coordinator::live);
+  }
   const bool many_troops = s_.troops.size() > 1;
   const Tick limit = static_cast<Tick>(s_.time_limit / s_.dt);
   recorder_.record(world_);
@@ -73,7 +97,7 @@ void InProcessRun::run() {
                                " lacks an input for tick " + std::to_string(k));
       const Decision d = a.brain.step(*obs);
       // The leaders' own arbitrations (the coordinator's rule, run by each).
-      if (d.local && a.brain.arbitrations() && k > 0)
+      if (!arbiter && d.local && a.brain.arbitrations() && k > 0)
         for (const Arbitration& arb : *a.brain.arbitrations())
           recorder_.observe(arb, k - 1, "fallback");
       if (d.local) locals.push_back(through_wire(*d.local, ctx_));
@@ -86,6 +110,19 @@ void InProcessRun::run() {
         if (l.troop == a->brain.troop()) a->book.add(l);
       if (many_troops)
         for (const auto& g : groups) a->book.add(g);
+    }
+    // The coordinator answers tick k's samples; the leaders use its answers at k + 1.
+    if (arbiter) {
+      if (!arbiter->update(k, groups, live_troops(s_, lost_at, k)))
+        throw std::logic_error("the coordinator lacks a live troop's GroupInfo of tick " +
+                               std::to_string(k));
+      for (const Arbitration& arb : arbiter->current()) {
+        const auto back = from_msg(to_msg(arb, k), ctx_);
+        if (!back) throw std::logic_error("an Arbitration was rejected at the wire boundary");
+        recorder_.observe(back->arbitration, k, "coordinator");
+        for (auto& a : agents) a->book.add_arbitration(k, back->arbitration);
+      }
+      for (auto& a : agents) a->book.add_coordinator_tick(k);
     }
     for (const auto& l : locals) recorder_.observe(l);
     world_.step();

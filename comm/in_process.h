@@ -13,9 +13,14 @@ namespace shoal {
 /// through the same to_msg / from_msg with the same one-tick delays. Its report
 /// equals the multi-process lockstep report outside `wall_clock` and `meta` —
 /// the comm layer's strongest test, and the fast path for sweeps.
+///
+/// With `coordinator`, it also hosts the coordinator's Arbiter as the
+/// coordinator process runs it: on each tick's GroupInfo samples, its
+/// Arbitrations and its tick mark handed to every robot for the next tick,
+/// so the leaders obey it instead of deciding alone.
 class InProcessRun {
  public:
-  InProcessRun(const Scenario& s, std::string scenario_hash);
+  InProcessRun(const Scenario& s, std::string scenario_hash, bool coordinator = false);
   /// Steps to the end (every robot arrived, or the time limit).
   void run();
   /// The full report, with `wall_clock` and `meta` for the in-process runner.
@@ -33,6 +38,7 @@ class InProcessRun {
   RunRecorder recorder_;
   RejectCounter rejects_;
   WireContext ctx_;
+  bool coordinator_;
   EndReason end_ = EndReason::time_limit;
   double seconds_ = 0;
 };

@@ -48,12 +48,7 @@ void CoordinatorNode::receive_scenario() {
   if (!scenario_) return;
   const Scenario& s = scenario_->scenario;
   ctx_ = WireContext{&s, &rejects_};
-  ArbiterParams ap;
-  ap.risk.clearance = 2 * s.drive.body_radius + 0.05;
-  ap.v_ceiling = speed_ceiling(0, s.drive);
-  ap.e0 = s.energy.e0;
-  ap.body_radius = s.drive.body_radius;
-  arbiter_.emplace(ap);
+  arbiter_.emplace(arbiter_params(s));
   spdlog::info("scenario {} ({}): {} troops", s.name, scenario_->hash, s.troops.size());
 }
 

@@ -68,9 +68,10 @@ int main(int argc, char** argv) {
   run->add_option("--robots-per-agent", ro.robots_per_agent, "robots hosted per agent process")
       ->check(CLI::PositiveNumber);
   run->add_flag("--agent-per-troop", ro.agent_per_troop, "one agent process per troop");
-  run->add_option("--kill", ro.kills,
-                  "ROBOT@SECONDS or coordinator@SECONDS: kill -9 that robot's agent (or the "
-                  "coordinator) SECONDS after the start");
+  auto* kill =
+      run->add_option("--kill", ro.kills,
+                      "ROBOT@SECONDS or coordinator@SECONDS: kill -9 that robot's agent (or the "
+                      "coordinator) SECONDS after the start");
   run->add_option("--tracking-delay", ro.tracking_delays, "ROBOT=TICKS: delay that robot's pose");
   run->add_option("--loss-timeout", ro.loss_timeout_s, "seconds of silence before a robot is lost")
       ->check(CLI::PositiveNumber);
@@ -93,7 +94,9 @@ int main(int argc, char** argv) {
   run->add_flag("--no-coordinator", ro.no_coordinator,
                 "never start shoal-coordinator: the leaders arbitrate by themselves");
   run->add_flag("--in-process", ro.in_process,
-                "step the World and every robot's brain in this process, without DDS");
+                "step the World and every robot's brain in this process, without DDS (and "
+                "the coordinator's Arbiter, when one would run)")
+      ->excludes(kill);  // no process to kill
 
   std::vector<std::string> files;
   auto* val = app.add_subcommand("validate", "check scenario files without running anything");

@@ -120,11 +120,14 @@ int conclude(const nlohmann::json& report, const std::string& dir, bool quiet, b
   return report_succeeded(report) && !crashed ? 0 : 1;
 }
 
-int run_in_process(const Scenario& s, const std::string& path, const std::string& dir, bool quiet) {
+int run_in_process(const Scenario& s, const std::string& path, const std::string& dir,
+                   bool with_coordinator, bool quiet) {
   if (!quiet)
     std::cout << "shoal run " << s.name << " in-process: " << s.robot_count() << " robots in "
-              << s.troops.size() << " troop(s), no DDS\n  run folder " << dir << "\n";
-  InProcessRun run(s, fnv1a64_hex(read_text_file(path)));
+              << s.troops.size() << " troop(s)"
+              << (with_coordinator ? ", with the coordinator" : "") << ", no DDS\n  run folder "
+              << dir << "\n";
+  InProcessRun run(s, fnv1a64_hex(read_text_file(path)), with_coordinator);
   try {
     run.run();
   } catch (const std::exception& e) {
@@ -195,7 +198,9 @@ int run_scenario(const RunOptions& o) {
     return 2;
   }
   s = load_scenario_file(path);
-  if (o.in_process) return run_in_process(s, path, dir, o.quiet);
+  // More than two troops (or `coordinator: on`): a coordinator arbitrates clusters.
+  const bool with_coordinator = wants_coordinator(s) && !o.no_coordinator;
+  if (o.in_process) return run_in_process(s, path, dir, with_coordinator, o.quiet);
   const std::string bin = executable_dir();
   const std::string run_id = std::to_string(getpid()) + "-" + std::to_string(std::time(nullptr));
   std::vector<std::string> common = {"--domain", std::to_string(domain)};
@@ -217,8 +222,6 @@ int run_scenario(const RunOptions& o) {
                                        std::to_string(o.loss_timeout_s)};
   sim_args.insert(sim_args.end(), common.begin(), common.end());
   for (const auto& d : o.tracking_delays) sim_args.insert(sim_args.end(), {"--tracking-delay", d});
-  // More than two troops (or `coordinator: on`): a coordinator arbitrates clusters.
-  const bool with_coordinator = wants_coordinator(s) && !o.no_coordinator;
   if (with_coordinator) sim_args.push_back("--coordinator");
 
   std::signal(SIGINT, on_signal);

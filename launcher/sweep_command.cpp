@@ -68,6 +68,8 @@ struct Cell {
   Strategy strategy = Strategy::lorenz;
   int troops = 2;  // more than two: seeded random starts and targets (sweep_many.h)
   unsigned seed = 0;
+  bool coordinator = false;  // hosts the coordinator's Arbiter
+  std::string recording_digest;
   Status status = Status::run;
   std::string name, yaml;
   // results
@@ -175,9 +177,10 @@ void run_cell(Cell& c) {
     // (The generator keeps random troops' starts and targets clear of each other.)
     c.status = c.troops == 2 ? classify(s) : Status::run;
     if (c.status != Status::run) return;
-    InProcessRun run(s, fnv1a64_hex(c.yaml));
+    InProcessRun run(s, fnv1a64_hex(c.yaml), wants_coordinator(s));
     run.run();
     c.report = run.report();
+    c.recording_digest = fnv1a64_hex(run.recorder().recording().text());
     if (c.troops == 2) add_priority_figures(c.report, s, run.recorder().recording().text());
     const auto& sm = c.report["summary"];
     c.success = sm["all_arrived"].get<bool>() && sm["collisions"].get<long>() == 0;
@@ -252,7 +255,9 @@ int run_sweep(const SweepOptions& o) {
           if (filter && !std::regex_search(c.name, *filter)) continue;
           cells.push_back(std::move(c));
         }
-  for (Strategy st : {Strategy::lorenz, Strategy::none})
+  for (auto [st, coordinator] :
+       {std::pair{Strategy::lorenz, true}, std::pair{Strategy::lorenz, false},
+        std::pair{Strategy::none, false}})
     for (int n : kManyTroops)
       for (unsigned seed = 1; seed <= (o.quick ? 1u : kManySeeds); ++seed) {
         Cell c;
@@ -260,8 +265,9 @@ int run_sweep(const SweepOptions& o) {
         c.seed = seed;
         c.n_a = c.n_b = 0;
         c.strategy = st;
-        c.name = many_troops_name(n, seed, st);
-        c.yaml = many_troops_yaml(n, seed, st);
+        c.coordinator = coordinator;
+        c.name = many_troops_name(n, seed, st, coordinator);
+        c.yaml = many_troops_yaml(n, seed, st, coordinator);
         if (filter && !std::regex_search(c.name, *filter)) continue;
         cells.push_back(std::move(c));
       }
@@ -437,7 +443,10 @@ int run_sweep(const SweepOptions& o) {
     if (c.troops == 2) continue;
     ManyTroopsResult m;
     m.troops = c.troops;
+    m.seed = c.seed;
     m.strategy = c.strategy;
+    m.coordinator = c.coordinator;
+    m.recording_digest = c.recording_digest;
     m.ran = c.error.empty();
     if (m.ran) {
       const auto& sm = c.report["summary"];

@@ -9,6 +9,7 @@
 #include <set>
 #include <tuple>
 
+#include "control/drive.h"
 #include "method/troop_plan.h"
 
 namespace shoal {
@@ -86,6 +87,15 @@ bool clear_of(const GroupInfo& p, const GroupInfo& x, const ArbiterParams& ap) {
   return decision_cleared(p, x, follows, ap.risk, ap.body_radius);
 }
 }  // namespace
+
+ArbiterParams arbiter_params(const Scenario& s) {
+  ArbiterParams ap;
+  ap.risk = risk_params(s);
+  ap.v_ceiling = speed_ceiling(0, s.drive);
+  ap.e0 = s.energy.e0;
+  ap.body_radius = s.drive.body_radius;
+  return ap;
+}
 
 Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
                       const ArbiterParams& p, TroopId keeps_priority,

@@ -6,6 +6,7 @@
 
 #include "method/messages.h"
 #include "method/risk.h"
+#include "scenario/scenario.h"
 
 namespace shoal {
 
@@ -41,6 +42,8 @@ struct ArbiterParams {
   PriorityWeights weights;
   double body_radius = 0.037;
 };
+/// The one set of parameters the coordinator and every leader's fallback use.
+ArbiterParams arbiter_params(const Scenario& s);
 
 /// The order of a cluster: `keeps_priority` first (the priority troop of a
 /// decision that has just cleared, still in the cluster: it goes on as it

@@ -37,12 +37,6 @@ bool plan_has_roles(const LocalInfo& p) {
   return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
 }
 
-RiskParams risk_params(const Scenario& s) {
-  RiskParams r;
-  r.clearance = 2 * s.drive.body_radius + 0.05;
-  return r;
-}
-
 // The radius of a troop's formation about its centroid (its goals are the
 // formation, placed at the target).
 double formation_radius(const Scenario& s, const TroopSpec& t) {
@@ -427,14 +421,7 @@ void TroopBrain::clear_risk(LocalInfo& p) {
 bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
   if (scenario_.troops.size() < 3 || scenario_.strategy != Strategy::lorenz) return false;
   const GroupInfo& own = *own_group_;
-  if (!arbiter_) {
-    ArbiterParams ap;
-    ap.risk = risk_params(scenario_);
-    ap.v_ceiling = speed_ceiling(0, scenario_.drive);
-    ap.e0 = scenario_.energy.e0;
-    ap.body_radius = scenario_.drive.body_radius;
-    arbiter_.emplace(ap);
-  }
+  if (!arbiter_) arbiter_.emplace(arbiter_params(scenario_));
   std::vector<GroupInfo> groups = obs.groups_prev;
   groups.push_back(own);
   std::vector<TroopId> live;

@@ -21,6 +21,12 @@ const RobotState& live_leader(const std::vector<RobotState>& troop) {
 
 }  // namespace
 
+RiskParams risk_params(const Scenario& s) {
+  RiskParams r;
+  r.clearance = 2 * s.drive.body_radius + 0.05;
+  return r;
+}
+
 Corridor corridor_of(const GroupInfo& p, double body_radius) {
   Corridor c;
   c.centre = p.centroid;

@@ -18,6 +18,10 @@ struct Corridor {
 };
 Corridor corridor_of(const GroupInfo& p, double body_radius);
 
+/// The risk test's parameters for a scenario (section 3: the clearance is two
+/// body radii and a margin), the same for every leader and the coordinator.
+RiskParams risk_params(const Scenario& s);
+
 /// A candidate bypass for the non-priority troop at this tick: sides from the
 /// robots' current positions, sub-leaders, their Lorenz paths, the assignment
 /// of every robot, and whether it is time to start (section 6 "When").

@@ -87,7 +87,11 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(BadInput, UnknownFlagPrintsUsageAndExitsTwo) {
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"run", "--bogus"}, {"validate"}, {"frobnicate"}, {}}) {
+       {std::vector<std::string>{"run", "--bogus"},
+        {"validate"},
+        {"frobnicate"},
+        {},
+        {"run", "four-way", "--in-process", "--kill", "coordinator@1"}}) {  // nothing to kill
     const auto r = shoal_cmd(args);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("Usage:"), std::string::npos) << r.output;

@@ -70,13 +70,19 @@ TEST(Coordinator, ArbitratesFourWayAsTheLeadersDo) {
   EXPECT_EQ(arbs[0]["active"], 3);
   EXPECT_EQ(arbs[0]["standby"], nlohmann::json::array({2}));
 
+  // The in-process runner hosts the same Arbiter: the same history, word for word.
+  const auto hosted = shoal_run({file, "--in-process", "--quiet"});
+  ASSERT_FALSE(hosted.report.is_null()) << hosted.output;
+  EXPECT_EQ(hosted.report["arbitrations"], arbs);
   // The leaders run the same rule on the same samples: the same arbitrations.
-  const auto in = shoal_run({file, "--in-process", "--quiet"});
+  const auto in = shoal_run({file, "--in-process", "--no-coordinator", "--quiet"});
   ASSERT_FALSE(in.report.is_null()) << in.output;
   for (const auto& a : in.report["arbitrations"]) EXPECT_EQ(a["decided_by"], "fallback");
   EXPECT_EQ(without_decided_by(in.report["arbitrations"]), without_decided_by(arbs));
   // The robots move the same way whether a coordinator runs or not.
   EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
+            shoal::test::read_file(dds.dir + "/recording.csv"));
+  EXPECT_EQ(shoal::test::read_file(hosted.dir + "/recording.csv"),
             shoal::test::read_file(dds.dir + "/recording.csv"));
 }
 
@@ -91,7 +97,7 @@ TEST(Coordinator, WithoutOneTheLeadersArbitrateAlone) {
   const auto& arbs = r.report["arbitrations"];
   ASSERT_FALSE(arbs.empty());
   for (const auto& a : arbs) EXPECT_EQ(a["decided_by"], "fallback");
-  const auto in = shoal_run({file, "--in-process", "--quiet"});
+  const auto in = shoal_run({file, "--in-process", "--no-coordinator", "--quiet"});
   ASSERT_FALSE(in.report.is_null()) << in.output;
   EXPECT_EQ(in.report["arbitrations"], arbs);
 }
@@ -139,7 +145,7 @@ TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
 TEST(Coordinator, EightRandomSeedOneEndsWithEveryRobotHomeAndNoContact) {
   // Eight troops of three, seeded random starts and targets: several troops
   // start where another is to end. One process per troop, the coordinator in
-  // its own; the in-process run (the leaders' fallback) moves the same way.
+  // its own; the in-process run without it (the leaders' fallback) moves the same way.
   const std::string file = source_path("scenarios/eight-random.yaml");
   const auto r = shoal_run({file, "--seed", "1", "--agent-per-troop", "--quiet"});
   ASSERT_FALSE(r.report.is_null()) << r.output;
@@ -148,7 +154,7 @@ TEST(Coordinator, EightRandomSeedOneEndsWithEveryRobotHomeAndNoContact) {
   const auto& arbs = r.report["arbitrations"];
   ASSERT_GE(arbs.size(), 3u);
   for (const auto& a : arbs) EXPECT_EQ(a["decided_by"], "coordinator");
-  const auto in = shoal_run({file, "--seed", "1", "--in-process", "--quiet"});
+  const auto in = shoal_run({file, "--seed", "1", "--in-process", "--no-coordinator", "--quiet"});
   ASSERT_FALSE(in.report.is_null()) << in.output;
   EXPECT_EQ(without_decided_by(in.report["arbitrations"]), without_decided_by(arbs));
   EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
