@@ -7,3 +7,17 @@ execute_process(
 if(NOT rc EQUAL 0 OR out MATCHES "error|Exception" OR NOT EXISTS ${OUT}/${BASE}.h)
   message(FATAL_ERROR "fastddsgen failed on ${IDL}:\n${out}")
 endif()
+# Every generated constructor registers all TypeObjects again ("Just to
+# register all known types"): a locked map walk per message, most of an
+# in-process run's time. Shoal registers them once per process before its
+# first participant (register_types_once, comm/participant.cpp), so the
+# constructors' calls go; failing loudly if the generator's code changes.
+file(READ ${OUT}/${BASE}.cxx src)
+set(call "    // Just to register all known types\n    register${BASE}Types();\n")
+string(FIND "${src}" "${call}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "${OUT}/${BASE}.cxx: no constructor calls register${BASE}Types(); "
+                      "fastddsgen's output changed, see cmake/RunFastddsgen.cmake")
+endif()
+string(REPLACE "${call}" "    // TypeObjects: registered once per process (register_types_once)\n" src "${src}")
+file(WRITE ${OUT}/${BASE}.cxx "${src}")

@@ -36,10 +36,11 @@ std::uint32_t resolve_domain(int flag_value, std::uint32_t scenario_domain) {
   return scenario_domain;
 }
 
-// Types generated with -typeobject register their TypeObjects lazily (every
-// message constructor does); a process that discovers a remote endpoint
-// before it has built a sample can crash (Fast DDS 2.9), and threads that
-// build their first samples at once race on the factory's unlocked singleton.
+// Types generated with -typeobject would register their TypeObjects in every
+// message constructor; the build takes those calls out (a locked map walk per
+// message, cmake/RunFastddsgen.cmake), so they are registered here, once,
+// before a process's first participant: one that discovers a remote endpoint
+// before the types are known can crash (Fast DDS 2.9).
 void register_types_once() {
   static std::once_flag once;
   std::call_once(once, [] { registershoalTypes(); });

@@ -24,7 +24,6 @@
 #include "in_process.h"
 #include "method/lorenz.h"
 #include "method/risk.h"
-#include "participant.h"
 #include "paths.h"
 #include "priority_check.h"
 #include "scenario/scenario_loader.h"
@@ -281,10 +280,6 @@ int run_sweep(const SweepOptions& o) {
     for (const Cell& c : cells) std::ofstream(fs::path(o.scenarios) / (c.name + ".yaml")) << c.yaml;
   }
   const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  // Every IDL message's constructor registers the type objects, and Fast DDS
-  // creates its TypeObjectFactory singleton without a lock: create it here,
-  // before the worker threads race to (crashes and "map::at" errors otherwise).
-  register_types_once();
   std::cout << "shoal sweep: " << cells.size() << " cells on " << jobs << " thread(s)\n"
             << std::flush;
   const auto t0 = std::chrono::steady_clock::now();
