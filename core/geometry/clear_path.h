@@ -12,7 +12,7 @@ struct ClearPathParams {
   double soft = 0.13;  ///< m: closer than this costs extra, so the path keeps to gaps' middles
   double soft_weight = 4.0;  ///< extra cost per metre at the hard distance
   double cell = 0.005;       ///< m, the grid's resolution
-  double margin = 0.3;       ///< m the grid extends beyond start, goal and the obstacles
+  double margin = 0.3;       ///< m the grid extends beyond start and goal (its box)
 };
 
 /// A path from start to goal that keeps `hard` from every disc centre in

@@ -29,9 +29,10 @@ constexpr double kArriveHalfAngle = 0.8;
 // robots beyond two body radii, and the speed (slow: the gaps are narrow).
 constexpr double kParkMargin = 0.006;
 constexpr double kParkSpeed = 0.05;
-constexpr double kParkHome = 0.05;    ///< m of path left: steer at the goal itself
-constexpr double kParkStop = 0.015;   ///< m from the goal: stop (arrival is 0.03 m)
-constexpr double kHomeRadius = 0.15;  ///< m: a follower of an arrived leader drives home
+constexpr double kParkHome = 0.05;      ///< m of path left: steer at the goal itself
+constexpr double kParkStop = 0.015;     ///< m from the goal: stop (arrival is 0.03 m)
+constexpr double kDetourMargin = 0.03;  ///< m beyond formation and body, round a parked troop
+constexpr double kHomeRadius = 0.15;    ///< m: a follower of an arrived leader drives home
 
 bool plan_has_roles(const LocalInfo& p) {
   return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
@@ -181,7 +182,17 @@ Twist TroopBrain::drive_route(const RobotState& st, double speed_cap, double shi
     route_for_ = index_;
     route_.reset();
   }
-  if (!route_ || shift != route_shift_) {
+  if (detour_ != std::nullopt && !route_is_detour_) {
+    route_ = PathFollower(detour_->resampled(0.05), scenario_.frenet);
+    route_is_detour_ = true;
+    on_route_ = false;
+  } else if (!detour_ && route_is_detour_) {
+    // Past the parked troop: a fresh straight line from here.
+    route_from_ = st.pose.position();
+    route_.reset();
+    route_is_detour_ = false;
+  }
+  if (!route_ || (shift != route_shift_ && !route_is_detour_)) {
     // keep-right drives the same line shifted sideways (+ left).
     const Vec2 along = (goal.position() - route_from_).normalized();
     const Vec2 n(-along.y(), along.x());
@@ -288,7 +299,49 @@ LocalInfo TroopBrain::coordinate(const Observation& obs, const Twist& applied) {
   if (p.mode == TroopMode::unification) unify(p, obs);
   if (me.arrived && (p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching))
     p.mode = TroopMode::arrived;
+  end_detour(obs, p.mode);
   return p;
+}
+
+// The leader's path round the parked troop's robots, keeping its formation's
+// radius plus a body and a margin from each of them: the followers in their
+// slots then pass clear too.
+bool TroopBrain::plan_detour(const GroupInfo& own, const GroupInfo& parked) {
+  std::vector<Vec2> standing;
+  for (const auto& h : parked.hull) standing.push_back(h.pose.position());
+  if (standing.empty()) return false;
+  const auto f = formation_radius_.find(troop_->id);
+  const double reach = f != formation_radius_.end() ? f->second : own.hull_radius;
+  ClearPathParams cp;
+  cp.hard = reach + 2 * scenario_.drive.body_radius + kDetourMargin;
+  cp.soft = cp.hard + kDetourMargin;
+  cp.cell = 0.02;
+  // The grid spans start and goal and this much round them: room to pass a
+  // troop parked on the straight way at its hard distance.
+  cp.margin = cp.soft + 2 * reach + 0.3;
+  const Vec2 from = own.leader_pose.position();
+  const Vec2 goal = goal_pose(scenario_, *troop_, 0).position();
+  if ((goal - from).norm() < 0.1) return false;
+  const auto path = plan_clear_path(from, goal, standing, cp);
+  if (!path) return false;
+  detour_ = *path;
+  detour_around_ = parked.troop;
+  return true;
+}
+
+// The detour ends once the straight way on is clear of the parked troop (or
+// the troop has gone, or left formation to bypass another).
+void TroopBrain::end_detour(const Observation& obs, TroopMode mode) {
+  if (!detour_around_ || !own_group_) return;
+  const GroupInfo* parked = nullptr;
+  for (const GroupInfo& g : obs.groups_prev)
+    if (g.troop == detour_around_) parked = &g;
+  const bool whole = mode == TroopMode::maintenance || mode == TroopMode::reaching;
+  if (parked && whole &&
+      !path_clear_of(*own_group_, *parked, 2 * scenario_.drive.body_radius + 0.02))
+    return;
+  detour_.reset();
+  detour_around_ = 0;
 }
 
 void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
@@ -608,6 +661,15 @@ void TroopBrain::maneuver(LocalInfo& p, const Observation& obs, const GroupInfo&
       break;
   }
   if (p.priority) return;  // the priority troop never changes its behaviour
+  if (peer.mode == TroopMode::arrived && scenario_.troops.size() > 2 &&
+      (p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching) &&
+      (detour_around_ == peer.troop || plan_detour(own, peer))) {
+    // Round a parked troop on a planned path, in formation: a Lorenz lobe is
+    // timed and sized on P's motion, and a parked P never passes it.
+    p.maneuver = Maneuver::none;
+    p.speed_cap = -1;
+    return;
+  }
   const Corridor c = corridor_of(peer, r);
   if (p.mode == TroopMode::bifurcation) {
     for (SubLeaderPlan& sp : p.subleaders) {

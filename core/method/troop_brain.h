@@ -74,6 +74,8 @@ class TroopBrain {
   /// Straight at the robot's own goal on forward arcs, at most v; stops well
   /// inside the arrival radius, or inside it with the goal off its nose.
   Twist drive_home(const RobotState& st, double v) const;
+  bool plan_detour(const GroupInfo& own, const GroupInfo& parked);
+  void end_detour(const Observation& obs, TroopMode mode);
   Twist drive_bypass(const RobotState& st, const SubLeaderPlan& sp, Tick split_tick);
   WheelCommand finish(const Twist& desired, const RobotState& me, Tick k) const;
   LocalInfo coordinate(const Observation& obs, const Twist& applied);
@@ -111,6 +113,10 @@ class TroopBrain {
   std::optional<std::size_t> route_for_;
   Vec2 route_from_ = Vec2::Zero();
   double route_shift_ = 0;
+  // More than two troops: the leader's way round an arrived troop on its route.
+  std::optional<Polyline> detour_;
+  TroopId detour_around_ = 0;
+  bool route_is_detour_ = false;
   bool on_route_ = false;
   // Parking among a parked troop: its own path, planned once.
   std::optional<PathFollower> park_;

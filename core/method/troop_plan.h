@@ -90,6 +90,13 @@ bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const
 /// coarse to tell a troop parked beside n's route from one parked on it.
 bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance);
 
+constexpr double kHeadsForTargetAngle = 0.15;  ///< rad
+constexpr double kHeadsForTargetNear = 0.2;    ///< m: this close, any heading will do
+/// Whether n's leader heads for its target (within kHeadsForTargetAngle), or
+/// is too near it for that to matter, or n is not in formation (split, its
+/// sets reunite on their own way; or arrived).
+bool heads_for_target(const GroupInfo& n);
+
 /// Whether n must park among p: p has arrived and n's formation, once at its
 /// target, would come within `clearance` of p's (their circles about n's
 /// target and p's centroid). Going around p cannot help n then; its robots

@@ -797,3 +797,50 @@ TEST(Decision, StaleSamplesNeverGiveTwoSplits) {
 
 }  // namespace
 }  // namespace shoal
+
+namespace shoal {
+namespace {
+
+// Troop 1 heads east through the spot where troop 2 has already parked;
+// troop 3, far to the north, makes it a run of more than two troops.
+Scenario parked_on_the_way() {
+  return parse_scenario(
+      "name: parked-on-the-way\ndt: 0.05\ntime_limit: 90\nstrategy: lorenz\ntroops:\n"
+      "  - id: 1\n    robots: [1, 2, 3]\n    start: {x: -1.5, y: 0.0}\n"
+      "    target: {x: 2.2, y: 0.0}\n    cruise_speed: 0.08\n"
+      "    formation: {shape: wedge, spacing: 0.12}\n"
+      "  - id: 2\n    robots: [4, 5, 6]\n    start: {x: 0.95, y: 0.0}\n"
+      "    target: {x: 1.1, y: 0.0}\n    cruise_speed: 0.08\n"
+      "    formation: {shape: wedge, spacing: 0.12}\n"
+      "  - id: 3\n    robots: [7, 8, 9]\n    start: {x: -1.5, y: 3.0}\n"
+      "    target: {x: 2.2, y: 3.0}\n    cruise_speed: 0.08\n"
+      "    formation: {shape: wedge, spacing: 0.12}\n",
+      "parked-on-the-way.yaml");
+}
+
+}  // namespace
+
+TEST(Decision, ATroopGoesRoundAParkedOneInFormationAndEndsOnItsGoals) {
+  const Scenario s = parked_on_the_way();
+  Harness h(s);
+  h.run();
+  const World& w = h.world();
+  for (const RobotState& st : w.states()) EXPECT_TRUE(st.arrived) << "robot " << st.id;
+  // Troop 1 never splits: a parked troop is gone round on a planned path, not
+  // with a Lorenz lobe timed on its (nil) speed.
+  std::size_t met = 0, split = 0;
+  for (const auto& locals : h.locals()) {
+    if (!locals.count(1)) continue;
+    const LocalInfo& l = locals.at(1);
+    split += l.mode == TroopMode::bifurcation;
+    met += l.risk && l.peer == 2;
+  }
+  EXPECT_GT(met, 0u) << "troop 1 never raised a risk with the parked troop";
+  EXPECT_EQ(split, 0u) << "ticks troop 1 spent split";
+  EXPECT_EQ(w.metrics().collisions, 0u);
+  // Round it with room: the detour keeps troop 1's formation radius and a body
+  // from each parked robot (the closest pass is a follower's).
+  EXPECT_GT(w.metrics().min_distance_inter, 2 * s.drive.body_radius + 0.02);
+}
+
+}  // namespace shoal

@@ -665,3 +665,35 @@ TEST(TroopPlan, ParksAmongAParkedTroopWhoseSpotItsTargetAdjoins) {
 }
 
 }  // namespace shoal
+
+namespace shoal {
+
+TEST(TroopPlan, GoingRoundAParkedTroopClearsPastItAndHeadingOn) {
+  const double r = 0.037;
+  const RiskParams rp{.clearance = 2 * r + 0.05};
+  GroupInfo p = priority_troop_at({1.0, 0.0}, 0.0, 0.0);
+  p.mode = TroopMode::arrived;
+  // N has come round P's north side and is level with it, heading for its
+  // target to the east: the way on is clear, but N still turns back towards
+  // its line (0.3 rad off): not yet through.
+  GroupInfo n = non_priority_at({1.0, 0.35}, 0.3, 0.08);
+  n.target = {2.5, 0.35};
+  ASSERT_TRUE(path_clear_of(n, p, 2 * r + 0.02));
+  EXPECT_FALSE(heads_for_target(n));
+  EXPECT_FALSE(decision_cleared(p, n, false, rp, r));
+  // Headed along it: through.
+  n = non_priority_at({1.0, 0.35}, 0.0, 0.08);
+  n.target = {2.5, 0.35};
+  EXPECT_TRUE(heads_for_target(n));
+  EXPECT_TRUE(decision_cleared(p, n, false, rp, r));
+  // Heading on, but P still stands on the way (the circles apart or not).
+  n = non_priority_at({0.2, 0.0}, 0.0, 0.08);
+  n.target = {2.5, 0.0};
+  EXPECT_FALSE(decision_cleared(p, n, false, rp, r));
+  // Near its target any heading will do.
+  n = non_priority_at({2.4, 0.35}, 1.5, 0.02);
+  n.target = {2.5, 0.35};
+  EXPECT_TRUE(heads_for_target(n));
+}
+
+}  // namespace shoal
