@@ -320,7 +320,7 @@ bool TroopBrain::plan_detour(const GroupInfo& own, const GroupInfo& parked) {
   // troop parked on the straight way at its hard distance.
   cp.margin = cp.soft + 2 * reach + 0.3;
   const Vec2 from = own.leader_pose.position();
-  const Vec2 goal = goal_pose(scenario_, *troop_, 0).position();
+  const Vec2 goal = goal_pose(scenario_, *troop_, index_).position();  // the leader's own
   if ((goal - from).norm() < 0.1) return false;
   const auto path = plan_clear_path(from, goal, standing, cp);
   if (!path) return false;
@@ -663,9 +663,11 @@ void TroopBrain::maneuver(LocalInfo& p, const Observation& obs, const GroupInfo&
   if (p.priority) return;  // the priority troop never changes its behaviour
   if (peer.mode == TroopMode::arrived && scenario_.troops.size() > 2 &&
       (p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching) &&
-      (detour_around_ == peer.troop || plan_detour(own, peer))) {
-    // Round a parked troop on a planned path, in formation: a Lorenz lobe is
-    // timed and sized on P's motion, and a parked P never passes it.
+      (detour_around_ == peer.troop || path_clear_of(own, peer, 2 * r + 0.02) ||
+       plan_detour(own, peer))) {
+    // Round a parked troop on a planned path, in formation (or straight on,
+    // the way being clear already): a Lorenz lobe is timed and sized on P's
+    // motion, and a parked P never passes it.
     p.maneuver = Maneuver::none;
     p.speed_cap = -1;
     return;

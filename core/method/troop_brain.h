@@ -74,7 +74,9 @@ class TroopBrain {
   /// Straight at the robot's own goal on forward arcs, at most v; stops well
   /// inside the arrival radius, or inside it with the goal off its nose.
   Twist drive_home(const RobotState& st, double v) const;
+  /// The leader's path to its goal round an arrived troop (false: none found).
   bool plan_detour(const GroupInfo& own, const GroupInfo& parked);
+  /// Back to a straight route once the way on is clear of that troop.
   void end_detour(const Observation& obs, TroopMode mode);
   Twist drive_bypass(const RobotState& st, const SubLeaderPlan& sp, Tick split_tick);
   WheelCommand finish(const Twist& desired, const RobotState& me, Tick k) const;
