@@ -422,11 +422,11 @@ int run_sweep(const SweepOptions& o) {
       const auto& sm = c.report["summary"];
       j["success"] = c.success;
       j["deadlock"] = c.deadlock;
-      j["collisions"] = sm["collisions"];
-      j["min_distance_inter_troop"] = sm["min_distance_inter_troop"];
-      j["makespan"] = sm["makespan"];
-      j["priority_deviation"] = sm["priority_deviation"];
-      j["ticks"] = sm["ticks"];
+      // (A const json's operator[] on a missing key is undefined: many-troop
+      // cells have no priority deviation.)
+      for (const char* k :
+           {"collisions", "min_distance_inter_troop", "makespan", "priority_deviation", "ticks"})
+        if (sm.contains(k)) j[k] = sm[k];
     }
     out["cells"].push_back(j);
   }
