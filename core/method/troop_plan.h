@@ -116,7 +116,9 @@ bool stands_on_target(const GroupInfo& g, const GroupInfo& t, double clearance);
 /// where N has to park among it. Both
 /// leaders, a coordinator and a fallback all clear by this one rule.
 /// `parks` says whether N parks among an arrived P (the method does; the
-/// baselines do not, and keep to formation and local avoidance).
+/// baselines do not, and keep to formation and local avoidance); the method
+/// also holds a decision against an arrived P until N is past it and heads
+/// for its target (heads_for_target).
 bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, const RiskParams& rp,
                       double body_radius, bool parks = true);
 
