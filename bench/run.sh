@@ -371,7 +371,7 @@ PY
 # (d) Two troops meeting at every angle, speed ratio, size and strategy
 # (in-process over the cores, a seeded sample confirmed through DDS processes).
 step "sweep: shoal sweep --out $OUT"
-# SHOAL_BENCH_SKIP_SWEEP=1 leaves it out (it takes about 25 minutes on 2 cores).
+# SHOAL_BENCH_SKIP_SWEEP=1 leaves it out (about a minute in-process on 2 cores, then the DDS sample).
 if [[ "${SHOAL_BENCH_SKIP_SWEEP:-0}" != 1 ]]; then
   RC[sweep]=0
   "$BIN/shoal" sweep --out "$OUT" --domain "$D0" || RC[sweep]=$?
