@@ -299,6 +299,17 @@ LocalInfo TroopBrain::coordinate(const Observation& obs, const Twist& applied) {
   if (p.mode == TroopMode::unification) unify(p, obs);
   if (me.arrived && (p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching))
     p.mode = TroopMode::arrived;
+  if (scenario_.troops.size() > 2 && scenario_.strategy == Strategy::lorenz && !detour_around_ &&
+      own_group_ &&
+      (p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching ||
+       p.mode == TroopMode::unification)) {
+    const double r = scenario_.drive.body_radius;
+    for (const GroupInfo& g : obs.groups_prev)
+      if (g.mode == TroopMode::arrived && !path_clear_of(*own_group_, g, 2 * r + 0.02) &&
+          !parks_among(*own_group_, g, risk_params(scenario_).clearance) &&
+          plan_detour(*own_group_, g))
+        break;
+  }
   end_detour(obs, p.mode);
   return p;
 }
@@ -336,7 +347,8 @@ void TroopBrain::end_detour(const Observation& obs, TroopMode mode) {
   const GroupInfo* parked = nullptr;
   for (const GroupInfo& g : obs.groups_prev)
     if (g.troop == detour_around_) parked = &g;
-  const bool whole = mode == TroopMode::maintenance || mode == TroopMode::reaching;
+  const bool whole = mode == TroopMode::maintenance || mode == TroopMode::reaching ||
+                     mode == TroopMode::unification;
   if (parked && whole &&
       !path_clear_of(*own_group_, *parked, 2 * scenario_.drive.body_radius + 0.02))
     return;
