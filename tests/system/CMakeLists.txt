@@ -1,5 +1,5 @@
 # System tests: real processes through the launcher, asserting on run reports.
-add_library(shoal_system_support STATIC run_support.cpp priority_beliefs.cpp)
+add_library(shoal_system_support STATIC run_support.cpp priority_beliefs.cpp coordinator_checks.cpp)
 target_include_directories(shoal_system_support PUBLIC ${PROJECT_SOURCE_DIR}/tests/support
                            ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shoal_system_support PUBLIC nlohmann_json::nlohmann_json GTest::gtest
@@ -12,7 +12,8 @@ add_dependencies(shoal_system_support shoal shoal-sim shoal-agent shoal-coordina
 # The realtime test measures the achieved tick rate: it runs alone (RUN_SERIAL),
 # so a lockstep test hogging both cores cannot slow it.
 file(GLOB system_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-list(REMOVE_ITEM system_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.cpp)
+list(REMOVE_ITEM system_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_eight_random.cpp)
 add_executable(shoal_system_tests ${system_sources})
 target_link_libraries(shoal_system_tests PRIVATE shoal_system_support GTest::gtest_main shoal::warnings)
 gtest_discover_tests(shoal_system_tests PROPERTIES LABELS system TIMEOUT 600 DISCOVERY_TIMEOUT 60)
@@ -20,4 +21,11 @@ gtest_discover_tests(shoal_system_tests PROPERTIES LABELS system TIMEOUT 600 DIS
 add_executable(shoal_realtime_tests test_realtime.cpp)
 target_link_libraries(shoal_realtime_tests PRIVATE shoal_system_support GTest::gtest_main shoal::warnings)
 gtest_discover_tests(shoal_realtime_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
+                     DISCOVERY_TIMEOUT 60)
+
+# Eight troops over DDS (10 processes a run): one at a time, nothing beside it;
+# two at once on 2 cores took 15 times as long.
+add_executable(shoal_swarm_tests test_eight_random.cpp)
+target_link_libraries(shoal_swarm_tests PRIVATE shoal_system_support GTest::gtest_main shoal::warnings)
+gtest_discover_tests(shoal_swarm_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
                      DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,6 @@
 // Issue 4 (in part): shoal-coordinator as a real process. It takes part in
 // the start handshake, arbitrates the risk clusters of four-way (and of
-// eight-random seeds 1 and 2) from the leaders' GroupInfo over DDS, the leaders obey
+// eight-random, test_eight_random.cpp) from the leaders' GroupInfo over DDS, the leaders obey
 // it, its arbitrations are the very ones the leaders reach by themselves (the
 // fallback), and when it is killed the leaders go on with their own.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <set>
 
-#include "priority_beliefs.h"
+#include "coordinator_checks.h"
 #include "run_support.h"
 
 using shoal::test::shoal_run;
@@ -16,28 +16,9 @@ using shoal::test::source_path;
 
 namespace {
 
-nlohmann::json without_decided_by(nlohmann::json arbitrations) {
-  for (auto& a : arbitrations) a.erase("decided_by");
-  return arbitrations;
-}
-
-bool has_coordinator_process(const nlohmann::json& report) {
-  for (const auto& p : report["meta"]["processes"])
-    if (p["role"] == "coordinator") return true;
-  return false;
-}
-
-void expect_all_arrived_safely(const shoal::test::RunResult& r) {
-  const auto& sm = r.report["summary"];
-  EXPECT_TRUE(sm["all_arrived"].get<bool>()) << sm;
-  EXPECT_EQ(sm["collisions"], 0) << sm;
-  unsigned long ticks = 0;
-  const auto two = shoal::test::two_priorities_in_a_cluster(r.dir, &ticks);
-  EXPECT_GT(ticks, 100u);
-  for (const auto& t : two)
-    ADD_FAILURE() << "tick " << t.tick << ": troops " << t.first << " and " << t.second
-                  << " both move as priority in one cluster";
-}
+using shoal::test::expect_all_arrived_safely;
+using shoal::test::has_coordinator_process;
+using shoal::test::without_decided_by;
 
 TEST(Coordinator, ArbitratesFourWayAsTheLeadersDo) {
   const std::string file = source_path("scenarios/four-way.yaml");
@@ -141,31 +122,5 @@ TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
   EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
             shoal::test::read_file(r.dir + "/recording.csv"));
 }
-
-// Eight troops of three, seeded random starts and targets: several troops
-// start where another is to end, and troops park on others' ways. One process
-// per troop, the coordinator in its own; the in-process run without it (the
-// leaders' fallback) moves the same way. (Seed 3 and six-ring do not pass yet.)
-class EightRandom : public ::testing::TestWithParam<int> {};
-
-TEST_P(EightRandom, EndsWithEveryRobotHomeAndNoContact) {
-  const std::string file = source_path("scenarios/eight-random.yaml");
-  const std::string seed = std::to_string(GetParam());
-  const auto r = shoal_run({file, "--seed", seed, "--agent-per-troop", "--quiet"});
-  ASSERT_FALSE(r.report.is_null()) << r.output;
-  EXPECT_TRUE(has_coordinator_process(r.report));
-  expect_all_arrived_safely(r);
-  const auto& arbs = r.report["arbitrations"];
-  ASSERT_GE(arbs.size(), 3u);
-  for (const auto& a : arbs) EXPECT_EQ(a["decided_by"], "coordinator");
-  const auto in = shoal_run({file, "--seed", seed, "--in-process", "--no-coordinator", "--quiet"});
-  ASSERT_FALSE(in.report.is_null()) << in.output;
-  EXPECT_EQ(without_decided_by(in.report["arbitrations"]), without_decided_by(arbs));
-  EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
-            shoal::test::read_file(r.dir + "/recording.csv"));
-}
-
-INSTANTIATE_TEST_SUITE_P(Coordinator, EightRandom, ::testing::Values(1, 2),
-                         [](const auto& p) { return "seed" + std::to_string(p.param); });
 
 }  // namespace
