@@ -299,19 +299,27 @@ LocalInfo TroopBrain::coordinate(const Observation& obs, const Twist& applied) {
   if (p.mode == TroopMode::unification) unify(p, obs);
   if (me.arrived && (p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching))
     p.mode = TroopMode::arrived;
-  if (scenario_.troops.size() > 2 && scenario_.strategy == Strategy::lorenz && !detour_around_ &&
-      own_group_ &&
-      (p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching ||
-       p.mode == TroopMode::unification)) {
-    const double r = scenario_.drive.body_radius;
-    for (const GroupInfo& g : obs.groups_prev)
-      if (g.mode == TroopMode::arrived && !path_clear_of(*own_group_, g, 2 * r + 0.02) &&
-          !parks_among(*own_group_, g, risk_params(scenario_).clearance) &&
-          plan_detour(*own_group_, g))
-        break;
-  }
+  go_round_parked(obs, p.mode);
   end_detour(obs, p.mode);
   return p;
+}
+
+// More than two troops: in a cluster a troop answers one decision (the active
+// troop the priority troop only), so a troop parked on its way may be named
+// in none; it is gone round all the same, unless the troop is to park among it.
+void TroopBrain::go_round_parked(const Observation& obs, TroopMode mode) {
+  if (scenario_.troops.size() < 3 || scenario_.strategy != Strategy::lorenz || detour_around_ ||
+      !own_group_)
+    return;
+  if (mode != TroopMode::maintenance && mode != TroopMode::reaching &&
+      mode != TroopMode::unification)
+    return;
+  const double r = scenario_.drive.body_radius;
+  for (const GroupInfo& g : obs.groups_prev)
+    if (g.mode == TroopMode::arrived && !path_clear_of(*own_group_, g, 2 * r + 0.02) &&
+        !parks_among(*own_group_, g, risk_params(scenario_).clearance) &&
+        plan_detour(*own_group_, g))
+      return;
 }
 
 // The leader's path round the parked troop's robots, keeping its formation's
@@ -341,7 +349,7 @@ bool TroopBrain::plan_detour(const GroupInfo& own, const GroupInfo& parked) {
 }
 
 // The detour ends once the straight way on is clear of the parked troop (or
-// the troop has gone, or left formation to bypass another).
+// the troop has gone, or split to bypass another).
 void TroopBrain::end_detour(const Observation& obs, TroopMode mode) {
   if (!detour_around_ || !own_group_) return;
   const GroupInfo* parked = nullptr;

@@ -76,6 +76,8 @@ class TroopBrain {
   Twist drive_home(const RobotState& st, double v) const;
   /// The leader's path to its goal round an arrived troop (false: none found).
   bool plan_detour(const GroupInfo& own, const GroupInfo& parked);
+  /// A detour round an arrived troop on the straight way on, decision or not.
+  void go_round_parked(const Observation& obs, TroopMode mode);
   /// Back to a straight route once the way on is clear of that troop.
   void end_detour(const Observation& obs, TroopMode mode);
   Twist drive_bypass(const RobotState& st, const SubLeaderPlan& sp, Tick split_tick);
