@@ -27,19 +27,6 @@ struct Agent {
   InputBook book;
 };
 
-// Troops with a robot not lost at tick k (the coordinator's live troops).
-std::vector<TroopId> live_troops(const Scenario& s, const std::map<RobotId, Tick>& lost_at,
-                                 Tick k) {
-  std::vector<TroopId> live;
-  for (const TroopSpec& t : s.troops)
-    for (RobotId r : t.robots)
-      if (!lost_at.count(r) || lost_at.at(r) > k) {
-        live.push_back(t.id);
-        break;
-      }
-  return live;
-}
-
 }  // namespace
 
 InProcessRun::InProcessRun(const Scenario& s, std::string scenario_hash, bool coordinator)

@@ -62,14 +62,7 @@ void CoordinatorNode::publish_ready() {
 }
 
 std::vector<TroopId> CoordinatorNode::live_troops() const {
-  std::vector<TroopId> live;
-  for (const TroopSpec& t : scenario_->scenario.troops)
-    for (RobotId r : t.robots)
-      if (!lost_at_.count(r) || lost_at_.at(r) > status_tick_) {
-        live.push_back(t.id);
-        break;
-      }
-  return live;
+  return shoal::live_troops(scenario_->scenario, lost_at_, status_tick_);
 }
 
 void CoordinatorNode::drain() {

@@ -97,6 +97,18 @@ ArbiterParams arbiter_params(const Scenario& s) {
   return ap;
 }
 
+std::vector<TroopId> live_troops(const Scenario& s, const std::map<RobotId, Tick>& lost_at,
+                                 Tick k) {
+  std::vector<TroopId> live;
+  for (const TroopSpec& t : s.troops)
+    for (RobotId r : t.robots)
+      if (!lost_at.count(r) || lost_at.at(r) > k) {
+        live.push_back(t.id);
+        break;
+      }
+  return live;
+}
+
 Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
                       const ArbiterParams& p, TroopId keeps_priority,
                       const std::set<std::pair<TroopId, TroopId>>& through) {

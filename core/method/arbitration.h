@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <map>
 #include <set>
 #include <utility>
 #include <vector>
@@ -44,6 +45,9 @@ struct ArbiterParams {
 };
 /// The one set of parameters the coordinator and every leader's fallback use.
 ArbiterParams arbiter_params(const Scenario& s);
+/// The troops with a robot not lost at tick k (`lost_at`: each lost robot's
+/// tick of loss), in scenario order: the coordinator's live troops.
+std::vector<TroopId> live_troops(const Scenario& s, const std::map<RobotId, Tick>& lost_at, Tick k);
 
 /// The order of a cluster: `keeps_priority` first (the priority troop of a
 /// decision that has just cleared, still in the cluster: it goes on as it

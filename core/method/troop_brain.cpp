@@ -316,7 +316,7 @@ void TroopBrain::go_round_parked(const Observation& obs, TroopMode mode) {
     return;
   const double r = scenario_.drive.body_radius;
   for (const GroupInfo& g : obs.groups_prev)
-    if (g.mode == TroopMode::arrived && !path_clear_of(*own_group_, g, 2 * r + 0.02) &&
+    if (g.mode == TroopMode::arrived && !way_past_parked_clear(*own_group_, g, r) &&
         !parks_among(*own_group_, g, risk_params(scenario_).clearance) &&
         plan_detour(*own_group_, g))
       return;
@@ -357,8 +357,7 @@ void TroopBrain::end_detour(const Observation& obs, TroopMode mode) {
     if (g.troop == detour_around_) parked = &g;
   const bool whole = mode == TroopMode::maintenance || mode == TroopMode::reaching ||
                      mode == TroopMode::unification;
-  if (parked && whole &&
-      !path_clear_of(*own_group_, *parked, 2 * scenario_.drive.body_radius + 0.02))
+  if (parked && whole && !way_past_parked_clear(*own_group_, *parked, scenario_.drive.body_radius))
     return;
   detour_.reset();
   detour_around_ = 0;
@@ -392,7 +391,7 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
       if (scenario_.strategy == Strategy::lorenz && parking_pair(own, g, rp.clearance)) {
         const bool whole = p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching;
         if (whole && parks_among(own, g, rp.clearance) &&
-            !path_clear_of(own, g, 2 * scenario_.drive.body_radius + 0.02)) {
+            !way_past_parked_clear(own, g, scenario_.drive.body_radius)) {
           p.maneuver = Maneuver::park;
           p.peer = g.troop;
           p.speed_cap = -1;
@@ -683,7 +682,7 @@ void TroopBrain::maneuver(LocalInfo& p, const Observation& obs, const GroupInfo&
   if (p.priority) return;  // the priority troop never changes its behaviour
   if (peer.mode == TroopMode::arrived && scenario_.troops.size() > 2 &&
       (p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching) &&
-      (detour_around_ == peer.troop || path_clear_of(own, peer, 2 * r + 0.02) ||
+      (detour_around_ == peer.troop || way_past_parked_clear(own, peer, r) ||
        plan_detour(own, peer))) {
     // Round a parked troop on a planned path, in formation (or straight on,
     // the way being clear already): a Lorenz lobe is timed and sized on P's

@@ -265,6 +265,10 @@ bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance) {
   return true;
 }
 
+bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_radius) {
+  return path_clear_of(n, p, 2 * body_radius + 0.02);
+}
+
 bool heads_for_target(const GroupInfo& n) {
   const Vec2 to = n.target - n.leader_pose.position();
   const bool in_formation = n.mode == TroopMode::maintenance || n.mode == TroopMode::reaching;
@@ -288,22 +292,19 @@ bool parking_pair(const GroupInfo& a, const GroupInfo& b, double clearance) {
 
 bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, const RiskParams& rp,
                       double body_radius, bool parks) {
-  // Past a parked troop robots may come closer than the clearance kept from a
-  // moving one: 2 body radii + 0.02 m, centre to centre.
-  const double past_parked = 2 * body_radius + 0.02;
   // The method, going round one, holds the decision until the way on is clear
   // and the troop heads along it: the risk test sees the circles part while
   // it is still turning, and a troop that plans round it next takes its
   // heading for its way. (The baselines clear as below.)
   if (p.mode == TroopMode::arrived && parks)
     return parks_among(n, p, rp.clearance) ||
-           (path_clear_of(n, p, past_parked) && heads_for_target(n));
+           (way_past_parked_clear(n, p, body_radius) && heads_for_target(n));
   if (!follows && priority_has_passed(p, n, rp.clearance)) return true;
   // "No risk now" alone would clear a troop halted for P only because it
   // stands still: moving on, it raises the same risk again.
   // (risk_cleared implies no risk as N moves now: a raised risk needs approaching circles.)
   if (risk_cleared(p, n, rp) && !risk_raised(p, as_resumed(n), rp)) return true;
-  return p.mode == TroopMode::arrived && path_clear_of(n, p, past_parked);
+  return p.mode == TroopMode::arrived && way_past_parked_clear(n, p, body_radius);
 }
 
 Resolution resolution_of(const GroupInfo& p, const GroupInfo& n, double alpha, double body_radius,

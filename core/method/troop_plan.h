@@ -89,6 +89,9 @@ bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const
 /// robot of p where p stands. For a p that has arrived: circles are too
 /// coarse to tell a troop parked beside n's route from one parked on it.
 bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance);
+/// path_clear_of an arrived p at the distance kept past a parked troop: 2
+/// body radii + 0.02 m, centre to centre (closer than from a moving one).
+bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_radius);
 
 constexpr double kHeadsForTargetAngle = 0.15;  ///< rad
 constexpr double kHeadsForTargetNear = 0.2;    ///< m: this close, any heading will do
