@@ -202,6 +202,9 @@ msg::LocalInfo to_msg(const LocalInfo& l) {
     ma.l_d(a.l_d);
     ma.psi_d(a.psi_d);
     ma.set_index(a.set);
+    ma.has_via(a.via.has_value());
+    ma.via_x(a.via ? a.via->x() : 0.0);
+    ma.via_y(a.via ? a.via->y() : 0.0);
     m.assignments().push_back(ma);
   }
   return m;
@@ -250,8 +253,14 @@ std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ct
         const TroopSpec* rt = c.robot(a.ref_id(), "assignment ref_id");
         c.fail_if(rt && rt->id != m.troop_id(), "assignment ref of another troop");
       }
+      if (a.has_via()) {
+        c.finite(a.via_x(), "assignment via_x");
+        c.finite(a.via_y(), "assignment via_y");
+      }
+      std::optional<Vec2> via;
+      if (a.has_via()) via = Vec2(a.via_x(), a.via_y());
       l.assignments.push_back({a.robot_id(), static_cast<Role>(a.role() % kRoleCount), a.ref_id(),
-                               a.l_d(), a.psi_d(), a.set_index()});
+                               a.l_d(), a.psi_d(), a.set_index(), via});
     }
   l.maneuver = static_cast<Maneuver>(m.maneuver() % kManeuverCount);
   l.peer = m.peer();

@@ -59,6 +59,9 @@ struct Assignment {
   RobotId ref = 0;            ///< the robot it flocks behind (flock)
   double l_d = 0, psi_d = 0;  ///< frozen separation and world-frame bearing (flock)
   std::uint32_t set = 0;      ///< proximity set index (unification)
+  /// Unification: the straight way to the slot passes a parked troop, so the
+  /// robot drives at this point first (the next corner of its planned way).
+  std::optional<Vec2> via;
 };
 
 /// L_i: what a leader tells its own troop each tick (section 3): its pose and

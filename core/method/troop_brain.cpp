@@ -33,6 +33,7 @@ constexpr double kParkHome = 0.05;      ///< m of path left: steer at the goal i
 constexpr double kParkStop = 0.015;     ///< m from the goal: stop (arrival is 0.03 m)
 constexpr double kDetourMargin = 0.03;  ///< m beyond formation and body, round a parked troop
 constexpr double kHomeRadius = 0.15;    ///< m: a follower of an arrived leader drives home
+constexpr double kOutlineStep = 0.03;   ///< m between the points kept clear along a parked hull
 
 bool plan_has_roles(const LocalInfo& p) {
   return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
@@ -150,8 +151,13 @@ Twist TroopBrain::execute(const Observation& obs, std::size_t leader) {
   };
   switch (role) {
     case Role::route:
+      return slot_or_route();
     case Role::slot:
     case Role::set_lead:
+      if (mine && mine->via && index_ != anchor) {
+        on_route_ = false;
+        return drive_at(me, *mine->via, troop_->cruise_speed);
+      }
       return slot_or_route();
     case Role::bypass:
       for (const SubLeaderPlan& sp : p.subleaders)
@@ -281,7 +287,12 @@ Twist TroopBrain::drive_home(const RobotState& st, double v) const {
   if (dist < kParkStop) return {};
   const double err = wrap_pi(std::atan2(goal.y - st.pose.y, goal.x - st.pose.x) - st.pose.theta);
   if (dist < scenario_.method.arrive_radius && std::abs(err) > kArriveHalfAngle) return {};
-  v = std::min(v, scenario_.method.final_gain * dist);
+  return drive_at(st, goal.position(), std::min(v, scenario_.method.final_gain * dist));
+}
+
+Twist TroopBrain::drive_at(const RobotState& st, const Vec2& point, double v) const {
+  const double err =
+      wrap_pi(std::atan2(point.y() - st.pose.y, point.x() - st.pose.x) - st.pose.theta);
   return {std::max(scenario_.drive.v_min, v * std::cos(err)), 4.0 * err};
 }
 
@@ -796,6 +807,37 @@ void TroopBrain::unify(LocalInfo& p, const Observation& obs) {
       }
       p.assignments.push_back(a);
     }
+  }
+  route_reunion_round_parked(p, obs, sets);
+}
+
+// More than two troops: a troop may reunite beside a troop that has parked
+// between its sets (the priority troop it bypassed, stopped on its goal).
+// A set heading straight for its slot would cut through it: the leader, who
+// hears the parked troop, gives the set's leading robot the next corner of a
+// clear way there (its followers flock behind it), anew every tick.
+void TroopBrain::route_reunion_round_parked(LocalInfo& p, const Observation& obs,
+                                            const std::vector<int>& sets) const {
+  if (scenario_.troops.size() < 3 || scenario_.strategy != Strategy::lorenz) return;
+  std::vector<Vec2> parked;
+  for (const GroupInfo& g : obs.groups_prev)
+    if (g.mode == TroopMode::arrived)
+      for (const Vec2& c : parked_outline(g, kOutlineStep)) parked.push_back(c);
+  if (parked.empty()) return;
+  const auto& troop = obs.troop;
+  const std::size_t l0 = leader_index(troop);
+  for (Assignment& a : p.assignments) {
+    if (a.role != Role::slot && a.role != Role::set_lead) continue;
+    const std::size_t i = index_of(a.robot);
+    if (i == l0 || i >= troop.size()) continue;
+    // Its flockers keep their offsets from it: the way must be as wide as the set.
+    double spread = 0;
+    for (std::size_t j = 0; j < troop.size(); ++j)
+      if (j != i && sets[j] == sets[i])
+        spread = std::max(spread, (troop[j].pose.position() - troop[i].pose.position()).norm());
+    const Slot slot = slot_relative(troop_->formation, l0, i, scenario_.sbc.d);
+    const double hard = 2 * scenario_.drive.body_radius + kDetourMargin + spread;
+    a.via = reunion_via(troop[i].pose.position(), slot_point(troop[l0].pose, slot), parked, hard);
   }
 }
 

@@ -74,6 +74,8 @@ class TroopBrain {
   /// Straight at the robot's own goal on forward arcs, at most v; stops well
   /// inside the arrival radius, or inside it with the goal off its nose.
   Twist drive_home(const RobotState& st, double v) const;
+  /// Straight at `point` on forward arcs, at most v.
+  Twist drive_at(const RobotState& st, const Vec2& point, double v) const;
   /// The leader's path to its goal round an arrived troop (false: none found).
   bool plan_detour(const GroupInfo& own, const GroupInfo& parked);
   /// A detour round an arrived troop on the straight way on, decision or not.
@@ -90,6 +92,8 @@ class TroopBrain {
   static void clear_risk(LocalInfo& p);
   void maneuver(LocalInfo& p, const Observation& obs, const GroupInfo& peer);
   void unify(LocalInfo& p, const Observation& obs);
+  void route_reunion_round_parked(LocalInfo& p, const Observation& obs,
+                                  const std::vector<int>& sets) const;
   bool still_passed(const GroupInfo& own, const GroupInfo& peer) const;
   GroupInfo group_info(const Observation& obs, const Twist& u, const LocalInfo& p) const;
 

@@ -269,6 +269,20 @@ bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_r
   return path_clear_of(n, p, 2 * body_radius + 0.02);
 }
 
+std::vector<Vec2> parked_outline(const GroupInfo& p, double step) {
+  std::vector<Vec2> out;
+  const std::size_t n = p.hull.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = p.hull[i].pose.position();
+    out.push_back(a);
+    if (n < 2 || !(step > 0)) continue;
+    const Vec2 b = p.hull[(i + 1) % n].pose.position();
+    const int pieces = static_cast<int>(std::ceil((b - a).norm() / step));
+    for (int k = 1; k < pieces; ++k) out.push_back(a + (b - a) * (double(k) / pieces));
+  }
+  return out;
+}
+
 bool heads_for_target(const GroupInfo& n) {
   const Vec2 to = n.target - n.leader_pose.position();
   const bool in_formation = n.mode == TroopMode::maintenance || n.mode == TroopMode::reaching;

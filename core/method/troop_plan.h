@@ -92,6 +92,10 @@ bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance);
 /// path_clear_of an arrived p at the distance kept past a parked troop: 2
 /// body radii + 0.02 m, centre to centre (closer than from a moving one).
 bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_radius);
+/// Where a parked troop stands, as centres to keep clear of: its hull robots
+/// and points every `step` m along the hull's edges (its inner robots, which
+/// GroupInfo does not carry, are inside them).
+std::vector<Vec2> parked_outline(const GroupInfo& p, double step);
 
 constexpr double kHeadsForTargetAngle = 0.15;  ///< rad
 constexpr double kHeadsForTargetNear = 0.2;    ///< m: this close, any heading will do

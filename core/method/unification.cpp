@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "geometry/angle.h"
+#include "geometry/clear_path.h"
 
 namespace shoal {
 
@@ -62,6 +63,25 @@ std::size_t elect_set_leader(const std::vector<RobotState>& robots,
     }
   }
   return best;
+}
+
+std::optional<Vec2> reunion_via(const Vec2& from, const Vec2& slot, const std::vector<Vec2>& parked,
+                                double hard) {
+  // A corner this close to the robot is where it stands already: the next one.
+  constexpr double kReached = 0.02;
+  if (parked.empty() || (slot - from).norm() < kReached) return std::nullopt;
+  if (path_clearance(Polyline::straight(from, slot), parked) >= hard) return std::nullopt;
+  ClearPathParams cp;
+  cp.hard = hard;
+  cp.soft = hard + 0.03;
+  cp.cell = 0.02;  // as the detour round a parked troop: a few ms a plan
+  cp.margin = cp.soft + 0.3;
+  const auto path = plan_clear_path(from, slot, parked, cp);
+  if (!path) return std::nullopt;
+  const auto& pts = path->points();
+  for (std::size_t i = 1; i + 1 < pts.size(); ++i)
+    if ((pts[i] - from).norm() >= kReached) return pts[i];
+  return std::nullopt;  // straight at the slot is clear at the grid's resolution
 }
 
 }  // namespace shoal

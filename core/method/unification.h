@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <vector>
 
 #include "world/robot_state.h"
@@ -18,5 +19,13 @@ int set_count(const std::vector<int>& sets);
 /// robot's distance to the target; ties to the lower robot id. `members` index robots.
 std::size_t elect_set_leader(const std::vector<RobotState>& robots,
                              const std::vector<std::size_t>& members, const Vec2& target);
+
+/// Where a robot reuniting with its slot drives first when the straight way
+/// from `from` to `slot` comes within `hard` (centre to centre) of a robot
+/// standing at one of `parked`: the next corner of a path clear of them all.
+/// None when the straight way is clear, or when no clear path is found (the
+/// robot then steers for its slot as before; its safety layer stays on).
+std::optional<Vec2> reunion_via(const Vec2& from, const Vec2& slot, const std::vector<Vec2>& parked,
+                                double hard);
 
 }  // namespace shoal

@@ -133,6 +133,18 @@ void expect_bits(const LocalInfo& a, const LocalInfo& b) {
   EXPECT_EQ(a.mode, b.mode);
   EXPECT_EQ(a.priority, b.priority);
   EXPECT_EQ(a.risk, b.risk);
+  ASSERT_EQ(a.assignments.size(), b.assignments.size());
+  for (std::size_t i = 0; i < a.assignments.size(); ++i) {
+    const Assignment &x = a.assignments[i], &y = b.assignments[i];
+    EXPECT_EQ(x.robot, y.robot) << "assignment " << i;
+    EXPECT_EQ(x.role, y.role) << "assignment " << i;
+    EXPECT_EQ(x.ref, y.ref) << "assignment " << i;
+    EXPECT_BITS(x.l_d, y.l_d);
+    EXPECT_BITS(x.psi_d, y.psi_d);
+    EXPECT_EQ(x.set, y.set) << "assignment " << i;
+    ASSERT_EQ(x.via.has_value(), y.via.has_value()) << "assignment " << i;
+    if (x.via) expect_bits(*x.via, *y.via);
+  }
 }
 void expect_bits(const GroupInfo& a, const GroupInfo& b) {
   EXPECT_EQ(a.troop, b.troop);
@@ -414,6 +426,20 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
       l.tick = m;
       expect_round_trip(l, ctx);
     }
+    // Unification: roles, a flocker's frozen slot and a set leader's corner.
+    l.mode = TroopMode::unification;
+    for (std::size_t i = 0; i < t0.troop.size(); ++i) {
+      Assignment a;
+      a.robot = t0.troop[i].id;
+      a.role = i == 0 ? Role::route : i == 1 ? Role::set_lead : Role::flock;
+      a.ref = t0.troop[1].id;
+      a.l_d = third;
+      a.psi_d = -after_pi;
+      a.set = static_cast<std::uint32_t>(i);
+      if (i == 1) a.via = Vec2(-third, tiny);
+      l.assignments.push_back(a);
+    }
+    expect_round_trip(l, ctx);
   }
   {
     SCOPED_TRACE("GroupInfo");
@@ -435,6 +461,19 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
     expect_round_trip(g, ctx);
   }
   EXPECT_EQ(rejects.total(), 0u);
+  // A corner that is not a point is refused (a via off is not looked at).
+  LocalInfo l = *t0.leader.local;
+  l.mode = TroopMode::unification;
+  Assignment a;
+  a.robot = t0.troop[1].id;
+  a.via = Vec2(0.1, 0.2);
+  l.assignments = {a};
+  msg::LocalInfo m = to_msg(l);
+  m.assignments()[0].via_x(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_FALSE(from_msg(m, ctx));
+  m.assignments()[0].has_via(false);
+  EXPECT_TRUE(from_msg(m, ctx));
+  EXPECT_EQ(rejects.total(), 1u);
 }
 
 TEST(WireValidation, ArbitrationRoundTripsAndBadOnesAreRejected) {

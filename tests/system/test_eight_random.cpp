@@ -20,7 +20,7 @@ namespace {
 // Eight troops of three, seeded random starts and targets: several troops
 // start where another is to end, and troops park on others' ways. One process
 // per troop, the coordinator in its own; the in-process run without it (the
-// leaders' fallback) moves the same way. (Seed 3 and six-ring do not pass yet.)
+// leaders' fallback) moves the same way. (six-ring does not pass yet.)
 class EightRandom : public ::testing::TestWithParam<int> {};
 
 TEST_P(EightRandom, EndsWithEveryRobotHomeAndNoContact) {
@@ -40,7 +40,7 @@ TEST_P(EightRandom, EndsWithEveryRobotHomeAndNoContact) {
             shoal::test::read_file(r.dir + "/recording.csv"));
 }
 
-INSTANTIATE_TEST_SUITE_P(Swarm, EightRandom, ::testing::Values(1, 2),
+INSTANTIATE_TEST_SUITE_P(Swarm, EightRandom, ::testing::Values(1, 2, 3),
                          [](const auto& p) { return "seed" + std::to_string(p.param); });
 
 }  // namespace

@@ -844,3 +844,45 @@ TEST(Decision, ATroopGoesRoundAParkedOneInFormationAndEndsOnItsGoals) {
 }
 
 }  // namespace shoal
+
+namespace shoal {
+
+TEST(Decision, AReunitingRobotGivenACornerDrivesAtItNotAtItsSlot) {
+  const Scenario s = parked_on_the_way();
+  const World w = World::from_scenario(s);
+  // Robot 2, a follower of troop 1, reuniting (set leader of its own set); the
+  // leader's plan gives it a corner to its left, round a parked troop.
+  const auto command_for = [&](std::optional<Vec2> via) {
+    TroopBrain b(s, 2);
+    Observation obs;
+    for (RobotId r : b.troop_robots()) obs.troop.push_back(w.states()[w.index_of(r)]);
+    b.step(obs);  // tick 0: the plan it acts on comes from tick 1 on
+    obs.tick = 1;
+    for (RobotState& st : obs.troop) st.tick = 1;
+    LocalInfo l;
+    l.troop = 1;
+    l.leader = 1;
+    l.leader_pose = obs.troop[0].pose;
+    l.mode = TroopMode::unification;
+    for (const auto& [robot, role] :
+         {std::pair{1u, Role::route}, {2u, Role::set_lead}, {3u, Role::slot}}) {
+      Assignment a;
+      a.robot = robot;
+      a.role = role;
+      if (robot == 2) a.via = via;
+      l.assignments.push_back(a);
+    }
+    obs.local_prev = l;
+    return from_wheels(b.step(obs).command.wheels, s.drive.half_axle);
+  };
+  const Pose2 me = w.states()[w.index_of(2)].pose;
+  const Vec2 left = me.position() + 0.3 * Vec2(-std::sin(me.theta), std::cos(me.theta));
+  const Vec2 right = me.position() - 0.3 * Vec2(-std::sin(me.theta), std::cos(me.theta));
+  const Twist to_left = command_for(left), to_right = command_for(right);
+  EXPECT_GT(to_left.w, 0.5) << "does not turn for a corner on its left";
+  EXPECT_LT(to_right.w, -0.5) << "does not turn for a corner on its right";
+  // Without a corner it keeps to its slot, as before (it stands in it: no turn).
+  EXPECT_LT(std::abs(command_for(std::nullopt).w), 0.1);
+}
+
+}  // namespace shoal

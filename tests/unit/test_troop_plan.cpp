@@ -697,3 +697,31 @@ TEST(TroopPlan, GoingRoundAParkedTroopClearsPastItAndHeadingOn) {
 }
 
 }  // namespace shoal
+
+namespace shoal {
+
+TEST(TroopPlan, ParkedOutlineKeepsTheHullAndFillsItsEdges) {
+  GroupInfo p;
+  for (const Vec2& c : {Vec2(0, 0), Vec2(0.3, 0), Vec2(0.3, 0.3), Vec2(0, 0.3)})
+    p.hull.push_back({0, {c.x(), c.y(), 0}});
+  const std::vector<Vec2> out = parked_outline(p, 0.05);
+  // The four corners, and every edge point within half a step of one kept:
+  // nothing can slip between two hull robots to the (unlisted) inner ones.
+  for (const auto& h : p.hull)
+    EXPECT_NE(std::find(out.begin(), out.end(), h.pose.position()), out.end());
+  for (int e = 0; e < 4; ++e)
+    for (double t = 0; t <= 1.0; t += 0.01) {
+      const Vec2 a = p.hull[e].pose.position(), b = p.hull[(e + 1) % 4].pose.position();
+      const Vec2 q = a + t * (b - a);
+      double nearest = 1e9;
+      for (const Vec2& c : out) nearest = std::min(nearest, (c - q).norm());
+      EXPECT_LE(nearest, 0.025 + 1e-9) << "edge " << e << " at " << t;
+    }
+  EXPECT_EQ(out.size(), 4u * 6u);  // each 0.3 m edge in 6 pieces of 0.05 m
+  // A lone robot: itself.
+  GroupInfo one;
+  one.hull.push_back({0, {1, 2, 0}});
+  EXPECT_EQ(parked_outline(one, 0.05), (std::vector<Vec2>{Vec2(1, 2)}));
+}
+
+}  // namespace shoal

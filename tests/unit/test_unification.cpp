@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "geometry/angle.h"
+#include "geometry/clear_path.h"
 #include "method/unification.h"
 
 namespace shoal {
@@ -141,6 +142,41 @@ TEST(Unification, TiesGoToTheLowerRobotId) {
   const std::vector<RobotState> twins = {at(8, 0.0, 0.0), at(4, 0.0, 0.0), at(6, 0.0, 0.0)};
   EXPECT_EQ(elect_set_leader(twins, {0, 1, 2}, target), 1u);
   EXPECT_EQ(elect_set_leader(twins, {2, 0}, target), 2u);
+}
+
+}  // namespace
+}  // namespace shoal
+
+// ---------------------------------------------------------------- reunion round a parked troop
+
+namespace shoal {
+namespace {
+
+constexpr double kHard = 0.104;  // two body radii and the detour's margin
+
+TEST(Unification, ReunionViaOnlyWhenTheStraightWayPassesAParkedRobot) {
+  const Vec2 from(0, 0.3), slot(0, -0.3);
+  // Parked well to the side: straight at the slot.
+  EXPECT_FALSE(reunion_via(from, slot, {Vec2(0.3, 0)}, kHard));
+  EXPECT_FALSE(reunion_via(from, slot, {}, kHard));
+  // Parked on the way: a corner off to one side, from which the first leg and
+  // the rest of the way keep the hard distance.
+  const std::vector<Vec2> parked = {Vec2(0, 0)};
+  const auto via = reunion_via(from, slot, parked, kHard);
+  ASSERT_TRUE(via);
+  EXPECT_GT(std::abs(via->x()), 0.05) << "the corner is not off the straight way";
+  const double grid = 0.02;  // the plan's resolution
+  EXPECT_GE(path_clearance(Polyline::straight(from, *via), parked), kHard - grid);
+  EXPECT_GE((*via - parked[0]).norm(), kHard - grid);
+}
+
+TEST(Unification, ReunionViaIsNoneWhenNoWayExists) {
+  // A ring of parked robots round the slot, too tight to pass: no corner (the
+  // robot steers for its slot as before, its safety layer on).
+  std::vector<Vec2> ring;
+  for (int k = 0; k < 24; ++k)
+    ring.push_back(Vec2(0.15 * std::cos(k * kPi / 12), -0.3 + 0.15 * std::sin(k * kPi / 12)));
+  EXPECT_FALSE(reunion_via(Vec2(0, 0.3), Vec2(0, -0.3), ring, kHard));
 }
 
 }  // namespace
