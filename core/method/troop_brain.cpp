@@ -598,8 +598,7 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
   // (Not one that stands past the end of the priority troop's travel.)
   const bool made_active =
       !through && a->active != troop_->id && !beyond_travel(own, *P, r, rp.clearance) &&
-      (made_active_epoch_ == a->epoch || approach_to_corridor(own, *P, r, rp.clearance).gap <= 0 ||
-       !can_stop_short(own, *P, r, rp.clearance));
+      (made_active_epoch_ == a->epoch || cannot_wait(own, *P, r, rp.clearance));
   if (!through && (a->active == troop_->id || made_active)) {
     // The two-troop method against the priority troop, priority forced.
     if (fresh_decision || (made_active && made_active_epoch_ != a->epoch)) {

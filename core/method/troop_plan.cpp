@@ -217,6 +217,12 @@ bool beyond_travel(const GroupInfo& n, const GroupInfo& p, double body_radius, d
   return rear_along(n, c.dir) - body_radius > c.dir.dot(p.target) + body_radius + clearance;
 }
 
+bool cannot_wait(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance) {
+  if (beyond_travel(n, p, body_radius, clearance)) return false;
+  return approach_to_corridor(n, p, body_radius, clearance).gap <= 0 ||
+         !can_stop_short(n, p, body_radius, clearance);
+}
+
 bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const DriveLimits& drive,
                      double clearance) {
   const double r = drive.body_radius;
