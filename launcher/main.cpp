@@ -57,10 +57,10 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run a scenario: simulator + one agent process per robot");
   run->add_option("scenario", ro.scenario,
                   "scenario file or built-in name (default: paper-head-on)");
-  run->add_option("--mode", ro.mode, "lockstep (default) or realtime")
-      ->check(CLI::IsMember({"lockstep", "realtime"}));
-  run->add_option("--rate", ro.rate_hz, "realtime tick rate (Hz, default 20)")
-      ->check(CLI::PositiveNumber);
+  auto* mode = run->add_option("--mode", ro.mode, "lockstep (default) or realtime")
+                   ->check(CLI::IsMember({"lockstep", "realtime"}));
+  auto* rate = run->add_option("--rate", ro.rate_hz, "realtime tick rate (Hz, default 20)")
+                   ->check(CLI::PositiveNumber);
   run->add_option("--out", ro.out, "run folder (default runs/<scenario>-<timestamp>)");
   run->add_option("--domain", ro.domain,
                   "DDS domain id (default $SHOAL_DOMAIN, else the scenario's)")
@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
       run->add_option("--kill", ro.kills,
                       "ROBOT@SECONDS or coordinator@SECONDS: kill -9 that robot's agent (or the "
                       "coordinator) SECONDS after the start");
-  run->add_option("--tracking-delay", ro.tracking_delays, "ROBOT=TICKS: delay that robot's pose");
+  auto* delay = run->add_option("--tracking-delay", ro.tracking_delays,
+                                "ROBOT=TICKS: delay that robot's pose");
   run->add_option("--loss-timeout", ro.loss_timeout_s, "seconds of silence before a robot is lost")
       ->check(CLI::PositiveNumber);
   run->add_option("--profile", ro.profile, "Fast DDS XML profiles file")->check(CLI::ExistingFile);
@@ -95,8 +96,12 @@ int main(int argc, char** argv) {
                 "never start shoal-coordinator: the leaders arbitrate by themselves");
   run->add_flag("--in-process", ro.in_process,
                 "step the World and every robot's brain in this process, without DDS (and "
-                "the coordinator's Arbiter, when one would run)")
-      ->excludes(kill);  // no process to kill
+                "the coordinator's Arbiter, when one would run); lockstep only")
+      // No process to kill, no clock to run by, no pose source to delay.
+      ->excludes(kill)
+      ->excludes(mode)
+      ->excludes(rate)
+      ->excludes(delay);
 
   std::vector<std::string> files;
   auto* val = app.add_subcommand("validate", "check scenario files without running anything");

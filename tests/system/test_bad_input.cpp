@@ -91,7 +91,11 @@ TEST(BadInput, UnknownFlagPrintsUsageAndExitsTwo) {
         {"validate"},
         {"frobnicate"},
         {},
-        {"run", "four-way", "--in-process", "--kill", "coordinator@1"}}) {  // nothing to kill
+        // In-process: nothing to kill, no realtime clock, no pose source to delay.
+        {"run", "four-way", "--in-process", "--kill", "coordinator@1"},
+        {"run", "four-way", "--in-process", "--mode", "realtime"},
+        {"run", "four-way", "--in-process", "--rate", "10"},
+        {"run", "four-way", "--in-process", "--tracking-delay", "101=3"}}) {
     const auto r = shoal_cmd(args);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("Usage:"), std::string::npos) << r.output;
