@@ -253,12 +253,12 @@ std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ct
         const TroopSpec* rt = c.robot(a.ref_id(), "assignment ref_id");
         c.fail_if(rt && rt->id != m.troop_id(), "assignment ref of another troop");
       }
+      std::optional<Vec2> via;
       if (a.has_via()) {
         c.finite(a.via_x(), "assignment via_x");
         c.finite(a.via_y(), "assignment via_y");
+        via = Vec2(a.via_x(), a.via_y());
       }
-      std::optional<Vec2> via;
-      if (a.has_via()) via = Vec2(a.via_x(), a.via_y());
       l.assignments.push_back({a.robot_id(), static_cast<Role>(a.role() % kRoleCount), a.ref_id(),
                                a.l_d(), a.psi_d(), a.set_index(), via});
     }

@@ -34,6 +34,8 @@ constexpr double kParkStop = 0.015;     ///< m from the goal: stop (arrival is 0
 constexpr double kDetourMargin = 0.03;  ///< m beyond formation and body, round a parked troop
 constexpr double kHomeRadius = 0.15;    ///< m: a follower of an arrived leader drives home
 constexpr double kOutlineStep = 0.03;   ///< m between the points kept clear along a parked hull
+constexpr double kReplanMove = 0.001;   ///< m a reuniting robot or its slot moves before a new plan
+constexpr double kViaReached = 0.02;    ///< m from its corner: a reuniting robot has reached it
 
 bool plan_has_roles(const LocalInfo& p) {
   return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
@@ -154,7 +156,9 @@ Twist TroopBrain::execute(const Observation& obs, std::size_t leader) {
       return slot_or_route();
     case Role::slot:
     case Role::set_lead:
-      if (mine && mine->via && index_ != anchor) {
+      // (A corner reached already, on a plan not yet renewed: on to the slot.)
+      if (mine && mine->via && index_ != anchor &&
+          (*mine->via - me.pose.position()).norm() > kViaReached) {
         on_route_ = false;
         return drive_at(me, *mine->via, troop_->cruise_speed);
       }
@@ -816,7 +820,7 @@ void TroopBrain::unify(LocalInfo& p, const Observation& obs) {
 // hears the parked troop, gives the set's leading robot the next corner of a
 // clear way there (its followers flock behind it), anew every tick.
 void TroopBrain::route_reunion_round_parked(LocalInfo& p, const Observation& obs,
-                                            const std::vector<int>& sets) const {
+                                            const std::vector<int>& sets) {
   if (scenario_.troops.size() < 3 || scenario_.strategy != Strategy::lorenz) return;
   std::vector<Vec2> parked;
   for (const GroupInfo& g : obs.groups_prev)
@@ -829,14 +833,25 @@ void TroopBrain::route_reunion_round_parked(LocalInfo& p, const Observation& obs
     if (a.role != Role::slot && a.role != Role::set_lead) continue;
     const std::size_t i = index_of(a.robot);
     if (i == l0 || i >= troop.size()) continue;
-    // Its flockers keep their offsets from it: the way must be as wide as the set.
+    // A set leader's flockers keep their offsets from it: its way must be as
+    // wide as its set. (A robot of the leader's own set steers alone.)
     double spread = 0;
-    for (std::size_t j = 0; j < troop.size(); ++j)
-      if (j != i && sets[j] == sets[i])
-        spread = std::max(spread, (troop[j].pose.position() - troop[i].pose.position()).norm());
+    if (a.role == Role::set_lead)
+      for (std::size_t j = 0; j < troop.size(); ++j)
+        if (j != i && sets[j] == sets[i])
+          spread = std::max(spread, (troop[j].pose.position() - troop[i].pose.position()).norm());
     const Slot slot = slot_relative(troop_->formation, l0, i, scenario_.sbc.d);
     const double hard = 2 * scenario_.drive.body_radius + kDetourMargin + spread;
-    a.via = reunion_via(troop[i].pose.position(), slot_point(troop[l0].pose, slot), parked, hard);
+    const Vec2 from = troop[i].pose.position(), to = slot_point(troop[l0].pose, slot);
+    // Robots that hardly moved keep their last plan: a set waiting beside a
+    // parked troop would otherwise replan the same way every tick, and a
+    // failed plan searches the whole grid (many-n8-s8: 73 s in-process
+    // without this, 17 s with it).
+    ReunionMemo& m = reunion_memo_[a.robot];
+    if (!m.valid || (m.from - from).norm() > kReplanMove || (m.to - to).norm() > kReplanMove ||
+        m.parked != parked.size() || m.hard != hard)
+      m = {true, from, to, parked.size(), hard, reunion_via(from, to, parked, hard)};
+    a.via = m.via;
   }
 }
 

@@ -93,7 +93,7 @@ class TroopBrain {
   void maneuver(LocalInfo& p, const Observation& obs, const GroupInfo& peer);
   void unify(LocalInfo& p, const Observation& obs);
   void route_reunion_round_parked(LocalInfo& p, const Observation& obs,
-                                  const std::vector<int>& sets) const;
+                                  const std::vector<int>& sets);
   bool still_passed(const GroupInfo& own, const GroupInfo& peer) const;
   GroupInfo group_info(const Observation& obs, const Twist& u, const LocalInfo& p) const;
 
@@ -126,6 +126,15 @@ class TroopBrain {
   TroopId detour_around_ = 0;
   bool route_is_detour_ = false;
   bool on_route_ = false;
+  // Reuniting round a parked troop: each robot's last plan, by robot.
+  struct ReunionMemo {
+    bool valid = false;
+    Vec2 from = Vec2::Zero(), to = Vec2::Zero();
+    std::size_t parked = 0;
+    double hard = 0;
+    std::optional<Vec2> via;
+  };
+  std::map<RobotId, ReunionMemo> reunion_memo_;
   // Parking among a parked troop: its own path, planned once.
   std::optional<PathFollower> park_;
   std::optional<TroopId> park_for_;

@@ -281,7 +281,7 @@ std::vector<Vec2> parked_outline(const GroupInfo& p, double step) {
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 a = p.hull[i].pose.position();
     out.push_back(a);
-    if (n < 2 || !(step > 0)) continue;
+    if (n < 2 || !(step > 0) || (n == 2 && i == 1)) continue;  // two robots: one edge
     const Vec2 b = p.hull[(i + 1) % n].pose.position();
     const int pieces = static_cast<int>(std::ceil((b - a).norm() / step));
     for (int k = 1; k < pieces; ++k) out.push_back(a + (b - a) * (double(k) / pieces));

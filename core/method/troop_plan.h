@@ -76,8 +76,10 @@ bool can_stop_short(const GroupInfo& n, const GroupInfo& p, double body_radius, 
 /// target, plus a body radius and `clearance`): p's corridor never reaches it.
 bool beyond_travel(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance);
 /// Whether n, on standby for p in a cluster, cannot wait (ALGORITHM.md section
-/// 5): some of it is inside p's corridor already, or it can no longer stop
-/// short of it; never when it stands past the end of p's travel.
+/// 5): some of it is inside p's corridor (with clearance) already, or it can
+/// no longer stop short of it; never when it stands past the end of p's
+/// travel. (As can_stop_short is written, a troop that cannot stop short has
+/// spent its gap too: the first test decides.)
 bool cannot_wait(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance);
 
 /// Same direction, n ahead of p in its corridor: whether n, moving sideways as

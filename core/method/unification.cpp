@@ -74,14 +74,27 @@ std::optional<Vec2> reunion_via(const Vec2& from, const Vec2& slot, const std::v
   ClearPathParams cp;
   cp.hard = hard;
   cp.soft = hard + 0.03;
-  cp.cell = 0.02;  // as the detour round a parked troop: a few ms a plan
+  cp.cell = 0.02;  // as the detour round a parked troop
+  // The box round start and slot leaves room to pass, at the soft distance,
+  // a parked robot that stands on the straight way near either end.
   cp.margin = cp.soft + 0.3;
-  const auto path = plan_clear_path(from, slot, parked, cp);
+  // Only robots near the box can shape the way (planning against every parked
+  // troop of a crowded arena: many-n8-s8 17 s in-process, 14 s with this).
+  const Vec2 reach = Vec2::Constant(cp.margin + cp.soft);
+  const Vec2 lo = from.cwiseMin(slot) - reach, hi = from.cwiseMax(slot) + reach;
+  std::vector<Vec2> near;
+  for (const Vec2& c : parked)
+    if ((c.array() >= lo.array()).all() && (c.array() <= hi.array()).all()) near.push_back(c);
+  const auto path = plan_clear_path(from, slot, near, cp);
   if (!path) return std::nullopt;
   const auto& pts = path->points();
+  // The first point of the planned way past where the robot stands: the end
+  // of its first straight piece (corners are cut, so not always a corner).
   for (std::size_t i = 1; i + 1 < pts.size(); ++i)
     if ((pts[i] - from).norm() >= kReached) return pts[i];
-  return std::nullopt;  // straight at the slot is clear at the grid's resolution
+  // The planner found the straight way good enough (it relaxes the hard
+  // distance next to the start and the slot): steer for the slot.
+  return std::nullopt;
 }
 
 }  // namespace shoal

@@ -22,7 +22,8 @@ std::size_t elect_set_leader(const std::vector<RobotState>& robots,
 
 /// Where a robot reuniting with its slot drives first when the straight way
 /// from `from` to `slot` comes within `hard` (centre to centre) of a robot
-/// standing at one of `parked`: the next corner of a path clear of them all.
+/// standing at one of `parked`: the end of the first straight piece of a way
+/// planned clear of them all (plan_clear_path, 2 cm grid).
 /// None when the straight way is clear, or when no clear path is found (the
 /// robot then steers for its slot as before; its safety layer stays on).
 std::optional<Vec2> reunion_via(const Vec2& from, const Vec2& slot, const std::vector<Vec2>& parked,

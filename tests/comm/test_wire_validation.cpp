@@ -469,10 +469,13 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
   a.via = Vec2(0.1, 0.2);
   l.assignments = {a};
   msg::LocalInfo m = to_msg(l);
-  m.assignments()[0].via_x(std::numeric_limits<double>::quiet_NaN());
+  m.assignments()[0].via_x(kNaN);
   EXPECT_FALSE(from_msg(m, ctx));
   m.assignments()[0].has_via(false);
-  EXPECT_TRUE(from_msg(m, ctx));
+  const auto off = from_msg(m, ctx);
+  ASSERT_TRUE(off);
+  ASSERT_EQ(off->assignments.size(), 1u);
+  EXPECT_FALSE(off->assignments[0].via) << "via_x/via_y read with has_via off";
   EXPECT_EQ(rejects.total(), 1u);
 }
 

@@ -598,6 +598,22 @@ TEST(TroopPlan, BeyondTravelIsPastPsTargetAlongItsHeading) {
   EXPECT_FALSE(beyond_travel(non_priority_at({-1.0, 0.0}, 0.0, 0.0), p, r, clearance));
 }
 
+TEST(TroopPlan, OnlyATroopInOrClosingOnTheCorridorCannotWait) {
+  const double r = 0.037, clearance = 2 * r + 0.05;
+  GroupInfo p = priority_troop_at({0.0, 0.0}, 0.0, 0.1);
+  p.target = {1.0, 0.0};
+  // Head-on in P's corridor, short of its target: it has to go round P.
+  EXPECT_TRUE(cannot_wait(non_priority_at({0.7, 0.0}, kPi, 0.08), p, r, clearance));
+  // Standing in it, even: P comes to it.
+  EXPECT_TRUE(cannot_wait(non_priority_at({0.7, 0.0}, kPi, 0.0), p, r, clearance));
+  // Past the end of P's travel: P never gets there.
+  EXPECT_FALSE(cannot_wait(non_priority_at({1.6, 0.0}, kPi, 0.08), p, r, clearance));
+  // Far to the south, coming north: it can stop short.
+  EXPECT_FALSE(cannot_wait(non_priority_at({0.3, -0.8}, kPi / 2, 0.05), p, r, clearance));
+  // Moving away from the corridor: nothing to wait for.
+  EXPECT_FALSE(cannot_wait(non_priority_at({0.3, -0.5}, -kPi / 2, 0.05), p, r, clearance));
+}
+
 }  // namespace shoal
 
 namespace shoal {
@@ -704,7 +720,7 @@ TEST(TroopPlan, ParkedOutlineKeepsTheHullAndFillsItsEdges) {
   GroupInfo p;
   for (const Vec2& c : {Vec2(0, 0), Vec2(0.3, 0), Vec2(0.3, 0.3), Vec2(0, 0.3)})
     p.hull.push_back({0, {c.x(), c.y(), 0}});
-  const std::vector<Vec2> out = parked_outline(p, 0.05);
+  const std::vector<Vec2> out = parked_outline(p, 0.04);
   // The four corners, and every edge point within half a step of one kept:
   // nothing can slip between two hull robots to the (unlisted) inner ones.
   for (const auto& h : p.hull)
@@ -715,9 +731,13 @@ TEST(TroopPlan, ParkedOutlineKeepsTheHullAndFillsItsEdges) {
       const Vec2 q = a + t * (b - a);
       double nearest = 1e9;
       for (const Vec2& c : out) nearest = std::min(nearest, (c - q).norm());
-      EXPECT_LE(nearest, 0.025 + 1e-9) << "edge " << e << " at " << t;
+      EXPECT_LE(nearest, 0.02 + 1e-9) << "edge " << e << " at " << t;
     }
-  EXPECT_EQ(out.size(), 4u * 6u);  // each 0.3 m edge in 6 pieces of 0.05 m
+  EXPECT_EQ(out.size(), 4u * 8u);  // each 0.3 m edge in 8 pieces of 0.0375 m
+  // Two robots: their one edge, once.
+  GroupInfo two;
+  two.hull = {p.hull[0], p.hull[1]};
+  EXPECT_EQ(parked_outline(two, 0.04).size(), 9u);  // both ends and 7 between
   // A lone robot: itself.
   GroupInfo one;
   one.hull.push_back({0, {1, 2, 0}});
