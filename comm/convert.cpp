@@ -205,6 +205,7 @@ msg::LocalInfo to_msg(const LocalInfo& l) {
     ma.has_via(a.via.has_value());
     ma.via_x(a.via ? a.via->x() : 0.0);
     ma.via_y(a.via ? a.via->y() : 0.0);
+    ma.hold(a.hold);
     m.assignments().push_back(ma);
   }
   return m;
@@ -260,7 +261,7 @@ std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ct
         via = Vec2(a.via_x(), a.via_y());
       }
       l.assignments.push_back({a.robot_id(), static_cast<Role>(a.role() % kRoleCount), a.ref_id(),
-                               a.l_d(), a.psi_d(), a.set_index(), via});
+                               a.l_d(), a.psi_d(), a.set_index(), via, a.hold()});
     }
   l.maneuver = static_cast<Maneuver>(m.maneuver() % kManeuverCount);
   l.peer = m.peer();

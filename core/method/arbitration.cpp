@@ -140,13 +140,20 @@ Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
   };
   // The active troop: the first after the priority one that still moves and
   // whose conflict with it is not over.
+  // One that cannot wait for the priority troop (it would be made active
+  // anyway) goes before one that can: then the other waits, rather than two
+  // troops going round the priority troop at once, each blind to the other.
   const auto active_of = [&](const std::vector<const GroupInfo*>& order) -> const GroupInfo* {
+    const GroupInfo* first = nullptr;
     for (std::size_t i = 1; i < order.size(); ++i) {
       const GroupInfo& x = *order[i];
       if (x.mode == TroopMode::arrived || through.count({order.front()->troop, x.troop})) continue;
-      if (!clear_of(*order.front(), x, p)) return &x;
+      if (clear_of(*order.front(), x, p)) continue;
+      const bool whole = x.mode == TroopMode::maintenance || x.mode == TroopMode::reaching;
+      if (whole && cannot_wait(x, *order.front(), p.body_radius, p.risk.clearance)) return &x;
+      if (!first) first = &x;
     }
-    return nullptr;
+    return first;
   };
   std::vector<const GroupInfo*> order = ordered(keeps_priority);
   // A priority troop kept from a cleared decision with nothing left to answer

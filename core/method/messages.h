@@ -62,6 +62,9 @@ struct Assignment {
   /// Unification: the straight way to the slot passes a parked troop, so the
   /// robot drives at this point first (the next corner of its planned way).
   std::optional<Vec2> via;
+  /// Unification: the way to the slot crosses the corridor of the troop now
+  /// answered: the robot waits where it is.
+  bool hold = false;
 };
 
 /// L_i: what a leader tells its own troop each tick (section 3): its pose and

@@ -156,6 +156,10 @@ Twist TroopBrain::execute(const Observation& obs, std::size_t leader) {
       return slot_or_route();
     case Role::slot:
     case Role::set_lead:
+      if (mine && mine->hold && index_ != anchor) {
+        on_route_ = false;
+        return {};
+      }
       // (A corner reached already, on a plan not yet renewed: on to the slot.)
       if (mine && mine->via && index_ != anchor &&
           (*mine->via - me.pose.position()).norm() > kViaReached) {
@@ -812,6 +816,37 @@ void TroopBrain::unify(LocalInfo& p, const Observation& obs) {
     }
   }
   route_reunion_round_parked(p, obs, sets);
+  hold_reunion_short_of(p, obs);
+}
+
+// More than two troops: a troop still reuniting when it has to answer a new
+// moving troop (the active troop of a cluster, or one made active) caps only
+// its leader's speed; a set whose way to its slot crosses that troop's
+// corridor would drive across it (eight-random seed 1 under another choice of
+// active troop). It waits where it is until the troop has passed. (Not one
+// already inside the corridor: waiting there is worse than getting out.)
+void TroopBrain::hold_reunion_short_of(LocalInfo& p, const Observation& obs) const {
+  if (scenario_.troops.size() < 3 || scenario_.strategy != Strategy::lorenz) return;
+  if (!p.risk || p.priority) return;
+  const GroupInfo* P = nullptr;
+  for (const GroupInfo& g : obs.groups_prev)
+    if (g.troop == p.peer && g.mode != TroopMode::arrived) P = &g;
+  if (!P) return;
+  const double r = scenario_.drive.body_radius;
+  const Corridor c = corridor_of(*P, r);
+  const double keep = r + risk_params(scenario_).clearance;
+  const auto& troop = obs.troop;
+  const std::size_t l0 = leader_index(troop);
+  const Vec2 n(-c.dir.y(), c.dir.x());
+  for (Assignment& a : p.assignments) {
+    if (a.role != Role::slot && a.role != Role::set_lead) continue;
+    const std::size_t i = index_of(a.robot);
+    if (i == l0 || i >= troop.size()) continue;
+    const Vec2 from = troop[i].pose.position();
+    if (std::abs(n.dot(from - c.centre)) < c.half_width + keep) continue;
+    const Slot slot = slot_relative(troop_->formation, l0, i, scenario_.sbc.d);
+    a.hold = way_crosses_corridor(from, slot_point(troop[l0].pose, slot), c, keep);
+  }
 }
 
 // More than two troops: a troop may reunite beside a troop that has parked

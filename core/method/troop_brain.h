@@ -94,6 +94,7 @@ class TroopBrain {
   void unify(LocalInfo& p, const Observation& obs);
   void route_reunion_round_parked(LocalInfo& p, const Observation& obs,
                                   const std::vector<int>& sets);
+  void hold_reunion_short_of(LocalInfo& p, const Observation& obs) const;
   bool still_passed(const GroupInfo& own, const GroupInfo& peer) const;
   GroupInfo group_info(const Observation& obs, const Twist& u, const LocalInfo& p) const;
 

@@ -289,6 +289,17 @@ std::vector<Vec2> parked_outline(const GroupInfo& p, double step) {
   return out;
 }
 
+bool way_crosses_corridor(const Vec2& a, const Vec2& b, const Corridor& c, double keep) {
+  const Vec2 n(-c.dir.y(), c.dir.x());
+  const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
+  for (int k = 0; k <= pieces; ++k) {
+    const Vec2 q = a + (b - a) * (double(k) / pieces);
+    if (std::abs(n.dot(q - c.centre)) < c.half_width + keep && c.dir.dot(q) > c.rear - keep)
+      return true;
+  }
+  return false;
+}
+
 bool heads_for_target(const GroupInfo& n) {
   const Vec2 to = n.target - n.leader_pose.position();
   const bool in_formation = n.mode == TroopMode::maintenance || n.mode == TroopMode::reaching;

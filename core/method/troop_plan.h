@@ -102,6 +102,9 @@ bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_r
 /// and points every `step` m along the hull's edges (its inner robots, which
 /// GroupInfo does not carry, are inside them).
 std::vector<Vec2> parked_outline(const GroupInfo& p, double step);
+/// Whether the straight way from a to b passes through corridor c, widened
+/// by `keep` on each side, where its troop has not yet been (ahead of its rear).
+bool way_crosses_corridor(const Vec2& a, const Vec2& b, const Corridor& c, double keep);
 
 constexpr double kHeadsForTargetAngle = 0.15;  ///< rad
 constexpr double kHeadsForTargetNear = 0.2;    ///< m: this close, any heading will do

@@ -144,6 +144,7 @@ void expect_bits(const LocalInfo& a, const LocalInfo& b) {
     EXPECT_EQ(x.set, y.set) << "assignment " << i;
     ASSERT_EQ(x.via.has_value(), y.via.has_value()) << "assignment " << i;
     if (x.via) expect_bits(*x.via, *y.via);
+    EXPECT_EQ(x.hold, y.hold) << "assignment " << i;
   }
 }
 void expect_bits(const GroupInfo& a, const GroupInfo& b) {
@@ -437,6 +438,7 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
       a.psi_d = -after_pi;
       a.set = static_cast<std::uint32_t>(i);
       if (i == 1) a.via = Vec2(-third, tiny);
+      a.hold = i == 2;
       l.assignments.push_back(a);
     }
     expect_round_trip(l, ctx);

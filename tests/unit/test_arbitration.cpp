@@ -9,6 +9,7 @@
 
 #include "geometry/angle.h"
 #include "method/arbitration.h"
+#include "method/troop_plan.h"
 
 namespace shoal {
 namespace {
@@ -75,8 +76,10 @@ TEST(Arbitration, OrderIsArrivedFirstThenFThenLowerId) {
   for (const auto& x : g) all.push_back(&x);
   Arbitration a = arbitrate(all, 10, params());
   EXPECT_EQ(a.priority, 1u);
-  EXPECT_EQ(a.active, 2u);
-  EXPECT_EQ(a.standby, (std::vector<TroopId>{3, 4}));
+  // Troop 3 comes head-on in 1's corridor: it cannot wait, so it is the
+  // active troop before 2 (next by f), which can.
+  EXPECT_EQ(a.active, 3u);
+  EXPECT_EQ(a.standby, (std::vector<TroopId>{2, 4}));
   EXPECT_EQ(a.epoch, 11u);
   EXPECT_EQ(a.cluster, 1u);
   EXPECT_EQ(a.members(), (std::vector<TroopId>{1, 2, 3, 4}));
@@ -94,7 +97,22 @@ TEST(Arbitration, OrderIsArrivedFirstThenFThenLowerId) {
   for (auto& x : g) x.cruise_speed = 0.09;
   a = arbitrate(all, 10, params());
   EXPECT_EQ(a.priority, 1u);
-  EXPECT_EQ(a.active, 2u);
+  EXPECT_EQ(a.active, 3u);
+}
+
+TEST(Arbitration, ATroopThatCannotWaitIsTheActiveOneIfInFormation) {
+  auto g = crossroads();
+  std::vector<const GroupInfo*> all;
+  for (const auto& x : g) all.push_back(&x);
+  ASSERT_TRUE(cannot_wait(g[2], g[0], params().body_radius, params().risk.clearance));
+  ASSERT_FALSE(cannot_wait(g[1], g[0], params().body_radius, params().risk.clearance));
+  EXPECT_EQ(arbitrate(all, 10, params()).active, 3u);
+  // Reuniting (not in formation) it cannot go round 1 yet: the order by f.
+  g[2].mode = TroopMode::unification;
+  EXPECT_EQ(arbitrate(all, 10, params()).active, 2u);
+  // Gone far east, past 1's target: it can wait there; 2 first by f.
+  g[2] = troop(3, {6, 0}, kPi, 0.09);
+  EXPECT_EQ(arbitrate(all, 10, params()).active, 2u);
 }
 
 TEST(Arbitration, AnArrivedTroopNobodyHasToGoRoundDoesNotLead) {
@@ -107,8 +125,8 @@ TEST(Arbitration, AnArrivedTroopNobodyHasToGoRoundDoesNotLead) {
   for (const auto& x : g) all.push_back(&x);
   const Arbitration a = arbitrate(all, 10, params());
   EXPECT_EQ(a.priority, 1u);
-  EXPECT_EQ(a.active, 2u);
-  EXPECT_EQ(a.standby, (std::vector<TroopId>{3, 4}));
+  EXPECT_EQ(a.active, 3u);  // head-on in 1's corridor: it cannot wait
+  EXPECT_EQ(a.standby, (std::vector<TroopId>{2, 4}));
 }
 
 TEST(Arbitration, ATroopStandingWhereAnotherEndsGoesBeforeIt) {
@@ -134,7 +152,7 @@ TEST(Arbitration, ArbiterLatchesUntilThePriorityAndActiveTroopsAreClear) {
   ASSERT_EQ(arb.current().size(), 1u);
   const Arbitration first = arb.current().front();
   EXPECT_EQ(first.priority, 1u);
-  EXPECT_EQ(first.active, 2u);
+  EXPECT_EQ(first.active, 3u);
   // The scores flip (troop 4 suddenly fastest): the decision stands.
   auto flipped = crossroads(11);
   flipped[3].cruise_speed = 0.129;
@@ -218,25 +236,26 @@ TEST(Arbitration, MissingSampleHoldsEverything) {
 TEST(Arbitration, LostActiveTroopIsReplacedAndANewcomerWaits) {
   Arbiter arb(params());
   ASSERT_TRUE(arb.update(10, crossroads(10), {1, 2, 3, 4}));
-  // Troop 2 (active) is lost: the three left are arbitrated again.
+  ASSERT_EQ(arb.current().front().active, 3u);
+  // Troop 3 (active) is lost: the three left are arbitrated again.
   auto three = crossroads(11);
-  three.erase(three.begin() + 1);
-  ASSERT_TRUE(arb.update(11, three, {1, 3, 4}));
+  three.erase(three.begin() + 2);
+  ASSERT_TRUE(arb.update(11, three, {1, 2, 4}));
   ASSERT_EQ(arb.current().size(), 1u);
   EXPECT_EQ(arb.current().front().priority, 1u);
-  EXPECT_EQ(arb.current().front().active, 3u);
+  EXPECT_EQ(arb.current().front().active, 2u);
   EXPECT_EQ(arb.current().front().epoch, 12u);
   // A fifth troop runs into the cluster: it joins on standby, the decision stands.
   auto five = crossroads(12);
-  five.erase(five.begin() + 1);
+  five.erase(five.begin() + 2);
   five.push_back(troop(5, {0, -0.6}, kPi / 2, 0.12, 12));
-  ASSERT_TRUE(arb.update(12, five, {1, 3, 4, 5}));
+  ASSERT_TRUE(arb.update(12, five, {1, 2, 4, 5}));
   ASSERT_EQ(arb.current().size(), 1u);
   EXPECT_EQ(arb.current().front().epoch, 12u);
   EXPECT_EQ(arb.current().front().standby, (std::vector<TroopId>{4, 5}));
   // Troop 5 is declared lost while its last sample is still in the set: it is
   // ignored, not an error, and the decision goes on without it.
-  ASSERT_TRUE(arb.update(12, five, {1, 3, 4}));
+  ASSERT_TRUE(arb.update(12, five, {1, 2, 4}));
   ASSERT_EQ(arb.current().size(), 1u);
   EXPECT_EQ(arb.current().front().standby, (std::vector<TroopId>{4}));
 }

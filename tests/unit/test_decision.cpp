@@ -885,4 +885,39 @@ TEST(Decision, AReunitingRobotGivenACornerDrivesAtItNotAtItsSlot) {
   EXPECT_LT(std::abs(command_for(std::nullopt).w), 0.1);
 }
 
+TEST(Decision, AReunitingRobotToldToHoldStops) {
+  const Scenario s = parked_on_the_way();
+  const World w = World::from_scenario(s);
+  // Robot 2 reuniting, 0.3 m from a slot that its leader's plan says lies
+  // across a moving troop's corridor: it waits; without the hold it drives on.
+  const auto command_for = [&](bool hold) {
+    TroopBrain b(s, 2);
+    Observation obs;
+    for (RobotId r : b.troop_robots()) obs.troop.push_back(w.states()[w.index_of(r)]);
+    b.step(obs);
+    obs.tick = 1;
+    for (RobotState& st : obs.troop) st.tick = 1;
+    LocalInfo l;
+    l.troop = 1;
+    l.leader = 1;
+    l.leader_pose = obs.troop[0].pose;
+    l.leader_pose.x += 0.3;  // the leader (and so the slot) 0.3 m on
+    l.mode = TroopMode::unification;
+    for (RobotId robot : {1u, 2u, 3u}) {
+      Assignment a;
+      a.robot = robot;
+      a.role = robot == 1 ? Role::route : Role::slot;
+      a.hold = hold && robot == 2;
+      l.assignments.push_back(a);
+    }
+    obs.local_prev = l;
+    obs.troop[0].pose = l.leader_pose;
+    return from_wheels(b.step(obs).command.wheels, s.drive.half_axle);
+  };
+  const Twist held = command_for(true), free = command_for(false);
+  EXPECT_EQ(held.v, 0.0);
+  EXPECT_EQ(held.w, 0.0);
+  EXPECT_GT(free.v, 0.01) << "the robot does not move for its slot without the hold";
+}
+
 }  // namespace shoal

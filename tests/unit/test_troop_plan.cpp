@@ -745,3 +745,21 @@ TEST(TroopPlan, ParkedOutlineKeepsTheHullAndFillsItsEdges) {
 }
 
 }  // namespace shoal
+
+namespace shoal {
+
+TEST(TroopPlan, AWayCrossesACorridorOnlyAheadOfItsTroopsRear) {
+  const double r = 0.037, keep = r + 0.124;
+  // P heads east along y = 0 from x = 0.
+  const Corridor c = corridor_of(priority_troop_at({0.0, 0.0}, 0.0, 0.1), r);
+  // From the north side to the south, ahead of P: across it.
+  EXPECT_TRUE(way_crosses_corridor({1.0, 0.6}, {1.0, -0.6}, c, keep));
+  // The same well behind P's rear: it has passed there.
+  EXPECT_FALSE(way_crosses_corridor({-1.0, 0.6}, {-1.0, -0.6}, c, keep));
+  // Along it, outside its width plus keep: clear.
+  const double edge = c.half_width + keep;
+  EXPECT_FALSE(way_crosses_corridor({0.5, edge + 0.01}, {2.0, edge + 0.01}, c, keep));
+  EXPECT_TRUE(way_crosses_corridor({0.5, edge + 0.01}, {2.0, edge - 0.01}, c, keep));
+}
+
+}  // namespace shoal
