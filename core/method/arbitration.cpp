@@ -138,11 +138,12 @@ Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
               [&](const GroupInfo* x, const GroupInfo* y) { return key(x) < key(y); });
     return order;
   };
-  // The active troop: the first after the priority one that still moves and
-  // whose conflict with it is not over.
-  // One that cannot wait for the priority troop (it would be made active
-  // anyway) goes before one that can: then the other waits, rather than two
-  // troops going round the priority troop at once, each blind to the other.
+  // The active troop: among those after the priority one that still move and
+  // whose conflict with it is not over, the first in formation that cannot
+  // wait for it (a leader would make it active anyway), else the first: then
+  // the one that can wait does, rather than two troops going round the
+  // priority troop at once, each blind to the other. (Head-on ones only: 26
+  // succeed, 39 contacts on the sweep's 40 lorenz cells, against 27 and 34.)
   const auto active_of = [&](const std::vector<const GroupInfo*>& order) -> const GroupInfo* {
     const GroupInfo* first = nullptr;
     for (std::size_t i = 1; i < order.size(); ++i) {

@@ -819,9 +819,9 @@ void TroopBrain::unify(LocalInfo& p, const Observation& obs) {
   hold_reunion_short_of(p, obs);
 }
 
-// More than two troops: a troop still reuniting when it has to answer a new
-// moving troop (the active troop of a cluster, or one made active) caps only
-// its leader's speed; a set whose way to its slot crosses that troop's
+// More than two troops: a troop still reuniting when it has to avoid a new
+// moving troop (as a cluster's active troop, on standby, or in a two-troop
+// decision) caps only its leader's speed; a set whose way to its slot crosses that troop's
 // corridor would drive across it (eight-random seed 1 under another choice of
 // active troop). It waits where it is until the troop has passed. (Not one
 // already inside the corridor: waiting there is worse than getting out.)

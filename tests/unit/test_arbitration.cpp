@@ -167,8 +167,9 @@ TEST(Arbitration, ClusterIsArbitratedAgainOnceThePairIsThrough) {
   Arbiter arb(params());
   const std::vector<TroopId> live = {1, 2, 3, 4};
   ASSERT_TRUE(arb.update(10, crossroads(10), live));
-  // Troop 1 (priority) has gone far past troop 2 (active), which is moving on
-  // away from it; troops 3 and 4 still meet 2 at the crossroads.
+  // Troop 1 (priority) has gone far past troop 2, which is moving on away
+  // from it (and 3, the active troop, behind it); 3 and 4 still meet 2 at the
+  // crossroads.
   auto later = crossroads(40);
   later[0] = troop(1, {3, 0}, 0, 0.10, 40);
   later[1] = troop(2, {0, 0.2}, kPi / 2, 0.095, 40);
@@ -189,25 +190,28 @@ TEST(Arbitration, ADecisionHoldsUntilThePriorityTroopIsThroughEveryMember) {
   const std::vector<TroopId> live = {1, 2, 3, 4};
   ASSERT_TRUE(arb.update(10, crossroads(10), live));
   ASSERT_EQ(arb.current().front().priority, 1u);
-  // Troop 2 (active) has turned back south, away from 1: their risk clears,
-  // but 1 is at the crossroads, slower now, still meeting 3 and 4 there: the
+  ASSERT_EQ(arb.current().front().active, 3u);
+  // Troop 3 (active) has turned back east, away from 1: their risk clears,
+  // but 1 is at the crossroads, slower now, still meeting 2 and 4 there: the
   // decision stands (a new priority troop would start across them).
   auto later = crossroads(30);
   later[0] = troop(1, {-0.1, 0}, 0, 0.02, 30);
   later[0].remaining_distance = 0.5;  // f would rank it last
-  later[1] = troop(2, {0, -2.5}, -kPi / 2, 0.095, 30);
-  later[2] = troop(3, {0.5, 0}, kPi, 0.09, 30);
+  later[1] = troop(2, {0, -0.5}, kPi / 2, 0.095, 30);
+  later[2] = troop(3, {2.5, 0}, 0, 0.09, 30);
   later[3] = troop(4, {0, 0.5}, -kPi / 2, 0.085, 30);
+  ASSERT_TRUE(decision_cleared(later[0], later[2], false, params().risk, params().body_radius))
+      << "the pair must have cleared, or the decision stands for that alone";
   ASSERT_TRUE(arb.update(30, later, live));
   ASSERT_EQ(arb.current().size(), 1u);
   EXPECT_EQ(arb.current().front().epoch, 11u);
   EXPECT_EQ(arb.current().front().priority, 1u);  // not stopped half-way across
-  // Troop 1 is through against 3 (behind it now) and 4 (waiting north of
-  // its corridor): the decision is over; 2, 3 and 4 meet no more.
+  // Troop 1 is through against 2 and 4 (waiting south and north of its
+  // corridor, behind it now): the decision is over; nobody meets any more.
   auto past = crossroads(60);
   past[0] = troop(1, {1.2, 0}, 0, 0.1, 60);
-  past[1] = troop(2, {0, -2.5}, -kPi / 2, 0.095, 60);
-  past[2] = troop(3, {-0.6, 0}, kPi, 0.09, 60);
+  past[1] = troop(2, {0, -0.8}, kPi / 2, 0.0, 60);
+  past[2] = troop(3, {4.0, 0}, 0, 0.12, 60);  // drawing away from 1
   past[3] = troop(4, {0, 0.8}, -kPi / 2, 0.0, 60);
   ASSERT_TRUE(arb.update(60, past, live));
   EXPECT_EQ(arb.of(1), nullptr);
