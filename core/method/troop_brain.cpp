@@ -819,6 +819,22 @@ void TroopBrain::unify(LocalInfo& p, const Observation& obs) {
   hold_reunion_short_of(p, obs);
 }
 
+// The index of the robot an Assignment makes steer for its own slot in
+// unification (its own set's robots, singletons, set leaders; not the
+// leader on the route), or troop.size() for any other.
+std::size_t TroopBrain::steers_alone(const Assignment& a, const std::vector<RobotState>& troop,
+                                     std::size_t l0) const {
+  if (a.role != Role::slot && a.role != Role::set_lead) return troop.size();
+  const std::size_t i = index_of(a.robot);
+  return i == l0 ? troop.size() : std::min(i, troop.size());
+}
+
+// Where robot i's control point belongs, its slot behind the leader l0.
+Vec2 TroopBrain::slot_of(const std::vector<RobotState>& troop, std::size_t l0,
+                         std::size_t i) const {
+  return slot_point(troop[l0].pose, slot_relative(troop_->formation, l0, i, scenario_.sbc.d));
+}
+
 // More than two troops: a troop still reuniting when it has to avoid a new
 // moving troop (as a cluster's active troop, on standby, or in a two-troop
 // decision) caps only its leader's speed; a set whose way to its slot crosses that troop's
@@ -839,13 +855,11 @@ void TroopBrain::hold_reunion_short_of(LocalInfo& p, const Observation& obs) con
   const std::size_t l0 = leader_index(troop);
   const Vec2 n(-c.dir.y(), c.dir.x());
   for (Assignment& a : p.assignments) {
-    if (a.role != Role::slot && a.role != Role::set_lead) continue;
-    const std::size_t i = index_of(a.robot);
-    if (i == l0 || i >= troop.size()) continue;
+    const std::size_t i = steers_alone(a, troop, l0);
+    if (i >= troop.size()) continue;
     const Vec2 from = troop[i].pose.position();
     if (std::abs(n.dot(from - c.centre)) < c.half_width + keep) continue;
-    const Slot slot = slot_relative(troop_->formation, l0, i, scenario_.sbc.d);
-    a.hold = way_crosses_corridor(from, slot_point(troop[l0].pose, slot), c, keep);
+    a.hold = way_crosses_corridor(from, slot_of(troop, l0, i), c, keep);
   }
 }
 
@@ -865,9 +879,8 @@ void TroopBrain::route_reunion_round_parked(LocalInfo& p, const Observation& obs
   const auto& troop = obs.troop;
   const std::size_t l0 = leader_index(troop);
   for (Assignment& a : p.assignments) {
-    if (a.role != Role::slot && a.role != Role::set_lead) continue;
-    const std::size_t i = index_of(a.robot);
-    if (i == l0 || i >= troop.size()) continue;
+    const std::size_t i = steers_alone(a, troop, l0);
+    if (i >= troop.size()) continue;
     // A set leader's flockers keep their offsets from it: its way must be as
     // wide as its set. (A robot of the leader's own set steers alone.)
     double spread = 0;
@@ -875,9 +888,8 @@ void TroopBrain::route_reunion_round_parked(LocalInfo& p, const Observation& obs
       for (std::size_t j = 0; j < troop.size(); ++j)
         if (j != i && sets[j] == sets[i])
           spread = std::max(spread, (troop[j].pose.position() - troop[i].pose.position()).norm());
-    const Slot slot = slot_relative(troop_->formation, l0, i, scenario_.sbc.d);
     const double hard = 2 * scenario_.drive.body_radius + kDetourMargin + spread;
-    const Vec2 from = troop[i].pose.position(), to = slot_point(troop[l0].pose, slot);
+    const Vec2 from = troop[i].pose.position(), to = slot_of(troop, l0, i);
     // Robots that hardly moved keep their last plan: a set waiting beside a
     // parked troop would otherwise replan the same way every tick, and a
     // failed plan searches the whole grid (many-n8-s8: 73 s in-process

@@ -95,6 +95,9 @@ class TroopBrain {
   void route_reunion_round_parked(LocalInfo& p, const Observation& obs,
                                   const std::vector<int>& sets);
   void hold_reunion_short_of(LocalInfo& p, const Observation& obs) const;
+  std::size_t steers_alone(const Assignment& a, const std::vector<RobotState>& troop,
+                           std::size_t l0) const;
+  Vec2 slot_of(const std::vector<RobotState>& troop, std::size_t l0, std::size_t i) const;
   bool still_passed(const GroupInfo& own, const GroupInfo& peer) const;
   GroupInfo group_info(const Observation& obs, const Twist& u, const LocalInfo& p) const;
 

@@ -847,34 +847,47 @@ TEST(Decision, ATroopGoesRoundAParkedOneInFormationAndEndsOnItsGoals) {
 
 namespace shoal {
 
+/// Robot `self`'s command at tick 1 when troop 1 (of parked_on_the_way) is
+/// reuniting with `plan` as its roles, its leader (robot 1) standing `ahead`
+/// metres east of its start.
+Twist reuniting_command(const Scenario& s, RobotId self, const std::vector<Assignment>& plan,
+                        double ahead = 0) {
+  const World w = World::from_scenario(s);
+  TroopBrain b(s, self);
+  Observation obs;
+  for (RobotId r : b.troop_robots()) obs.troop.push_back(w.states()[w.index_of(r)]);
+  b.step(obs);  // tick 0: the plan it acts on comes from tick 1 on
+  obs.tick = 1;
+  for (RobotState& st : obs.troop) st.tick = 1;
+  obs.troop[0].pose.x += ahead;
+  LocalInfo l;
+  l.troop = 1;
+  l.leader = 1;
+  l.leader_pose = obs.troop[0].pose;
+  l.mode = TroopMode::unification;
+  l.assignments = plan;
+  obs.local_prev = l;
+  return from_wheels(b.step(obs).command.wheels, s.drive.half_axle);
+}
+
+Assignment role_of(RobotId robot, Role role) {
+  Assignment a;
+  a.robot = robot;
+  a.role = role;
+  return a;
+}
+
 TEST(Decision, AReunitingRobotGivenACornerDrivesAtItNotAtItsSlot) {
   const Scenario s = parked_on_the_way();
-  const World w = World::from_scenario(s);
   // Robot 2, a follower of troop 1, reuniting (set leader of its own set); the
   // leader's plan gives it a corner to its left, round a parked troop.
   const auto command_for = [&](std::optional<Vec2> via) {
-    TroopBrain b(s, 2);
-    Observation obs;
-    for (RobotId r : b.troop_robots()) obs.troop.push_back(w.states()[w.index_of(r)]);
-    b.step(obs);  // tick 0: the plan it acts on comes from tick 1 on
-    obs.tick = 1;
-    for (RobotState& st : obs.troop) st.tick = 1;
-    LocalInfo l;
-    l.troop = 1;
-    l.leader = 1;
-    l.leader_pose = obs.troop[0].pose;
-    l.mode = TroopMode::unification;
-    for (const auto& [robot, role] :
-         {std::pair{1u, Role::route}, {2u, Role::set_lead}, {3u, Role::slot}}) {
-      Assignment a;
-      a.robot = robot;
-      a.role = role;
-      if (robot == 2) a.via = via;
-      l.assignments.push_back(a);
-    }
-    obs.local_prev = l;
-    return from_wheels(b.step(obs).command.wheels, s.drive.half_axle);
+    std::vector<Assignment> plan = {role_of(1, Role::route), role_of(2, Role::set_lead),
+                                    role_of(3, Role::slot)};
+    plan[1].via = via;
+    return reuniting_command(s, 2, plan);
   };
+  const World w = World::from_scenario(s);
   const Pose2 me = w.states()[w.index_of(2)].pose;
   const Vec2 left = me.position() + 0.3 * Vec2(-std::sin(me.theta), std::cos(me.theta));
   const Vec2 right = me.position() - 0.3 * Vec2(-std::sin(me.theta), std::cos(me.theta));
@@ -887,32 +900,13 @@ TEST(Decision, AReunitingRobotGivenACornerDrivesAtItNotAtItsSlot) {
 
 TEST(Decision, AReunitingRobotToldToHoldStops) {
   const Scenario s = parked_on_the_way();
-  const World w = World::from_scenario(s);
   // Robot 2 reuniting, 0.3 m from a slot that its leader's plan says lies
   // across a moving troop's corridor: it waits; without the hold it drives on.
   const auto command_for = [&](bool hold) {
-    TroopBrain b(s, 2);
-    Observation obs;
-    for (RobotId r : b.troop_robots()) obs.troop.push_back(w.states()[w.index_of(r)]);
-    b.step(obs);
-    obs.tick = 1;
-    for (RobotState& st : obs.troop) st.tick = 1;
-    LocalInfo l;
-    l.troop = 1;
-    l.leader = 1;
-    l.leader_pose = obs.troop[0].pose;
-    l.leader_pose.x += 0.3;  // the leader (and so the slot) 0.3 m on
-    l.mode = TroopMode::unification;
-    for (RobotId robot : {1u, 2u, 3u}) {
-      Assignment a;
-      a.robot = robot;
-      a.role = robot == 1 ? Role::route : Role::slot;
-      a.hold = hold && robot == 2;
-      l.assignments.push_back(a);
-    }
-    obs.local_prev = l;
-    obs.troop[0].pose = l.leader_pose;
-    return from_wheels(b.step(obs).command.wheels, s.drive.half_axle);
+    std::vector<Assignment> plan = {role_of(1, Role::route), role_of(2, Role::slot),
+                                    role_of(3, Role::slot)};
+    plan[1].hold = hold;
+    return reuniting_command(s, 2, plan, 0.3);  // the leader (and so the slot) 0.3 m on
   };
   const Twist held = command_for(true), free = command_for(false);
   EXPECT_EQ(held.v, 0.0);
