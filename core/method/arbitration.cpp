@@ -202,6 +202,38 @@ const Arbitration* Arbiter::of(TroopId t) const {
   return nullptr;
 }
 
+// A troop on standby in formation that cannot wait for the priority troop
+// would be made active by its own leader; while the active troop, in
+// formation too, can still wait and has not begun to go round, the one that
+// cannot takes its place (a fresh decision), rather than two troops going
+// round the priority troop at once, each blind to the other.
+void Arbiter::hand_over_active(Arbitration& a, const std::map<TroopId, const GroupInfo*>& at,
+                               Tick stamp) const {
+  if (!a.active || !at.count(a.active)) return;
+  const GroupInfo& P = *at.at(a.priority);
+  const GroupInfo& A = *at.at(a.active);
+  const auto whole = [](const GroupInfo& g) {
+    return g.mode == TroopMode::maintenance || g.mode == TroopMode::reaching;
+  };
+  if (P.mode == TroopMode::arrived || !whole(A) ||
+      cannot_wait(A, P, p_.body_radius, p_.risk.clearance))
+    return;
+  for (TroopId s : a.standby) {
+    const GroupInfo& x = *at.at(s);
+    if (!whole(x) || through_.count({a.priority, s}) || clear_of(P, x, p_) ||
+        !cannot_wait(x, P, p_.body_radius, p_.risk.clearance))
+      continue;
+    std::replace(a.standby.begin(), a.standby.end(), s, a.active);
+    std::sort(a.standby.begin(), a.standby.end());
+    a.active = s;
+    a.follows = resolution_of(P, x, meeting_angle(P, x), p_.body_radius, p_.risk.clearance) ==
+                Resolution::follow;
+    a.tick = stamp;
+    a.epoch = stamp + 1;
+    return;
+  }
+}
+
 bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
                      const std::vector<TroopId>& live) {
   // Only live troops count: a troop just declared lost may still have a sample.
@@ -309,6 +341,7 @@ bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
     a.standby.clear();
     for (TroopId t : ids)
       if (t != a.priority && t != a.active) a.standby.push_back(t);
+    hand_over_active(a, at, stamp);
     next.push_back(std::move(a));
   }
   std::sort(next.begin(), next.end(),

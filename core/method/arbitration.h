@@ -89,6 +89,9 @@ class Arbiter {
   const Arbitration* of(TroopId t) const;
 
  private:
+  void hand_over_active(Arbitration& a, const std::map<TroopId, const GroupInfo*>& at,
+                        Tick stamp) const;
+
   ArbiterParams p_;
   std::vector<Arbitration> current_;
   /// (priority, active) of decisions that cleared, while the first stays past

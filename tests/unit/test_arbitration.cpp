@@ -115,6 +115,53 @@ TEST(Arbitration, ATroopThatCannotWaitIsTheActiveOneIfInFormation) {
   EXPECT_EQ(arbitrate(all, 10, params()).active, 2u);
 }
 
+TEST(Arbitration, ANewcomerThatCannotWaitTakesOverFromAnActiveTroopThatCan) {
+  const auto without_3 = [](Tick k) {
+    auto g = crossroads(k);
+    g.erase(g.begin() + 2);
+    return g;
+  };
+  // 1, 2 and 4 meet: 1 goes first, 2 (next by f, free to wait) answers it.
+  Arbiter arb(params());
+  ASSERT_TRUE(arb.update(10, without_3(10), {1, 2, 4}));
+  ASSERT_EQ(arb.current().size(), 1u);
+  ASSERT_EQ(arb.current().front().active, 2u);
+  // Troop 3 joins head-on in 1's corridor: it cannot wait, and 2 has not begun
+  // to go round 1, so 3 answers 1 instead, in a fresh decision; 2 waits.
+  auto g = crossroads(11);
+  ASSERT_TRUE(cannot_wait(g[2], g[0], params().body_radius, params().risk.clearance));
+  ASSERT_TRUE(arb.update(11, g, {1, 2, 3, 4}));
+  ASSERT_EQ(arb.current().size(), 1u);
+  Arbitration a = arb.current().front();
+  EXPECT_EQ(a.priority, 1u);
+  EXPECT_EQ(a.active, 3u);
+  EXPECT_EQ(a.standby, (std::vector<TroopId>{2, 4}));
+  EXPECT_EQ(a.epoch, 12u);
+  EXPECT_FALSE(a.follows);
+
+  // Had 2 begun its bypass, it goes on and 3 joins on standby (its own leader
+  // makes it active: it cannot wait).
+  Arbiter begun(params());
+  ASSERT_TRUE(begun.update(10, without_3(10), {1, 2, 4}));
+  g = crossroads(11);
+  g[1].mode = TroopMode::bifurcation;
+  ASSERT_TRUE(begun.update(11, g, {1, 2, 3, 4}));
+  a = begun.current().front();
+  EXPECT_EQ(a.active, 2u);
+  EXPECT_EQ(a.standby, (std::vector<TroopId>{3, 4}));
+  EXPECT_EQ(a.epoch, 11u);
+  // Nor does a newcomer take over from an active troop that cannot wait either.
+  Arbiter both(params());
+  auto close = without_3(10);
+  close[1] = troop(2, {0, -0.05}, kPi / 2, 0.095, 10);
+  ASSERT_TRUE(cannot_wait(close[1], close[0], params().body_radius, params().risk.clearance));
+  ASSERT_TRUE(both.update(10, close, {1, 2, 4}));
+  g = crossroads(11);
+  g[1] = troop(2, {0, -0.05}, kPi / 2, 0.095, 11);
+  ASSERT_TRUE(both.update(11, g, {1, 2, 3, 4}));
+  EXPECT_EQ(both.current().front().active, 2u);
+}
+
 TEST(Arbitration, AnArrivedTroopNobodyHasToGoRoundDoesNotLead) {
   auto g = crossroads();
   // Troop 4 has arrived 2 m north-east of the crossroads, out of everyone's
