@@ -127,11 +127,20 @@ Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
         return t->mode != TroopMode::arrived && stands_on_target(*g, *t, p.risk.clearance);
       });
     };
+    // A troop another member is half-way round (by their two-troop decision)
+    // goes on first: that bypass is finished before anything else.
+    const auto bypassed = [&](const GroupInfo* g) {
+      return std::any_of(cluster.begin(), cluster.end(), [&](const GroupInfo* t) {
+        return t->mode == TroopMode::bifurcation && t->decision_epoch > 0 &&
+               t->decision_peer == g->troop && t->decision_priority == g->troop;
+      });
+    };
     const auto key = [&](const GroupInfo* g) {
       const int rank = g->troop == keeps               ? 0
                        : g->mode == TroopMode::arrived ? 1
-                       : blocks_a_target(g)            ? 2
-                                                       : 3;
+                       : bypassed(g)                   ? 2
+                       : blocks_a_target(g)            ? 3
+                                                       : 4;
       return std::make_tuple(rank, -priority_score(*g, p.v_ceiling, p.e0, p.weights), g->troop);
     };
     std::sort(order.begin(), order.end(),

@@ -1,8 +1,9 @@
 // Issue 4 (in part): shoal-coordinator as a real process. It takes part in
 // the start handshake, arbitrates the risk clusters of four-way (and of
-// eight-random, test_eight_random.cpp) from the leaders' GroupInfo over DDS, the leaders obey
-// it, its arbitrations are the very ones the leaders reach by themselves (the
-// fallback), and when it is killed the leaders go on with their own.
+// six-ring and eight-random, test_many_troops.cpp) from the leaders'
+// GroupInfo over DDS, the leaders obey it, its arbitrations are the very ones
+// the leaders reach by themselves (the fallback), and when it is killed the
+// leaders go on with their own.
 #include <gtest/gtest.h>
 
 #include <algorithm>

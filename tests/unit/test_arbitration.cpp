@@ -176,6 +176,30 @@ TEST(Arbitration, AnArrivedTroopNobodyHasToGoRoundDoesNotLead) {
   EXPECT_EQ(a.standby, (std::vector<TroopId>{2, 4}));
 }
 
+TEST(Arbitration, ATroopAnotherIsHalfWayRoundGoesFirst) {
+  auto g = crossroads();
+  std::vector<const GroupInfo*> all;
+  for (const auto& x : g) all.push_back(&x);
+  // Troop 4 is half-way round troop 2 by their two-troop decision (2 the
+  // priority one) when the cluster forms: 2 leads, ahead of 1 (first by f),
+  // so that 4's bypass is not cut across by a new priority troop.
+  g[3].mode = TroopMode::bifurcation;
+  g[3].decision_epoch = 5;
+  g[3].decision_peer = 2;
+  g[3].decision_priority = 2;
+  EXPECT_EQ(arbitrate(all, 10, params()).priority, 2u);
+  // Not once that decision is over, nor when 4 is the priority troop of it.
+  g[3].decision_epoch = 0;
+  EXPECT_EQ(arbitrate(all, 10, params()).priority, 1u);
+  g[3].decision_epoch = 5;
+  g[3].decision_priority = 4;
+  EXPECT_EQ(arbitrate(all, 10, params()).priority, 1u);
+  // Nor when 4 has ended that bypass and reunites.
+  g[3].decision_priority = 2;
+  g[3].mode = TroopMode::unification;
+  EXPECT_EQ(arbitrate(all, 10, params()).priority, 1u);
+}
+
 TEST(Arbitration, ATroopStandingWhereAnotherEndsGoesBeforeIt) {
   auto g = crossroads();
   std::vector<const GroupInfo*> all;
