@@ -709,6 +709,15 @@ void TroopBrain::maneuver(LocalInfo& p, const Observation& obs, const GroupInfo&
     p.speed_cap = -1;
     return;
   }
+  if (peer.mode == TroopMode::arrived && scenario_.troops.size() > 2 &&
+      p.mode == TroopMode::bifurcation) {
+    // The troop being gone round has parked: the lobes wait at their apogee
+    // for it to pass, which it never will. The troop reunites and goes round
+    // it in formation, as one that meets it parked.
+    p.mode = TroopMode::unification;
+    p.maneuver = Maneuver::none;
+    bypass_around_ = 0;
+  }
   const Corridor c = corridor_of(peer, r);
   if (p.mode == TroopMode::bifurcation) {
     for (SubLeaderPlan& sp : p.subleaders) {

@@ -915,3 +915,37 @@ TEST(Decision, AReunitingRobotToldToHoldStops) {
 }
 
 }  // namespace shoal
+
+namespace shoal {
+namespace {
+
+TEST(Decision, ATroopHalfWayRoundOneThatParksReunitesAndGoesRoundIt) {
+  // The sweep's many-n4-s10 (no coordinator): troop 4 begins to go round
+  // troop 2, which then parks on its goal beside 4's way; the lobes waited at
+  // their apogee for 2 to pass, for ever (3 of 12 robots arrived).
+  const Scenario s = parse_scenario(
+      "name: many-n4-s10\ndt: 0.05\ntime_limit: 240\nseed: 10\nstrategy: lorenz\n"
+      "coordinator: off\nrandom_troops:\n  count: 4\n  robots: 3\n"
+      "  arena: {width: 4.0, height: 4.0}\n  cruise_speed: {min: 0.07, max: 0.10}\n"
+      "  spacing: 0.12\n",
+      "many-n4-s10.yaml");
+  Harness h(s);
+  h.run();
+  Tick split = 0, parked = 0, reunited = 0;
+  for (std::size_t k = 0; k < h.locals().size(); ++k) {
+    const auto& l = h.locals()[k];
+    if (l.count(4) && l.at(4).mode == TroopMode::bifurcation && !split) split = k;
+    if (l.count(2) && l.at(2).mode == TroopMode::arrived && !parked) parked = k;
+    if (parked && l.count(4) && l.at(4).mode != TroopMode::bifurcation && !reunited) reunited = k;
+  }
+  ASSERT_GT(split, 0u) << "troop 4 never went round troop 2";
+  ASSERT_GT(parked, split) << "troop 2 parked before troop 4 split: not the case under test";
+  EXPECT_TRUE(reunited > 0 && reunited <= parked + 2)
+      << "troop 4 kept its lobes round a parked troop (split " << split << ", 2 parked " << parked
+      << ", reunited " << reunited << ")";
+  for (const RobotState& st : h.world().states()) EXPECT_TRUE(st.arrived) << "robot " << st.id;
+  EXPECT_EQ(h.world().metrics().collisions, 0u);
+}
+
+}  // namespace
+}  // namespace shoal
