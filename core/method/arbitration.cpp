@@ -129,11 +129,13 @@ Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
     };
     // A troop another member is half-way round (by their two-troop decision)
     // goes on first: that bypass is finished before anything else.
+    // (Not one that is itself half-way round another: it finishes that first.)
     const auto bypassed = [&](const GroupInfo* g) {
-      return std::any_of(cluster.begin(), cluster.end(), [&](const GroupInfo* t) {
-        return t->mode == TroopMode::bifurcation && t->decision_epoch > 0 &&
-               t->decision_peer == g->troop && t->decision_priority == g->troop;
-      });
+      return g->mode != TroopMode::bifurcation &&
+             std::any_of(cluster.begin(), cluster.end(), [&](const GroupInfo* t) {
+               return t->mode == TroopMode::bifurcation && t->decision_epoch > 0 &&
+                      t->decision_peer == g->troop && t->decision_priority == g->troop;
+             });
     };
     const auto key = [&](const GroupInfo* g) {
       const int rank = g->troop == keeps               ? 0
@@ -213,12 +215,14 @@ const Arbitration* Arbiter::of(TroopId t) const {
 
 // A troop on standby in formation that cannot wait for the priority troop
 // would be made active by its own leader; while the active troop, in
-// formation too, can still wait and has not begun to go round, the one that
-// cannot takes its place (a fresh decision), rather than two troops going
-// round the priority troop at once, each blind to the other.
-void Arbiter::hand_over_active(Arbitration& a, const std::map<TroopId, const GroupInfo*>& at,
-                               Tick stamp) const {
-  if (!a.active || !at.count(a.active)) return;
+// formation too, can still wait and has not begun to go round, the first such
+// troop by f takes its place, rather than two troops going round the priority
+// troop at once, each blind to the other. Once per decision: two troops each
+// at the edge of the corridor would otherwise trade the role tick by tick.
+// The decision keeps its epoch (it is as old as it was), so that merges and
+// the order of the next arbitration still see it as the oldest.
+void Arbiter::hand_over_active(Arbitration& a, const std::map<TroopId, const GroupInfo*>& at) {
+  if (!a.active || !at.count(a.active) || handed_over_.count({a.epoch, a.priority})) return;
   const GroupInfo& P = *at.at(a.priority);
   const GroupInfo& A = *at.at(a.active);
   const auto whole = [](const GroupInfo& g) {
@@ -227,20 +231,24 @@ void Arbiter::hand_over_active(Arbitration& a, const std::map<TroopId, const Gro
   if (P.mode == TroopMode::arrived || !whole(A) ||
       cannot_wait(A, P, p_.body_radius, p_.risk.clearance))
     return;
+  const GroupInfo* next = nullptr;
+  const auto key = [&](const GroupInfo* g) {
+    return std::make_pair(-priority_score(*g, p_.v_ceiling, p_.e0, p_.weights), g->troop);
+  };
   for (TroopId s : a.standby) {
     const GroupInfo& x = *at.at(s);
     if (!whole(x) || through_.count({a.priority, s}) || clear_of(P, x, p_) ||
         !cannot_wait(x, P, p_.body_radius, p_.risk.clearance))
       continue;
-    std::replace(a.standby.begin(), a.standby.end(), s, a.active);
-    std::sort(a.standby.begin(), a.standby.end());
-    a.active = s;
-    a.follows = resolution_of(P, x, meeting_angle(P, x), p_.body_radius, p_.risk.clearance) ==
-                Resolution::follow;
-    a.tick = stamp;
-    a.epoch = stamp + 1;
-    return;
+    if (!next || key(&x) < key(next)) next = &x;
   }
+  if (!next) return;
+  std::replace(a.standby.begin(), a.standby.end(), next->troop, a.active);
+  std::sort(a.standby.begin(), a.standby.end());
+  a.active = next->troop;
+  a.follows = resolution_of(P, *next, meeting_angle(P, *next), p_.body_radius, p_.risk.clearance) ==
+              Resolution::follow;
+  handed_over_.insert({a.epoch, a.priority});
 }
 
 bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
@@ -350,12 +358,17 @@ bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
     a.standby.clear();
     for (TroopId t : ids)
       if (t != a.priority && t != a.active) a.standby.push_back(t);
-    hand_over_active(a, at, stamp);
+    hand_over_active(a, at);
     next.push_back(std::move(a));
   }
   std::sort(next.begin(), next.end(),
             [](const Arbitration& x, const Arbitration& y) { return x.cluster < y.cluster; });
   current_ = std::move(next);
+  std::erase_if(handed_over_, [&](const std::pair<std::uint64_t, TroopId>& h) {
+    return std::none_of(current_.begin(), current_.end(), [&](const Arbitration& a) {
+      return a.epoch == h.first && a.priority == h.second;
+    });
+  });
   return true;
 }
 

@@ -52,12 +52,14 @@ std::vector<TroopId> live_troops(const Scenario& s, const std::map<RobotId, Tick
 /// The order of a cluster: `keeps_priority` first (the priority troop of a
 /// decision that has just cleared, still in the cluster: it goes on as it
 /// did; 0 for none), then troops that have arrived (they cannot move aside),
-/// then troops standing on another not-arrived member's target
-/// (`stands_on_target`: the other could not end before they go), then by f
-/// descending, ties to the lower id. The first is the priority
-/// troop, the first one after it still moving and not already through
-/// against it (`through`: pairs (priority, other) whose decision cleared) is
-/// the active troop, the rest are on standby.
+/// then a troop another member is half-way round by their two-troop decision
+/// (and not itself half-way round one), then troops standing on another
+/// not-arrived member's target (`stands_on_target`: the other could not end
+/// before they go), then by f descending, ties to the lower id. The first is
+/// the priority troop; of those after it still moving and not already
+/// through against it (`through`: pairs (priority, other) whose decision
+/// cleared), the first in formation that cannot wait for it, else the first,
+/// is the active troop; the rest are on standby.
 Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
                       const ArbiterParams& p, TroopId keeps_priority = 0,
                       const std::set<std::pair<TroopId, TroopId>>& through = {});
@@ -68,6 +70,9 @@ Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
 /// until the risk between its priority and active troops clears (by the
 /// two-troop rule); then the cluster's remaining troops are arbitrated anew,
 /// the priority troop keeping priority while it is still in the cluster.
+/// Troops that join a decision in force wait on standby, but one in formation
+/// that cannot wait takes the active troop's place, once, while that one can
+/// still wait and has not begun to go round (the decision keeps its epoch).
 class Arbiter {
  public:
   explicit Arbiter(ArbiterParams p) : p_(p) {}
@@ -89,14 +94,16 @@ class Arbiter {
   const Arbitration* of(TroopId t) const;
 
  private:
-  void hand_over_active(Arbitration& a, const std::map<TroopId, const GroupInfo*>& at,
-                        Tick stamp) const;
+  void hand_over_active(Arbitration& a, const std::map<TroopId, const GroupInfo*>& at);
 
   ArbiterParams p_;
   std::vector<Arbitration> current_;
   /// (priority, active) of decisions that cleared, while the first stays past
   /// the second: no new risk between them.
   std::set<std::pair<TroopId, TroopId>> through_;
+  /// (epoch, priority troop) of decisions in force whose active troop has
+  /// been handed over once already.
+  std::set<std::pair<std::uint64_t, TroopId>> handed_over_;
 };
 
 }  // namespace shoal

@@ -552,8 +552,10 @@ bool TroopBrain::arbitrated(LocalInfo& p, const Observation& obs) {
     clear_risk(p);
     return false;
   }
-  const bool fresh_decision = obeyed_epoch_ != a->epoch;
+  // (A decision whose active troop was handed over keeps its epoch.)
+  const bool fresh_decision = obeyed_epoch_ != a->epoch || obeyed_active_ != a->active;
   obeyed_epoch_ = a->epoch;
+  obeyed_active_ = a->active;
   obeyed_priority_ = a->priority;
   p.risk = true;
   p.epoch = a->epoch;

@@ -115,6 +115,7 @@ class TroopBrain {
   std::optional<Arbiter> arbiter_;
   std::uint64_t obeyed_epoch_ = 0;
   TroopId obeyed_priority_ = 0;
+  TroopId obeyed_active_ = 0;
   std::uint64_t made_active_epoch_ = 0;  ///< on standby, but made active (cannot wait)
   double yield_room_ = 0;                ///< m kept beyond a corridor's clearance, in a cluster
   TroopId bypass_around_ = 0;            ///< the troop the current bypass goes around

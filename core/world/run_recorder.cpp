@@ -30,8 +30,9 @@ void RunRecorder::record(const World& w) {
 }
 
 void RunRecorder::observe(const Arbitration& a, Tick stamp, const std::string& by) {
-  // Once per decision and membership (a newcomer on standby is a change).
-  std::string key = by;
+  // Once per decision, membership and active troop (a newcomer on standby is
+  // a change, and so is an active troop handed over).
+  std::string key = by + ":" + std::to_string(a.active);
   for (TroopId t : a.members()) key += "," + std::to_string(t);
   if (!arbitrations_seen_.insert({a.cluster, a.epoch, key}).second) return;
   arbitrations_.push_back({{"stamp", stamp},

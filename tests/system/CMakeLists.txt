@@ -23,8 +23,8 @@ target_link_libraries(shoal_realtime_tests PRIVATE shoal_system_support GTest::g
 gtest_discover_tests(shoal_realtime_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
                      DISCOVERY_TIMEOUT 60)
 
-# Eight troops over DDS (10 processes a run): one at a time, nothing beside it;
-# two at once on 2 cores took 15 times as long.
+# Six and eight troops over DDS (8 and 10 processes a run): one at a time,
+# nothing beside it; two at once on 2 cores took 15 times as long.
 add_executable(shoal_swarm_tests test_many_troops.cpp)
 target_link_libraries(shoal_swarm_tests PRIVATE shoal_system_support GTest::gtest_main shoal::warnings)
 gtest_discover_tests(shoal_swarm_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600

@@ -127,7 +127,8 @@ TEST(Arbitration, ANewcomerThatCannotWaitTakesOverFromAnActiveTroopThatCan) {
   ASSERT_EQ(arb.current().size(), 1u);
   ASSERT_EQ(arb.current().front().active, 2u);
   // Troop 3 joins head-on in 1's corridor: it cannot wait, and 2 has not begun
-  // to go round 1, so 3 answers 1 instead, in a fresh decision; 2 waits.
+  // to go round 1, so 3 answers 1 instead; 2 waits. The decision keeps its
+  // epoch: it is still the oldest when clusters merge.
   auto g = crossroads(11);
   ASSERT_TRUE(cannot_wait(g[2], g[0], params().body_radius, params().risk.clearance));
   ASSERT_TRUE(arb.update(11, g, {1, 2, 3, 4}));
@@ -136,7 +137,7 @@ TEST(Arbitration, ANewcomerThatCannotWaitTakesOverFromAnActiveTroopThatCan) {
   EXPECT_EQ(a.priority, 1u);
   EXPECT_EQ(a.active, 3u);
   EXPECT_EQ(a.standby, (std::vector<TroopId>{2, 4}));
-  EXPECT_EQ(a.epoch, 12u);
+  EXPECT_EQ(a.epoch, 11u);
   EXPECT_FALSE(a.follows);
 
   // Had 2 begun its bypass, it goes on and 3 joins on standby (its own leader
@@ -160,6 +161,38 @@ TEST(Arbitration, ANewcomerThatCannotWaitTakesOverFromAnActiveTroopThatCan) {
   g[1] = troop(2, {0, -0.05}, kPi / 2, 0.095, 11);
   ASSERT_TRUE(both.update(11, g, {1, 2, 3, 4}));
   EXPECT_EQ(both.current().front().active, 2u);
+}
+
+TEST(Arbitration, TheActiveTroopIsHandedOverOncePerDecision) {
+  // 1 heads east; 2 north and 3 south of its corridor, 1.5 m ahead, each 1 cm
+  // outside its edge and closing on it; 1's heading wobbles by 0.03 rad, so
+  // that one tick 2 cannot wait and 3 can, the next the other way round.
+  const double edge = 0.15 + 2 * params().body_radius + params().risk.clearance;
+  const auto at = [&](Tick k) {
+    const double wobble = k == 10 ? 0 : (k % 2 ? -0.03 : 0.03);
+    GroupInfo n = troop(2, {0.5, edge - 0.15 + 0.01}, -kPi / 2, 0.01, k);
+    GroupInfo s = troop(3, {0.5, -(edge - 0.15 + 0.01)}, kPi / 2, 0.009, k);
+    n.hull_radius = s.hull_radius = 0.05;
+    return std::vector<GroupInfo>{troop(1, {-1, 0}, wobble, 0.10, k), n, s};
+  };
+  Arbiter arb(params());
+  std::size_t changes = 0;
+  TroopId last = 0;
+  bool both_ways = false;
+  for (Tick k = 10; k < 18; ++k) {
+    const auto g = at(k);
+    both_ways |= cannot_wait(g[1], g[0], params().body_radius, params().risk.clearance) &&
+                 !cannot_wait(g[2], g[0], params().body_radius, params().risk.clearance) &&
+                 k % 2 == 0;
+    ASSERT_TRUE(arb.update(k, g, {1, 2, 3}));
+    ASSERT_EQ(arb.current().size(), 1u) << "tick " << k;
+    const Arbitration& a = arb.current().front();
+    EXPECT_EQ(a.epoch, 11u);
+    if (last && a.active != last) ++changes;
+    last = a.active;
+  }
+  ASSERT_TRUE(both_ways) << "the wobble never made the two troops trade places";
+  EXPECT_EQ(changes, 1u) << "the role traded back and forth";
 }
 
 TEST(Arbitration, AnArrivedTroopNobodyHasToGoRoundDoesNotLead) {
@@ -198,6 +231,13 @@ TEST(Arbitration, ATroopAnotherIsHalfWayRoundGoesFirst) {
   g[3].decision_priority = 2;
   g[3].mode = TroopMode::unification;
   EXPECT_EQ(arbitrate(all, 10, params()).priority, 1u);
+  // Nor when 2 is itself half-way round 3: it finishes that bypass first.
+  g[3].mode = TroopMode::bifurcation;
+  g[1].mode = TroopMode::bifurcation;
+  g[1].decision_epoch = 4;
+  g[1].decision_peer = 3;
+  g[1].decision_priority = 3;
+  EXPECT_EQ(arbitrate(all, 10, params()).priority, 3u);
 }
 
 TEST(Arbitration, ATroopStandingWhereAnotherEndsGoesBeforeIt) {
