@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   auto* kill =
       run->add_option("--kill", ro.kills,
                       "ROBOT@SECONDS or coordinator@SECONDS: kill -9 that robot's agent (or the "
-                      "coordinator) SECONDS after the start");
+                      "coordinator) once the run's clock (tick x dt) reaches SECONDS");
   auto* delay = run->add_option("--tracking-delay", ro.tracking_delays,
                                 "ROBOT=TICKS: delay that robot's pose");
   run->add_option("--loss-timeout", ro.loss_timeout_s, "seconds of silence before a robot is lost")

@@ -25,7 +25,6 @@
 #include "world/recording.h"
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 namespace shoal {
 namespace {
@@ -223,6 +222,12 @@ int run_scenario(const RunOptions& o) {
   sim_args.insert(sim_args.end(), common.begin(), common.end());
   for (const auto& d : o.tracking_delays) sim_args.insert(sim_args.end(), {"--tracking-delay", d});
   if (with_coordinator) sim_args.push_back("--coordinator");
+  // Kills land on the run's clock, not the wall's: the simulator says when.
+  for (const Kill& k : kills) {
+    char at[32];
+    std::snprintf(at, sizeof at, "%.17g", k.at_s);
+    sim_args.insert(sim_args.end(), {"--mark-at", at});
+  }
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -254,9 +259,9 @@ int run_scenario(const RunOptions& o) {
     for (RobotId id : g) host_of[id] = agents.back().get();
   }
 
-  std::optional<Clock::time_point> started;
   std::string pending;
   std::vector<bool> fired(kills.size(), false);
+  double run_clock = -1;  ///< the last mark the simulator printed (s)
   auto pump_sim_output = [&](int timeout_ms) {
     pollfd p{sim->stdout_fd(), POLLIN, 0};
     if (::poll(&p, 1, timeout_ms) <= 0) return;
@@ -269,7 +274,7 @@ int run_scenario(const RunOptions& o) {
       const std::string line = pending.substr(0, nl);
       pending.erase(0, nl + 1);
       sim_log << line << "\n" << std::flush;
-      if (line.rfind("ready:", 0) == 0) started = Clock::now();
+      if (line.rfind("mark: ", 0) == 0) run_clock = std::max(run_clock, std::stod(line.substr(6)));
       if (!o.quiet) std::cout << "  " << line << "\n" << std::flush;
     }
   };
@@ -281,8 +286,7 @@ int run_scenario(const RunOptions& o) {
       g_interrupted = 0;
     }
     for (std::size_t i = 0; i < kills.size(); ++i) {
-      if (fired[i] || !started) continue;
-      if (Clock::now() - *started < std::chrono::duration<double>(kills[i].at_s)) continue;
+      if (fired[i] || kills[i].at_s > run_clock) continue;
       ChildProcess* victim = kills[i].robot == 0 ? coordinator.get() : host_of.at(kills[i].robot);
       if (!o.quiet)
         std::cout << "  fault injection: kill -9 " << victim->label() << " (pid " << victim->pid()

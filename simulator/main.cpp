@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--tracking-delay", delays, "ROBOT=TICKS: report ROBOT's pose TICKS ticks late");
   app.add_option("--run-id", o.run_id, "run identifier the agents echo in Ready");
+  app.add_option("--mark-at", o.marks_s,
+                 "SECONDS: print 'mark: SECONDS' once the run's clock reaches it (repeatable)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--coordinator", o.coordinator,
                "a shoal-coordinator takes part: wait for its Ready");
   app.add_option("--profile", o.dds.profile_file, "Fast DDS XML profiles file")

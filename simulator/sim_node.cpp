@@ -316,6 +316,7 @@ int SimNode::run() {
                                    period * static_cast<double>(world_.tick() + 1)));
     world_.step();
     record();
+    print_marks();
     const auto now = Clock::now();
     if (now - last_progress_ > seconds(opt_.progress_every_s)) {
       last_progress_ = now;
@@ -330,6 +331,17 @@ int SimNode::run() {
   }
   finish(why);
   return 0;
+}
+
+void SimNode::print_marks() {
+  bool printed = false;
+  std::erase_if(opt_.marks_s, [&](double m) {
+    if (world_.time() + 1e-9 < m) return false;
+    std::printf("mark: %.17g\n", m);
+    printed = true;
+    return true;
+  });
+  if (printed) std::fflush(stdout);
 }
 
 void SimNode::finish(EndReason why) {

@@ -29,6 +29,10 @@ struct SimOptions {
   std::string run_id;
   double progress_every_s = 1.0;
   bool coordinator = false;  ///< a shoal-coordinator takes part: wait for its Ready
+  /// Run-clock times (s) at which to print "mark: SECONDS" once the run's
+  /// clock (tick x dt) reaches them: the launcher's fault injection waits on
+  /// them, so that a kill lands at the same tick however loaded the machine.
+  std::vector<double> marks_s;
 };
 
 /// shoal-sim: owns the World, is the clock and the failure detector, records
@@ -54,6 +58,7 @@ class SimNode {
   void lockstep_tick();
   void realtime_tick(std::chrono::steady_clock::time_point deadline);
   void take_commands(std::map<std::size_t, WheelCommand>& into);
+  void print_marks();
   void finish(EndReason why);
   RobotState tracked(std::size_t i) const;
 

@@ -86,8 +86,9 @@ TEST(Coordinator, WithoutOneTheLeadersArbitrateAlone) {
 
 TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
   const std::string file = source_path("scenarios/four-way.yaml");
-  // 1.5 s after the start: past the first arbitration (tick 12) and long
-  // before the priority troop is through the cluster (tick 486 in-process).
+  // At 1.5 s of the run's clock (tick 30, however loaded the machine): past
+  // the first arbitration (tick 12) and long before the priority troop is
+  // through the cluster (tick 486 in-process).
   const auto r = shoal_run({file, "--agent-per-troop", "--kill", "coordinator@1.5", "--quiet"});
   ASSERT_FALSE(r.report.is_null()) << r.output;
   expect_all_arrived_safely(r);
