@@ -20,6 +20,7 @@
 #include "paths.h"
 #include "priority_check.h"
 #include "scenario/scenario_loader.h"
+#include "shm_ports.h"
 #include "summary.h"
 #include "wire_limits.h"
 #include "world/recording.h"
@@ -325,9 +326,11 @@ int run_scenario(const RunOptions& o) {
       crashed = true;
     }
   }
-  // kill -9 leaves Fast DDS shared-memory files behind; remove those of dead processes.
+  // kill -9 leaves Fast DDS shared-memory files behind; remove those of dead
+  // processes, then the closed ports of this run's domain (shm_ports.h).
   if (std::system("fastdds shm clean >/dev/null 2>&1") != 0)
     std::cerr << "shoal run: 'fastdds shm clean' failed; /dev/shm may hold stale segments\n";
+  remove_closed_shm_ports(static_cast<int>(domain));
 
   const int sim_rc = sim->exit_code();
   if (sim_rc != 0) {
