@@ -164,6 +164,17 @@ int run_scenario(const RunOptions& o) {
                                   std::to_string(wire::kMaxScenarioText) + " bytes");
     for (const auto& k : o.kills) {
       kills.push_back(parse_kill(k));
+      // The run's clock never gets there: the kill would silently not happen.
+      if (kills.back().at_s >= s.time_limit) {
+        const auto num = [](double x) {
+          char b[32];
+          std::snprintf(b, sizeof b, "%g", x);
+          return std::string(b);
+        };
+        throw std::invalid_argument("--kill " + k + ": at " + num(kills.back().at_s) +
+                                    " s, not before scenario " + s.name + "'s time limit of " +
+                                    num(s.time_limit) + " s");
+      }
       if (kills.back().robot == 0) {
         if (!wants_coordinator(s) || o.no_coordinator)
           throw std::invalid_argument("--kill " + k + ": no coordinator runs in scenario " +
@@ -275,7 +286,12 @@ int run_scenario(const RunOptions& o) {
       const std::string line = pending.substr(0, nl);
       pending.erase(0, nl + 1);
       sim_log << line << "\n" << std::flush;
-      if (line.rfind("mark: ", 0) == 0) run_clock = std::max(run_clock, std::stod(line.substr(6)));
+      if (line.rfind("mark: ", 0) == 0) {
+        try {
+          run_clock = std::max(run_clock, std::stod(line.substr(6)));
+        } catch (const std::logic_error&) {  // not a mark of ours: nothing to fire on
+        }
+      }
       if (!o.quiet) std::cout << "  " << line << "\n" << std::flush;
     }
   };

@@ -1,6 +1,10 @@
-// remove_closed_shm_ports on a scratch directory laid out as Fast DDS leaves
-// /dev/shm: closed ports of the domain go, live ones and other domains' stay.
+// remove_closed_shm_ports: on a scratch directory laid out as Fast DDS leaves
+// /dev/shm (closed ports of the domain go; live ones, other domains' and data
+// segments stay), and on /dev/shm itself with a real named semaphore (a port
+// whose mutex is held stays).
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <semaphore.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -17,29 +21,58 @@ void touch(const fs::path& p) {
   std::ofstream(p) << "x";
 }
 
+void port_files(const fs::path& dir, int port) {
+  touch(dir / ("fastrtps_port" + std::to_string(port)));
+  touch(dir / ("sem.fastrtps_port" + std::to_string(port) + "_mutex"));
+}
+
 TEST(ShmPorts, ClosedPortsOfTheDomainGoLiveOnesAndOtherDomainsStay) {
   const fs::path dir = fs::temp_directory_path() / ("shoal-shm-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  // Domain 3: ports 8150..8399. 8160 closed, 8161 live (lock file), 8399 closed
-  // (the range's last); 8400 is domain 4's first port.
-  for (int port : {8160, 8161, 8399, 8400}) {
-    touch(dir / ("fastrtps_port" + std::to_string(port)));
-    touch(dir / ("sem.fastrtps_port" + std::to_string(port) + "_mutex"));
-  }
+  // Domain 3: ports 8150..8399. 8150 and 8399 (the range's ends) and 8160 are
+  // closed; 8161 has a listener's _el lock, 8162 an _sl one; 8149 and 8400
+  // are domains 2 and 4's.
+  for (int port : {8149, 8150, 8160, 8161, 8162, 8399, 8400}) port_files(dir, port);
   touch(dir / "fastrtps_port8161_el");
+  touch(dir / "fastrtps_port8162_sl");
+  touch(dir / "fastrtps_port8163");          // a segment whose mutex has gone
   touch(dir / "fastrtps_0123456789abcdef");  // a data segment: not a port
-  EXPECT_EQ(shoal::remove_closed_shm_ports(3, dir.string()), 2u);
-  EXPECT_FALSE(fs::exists(dir / "fastrtps_port8160"));
-  EXPECT_FALSE(fs::exists(dir / "sem.fastrtps_port8160_mutex"));
-  EXPECT_FALSE(fs::exists(dir / "fastrtps_port8399"));
-  EXPECT_TRUE(fs::exists(dir / "fastrtps_port8161"));
-  EXPECT_TRUE(fs::exists(dir / "sem.fastrtps_port8161_mutex"));
+  EXPECT_EQ(shoal::remove_closed_shm_ports(3, dir.string()), 4u);
+  for (int port : {8150, 8160, 8399}) {
+    EXPECT_FALSE(fs::exists(dir / ("fastrtps_port" + std::to_string(port)))) << port;
+    EXPECT_FALSE(fs::exists(dir / ("sem.fastrtps_port" + std::to_string(port) + "_mutex"))) << port;
+  }
+  EXPECT_FALSE(fs::exists(dir / "fastrtps_port8163"));
+  for (int port : {8149, 8161, 8162, 8400}) {
+    EXPECT_TRUE(fs::exists(dir / ("fastrtps_port" + std::to_string(port)))) << port;
+    EXPECT_TRUE(fs::exists(dir / ("sem.fastrtps_port" + std::to_string(port) + "_mutex"))) << port;
+  }
   EXPECT_TRUE(fs::exists(dir / "fastrtps_port8161_el"));
-  EXPECT_TRUE(fs::exists(dir / "fastrtps_port8400"));
-  EXPECT_TRUE(fs::exists(dir / "sem.fastrtps_port8400_mutex"));
+  EXPECT_TRUE(fs::exists(dir / "fastrtps_port8162_sl"));
   EXPECT_TRUE(fs::exists(dir / "fastrtps_0123456789abcdef"));
   EXPECT_EQ(shoal::remove_closed_shm_ports(3, dir.string()), 0u);
   fs::remove_all(dir);
+}
+
+TEST(ShmPorts, APortWhoseMutexIsHeldStays) {
+  // Domain 231 (no Shoal run uses it), a port of this process's own.
+  const int domain = 231;
+  const int port = 7400 + 250 * domain + 10 + static_cast<int>(::getpid() % 200);
+  const std::string name = "fastrtps_port" + std::to_string(port);
+  const fs::path segment = fs::path("/dev/shm") / name;
+  touch(segment);
+  // Value 0: held, as by a listener creating the port.
+  sem_t* mutex = ::sem_open(("/" + name + "_mutex").c_str(), O_CREAT, 0644, 0);
+  ASSERT_NE(mutex, SEM_FAILED);
+  EXPECT_EQ(shoal::remove_closed_shm_ports(domain), 0u);
+  EXPECT_TRUE(fs::exists(segment));
+  ::sem_post(mutex);  // released: the port is closed now
+  EXPECT_EQ(shoal::remove_closed_shm_ports(domain), 1u);
+  EXPECT_FALSE(fs::exists(segment));
+  EXPECT_FALSE(fs::exists(fs::path("/dev/shm") / ("sem." + name + "_mutex")));
+  ::sem_close(mutex);
+  ::sem_unlink(("/" + name + "_mutex").c_str());
+  fs::remove(segment);
 }
 
 }  // namespace

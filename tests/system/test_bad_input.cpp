@@ -102,6 +102,14 @@ TEST(BadInput, UnknownFlagPrintsUsageAndExitsTwo) {
   }
 }
 
+TEST(BadInput, AKillPastTheTimeLimitIsRefused) {
+  // four-way ends at 150 s at the latest: a kill at 500 s would never happen.
+  const auto r = shoal_cmd({"run", "four-way", "--kill", "101@500"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--kill 101@500"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("time limit"), std::string::npos) << r.output;
+}
+
 TEST(BadInput, UnreadableFileIsNamed) {
   const auto r = shoal_cmd({"validate", "/nonexistent/scenario.yaml"});
   EXPECT_EQ(r.exit_code, 2);

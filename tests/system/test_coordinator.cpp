@@ -86,7 +86,7 @@ TEST(Coordinator, WithoutOneTheLeadersArbitrateAlone) {
 
 TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
   const std::string file = source_path("scenarios/four-way.yaml");
-  // At 1.5 s of the run's clock (tick 30, however loaded the machine): past
+  // At 1.5 s of the run's clock (from tick 30 on, however loaded the machine): past
   // the first arbitration (tick 12) and long before the priority troop is
   // through the cluster (tick 486 in-process).
   const auto r = shoal_run({file, "--agent-per-troop", "--kill", "coordinator@1.5", "--quiet"});
@@ -95,6 +95,7 @@ TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
   EXPECT_TRUE(r.report["summary"]["lost"].empty());  // no robot paid for it
   ASSERT_FALSE(r.report["coordinator_lost_tick"].is_null()) << r.output;
   const long lost = r.report["coordinator_lost_tick"].get<long>();
+  EXPECT_GE(lost, 30);  // killed at 1.5 s of the run's clock, not before
   const auto& arbs = r.report["arbitrations"];
   ASSERT_GE(arbs.size(), 2u);
   // The first decision: taken by the coordinator, then carried on by the

@@ -17,7 +17,7 @@ TEST(Loss, KillNineOfOneFollowerIsReportedLostAndTheOthersArrive) {
   ASSERT_EQ(s["lost"].size(), 1u);
   EXPECT_EQ(s["lost"][0]["id"].get<int>(), 4);
   const long lost_tick = s["lost"][0]["tick"].get<long>();
-  EXPECT_GT(lost_tick, 0);
+  EXPECT_GE(lost_tick, 20);  // killed at 1.0 s of the run's clock (tick 20), not before
   for (const auto& b : r.report["robots"]) {
     if (b["id"].get<int>() == 4) {
       EXPECT_TRUE(b["lost"].get<bool>());
