@@ -40,6 +40,13 @@ struct Kill {
   double at_s = 0;
 };
 
+/// x as printf's `fmt` writes it ("%g" for messages; "%.17g" reads back exactly).
+std::string number(double x, const char* fmt = "%g") {
+  char b[32];
+  std::snprintf(b, sizeof b, fmt, x);
+  return b;
+}
+
 Kill parse_kill(const std::string& k) {
   const auto at = k.find('@');
   try {
@@ -166,14 +173,9 @@ int run_scenario(const RunOptions& o) {
       kills.push_back(parse_kill(k));
       // The run's clock never gets there: the kill would silently not happen.
       if (kills.back().at_s >= s.time_limit) {
-        const auto num = [](double x) {
-          char b[32];
-          std::snprintf(b, sizeof b, "%g", x);
-          return std::string(b);
-        };
-        throw std::invalid_argument("--kill " + k + ": at " + num(kills.back().at_s) +
+        throw std::invalid_argument("--kill " + k + ": at " + number(kills.back().at_s) +
                                     " s, not before scenario " + s.name + "'s time limit of " +
-                                    num(s.time_limit) + " s");
+                                    number(s.time_limit) + " s");
       }
       if (kills.back().robot == 0) {
         if (!wants_coordinator(s) || o.no_coordinator)
@@ -235,11 +237,8 @@ int run_scenario(const RunOptions& o) {
   for (const auto& d : o.tracking_delays) sim_args.insert(sim_args.end(), {"--tracking-delay", d});
   if (with_coordinator) sim_args.push_back("--coordinator");
   // Kills land on the run's clock, not the wall's: the simulator says when.
-  for (const Kill& k : kills) {
-    char at[32];
-    std::snprintf(at, sizeof at, "%.17g", k.at_s);
-    sim_args.insert(sim_args.end(), {"--mark-at", at});
-  }
+  for (const Kill& k : kills)
+    sim_args.insert(sim_args.end(), {"--mark-at", number(k.at_s, "%.17g")});
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

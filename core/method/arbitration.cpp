@@ -161,8 +161,8 @@ Arbitration arbitrate(const std::vector<const GroupInfo*>& cluster, Tick tick,
       const GroupInfo& x = *order[i];
       if (x.mode == TroopMode::arrived || through.count({order.front()->troop, x.troop})) continue;
       if (clear_of(*order.front(), x, p)) continue;
-      const bool whole = x.mode == TroopMode::maintenance || x.mode == TroopMode::reaching;
-      if (whole && cannot_wait(x, *order.front(), p.body_radius, p.risk.clearance)) return &x;
+      if (in_formation(x.mode) && cannot_wait(x, *order.front(), p.body_radius, p.risk.clearance))
+        return &x;
       if (!first) first = &x;
     }
     return first;
@@ -225,10 +225,7 @@ void Arbiter::hand_over_active(Arbitration& a, const std::map<TroopId, const Gro
   if (!a.active || !at.count(a.active) || handed_over_.count({a.epoch, a.priority})) return;
   const GroupInfo& P = *at.at(a.priority);
   const GroupInfo& A = *at.at(a.active);
-  const auto whole = [](const GroupInfo& g) {
-    return g.mode == TroopMode::maintenance || g.mode == TroopMode::reaching;
-  };
-  if (P.mode == TroopMode::arrived || !whole(A) ||
+  if (P.mode == TroopMode::arrived || !in_formation(A.mode) ||
       cannot_wait(A, P, p_.body_radius, p_.risk.clearance))
     return;
   const GroupInfo* next = nullptr;
@@ -237,7 +234,7 @@ void Arbiter::hand_over_active(Arbitration& a, const std::map<TroopId, const Gro
   };
   for (TroopId s : a.standby) {
     const GroupInfo& x = *at.at(s);
-    if (!whole(x) || through_.count({a.priority, s}) || clear_of(P, x, p_) ||
+    if (!in_formation(x.mode) || through_.count({a.priority, s}) || clear_of(P, x, p_) ||
         !cannot_wait(x, P, p_.body_radius, p_.risk.clearance))
       continue;
     if (!next || key(&x) < key(next)) next = &x;

@@ -18,6 +18,11 @@ enum class TroopMode : std::uint8_t {
 inline constexpr std::uint8_t kTroopModeCount = 5;
 const char* to_string(TroopMode m);
 
+/// Whole and on its way (maintenance or reaching): not split, not reuniting, not arrived.
+inline bool in_formation(TroopMode m) {
+  return m == TroopMode::maintenance || m == TroopMode::reaching;
+}
+
 /// How a troop answers a conflict (ALGORITHM.md sections 5 and 6).
 enum class Maneuver : std::uint8_t {
   none = 0,        ///< no conflict, or the priority troop (it never changes)

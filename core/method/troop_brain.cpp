@@ -316,8 +316,7 @@ LocalInfo TroopBrain::coordinate(const Observation& obs, const Twist& applied) {
   p.leader_twist = applied;
   decide(p, obs);
   if (p.mode == TroopMode::unification) unify(p, obs);
-  if (me.arrived && (p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching))
-    p.mode = TroopMode::arrived;
+  if (me.arrived && in_formation(p.mode)) p.mode = TroopMode::arrived;
   go_round_parked(obs, p.mode);
   end_detour(obs, p.mode);
   return p;
@@ -408,8 +407,7 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
       // own way in when its formation cannot slide in whole.
       // (The baselines keep to formation and local avoidance here too.)
       if (scenario_.strategy == Strategy::lorenz && parking_pair(own, g, rp.clearance)) {
-        const bool whole = p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching;
-        if (whole && parks_among(own, g, rp.clearance) &&
+        if (in_formation(p.mode) && parks_among(own, g, rp.clearance) &&
             !way_past_parked_clear(own, g, scenario_.drive.body_radius)) {
           p.maneuver = Maneuver::park;
           p.peer = g.troop;
@@ -700,8 +698,7 @@ void TroopBrain::maneuver(LocalInfo& p, const Observation& obs, const GroupInfo&
       break;
   }
   if (p.priority) return;  // the priority troop never changes its behaviour
-  if (peer.mode == TroopMode::arrived && scenario_.troops.size() > 2 &&
-      (p.mode == TroopMode::maintenance || p.mode == TroopMode::reaching) &&
+  if (peer.mode == TroopMode::arrived && scenario_.troops.size() > 2 && in_formation(p.mode) &&
       (detour_around_ == peer.troop || way_past_parked_clear(own, peer, r) ||
        plan_detour(own, peer))) {
     // Round a parked troop on a planned path, in formation (or straight on,

@@ -302,8 +302,7 @@ bool way_crosses_corridor(const Vec2& a, const Vec2& b, const Corridor& c, doubl
 
 bool heads_for_target(const GroupInfo& n) {
   const Vec2 to = n.target - n.leader_pose.position();
-  const bool in_formation = n.mode == TroopMode::maintenance || n.mode == TroopMode::reaching;
-  if (!in_formation || to.norm() < kHeadsForTargetNear) return true;
+  if (!in_formation(n.mode) || to.norm() < kHeadsForTargetNear) return true;
   return std::abs(wrap_pi(std::atan2(to.y(), to.x()) - n.leader_pose.theta)) < kHeadsForTargetAngle;
 }
 

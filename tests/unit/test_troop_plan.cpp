@@ -586,10 +586,18 @@ TEST(TroopPlan, StandsOnTargetOnlyANotArrivedTroopNearTheTarget) {
   EXPECT_FALSE(stands_on_target(g, t, clearance));
 }
 
-TEST(TroopPlan, BeyondTravelIsPastPsTargetAlongItsHeading) {
-  const double r = 0.037, clearance = 2 * r + 0.05;
+namespace {
+/// P at the origin heading east at 0.1 m/s, its target 1 m on.
+GroupInfo priority_east_to_one_metre() {
   GroupInfo p = priority_troop_at({0.0, 0.0}, 0.0, 0.1);
   p.target = {1.0, 0.0};
+  return p;
+}
+}  // namespace
+
+TEST(TroopPlan, BeyondTravelIsPastPsTargetAlongItsHeading) {
+  const double r = 0.037, clearance = 2 * r + 0.05;
+  const GroupInfo p = priority_east_to_one_metre();
   // On P's line but past its target (and the clearance): the corridor never gets there.
   EXPECT_TRUE(beyond_travel(non_priority_at({1.6, 0.0}, kPi, 0.0), p, r, clearance));
   // On its way: in the corridor.
@@ -600,8 +608,7 @@ TEST(TroopPlan, BeyondTravelIsPastPsTargetAlongItsHeading) {
 
 TEST(TroopPlan, OnlyATroopInOrClosingOnTheCorridorCannotWait) {
   const double r = 0.037, clearance = 2 * r + 0.05;
-  GroupInfo p = priority_troop_at({0.0, 0.0}, 0.0, 0.1);
-  p.target = {1.0, 0.0};
+  const GroupInfo p = priority_east_to_one_metre();
   // Head-on in P's corridor, short of its target: it has to go round P.
   EXPECT_TRUE(cannot_wait(non_priority_at({0.7, 0.0}, kPi, 0.08), p, r, clearance));
   // Standing in it, even: P comes to it.
