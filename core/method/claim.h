@@ -1,0 +1,63 @@
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "world/robot_state.h"
+
+namespace shoal {
+
+/// A convex region of the plane: its vertices counter-clockwise (3 to
+/// kMaxClaimVertices of them), every robot centre it is meant to hold inside.
+using Region = std::vector<Vec2>;
+
+/// One piece of a troop's claim: a region held over the ticks [from, to).
+struct ClaimEntry {
+  Tick from = 0, to = 0;
+  Region region;
+  bool operator==(const ClaimEntry&) const = default;
+};
+
+/// A troop's claim on space and time (docs/method.md "Claims"): where every
+/// robot centre of the troop will be over the horizon, as time-stamped convex
+/// regions. Two troops whose claims do not intersect cannot come closer than
+/// the clearance the regions were inflated by.
+struct Claim {
+  std::vector<ClaimEntry> entries;  ///< at most kMaxClaimEntries
+  bool operator==(const Claim&) const = default;
+};
+
+/// The wire bounds (idl/shoal.idl: sequence<ClaimEntry, 24>, sequence<Point2, 8>).
+inline constexpr std::size_t kMaxClaimEntries = 24;
+inline constexpr std::size_t kMaxClaimVertices = 8;
+
+/// The smallest polygon with edges along the 8 directions k·π/4 that holds
+/// every disc of radius `inflate` about `points` (an 8-DOP): convex,
+/// counter-clockwise, 8 vertices (coincident ones merged, at least 3 kept
+/// distinct while inflate > 0). Points must not be empty.
+Region octagon_around(const std::vector<Vec2>& points, double inflate);
+
+/// Whether `r` is a region as the wire may carry it: 3 to kMaxClaimVertices
+/// finite vertices, counter-clockwise and convex (collinear edges allowed).
+bool is_convex_region(const Region& r);
+
+/// Whether two convex regions share a point (touching counts: a claim is a
+/// closed set). Separating axis test over both polygons' edge normals.
+bool regions_intersect(const Region& a, const Region& b);
+/// Whether p lies in the convex region r (its boundary included).
+bool region_contains(const Region& r, const Vec2& p);
+/// How far p lies outside r (0 inside): the largest signed distance to an edge line.
+double distance_outside(const Region& r, const Vec2& p);
+
+/// Whether two entries overlap in time (half-open intervals) and in space.
+bool entries_intersect(const ClaimEntry& a, const ClaimEntry& b);
+/// Whether two claims conflict: some entry of one intersects some entry of the other.
+bool claims_conflict(const Claim& a, const Claim& b);
+/// The entries of c that hold tick k.
+std::vector<const ClaimEntry*> entries_at(const Claim& c, Tick k);
+/// Whether p lies in some entry of c that holds tick k.
+bool claim_holds(const Claim& c, Tick k, const Vec2& p);
+/// How far p lies outside every entry of c that holds tick k (0 when inside
+/// one; +infinity when no entry holds k).
+double claim_excursion(const Claim& c, Tick k, const Vec2& p);
+
+}  // namespace shoal

@@ -1,0 +1,189 @@
+#include "method/troop_claim.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "method/lorenz.h"
+#include "method/troop_plan.h"
+
+namespace shoal {
+namespace {
+
+constexpr std::size_t kLobeCorners = 48;
+
+// Where the lead stands after `s` metres along `way` (its end once past it).
+Vec2 point_along(const std::vector<Vec2>& way, double s) {
+  for (std::size_t i = 0; i + 1 < way.size(); ++i) {
+    const double len = (way[i + 1] - way[i]).norm();
+    if (s <= len && len > 0) return way[i] + (way[i + 1] - way[i]) * (s / len);
+    s -= len;
+  }
+  return way.back();
+}
+
+double length_of(const std::vector<Vec2>& way) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < way.size(); ++i) l += (way[i + 1] - way[i]).norm();
+  return l;
+}
+
+// The lead's positions from arc length a to b along the way: both ends and
+// every corner between (a convex hull of the part's sweep needs no more).
+std::vector<Vec2> way_between(const std::vector<Vec2>& way, double a, double b) {
+  std::vector<Vec2> out{point_along(way, a)};
+  double s = 0;
+  for (std::size_t i = 0; i + 1 < way.size(); ++i) {
+    s += (way[i + 1] - way[i]).norm();
+    if (s > a && s < b) out.push_back(way[i + 1]);
+  }
+  out.push_back(point_along(way, b));
+  return out;
+}
+
+std::vector<Vec2> swept(const std::vector<Vec2>& centres, const Vec2& lead,
+                        const std::vector<Vec2>& leads) {
+  std::vector<Vec2> pts;
+  pts.reserve(centres.size() * leads.size());
+  for (const Vec2& l : leads)
+    for (const Vec2& c : centres) pts.push_back(c - lead + l);
+  return pts;
+}
+
+}  // namespace
+
+ClaimParams claim_params(const Scenario& s) {
+  ClaimParams p;
+  const RiskParams rp = risk_params(s);
+  p.dt = s.dt;
+  p.horizon = static_cast<Tick>(std::llround(rp.horizon / s.dt));
+  p.body_radius = s.drive.body_radius;
+  p.clearance = rp.clearance;
+  return p;
+}
+
+Claim stopped_claim(const std::vector<Vec2>& centres, Tick k, const ClaimParams& p) {
+  Claim c;
+  if (centres.empty()) return c;
+  const double r = p.body_radius + p.inflate();
+  if (centres.size() > kMaxClaimEntries) {
+    c.entries.push_back({k, k + p.horizon + 1, octagon_around(centres, r)});
+    return c;
+  }
+  for (const Vec2& x : centres) c.entries.push_back({k, k + p.horizon + 1, octagon_around({x}, r)});
+  return c;
+}
+
+Claim moving_claim(const std::vector<MovingPart>& parts, Tick k, const ClaimParams& p) {
+  Claim c;
+  std::size_t live = 0;
+  for (const MovingPart& m : parts) live += m.centres.empty() ? 0 : 1;
+  if (live == 0) return c;
+  // Every part gets the same slicing, and all of them fit the wire's bound.
+  const std::size_t slices =
+      std::max<std::size_t>(1, std::min(p.slices, kMaxClaimEntries / live - 1));
+  const Tick step = std::max<Tick>(1, p.horizon / slices);
+  for (const MovingPart& m : parts) {
+    if (m.centres.empty()) continue;
+    const Vec2 lead = m.way.empty() ? m.centres.front() : m.way.front();
+    const double total = m.way.size() < 2 ? 0.0 : length_of(m.way);
+    const auto travelled = [&](Tick t) { return std::min(total, m.speed * p.dt * t); };
+    Tick from = k;
+    for (std::size_t i = 0; i < slices; ++i) {
+      const Tick to = i + 1 == slices ? k + p.horizon : from + step;
+      const std::vector<Vec2> leads =
+          total > 0 ? way_between(m.way, travelled(from - k), travelled(to - k))
+                    : std::vector<Vec2>{lead};
+      c.entries.push_back({from, to, octagon_around(swept(m.centres, lead, leads), p.inflate())});
+      from = to;
+    }
+    const Vec2 end = total > 0 ? point_along(m.way, travelled(p.horizon)) : lead;
+    c.entries.push_back({k + p.horizon, k + p.horizon + 1,
+                         octagon_around(swept(m.centres, lead, {end}), p.inflate())});
+  }
+  return c;
+}
+
+Claim nominal_claim(const GroupInfo& g, const ClaimParams& p) {
+  std::vector<Vec2> centres;
+  for (const Posture& q : g.hull) centres.push_back(q.pose.position());
+  if (centres.empty()) return {};
+  if (g.mode == TroopMode::arrived)
+    return {
+        {{g.tick, g.tick + p.horizon + 1, octagon_around(centres, p.body_radius + p.inflate())}}};
+  MovingPart m;
+  m.centres = std::move(centres);
+  m.way = {g.leader_pose.position(), g.target};
+  m.speed = g.cruise_speed;
+  return moving_claim({m}, g.tick, p);
+}
+
+Claim troop_claim(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
+                  const LocalInfo& plan, const std::vector<Vec2>& route_ahead, Tick k) {
+  const ClaimParams p = claim_params(s);
+  std::vector<Vec2> live;
+  bool all_arrived = true;
+  for (const RobotState& r : troop)
+    if (!r.lost) {
+      live.push_back(r.pose.position());
+      all_arrived = all_arrived && r.arrived;
+    }
+  if (live.empty()) return {};
+  if (all_arrived || plan.mode == TroopMode::arrived || plan.speed_cap == 0)
+    return stopped_claim(live, k, p);
+  const auto position_of = [&](RobotId id) -> const RobotState* {
+    for (const RobotState& r : troop)
+      if (r.id == id && !r.lost) return &r;
+    return nullptr;
+  };
+  std::vector<MovingPart> parts;
+  if (plan.mode == TroopMode::bifurcation && !plan.subleaders.empty()) {
+    // A part per lobe: the sub-leader's Lorenz path ahead of it, its flock
+    // about it; any robot in neither stands where it is.
+    std::vector<bool> taken(troop.size(), false);
+    for (const SubLeaderPlan& sp : plan.subleaders) {
+      const RobotState* lead = position_of(sp.robot);
+      if (!lead) continue;
+      const Bypass b =
+          rebuild_bypass(sp.origin, plan.forward, sp.side, plan.sigma, sp.k, sp.i_start, sp.i_end);
+      if (b.points.empty()) continue;
+      // The way on from the path point nearest the sub-leader, thinned to at
+      // most kLobeCorners corners (the lobe is sampled every millimetre or so).
+      const Vec2 here = lead->pose.position();
+      std::size_t near = 0;
+      for (std::size_t i = 1; i < b.points.size(); ++i)
+        if ((b.points[i] - here).squaredNorm() < (b.points[near] - here).squaredNorm()) near = i;
+      MovingPart m;
+      m.way.push_back(here);
+      const std::size_t stride = std::max<std::size_t>(1, (b.points.size() - near) / kLobeCorners);
+      for (std::size_t i = near + stride; i < b.points.size(); i += stride)
+        m.way.push_back(b.points[i]);
+      if ((m.way.back() - b.points.back()).norm() > 0) m.way.push_back(b.points.back());
+      m.speed = sp.speed;
+      for (std::size_t i = 0; i < troop.size(); ++i) {
+        if (troop[i].lost || taken[i]) continue;
+        const bool own =
+            troop[i].id == sp.robot ||
+            std::any_of(plan.assignments.begin(), plan.assignments.end(), [&](const Assignment& a) {
+              return a.robot == troop[i].id && a.ref == sp.robot && a.role == Role::flock;
+            });
+        if (!own) continue;
+        taken[i] = true;
+        m.centres.push_back(troop[i].pose.position());
+      }
+      parts.push_back(std::move(m));
+    }
+    MovingPart rest;
+    for (std::size_t i = 0; i < troop.size(); ++i)
+      if (!troop[i].lost && !taken[i]) rest.centres.push_back(troop[i].pose.position());
+    if (!rest.centres.empty()) parts.push_back(std::move(rest));
+  } else {
+    MovingPart m;
+    m.centres = live;
+    m.way = route_ahead;
+    m.speed = plan.speed_cap > 0 ? std::min(t.cruise_speed, plan.speed_cap) : t.cruise_speed;
+    parts.push_back(std::move(m));
+  }
+  return moving_claim(parts, k, p);
+}
+
+}  // namespace shoal
