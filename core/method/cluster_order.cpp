@@ -1,0 +1,173 @@
+#include "method/cluster_order.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
+
+namespace shoal {
+namespace {
+
+bool moving(const GroupInfo& g) {
+  return g.mode != TroopMode::arrived && !g.hull.empty();
+}
+
+// By f descending, ties to the lower id.
+void sort_by_f(std::vector<const GroupInfo*>& v, const ArbiterParams& ap) {
+  std::stable_sort(v.begin(), v.end(), [&](const GroupInfo* a, const GroupInfo* b) {
+    const double fa = priority_score(*a, ap.v_ceiling, ap.e0, ap.weights);
+    const double fb = priority_score(*b, ap.v_ceiling, ap.e0, ap.weights);
+    if (fa != fb) return fa > fb;
+    return a->troop < b->troop;
+  });
+}
+
+// Union-find over troop ids.
+struct Components {
+  std::map<TroopId, TroopId> up;
+  TroopId find(TroopId t) {
+    auto it = up.find(t);
+    if (it == up.end()) return up[t] = t;
+    if (it->second == t) return t;
+    return it->second = find(it->second);
+  }
+  void join(TroopId a, TroopId b) {
+    a = find(a), b = find(b);
+    if (a != b) up[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+}  // namespace
+
+std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<GroupInfo>& groups,
+                                                           const ClaimParams& p) {
+  std::vector<const GroupInfo*> live;
+  for (const GroupInfo& g : groups)
+    if (moving(g)) live.push_back(&g);
+  std::sort(live.begin(), live.end(),
+            [](const GroupInfo* a, const GroupInfo* b) { return a->troop < b->troop; });
+  std::vector<Claim> claims;
+  for (const GroupInfo* g : live) claims.push_back(nominal_claim(*g, p));
+  std::vector<std::pair<TroopId, TroopId>> out;
+  for (std::size_t i = 0; i < live.size(); ++i)
+    for (std::size_t j = i + 1; j < live.size(); ++j)
+      if (claims_conflict(claims[i], claims[j])) out.push_back({live[i]->troop, live[j]->troop});
+  return out;
+}
+
+bool cannot_wait_in(const GroupInfo& n, const std::vector<const GroupInfo*>& others,
+                    const ClaimParams& p) {
+  std::vector<Vec2> here;
+  for (const Posture& q : n.hull) here.push_back(q.pose.position());
+  if (here.empty()) return false;
+  const double stopping = std::abs(n.leader_twist.v) * p.dt;
+  const Claim standing{{{n.tick, n.tick + p.horizon + 1,
+                         octagon_around(here, p.body_radius + p.inflate() + stopping)}}};
+  for (const GroupInfo* o : others)
+    if (o->troop != n.troop && moving(*o) && claims_conflict(standing, nominal_claim(*o, p)))
+      return true;
+  return false;
+}
+
+std::vector<TroopId> rank_cluster(const std::vector<const GroupInfo*>& members,
+                                  const ClaimParams& p, const ArbiterParams& ap) {
+  std::vector<const GroupInfo*> first, rest;
+  for (const GroupInfo* g : members) (cannot_wait_in(*g, members, p) ? first : rest).push_back(g);
+  sort_by_f(first, ap);
+  sort_by_f(rest, ap);
+  std::vector<TroopId> out;
+  for (const GroupInfo* g : first) out.push_back(g->troop);
+  for (const GroupInfo* g : rest) out.push_back(g->troop);
+  return out;
+}
+
+void ClusterOrders::update(Tick stamp, const std::vector<GroupInfo>& groups) {
+  std::map<TroopId, const GroupInfo*> at;
+  for (const GroupInfo& g : groups)
+    if (moving(g)) at[g.troop] = &g;
+  const auto edges = nominal_conflicts(groups, cp_);
+
+  // Members that arrived or are gone leave; a conflict among those left keeps it alive.
+  for (RankedCluster& c : current_) {
+    std::erase_if(c.order, [&](TroopId t) { return !at.count(t); });
+    const std::set<TroopId> in(c.order.begin(), c.order.end());
+    for (const auto& [a, b] : edges)
+      if (in.count(a) && in.count(b)) c.last_conflict = stamp;
+  }
+  std::erase_if(current_, [&](const RankedCluster& c) {
+    return c.order.size() < 2 || stamp > c.last_conflict + cp_.horizon;
+  });
+
+  // Components of (standing clusters + this tick's conflicts).
+  Components comp;
+  for (const RankedCluster& c : current_)
+    for (TroopId t : c.order) comp.join(c.order.front(), t);
+  for (const auto& [a, b] : edges) comp.join(a, b);
+  std::map<TroopId, std::vector<TroopId>> members;  // root -> troops, ascending
+  for (const auto& [t, g] : at) members[comp.find(t)].push_back(t);
+
+  std::vector<RankedCluster> next;
+  for (const auto& [root, troops] : members) {
+    if (troops.size() < 2) continue;
+    std::vector<const RankedCluster*> old;  // the clusters inside, oldest first
+    for (const RankedCluster& c : current_)
+      if (comp.find(c.order.front()) == root) old.push_back(&c);
+    std::sort(old.begin(), old.end(), [](const RankedCluster* a, const RankedCluster* b) {
+      return a->formed != b->formed ? a->formed < b->formed : a->cluster < b->cluster;
+    });
+    std::vector<const GroupInfo*> all;
+    for (TroopId t : troops) all.push_back(at.at(t));
+    RankedCluster r;
+    r.last_conflict = stamp;
+    if (old.empty()) {
+      r.cluster = troops.front();
+      r.formed = stamp;
+      r.order = rank_cluster(all, cp_, ap_);
+      next.push_back(std::move(r));
+      continue;
+    }
+    r.cluster = old.front()->cluster;
+    r.formed = old.front()->formed;
+    r.last_conflict = 0;
+    for (const RankedCluster* c : old) {
+      r.order.insert(r.order.end(), c->order.begin(), c->order.end());
+      r.last_conflict = std::max(r.last_conflict, c->last_conflict);
+    }
+    // A conflict between two old clusters, or with a joiner, is a conflict now.
+    for (const auto& [a, b] : edges)
+      if (comp.find(a) == root) r.last_conflict = stamp;
+    std::vector<const GroupInfo*> urgent, patient;
+    for (const GroupInfo* g : all)
+      if (std::find(r.order.begin(), r.order.end(), g->troop) == r.order.end())
+        (cannot_wait_in(*g, all, cp_) ? urgent : patient).push_back(g);
+    sort_by_f(urgent, ap_);
+    sort_by_f(patient, ap_);
+    // Joiners that cannot wait go after the members that cannot wait either.
+    auto pos = r.order.begin();
+    while (pos != r.order.end() && cannot_wait_in(*at.at(*pos), all, cp_)) ++pos;
+    std::vector<TroopId> ins;
+    for (const GroupInfo* g : urgent) ins.push_back(g->troop);
+    pos = r.order.insert(pos, ins.begin(), ins.end());
+    for (const GroupInfo* g : patient) r.order.push_back(g->troop);
+    next.push_back(std::move(r));
+  }
+  std::sort(next.begin(), next.end(),
+            [](const RankedCluster& a, const RankedCluster& b) { return a.cluster < b.cluster; });
+  current_ = std::move(next);
+}
+
+const RankedCluster* ClusterOrders::of(TroopId t) const {
+  for (const RankedCluster& c : current_)
+    if (std::find(c.order.begin(), c.order.end(), t) != c.order.end()) return &c;
+  return nullptr;
+}
+
+std::size_t ClusterOrders::rank_of(TroopId t) const {
+  const RankedCluster* c = of(t);
+  if (!c) return 0;
+  return static_cast<std::size_t>(std::find(c->order.begin(), c->order.end(), t) -
+                                  c->order.begin()) +
+         1;
+}
+
+}  // namespace shoal

@@ -1,0 +1,64 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "method/arbitration.h"
+#include "method/messages.h"
+#include "method/troop_claim.h"
+
+namespace shoal {
+
+/// Pairs of troops whose nominal claims intersect (section 5b "Nominal claim
+/// and cluster"), each pair ascending, in ascending order. Arrived troops are
+/// stopped obstacles to everyone: they conflict with no one here.
+std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<GroupInfo>& groups,
+                                                           const ClaimParams& p);
+
+/// Whether troop n cannot wait for the others of its cluster: where it stands
+/// now (its hull at rest, widened by how far it goes before it can stop: one
+/// tick at its speed) already lies inside another's nominal claim.
+bool cannot_wait_in(const GroupInfo& n, const std::vector<const GroupInfo*>& others,
+                    const ClaimParams& p);
+
+/// The order of a cluster as it forms: first the troops that cannot wait, by
+/// f descending, ties to the lower id; then the others the same way.
+std::vector<TroopId> rank_cluster(const std::vector<const GroupInfo*>& members,
+                                  const ClaimParams& p, const ArbiterParams& ap);
+
+/// One cluster's strict order, latched.
+struct RankedCluster {
+  std::uint32_t cluster = 0;   ///< the smallest troop id when it formed
+  Tick formed = 0;             ///< the samples' tick it formed at
+  Tick last_conflict = 0;      ///< the last samples' tick with a nominal conflict among its members
+  std::vector<TroopId> order;  ///< rank 1 first
+  bool operator==(const RankedCluster&) const = default;
+};
+
+/// The orders of all clusters, carried from tick to tick: the coordinator
+/// runs one and every leader's fallback another, on the same tick-stamped
+/// samples, so that they agree. An order is computed once when its cluster
+/// forms (rank_cluster); a troop that joins ranks below every member (they are
+/// moving on their options already) unless it cannot wait, when it ranks
+/// after the members that cannot wait either; two clusters that merge keep
+/// their orders, the older first. Arrived and lost troops leave the order.
+/// A cluster lasts until no nominal conflict has remained among its members
+/// for the horizon.
+class ClusterOrders {
+ public:
+  ClusterOrders(ClaimParams cp, ArbiterParams ap) : cp_(cp), ap_(ap) {}
+
+  /// Steps on every live troop's sample stamped `stamp`.
+  void update(Tick stamp, const std::vector<GroupInfo>& groups);
+  const std::vector<RankedCluster>& current() const { return current_; }
+  /// The cluster that ranks troop t, if any.
+  const RankedCluster* of(TroopId t) const;
+  /// t's rank in its cluster, 1 first; 0 when it is in none.
+  std::size_t rank_of(TroopId t) const;
+
+ private:
+  ClaimParams cp_;
+  ArbiterParams ap_;
+  std::vector<RankedCluster> current_;
+};
+
+}  // namespace shoal

@@ -1,0 +1,146 @@
+// Unit tests of core/method/cluster_order: which troops conflict by their
+// nominal claims, who cannot wait, and the latched order of a cluster
+// (docs/method.md "Order").
+#include <gtest/gtest.h>
+
+#include "method/cluster_order.h"
+
+namespace shoal {
+namespace {
+
+ClaimParams cp() {
+  return ClaimParams{};
+}
+ArbiterParams ap() {
+  return ArbiterParams{};
+}
+
+/// A troop of three robots about `centre`, its leader at the front, heading for
+/// `target` at 0.08 m/s; `remaining` sets its f (more left: higher f).
+GroupInfo troop(TroopId id, Vec2 centre, Vec2 target, double remaining, Tick tick = 10) {
+  GroupInfo g;
+  g.troop = id;
+  g.tick = tick;
+  g.target = target;
+  g.cruise_speed = 0.08;
+  g.initial_distance = 4;
+  g.remaining_distance = remaining;
+  g.size = 3;
+  const Vec2 u = (target - centre).normalized();
+  const Vec2 n(-u.y(), u.x());
+  const double th = std::atan2(u.y(), u.x());
+  const Vec2 lead = centre + 0.06 * u;
+  g.leader_pose = {lead.x(), lead.y(), th};
+  g.leader_twist = {0.08, 0};
+  for (const Vec2& p :
+       {lead, Vec2(centre - 0.06 * u + 0.08 * n), Vec2(centre - 0.06 * u - 0.08 * n)})
+    g.hull.push_back({static_cast<RobotId>(g.hull.size() + 1 + id * 100), {p.x(), p.y(), th}});
+  g.centroid = centre;
+  g.hull_radius = 0.1;
+  return g;
+}
+
+std::vector<const GroupInfo*> ptrs(const std::vector<GroupInfo>& v) {
+  std::vector<const GroupInfo*> out;
+  for (const GroupInfo& g : v) out.push_back(&g);
+  return out;
+}
+
+TEST(ClusterOrder, TroopsWhoseNominalClaimsMeetConflictAndFarOnesDoNot) {
+  const std::vector<GroupInfo> g{troop(1, {-0.5, 0}, {2, 0}, 2.5), troop(2, {0.5, 0}, {-2, 0}, 2.5),
+                                 troop(3, {0, 1.8}, {0, 3}, 1.2)};
+  const auto e = nominal_conflicts(g, cp());
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0], (std::pair<TroopId, TroopId>{1, 2}));
+}
+
+TEST(ClusterOrder, AnArrivedTroopIsAnObstacleNotAMember) {
+  std::vector<GroupInfo> g{troop(1, {-0.5, 0}, {2, 0}, 2.5), troop(2, {0.5, 0}, {-2, 0}, 0)};
+  g[1].mode = TroopMode::arrived;
+  EXPECT_TRUE(nominal_conflicts(g, cp()).empty());
+  ClusterOrders o(cp(), ap());
+  o.update(10, g);
+  EXPECT_TRUE(o.current().empty());
+}
+
+TEST(ClusterOrder, ATroopThatCannotWaitRanksFirstWhateverItsF) {
+  // Troop 3 stands in the way of 1's nominal claim: it cannot just stop there.
+  const std::vector<GroupInfo> g{troop(1, {-1.0, 0}, {2, 0}, 3.0), troop(2, {1.0, 0}, {-2, 0}, 2.0),
+                                 troop(3, {-0.4, 0.05}, {-0.4, -3}, 0.5)};
+  EXPECT_TRUE(cannot_wait_in(g[2], ptrs(g), cp()));
+  EXPECT_FALSE(cannot_wait_in(g[1], ptrs(g), cp()));
+  EXPECT_EQ(rank_cluster(ptrs(g), cp(), ap()), (std::vector<TroopId>{3, 1, 2}));
+}
+
+TEST(ClusterOrder, WithoutUrgencyTheOrderIsByFThenId) {
+  const std::vector<GroupInfo> g{troop(1, {-0.8, 0}, {2, 0}, 2.0), troop(2, {0.8, 0}, {-2, 0}, 3.0),
+                                 troop(3, {0, -0.9}, {0, 2}, 2.0)};
+  EXPECT_EQ(rank_cluster(ptrs(g), cp(), ap()), (std::vector<TroopId>{2, 1, 3}));
+}
+
+TEST(ClusterOrder, TheOrderIsLatchedWhileFChanges) {
+  std::vector<GroupInfo> g{troop(1, {-0.8, 0}, {2, 0}, 2.0), troop(2, {0.8, 0}, {-2, 0}, 3.0),
+                           troop(3, {0, -0.9}, {0, 2}, 2.0)};
+  ClusterOrders o(cp(), ap());
+  o.update(10, g);
+  ASSERT_EQ(o.current().size(), 1u);
+  EXPECT_EQ(o.current()[0].order, (std::vector<TroopId>{2, 1, 3}));
+  EXPECT_EQ(o.current()[0].cluster, 1u);
+  g[0].remaining_distance = 4.0;  // 1 now has the largest f
+  for (GroupInfo& x : g) x.tick = 11;
+  o.update(11, g);
+  EXPECT_EQ(o.current()[0].order, (std::vector<TroopId>{2, 1, 3}));
+  EXPECT_EQ(o.rank_of(1), 2u);
+  EXPECT_EQ(o.rank_of(9), 0u);
+}
+
+TEST(ClusterOrder, ANewcomerRanksLastUnlessItCannotWait) {
+  std::vector<GroupInfo> g{troop(1, {-0.8, 0}, {2, 0}, 2.0), troop(2, {0.8, 0}, {-2, 0}, 1.0)};
+  ClusterOrders o(cp(), ap());
+  o.update(10, g);
+  ASSERT_EQ(o.current().size(), 1u);
+  EXPECT_EQ(o.current()[0].order, (std::vector<TroopId>{1, 2}));
+  // Troop 3 joins with the largest f: still last, the pair keeps ranks 1 and 2.
+  g.push_back(troop(3, {0, -0.9}, {0, 2}, 3.9, 11));
+  for (GroupInfo& x : g) x.tick = 11;
+  o.update(11, g);
+  ASSERT_EQ(o.current().size(), 1u);
+  EXPECT_EQ(o.current()[0].order, (std::vector<TroopId>{1, 2, 3}));
+  // Troop 4 joins standing in 1's way: it cannot wait, so it goes first.
+  g.push_back(troop(4, {-0.4, -0.05}, {-0.4, 3}, 0.3, 12));
+  for (GroupInfo& x : g) x.tick = 12;
+  o.update(12, g);
+  EXPECT_EQ(o.current()[0].order, (std::vector<TroopId>{4, 1, 2, 3}));
+}
+
+TEST(ClusterOrder, AClusterLastsTheHorizonAfterItsLastConflictThenDissolves) {
+  std::vector<GroupInfo> g{troop(1, {-0.8, 0}, {2, 0}, 2.0), troop(2, {0.8, 0}, {-2, 0}, 1.0)};
+  ClusterOrders o(cp(), ap());
+  o.update(10, g);
+  ASSERT_EQ(o.current().size(), 1u);
+  // They part: no conflict from tick 11 on.
+  g = {troop(1, {-1.2, 3}, {-1.2, 4}, 1.0, 11), troop(2, {1.2, -3}, {1.2, -4}, 1.0, 11)};
+  o.update(11, g);
+  EXPECT_EQ(o.current().size(), 1u);
+  for (GroupInfo& x : g) x.tick = 10 + cp().horizon;
+  o.update(10 + cp().horizon, g);
+  EXPECT_EQ(o.current().size(), 1u);
+  for (GroupInfo& x : g) x.tick = 11 + cp().horizon;
+  o.update(11 + cp().horizon, g);
+  EXPECT_TRUE(o.current().empty());
+}
+
+TEST(ClusterOrder, AMemberThatArrivesLeavesTheOrder) {
+  std::vector<GroupInfo> g{troop(1, {-0.8, 0}, {2, 0}, 2.0), troop(2, {0.8, 0}, {-2, 0}, 3.0),
+                           troop(3, {0, -0.9}, {0, 2}, 2.0)};
+  ClusterOrders o(cp(), ap());
+  o.update(10, g);
+  g[1].mode = TroopMode::arrived;
+  for (GroupInfo& x : g) x.tick = 11;
+  o.update(11, g);
+  ASSERT_EQ(o.current().size(), 1u);
+  EXPECT_EQ(o.current()[0].order, (std::vector<TroopId>{1, 3}));
+}
+
+}  // namespace
+}  // namespace shoal
