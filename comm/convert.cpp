@@ -9,6 +9,10 @@
 
 namespace shoal {
 
+static_assert(wire::kMaxClaimEntries == kMaxClaimEntries &&
+                  wire::kMaxClaimVertices == kMaxClaimVertices,
+              "the claim bounds of idl/shoal.idl and core/method/claim.h");
+
 void RejectCounter::reject(const std::string& topic, const std::string& cause) {
   const std::string key = topic + ": " + cause;
   std::uint64_t n;
@@ -312,6 +316,18 @@ msg::GroupInfo to_msg(const GroupInfo& g) {
   m.decision_peer(g.decision_peer);
   m.decision_priority(g.decision_priority);
   m.mode(static_cast<std::uint8_t>(g.mode));
+  for (const ClaimEntry& e : g.claim.entries) {
+    msg::ClaimEntry me;
+    me.from_tick(e.from);
+    me.to_tick(e.to);
+    for (const Vec2& v : e.region) {
+      msg::Point2 mp;
+      mp.x(v.x());
+      mp.y(v.y());
+      me.region().push_back(mp);
+    }
+    m.claim().push_back(me);
+  }
   return m;
 }
 
@@ -352,6 +368,18 @@ std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ct
   g.decision_priority = m.decision_priority();
   c.fail_if(m.mode() >= kTroopModeCount, "mode out of range");
   g.mode = static_cast<TroopMode>(m.mode() % kTroopModeCount);
+  c.fail_if(m.claim().size() > wire::kMaxClaimEntries, "claim longer than its bound");
+  if (m.claim().size() <= wire::kMaxClaimEntries)
+    for (const auto& me : m.claim()) {
+      c.fail_if(me.from_tick() >= me.to_tick(), "claim entry ends before it begins");
+      c.fail_if(me.region().size() > wire::kMaxClaimVertices, "claim region longer than its bound");
+      ClaimEntry e{me.from_tick(), me.to_tick(), {}};
+      if (me.region().size() <= wire::kMaxClaimVertices)
+        for (const auto& v : me.region()) e.region.push_back({v.x(), v.y()});
+      c.fail_if(!is_convex_region(e.region),
+                "claim region not convex, counter-clockwise and finite");
+      g.claim.entries.push_back(std::move(e));
+    }
   return c.result(g);
 }
 

@@ -5,6 +5,8 @@ namespace shoal::wire {
 
 // The IDL's bounds, checked on receive because Fast DDS 2.9 does not.
 inline constexpr std::size_t kMaxHull = 64;
+inline constexpr std::size_t kMaxClaimEntries = 24;
+inline constexpr std::size_t kMaxClaimVertices = 8;
 inline constexpr std::size_t kMaxSubLeaders = 2;
 inline constexpr std::size_t kMaxAssignments = 64;
 inline constexpr std::size_t kMaxStandby = 64;

@@ -3,6 +3,7 @@
 #include <optional>
 #include <vector>
 
+#include "method/claim.h"
 #include "world/robot_state.h"
 
 namespace shoal {
@@ -125,6 +126,8 @@ struct GroupInfo {
   TroopId decision_peer = 0;
   TroopId decision_priority = 0;
   TroopMode mode = TroopMode::maintenance;
+  /// Where the troop will be over the horizon (docs/method.md "Claims").
+  Claim claim;
 };
 
 /// Limit of GroupInfo::hull on the wire (the IDL bound).

@@ -13,6 +13,7 @@
 #include "method/arbitration.h"
 #include "method/lorenz.h"
 #include "method/risk.h"
+#include "method/troop_claim.h"
 #include "method/troop_plan.h"
 #include "method/unification.h"
 
@@ -944,7 +945,23 @@ GroupInfo TroopBrain::group_info(const Observation& obs, const Twist& u, const L
   g.decision_peer = pairwise ? p.peer : 0;
   g.decision_priority = pairwise ? (p.priority ? troop_->id : p.peer) : 0;
   g.mode = p.mode;
+  g.claim = troop_claim(scenario_, *troop_, obs.troop, p, way_ahead(me), obs.tick);
   return g;
+}
+
+std::vector<Vec2> TroopBrain::way_ahead(const RobotState& me) const {
+  const Vec2 here = me.pose.position();
+  std::vector<Vec2> way{here};
+  if (detour_ && route_is_detour_) {
+    const std::vector<Vec2>& pts = detour_->points();
+    std::size_t near = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if ((pts[i] - here).squaredNorm() < (pts[near] - here).squaredNorm()) near = i;
+    way.insert(way.end(), pts.begin() + static_cast<std::ptrdiff_t>(near) + 1, pts.end());
+    return way;
+  }
+  way.push_back(goal_pose(scenario_, *troop_, index_).position());
+  return way;
 }
 
 }  // namespace shoal

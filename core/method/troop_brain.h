@@ -100,6 +100,8 @@ class TroopBrain {
   Vec2 slot_of(const std::vector<RobotState>& troop, std::size_t l0, std::size_t i) const;
   bool still_passed(const GroupInfo& own, const GroupInfo& peer) const;
   GroupInfo group_info(const Observation& obs, const Twist& u, const LocalInfo& p) const;
+  /// The leader's way to its goal from where it stands: its detour's rest, or straight.
+  std::vector<Vec2> way_ahead(const RobotState& me) const;
 
   const Scenario& scenario_;
   const TroopSpec* troop_ = nullptr;

@@ -167,6 +167,15 @@ void expect_bits(const GroupInfo& a, const GroupInfo& b) {
   expect_bits(a.centroid, b.centroid);
   EXPECT_BITS(a.hull_radius, b.hull_radius);
   EXPECT_EQ(a.decision_epoch, b.decision_epoch);
+  ASSERT_EQ(a.claim.entries.size(), b.claim.entries.size());
+  for (std::size_t i = 0; i < a.claim.entries.size(); ++i) {
+    const ClaimEntry& x = a.claim.entries[i];
+    const ClaimEntry& y = b.claim.entries[i];
+    EXPECT_EQ(x.from, y.from) << "claim entry " << i;
+    EXPECT_EQ(x.to, y.to) << "claim entry " << i;
+    ASSERT_EQ(x.region.size(), y.region.size()) << "claim entry " << i;
+    for (std::size_t j = 0; j < x.region.size(); ++j) expect_bits(x.region[j], y.region[j]);
+  }
 }
 
 /// core -> to_msg -> CDR -> from_msg -> core, which must accept it.
@@ -259,10 +268,11 @@ TEST(WireValidation, BadSamplesAreRejectedAndCountedThroughDds) {
   ASSERT_TRUE(send_state(state(6, 7), true));
 
   // GroupInfo: the leader's, then 40 and 64 hull postures (within the IDL
-  // bound of 64), then 65 and 100 (beyond it). Measured with Fast DDS 2.9.1: the writer
-  // refuses the oversized two. GroupInfo is generated as a bounded type, so the
-  // DataWriter serializes into a payload sized for 64 postures, serialization
-  // runs out of room and write() returns false: nothing goes on the wire. The
+  // bound of 64), then 65 and 100 (beyond it). Measured with Fast DDS 2.9.1:
+  // GroupInfo is generated as a bounded type, so the DataWriter serializes
+  // into a payload sized for the largest sample (64 postures and a full claim);
+  // 100 postures run out of room and write() returns false, nothing goes on the
+  // wire; 65 fit in the room an empty claim leaves, so the reader gets them. The
   // receive side checks no bound (deserialize takes 100 postures, below), so a
   // peer built from another IDL could still send them: those two cases go
   // through from_msg directly, on messages deserialized from CDR as a reader
@@ -274,7 +284,10 @@ TEST(WireValidation, BadSamplesAreRejectedAndCountedThroughDds) {
   group_ok[1] = true;
   ASSERT_TRUE(groups_out->write(with_hull(group, 64, t0.troop, 5)));  // exactly the bound
   group_ok[5] = true;
-  EXPECT_FALSE(groups_out->write(with_hull(group, 65, t0.troop, 2)));
+  // 65 postures fit the payload when the claim leaves its room unused, so the
+  // sample goes out and the reader refuses it; 100 do not fit at all.
+  ASSERT_TRUE(groups_out->write(with_hull(group, 65, t0.troop, 2)));
+  group_ok[2] = false;
   EXPECT_FALSE(groups_out->write(with_hull(group, 100, t0.troop, 3)));
   ASSERT_TRUE(groups_out->write(with_hull(group, 7, t0.troop, 4)));
   group_ok[4] = true;
@@ -364,11 +377,11 @@ TEST(WireValidation, BadSamplesAreRejectedAndCountedThroughDds) {
       {"robot_state: unknown robot id in robot_id", 1},
       {"robot_state: robot in the wrong troop", 1},
       {"robot_state: negative ray distance", 1},
-      {"group_info: hull longer than its bound", 2},
+      {"group_info: hull longer than its bound", 3},
       {"local_info: mode out of range", 1},
       {"wheel_command: non-finite v_left", 1},
   };
-  EXPECT_EQ(rejects.total(), 8u);
+  EXPECT_EQ(rejects.total(), 9u);
   EXPECT_EQ(rejects.by_cause(), causes);
 }
 
@@ -460,6 +473,12 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
     for (std::size_t i = 0; i < kMaxHullPostures; ++i)  // exactly the bound
       g.hull.push_back({t0.troop[i % t0.troop.size()].id,
                         {third * static_cast<double>(i), -tiny, after_pi / (1.0 + i)}});
+    g.claim.entries.clear();
+    for (std::size_t i = 0; i < kMaxClaimEntries; ++i)  // exactly the bounds
+      g.claim.entries.push_back(
+          {i, i + 1 + ~std::uint64_t{0} / 2,
+           octagon_around({{third * static_cast<double>(i), -tiny}}, after_pi)});
+    ASSERT_EQ(g.claim.entries.front().region.size(), kMaxClaimVertices);
     expect_round_trip(g, ctx);
   }
   EXPECT_EQ(rejects.total(), 0u);
@@ -479,6 +498,42 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
   ASSERT_EQ(off->assignments.size(), 1u);
   EXPECT_FALSE(off->assignments[0].via) << "via_x/via_y read with has_via off";
   EXPECT_EQ(rejects.total(), 1u);
+}
+
+TEST(WireValidation, ABadClaimIsRefused) {
+  const Scenario s = load_scenario_file(one_troop_path());
+  const Tick0 t0 = tick0(s);
+  RejectCounter rejects;
+  const WireContext ctx{&s, &rejects};
+  GroupInfo g = *t0.leader.group;
+  g.claim.entries = {{5, 10, octagon_around({{0, 0}}, 0.1)}};
+  const msg::GroupInfo good = to_msg(g);
+  ASSERT_TRUE(from_msg(good, ctx));
+  const auto refused = [&](const msg::GroupInfo& m, const char* why) {
+    EXPECT_FALSE(from_msg(through_cdr(m), ctx)) << why;
+  };
+  msg::GroupInfo m = good;
+  m.claim()[0].to_tick(5);
+  refused(m, "an entry that ends as it begins");
+  m = good;
+  std::reverse(m.claim()[0].region().begin(), m.claim()[0].region().end());
+  refused(m, "a clockwise region");
+  m = good;
+  m.claim()[0].region()[3].x(kNaN);
+  refused(m, "a non-finite vertex");
+  m = good;
+  m.claim()[0].region().resize(2);
+  refused(m, "a region of two points");
+  m = good;
+  m.claim()[0].region()[2] = m.claim()[0].region()[6];
+  refused(m, "a region that is not convex");
+  m = good;
+  m.claim()[0].region().push_back(m.claim()[0].region()[0]);
+  refused(m, "nine vertices");
+  m = good;
+  for (int i = 0; i < 24; ++i) m.claim().push_back(m.claim()[0]);
+  refused(m, "25 entries");
+  EXPECT_EQ(rejects.total(), 7u);
 }
 
 TEST(WireValidation, ArbitrationRoundTripsAndBadOnesAreRejected) {
