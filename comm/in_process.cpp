@@ -112,6 +112,7 @@ void InProcessRun::run() {
       for (auto& a : agents) a->book.add_coordinator_tick(k);
     }
     for (const auto& l : locals) recorder_.observe(l);
+    for (const auto& g : groups) recorder_.observe(g);
     world_.step();
     recorder_.record(world_);
   }

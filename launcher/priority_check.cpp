@@ -19,8 +19,9 @@ Trails read_trails(const std::string& csv, TroopId troop) {
   Trails out;
   std::istringstream in(csv);
   std::string line;
-  std::getline(in, line);  // header
   while (std::getline(in, line)) {
+    // The schema line (version 2 on) and the column names.
+    if (line.empty() || line[0] == '#' || line.rfind("tick,", 0) == 0) continue;
     const char* p = line.c_str();
     char* end = nullptr;
     std::strtoull(p, &end, 10);  // tick: lines come in tick order

@@ -63,6 +63,9 @@ SimNode::SimNode(SimOptions o, Scenario s, std::string scenario_text)
   ready_in_ = part_->reader<msg::Ready>(tp::kReady, tp::kRunPartition, "run_reader", &wake_);
   local_in_ =
       part_->reader<msg::LocalInfo>(tp::kLocalInfo, tp::kAnyTroopPartition, "info_reader", &wake_);
+  // Every leader's claim, for the report's claim checks.
+  group_in_ =
+      part_->reader<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_reader", &wake_);
   if (scenario_.troops.size() > 2)
     arbitration_in_ = part_->reader<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition,
                                                       "info_reader", &wake_);
@@ -198,6 +201,9 @@ void SimNode::take_commands(std::map<std::size_t, WheelCommand>& into) {
 void SimNode::drain_side_channels() {
   local_in_->take([&](const msg::LocalInfo& m) {
     if (const auto l = from_msg(m, ctx_)) recorder_.observe(*l);
+  });
+  group_in_->take([&](const msg::GroupInfo& m) {
+    if (const auto g = from_msg(m, ctx_)) recorder_.observe(*g);
   });
   if (arbitration_in_)
     arbitration_in_->take([&](const msg::Arbitration& m) {

@@ -80,6 +80,7 @@ class SimNode {
   std::shared_ptr<Reader<msg::WheelCommand>> commands_in_;
   std::shared_ptr<Reader<msg::Ready>> ready_in_;
   std::shared_ptr<Reader<msg::LocalInfo>> local_in_;
+  std::shared_ptr<Reader<msg::GroupInfo>> group_in_;
   std::shared_ptr<Reader<msg::Arbitration>> arbitration_in_;
   std::shared_ptr<Reader<msg::CoordinatorTick>> coordinator_tick_in_;
   // The coordinator (when one takes part): live until it falls silent for half

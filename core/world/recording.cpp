@@ -24,7 +24,10 @@ std::string fnv1a64_hex(const std::string& bytes) {
 }
 
 const char* Recording::header() {
-  return "tick,robot,troop,x,y,theta,v,w,energy,v_left,v_right,avoiding,arrived,lost\n";
+  // The schema line first (a reader skips lines that begin with '#'); version
+  // 1, before it, began with the column names.
+  return "# shoal.recording/2\n"
+         "tick,robot,troop,x,y,theta,v,w,energy,v_left,v_right,avoiding,arrived,lost\n";
 }
 
 void Recording::record(const std::vector<RobotState>& states,

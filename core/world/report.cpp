@@ -90,7 +90,7 @@ nlohmann::json build_report(const Scenario& s, const std::string& scenario_hash,
   summary["end"] = to_string(end);
 
   json report;
-  report["schema"] = "shoal.report/1";
+  report["schema"] = kReportSchema;
   report["scenario"] = {{"name", s.name},          {"hash", scenario_hash},     {"dt", s.dt},
                         {"robots", states.size()}, {"troops", s.troops.size()}, {"seed", s.seed}};
   report["mode"] = mode;

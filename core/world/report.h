@@ -8,6 +8,10 @@
 
 namespace shoal {
 
+/// report.json's schema. Version 2 added summary.claims, summary.claim_violations,
+/// the `claims` file and the recording's schema line; `shoal report` reads both.
+inline constexpr const char* kReportSchema = "shoal.report/2";
+
 /// How a run ended.
 enum class EndReason { all_settled, time_limit, agents_gone, interrupted };
 const char* to_string(EndReason r);

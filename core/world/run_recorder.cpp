@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "method/troop_claim.h"
 #include "world/trajectory_svg.h"
 
 namespace shoal {
@@ -16,13 +17,15 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
 
 }  // namespace
 
-RunRecorder::RunRecorder(const Scenario& s) : s_(s), formation_(s) {}
+RunRecorder::RunRecorder(const Scenario& s)
+    : s_(s), claims_(claim_params(s).horizon), formation_(s) {}
 
 void RunRecorder::record(const World& w) {
   std::vector<WheelCommand> held;
   held.reserve(w.states().size());
   for (std::size_t i = 0; i < w.states().size(); ++i) held.push_back(w.command(i));
   recording_.record(w.states(), held);
+  claims_.record(w.tick(), w.states());
   formation_.record(w);
   trail_.resize(w.states().size());
   for (std::size_t i = 0; i < trail_.size(); ++i)
@@ -109,6 +112,11 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
     return then != TroopMode::bifurcation && then != TroopMode::unification;
   };
   json report = build_report(s_, scenario_hash, mode, w, formation_, recording_, end, held);
+  claims_.finish();
+  report["summary"]["claims"] = claims_.summary();
+  report["summary"]["claim_violations"] = claims_.outside() + claims_.conflicts();
+  report["claims"] = {{"file", "claims.csv"},
+                      {"digest", fnv1a64_hex(ClaimCheck::header() + claims_.text())}};
   for (auto& t : report["troops"]) {
     const TroopId id = t["id"].get<TroopId>();
     json timeline = json::array();
@@ -195,6 +203,8 @@ void RunRecorder::write(const std::string& dir, const World& w,
   const std::filesystem::path out(dir);
   std::filesystem::create_directories(out);
   write_file(out / "recording.csv", recording_.text());
+  claims_.finish();
+  write_file(out / "claims.csv", std::string(ClaimCheck::header()) + claims_.text());
   write_file(out / "trajectories.svg", trajectory_svg(s_, w, trail_, marks(w)));
   write_file(out / "report.json", report.dump(2) + "\n");
 }

@@ -10,6 +10,7 @@
 
 #include "method/arbitration.h"
 #include "method/messages.h"
+#include "world/claim_check.h"
 #include "world/formation_tracker.h"
 #include "world/recording.h"
 #include "world/report.h"
@@ -30,6 +31,8 @@ class RunRecorder {
   void record(const World& w);
   /// A troop's LocalInfo, for its phase timeline (any order within a writer's ticks).
   void observe(const LocalInfo& l);
+  /// A leader's GroupInfo, for the claim checks (any order).
+  void observe(const GroupInfo& g) { claims_.observe(g); }
   /// An arbitration in force for the samples of `stamp`, decided by `by`
   /// ("coordinator" or "fallback"): the report keeps each decision once per
   /// membership, when first seen.
@@ -43,7 +46,7 @@ class RunRecorder {
   nlohmann::json report(const World& w, const std::string& scenario_hash, const std::string& mode,
                         EndReason end) const;
 
-  /// Writes report.json, recording.csv and trajectories.svg into dir.
+  /// Writes report.json, recording.csv, claims.csv and trajectories.svg into dir.
   void write(const std::string& dir, const World& w, const nlohmann::json& report) const;
 
   const Recording& recording() const { return recording_; }
@@ -56,6 +59,8 @@ class RunRecorder {
   Vec2 troop_centroid(const World& w, TroopId t, Tick k) const;
   const Scenario& s_;
   Recording recording_;
+  /// Judging the ticks still waiting changes no figure already given: report() may finish it.
+  mutable ClaimCheck claims_;
   FormationTracker formation_;
   std::vector<std::vector<Vec2>> trail_;
   std::map<TroopId, std::vector<std::pair<TroopMode, Tick>>> phases_;

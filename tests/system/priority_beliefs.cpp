@@ -25,8 +25,9 @@ std::map<Tick, std::map<RobotId, Row>> read_recording(const std::string& file) {
   std::map<Tick, std::map<RobotId, Row>> out;
   std::istringstream in(read_file(file));
   std::string line;
-  std::getline(in, line);  // header
   while (std::getline(in, line)) {
+    // The schema line (version 2 on) and the column names.
+    if (line.empty() || line[0] == '#' || line.rfind("tick,", 0) == 0) continue;
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) f.push_back(c);

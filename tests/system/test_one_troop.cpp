@@ -62,10 +62,16 @@ TEST(OneTroop, SevenProcessesArriveInFormationWithoutCollision) {
   EXPECT_EQ(count("path"), 7);
   EXPECT_EQ(count("start"), 7);
   EXPECT_EQ(count("goal"), 7);
-  // recording: header + 7 lines per tick, ticks 0..N
+  // recording: schema and column lines + 7 lines per tick, ticks 0..N
   const std::string rec = shoal::test::read_file(r.dir + "/recording.csv");
   EXPECT_EQ(static_cast<long>(std::count(rec.begin(), rec.end(), '\n')),
-            1 + 7 * (s["ticks"].get<long>() + 1));
+            2 + 7 * (s["ticks"].get<long>() + 1));
+  EXPECT_EQ(rec.rfind("# shoal.recording/2\n", 0), 0u);
+  EXPECT_EQ(r.report["schema"], "shoal.report/2");
+  // claims.csv: one line per entry holding a tick, for every troop and tick judged.
+  const std::string claims = shoal::test::read_file(r.dir + "/claims.csv");
+  EXPECT_GE(static_cast<long>(std::count(claims.begin(), claims.end(), '\n')),
+            s["ticks"].get<long>());
 }
 
 TEST(OneTroop, OneProcessHostingTheWholeTroopGivesTheSameRun) {

@@ -1,0 +1,143 @@
+#include "world/claim_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace shoal {
+namespace {
+
+// A tick is judged once positions this many ticks newer are in: by then every
+// leader's GroupInfo of it has reached a simulator's reader in lockstep (the
+// leaders needed each other's to go on), and realtime samples are at most a
+// few ticks late.
+constexpr Tick kSettle = 20;
+
+struct Box {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  void add(const Vec2& v) {
+    x0 = std::min(x0, v.x()), y0 = std::min(y0, v.y());
+    x1 = std::max(x1, v.x()), y1 = std::max(y1, v.y());
+  }
+  bool meets(const Box& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
+};
+
+Box box_of(const Claim& c) {
+  Box b;
+  for (const ClaimEntry& e : c.entries)
+    for (const Vec2& v : e.region) b.add(v);
+  return b;
+}
+
+}  // namespace
+
+const char* ClaimCheck::header() {
+  return "tick,troop,from,to,region\n";
+}
+
+void ClaimCheck::observe(const GroupInfo& g) {
+  if (judged_any_ && g.tick <= judged_through_) {
+    ++late_;  // its tick was judged without it
+    return;
+  }
+  waiting_[g.tick][g.troop] = g.claim;
+}
+
+void ClaimCheck::record(Tick k, const std::vector<RobotState>& states) {
+  auto& at = centres_[k];
+  for (const RobotState& s : states)
+    if (!s.lost) at[s.id] = {s.troop, s.pose.position()};
+  follow(k, at);
+  newest_position_ = std::max(newest_position_, k);
+  any_position_ = true;
+  while (!waiting_.empty() && waiting_.begin()->first + kSettle <= newest_position_)
+    judge(waiting_.begin()->first);
+  // Positions are needed one tick past the claims still waiting.
+  const Tick keep_from = waiting_.empty() ? newest_position_ : waiting_.begin()->first + 1;
+  while (!centres_.empty() && centres_.begin()->first < std::min(keep_from, newest_position_))
+    centres_.erase(centres_.begin());
+}
+
+void ClaimCheck::finish() {
+  while (!waiting_.empty()) judge(waiting_.begin()->first);
+}
+
+void ClaimCheck::hold(const std::map<TroopId, Claim>& claims, Tick p, const Centres& at) {
+  for (const auto& [troop, claim] : claims)
+    for (const auto& [robot, where] : at) {
+      if (where.first != troop) continue;
+      const double out = claim_excursion(claim, p, where.second);
+      if (out <= 0) continue;
+      ++horizon_outside_;
+      if (std::isfinite(out)) horizon_max_outside_ = std::max(horizon_max_outside_, out);
+    }
+}
+
+void ClaimCheck::follow(Tick p, const Centres& at) {
+  for (auto it = following_.begin(); it != following_.end();) {
+    if (p > it->first + horizon_) {
+      it = following_.erase(it);
+      continue;
+    }
+    if (p > it->first) hold(it->second, p, at);
+    ++it;
+  }
+}
+
+void ClaimCheck::judge(Tick k) {
+  const auto claims = std::move(waiting_.begin()->second);
+  waiting_.erase(waiting_.begin());
+  judged_through_ = std::max(judged_through_, k);
+  judged_any_ = true;
+  // Followed over its horizon from here on; the centres already in first.
+  for (auto it = centres_.upper_bound(k); it != centres_.end() && it->first <= k + horizon_; ++it)
+    hold(claims, it->first, it->second);
+  following_[k] = claims;
+  const auto pos = centres_.find(k + 1);
+  if (pos == centres_.end()) return;  // the run ended at k: nothing to answer for
+  char buf[64];
+  for (const auto& [troop, claim] : claims) {
+    ++judged_;
+    for (const auto& [robot, where] : pos->second) {
+      if (where.first != troop) continue;
+      const double out = claim_excursion(claim, k + 1, where.second);
+      if (out > 0) {
+        ++outside_;
+        if (std::isfinite(out)) max_outside_ = std::max(max_outside_, out);
+      }
+    }
+    for (const ClaimEntry* e : entries_at(claim, k + 1)) {
+      std::snprintf(buf, sizeof buf, "%llu,%u,%llu,%llu", static_cast<unsigned long long>(k + 1),
+                    troop, static_cast<unsigned long long>(e->from),
+                    static_cast<unsigned long long>(e->to));
+      text_ += buf;
+      for (const Vec2& v : e->region) {
+        std::snprintf(buf, sizeof buf, ",%.6f,%.6f", v.x(), v.y());
+        text_ += buf;
+      }
+      text_ += '\n';
+    }
+  }
+  std::vector<std::pair<TroopId, const Claim*>> list;
+  std::vector<Box> boxes;
+  for (const auto& [troop, claim] : claims) {
+    list.push_back({troop, &claim});
+    boxes.push_back(box_of(claim));
+  }
+  for (std::size_t i = 0; i < list.size(); ++i)
+    for (std::size_t j = i + 1; j < list.size(); ++j)
+      if (boxes[i].meets(boxes[j]) && claims_conflict(*list[i].second, *list[j].second))
+        ++conflicts_;
+}
+
+nlohmann::json ClaimCheck::summary() const {
+  return {{"judged", judged_},
+          {"horizon_outside", horizon_outside_},
+          {"horizon_max_outside", horizon_max_outside_},
+          {"outside", outside_},
+          {"max_outside", max_outside_},
+          {"conflicts", conflicts_},
+          {"late", late_}};
+}
+
+}  // namespace shoal

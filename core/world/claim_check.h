@@ -1,0 +1,73 @@
+#pragma once
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "method/messages.h"
+
+namespace shoal {
+
+/// Checks, tick by tick, the two promises a claim makes (docs/method.md
+/// "Claims"), from each troop's claim published with GroupInfo(k) and the
+/// robots' centres at k + 1 (the first tick the claim is answerable for):
+/// - every robot centre of the troop lies inside its troop's claim;
+/// - no two troops' claims of the same tick intersect in space and time.
+/// It also keeps, for claims.csv, the entries of each claim that hold k + 1,
+/// which is all an after-the-fact check of both promises needs.
+/// A claim promises more than the next tick: it says where the troop will be
+/// over the whole horizon. How well it kept that promise (the claim of k
+/// against the centres at k + 1 ... k + horizon) is measured too, as
+/// `horizon_outside`: a claim that would have to be committed for the horizon
+/// must keep it.
+/// Samples may come in any order (a simulator hears GroupInfo on its own
+/// reader); a tick is judged once its positions are known and the newer
+/// ticks show every claim of it has had time to arrive, or at the end.
+class ClaimCheck {
+ public:
+  /// `horizon`: ticks a claim answers for (ClaimParams::horizon).
+  explicit ClaimCheck(Tick horizon = 200) : horizon_(horizon) {}
+  /// A leader's GroupInfo (its claim) of tick g.tick.
+  void observe(const GroupInfo& g);
+  /// The robots' states at tick k (after a step, or at tick 0).
+  void record(Tick k, const std::vector<RobotState>& states);
+  /// Judges everything still waiting (call before reading the figures).
+  void finish();
+
+  std::uint64_t outside() const { return outside_; }   ///< robot-ticks out of their claim
+  double max_outside() const { return max_outside_; }  ///< m, the farthest a centre strayed
+  std::uint64_t conflicts() const {
+    return conflicts_;
+  }                                                 ///< troop-pair ticks of intersecting claims
+  std::uint64_t judged() const { return judged_; }  ///< troop claims judged
+  /// Robot-ticks out of a claim made up to `horizon` ticks before, and how far (m).
+  std::uint64_t horizon_outside() const { return horizon_outside_; }
+  double horizon_max_outside() const { return horizon_max_outside_; }
+  /// The report's `claims` section.
+  nlohmann::json summary() const;
+  /// claims.csv: tick,troop,from,to,then the region's vertices x,y, counter-clockwise.
+  const std::string& text() const { return text_; }
+  static const char* header();
+
+ private:
+  void judge(Tick k);
+  using Centres = std::map<RobotId, std::pair<TroopId, Vec2>>;
+  /// Holds each claim followed over its horizon against the centres at p.
+  void follow(Tick p, const Centres& at);
+  void hold(const std::map<TroopId, Claim>& claims, Tick p, const Centres& at);
+  std::map<Tick, std::map<TroopId, Claim>> waiting_;  ///< claims by the tick they were published
+  std::map<Tick, Centres> centres_;  ///< live robots by tick, for the ticks still to judge
+  std::map<Tick, std::map<TroopId, Claim>> following_;  ///< judged claims, over their horizon
+  Tick horizon_;
+  std::uint64_t horizon_outside_ = 0;
+  double horizon_max_outside_ = 0;
+  Tick newest_position_ = 0;
+  bool any_position_ = false;
+  Tick judged_through_ = 0;
+  bool judged_any_ = false;
+  std::uint64_t outside_ = 0, conflicts_ = 0, judged_ = 0, late_ = 0;
+  double max_outside_ = 0;
+  std::string text_;
+};
+
+}  // namespace shoal
