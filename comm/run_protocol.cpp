@@ -1,5 +1,8 @@
 #include "run_protocol.h"
 
+#include <charconv>
+#include <optional>
+#include <set>
 #include <stdexcept>
 
 #include "scenario/scenario_loader.h"
@@ -47,6 +50,50 @@ msg::ScenarioText make_scenario_text(const std::string& name, const std::string&
   m.rate_hz(rate_hz);
   m.run_id(bounded(run_id, wire::kMaxRunId, "the run id"));
   return m;
+}
+
+namespace {
+
+// The whole of v as an unsigned number (no sign, no space, no fraction), or nullopt.
+template <class T>
+std::optional<T> whole_number(const std::string& v) {
+  T n = 0;
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+  if (v.empty() || ec != std::errc() || end != v.data() + v.size()) return std::nullopt;
+  return n;
+}
+
+}  // namespace
+
+std::vector<Loss> parse_losses(const std::vector<std::string>& values, const Scenario& s) {
+  const Tick limit = static_cast<Tick>(s.time_limit / s.dt);  // as the run loops count
+  std::vector<Loss> out;
+  std::set<RobotId> seen;
+  for (const std::string& v : values) {
+    auto refuse = [&](const std::string& why) {
+      throw std::invalid_argument("--lose " + v + ": " + why);
+    };
+    const auto at = v.find('@');
+    if (at == std::string::npos)
+      refuse("expected ROBOT@TICK (a robot id and a whole tick number), e.g. 101@200");
+    const std::string who = v.substr(0, at);
+    if (who == "coordinator")
+      refuse("the coordinator cannot be --lose'd (it is no robot); use --kill coordinator@SECONDS");
+    const auto robot = whole_number<RobotId>(who);
+    const auto tick = whole_number<Tick>(v.substr(at + 1));
+    if (!robot || !tick)
+      refuse("expected ROBOT@TICK (a robot id and a whole tick number >= 0), e.g. 101@200");
+    if (!s.troop_of(*robot))
+      refuse("robot " + who + " is not in scenario " + s.name + "; expected one of its robots");
+    if (*tick >= limit)
+      refuse("tick " + std::to_string(*tick) + " is not before scenario " + s.name +
+             "'s time limit; expected a tick below " + std::to_string(limit) +
+             " (time_limit / dt)");
+    if (!seen.insert(*robot).second)
+      refuse("robot " + who + " is --lose'd twice; expected each robot at most once");
+    out.push_back({*robot, *tick});
+  }
+  return out;
 }
 
 }  // namespace shoal::run

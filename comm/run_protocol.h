@@ -5,6 +5,7 @@
 
 #include "scenario/scenario.h"
 #include "shoal.h"
+#include "world/robot_state.h"
 
 /// The run-level messages of the tick protocol (ARCHITECTURE.md "Ticks, start
 /// and loss"): the Scenario text the simulator publishes, Ready, RunStatus.
@@ -27,5 +28,21 @@ struct ReceivedScenario {
 ReceivedScenario from_msg(const msg::ScenarioText& m);
 msg::ScenarioText make_scenario_text(const std::string& name, const std::string& text, Mode mode,
                                      double rate_hz, const std::string& run_id);
+
+/// `--lose ROBOT@TICK`: the simulator (or the in-process runner) declares
+/// robot ROBOT lost at tick TICK, as it declares a robot whose command does
+/// not come (World::mark_lost, stamped TICK), but before RunStatus(TICK) goes
+/// out: every robot learns of it from RunStatus(TICK) and RobotState(TICK), the
+/// lost robot computes nothing for TICK or after, and nothing it would send
+/// from TICK on is heard. Its last command and samples are those of TICK - 1.
+struct Loss {
+  RobotId robot = 0;
+  Tick tick = 0;
+};
+/// Parses each ROBOT@TICK and checks it against s: ROBOT one of its robots
+/// (not the coordinator), TICK a whole number below time_limit / dt, each
+/// robot once. Throws std::invalid_argument("--lose VALUE: what was wrong;
+/// what was expected").
+std::vector<Loss> parse_losses(const std::vector<std::string>& values, const Scenario& s);
 
 }  // namespace shoal::run
