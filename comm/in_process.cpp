@@ -29,12 +29,14 @@ struct Agent {
 
 }  // namespace
 
-InProcessRun::InProcessRun(const Scenario& s, std::string scenario_hash, bool coordinator)
+InProcessRun::InProcessRun(const Scenario& s, std::string scenario_hash, bool coordinator,
+                           std::vector<run::Loss> losses)
     : s_(s),
       hash_(std::move(scenario_hash)),
       world_(World::from_scenario(s)),
       recorder_(s),
-      coordinator_(coordinator) {
+      coordinator_(coordinator),
+      losses_(std::move(losses)) {
   ctx_ = WireContext{&s_, &rejects_};
 }
 
@@ -61,6 +63,9 @@ void InProcessRun::run() {
       break;
     }
     const Tick k = world_.tick();
+    // --lose: declared lost before RunStatus(k), as the simulator does.
+    for (const run::Loss& l : losses_)
+      if (l.tick == k) world_.mark_lost(world_.index_of(l.robot));
     // RunStatus(k), then RobotState(k) into each robot's troop partition.
     std::map<RobotId, Tick> lost_at;
     for (std::size_t i = 0; i < world_.states().size(); ++i)

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "convert.h"
+#include "run_protocol.h"
 #include "world/run_recorder.h"
 #include "world/world.h"
 
@@ -18,9 +19,14 @@ namespace shoal {
 /// coordinator process runs it: on each tick's GroupInfo samples, its
 /// Arbitrations and its tick mark handed to every robot for the next tick,
 /// so the leaders obey it instead of deciding alone.
+///
+/// With `losses` (`--lose ROBOT@TICK`), each robot is declared lost at its
+/// tick as the simulator declares it (run::Loss): before that tick's
+/// RunStatus and states go out, and it computes nothing from then on.
 class InProcessRun {
  public:
-  InProcessRun(const Scenario& s, std::string scenario_hash, bool coordinator = false);
+  InProcessRun(const Scenario& s, std::string scenario_hash, bool coordinator = false,
+               std::vector<run::Loss> losses = {});
   /// Steps to the end (every robot arrived, or the time limit).
   void run();
   /// The full report, with `wall_clock` and `meta` for the in-process runner.
@@ -39,6 +45,7 @@ class InProcessRun {
   RejectCounter rejects_;
   WireContext ctx_;
   bool coordinator_;
+  std::vector<run::Loss> losses_;
   EndReason end_ = EndReason::time_limit;
   double seconds_ = 0;
 };
