@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   shoal::SimOptions o;
   int domain = -1;
   std::string mode = "lockstep", log_level;
-  std::vector<std::string> delays;
+  std::vector<std::string> delays, losses;
   app.add_option("--scenario", o.scenario_file, "scenario YAML")
       ->required()
       ->check(CLI::ExistingFile);
@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
   app.add_option("--mark-at", o.marks_s,
                  "SECONDS: print 'mark: SECONDS' once the run's clock reaches it (repeatable)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--lose", losses,
+                 "ROBOT@TICK: declare ROBOT lost at tick TICK (before that tick's RunStatus) "
+                 "and hear its commands no more (repeatable)");
   app.add_flag("--coordinator", o.coordinator,
                "a shoal-coordinator takes part: wait for its Ready");
   app.add_option("--profile", o.dds.profile_file, "Fast DDS XML profiles file")
@@ -79,6 +82,12 @@ int main(int argc, char** argv) {
         spdlog::error("--tracking-delay: robot {} is not in scenario {}", robot, s.name);
         return 2;
       }
+    try {
+      o.losses = shoal::run::parse_losses(losses, s);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "shoal-sim: %s\n", e.what());
+      return 2;
+    }
     o.dds.domain = shoal::resolve_domain(domain, s.domain);
     shoal::SimNode node(o, std::move(s), text);
     const shoal::StopOnSignal on_signal([&] { node.stop(); });

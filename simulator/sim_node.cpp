@@ -184,6 +184,7 @@ void SimNode::take_commands(std::map<std::size_t, WheelCommand>& into) {
     const auto c = from_msg(m, ctx_);
     if (!c) return;
     const std::size_t i = world_.index_of(c->id);
+    if (world_.states()[i].lost) return;  // a lost robot is no longer heard
     last_heard_[i] = Clock::now();
     if (c->tick < world_.tick()) ++late_;  // its step is past: it can only be held over
     // Every command counts, late ones too, so a slow tail is not dropped from p99.
@@ -309,6 +310,7 @@ int SimNode::run() {
       why = EndReason::time_limit;
       break;
     }
+    declare_losses();
     if (opt_.mode == run::Mode::lockstep)
       lockstep_tick();
     else
@@ -331,6 +333,23 @@ int SimNode::run() {
   }
   finish(why);
   return 0;
+}
+
+// --lose ROBOT@TICK: lost at TICK as a silent robot is (World::mark_lost), but
+// before RunStatus(TICK) and RobotState(TICK) go out, so that which tick every
+// robot first hears of it does not depend on timing. Its agent sees itself
+// lost in RobotState(TICK) and stops computing, as after a timeout loss.
+void SimNode::declare_losses() {
+  const Tick k = world_.tick();
+  for (const run::Loss& l : opt_.losses) {
+    const std::size_t i = world_.index_of(l.robot);
+    if (l.tick != k || world_.states()[i].lost) continue;
+    spdlog::warn("robot {} lost at tick {}: --lose", l.robot, k);
+    world_.mark_lost(i);
+    std::printf("lose: robot %u declared lost at tick %llu\n", static_cast<unsigned>(l.robot),
+                static_cast<unsigned long long>(k));
+    std::fflush(stdout);
+  }
 }
 
 void SimNode::print_marks() {

@@ -33,6 +33,9 @@ struct SimOptions {
   /// clock (tick x dt) reaches them: the launcher's fault injection waits on
   /// them, so that a kill lands at the same tick however loaded the machine.
   std::vector<double> marks_s;
+  /// --lose: robots declared lost at a given tick, before its RunStatus goes
+  /// out (run::Loss); their commands are not heard from then on.
+  std::vector<run::Loss> losses;
 };
 
 /// shoal-sim: owns the World, is the clock and the failure detector, records
@@ -59,6 +62,7 @@ class SimNode {
   void realtime_tick(std::chrono::steady_clock::time_point deadline);
   void take_commands(std::map<std::size_t, WheelCommand>& into);
   void print_marks();
+  void declare_losses();
   void finish(EndReason why);
   RobotState tracked(std::size_t i) const;
 
