@@ -72,6 +72,10 @@ int main(int argc, char** argv) {
       run->add_option("--kill", ro.kills,
                       "ROBOT@SECONDS or coordinator@SECONDS: kill -9 that robot's agent (or the "
                       "coordinator) once the run's clock (tick x dt) reaches SECONDS");
+  run->add_option("--lose", ro.losses,
+                  "ROBOT@TICK: declare that robot lost at tick TICK (before the tick's "
+                  "RunStatus) and hear it no more, the same in-process and over DDS "
+                  "(repeatable)");
   auto* delay = run->add_option("--tracking-delay", ro.tracking_delays,
                                 "ROBOT=TICKS: delay that robot's pose");
   run->add_option("--loss-timeout", ro.loss_timeout_s, "seconds of silence before a robot is lost")

@@ -128,13 +128,13 @@ int conclude(const nlohmann::json& report, const std::string& dir, bool quiet, b
 }
 
 int run_in_process(const Scenario& s, const std::string& path, const std::string& dir,
-                   bool with_coordinator, bool quiet) {
+                   bool with_coordinator, const std::vector<run::Loss>& losses, bool quiet) {
   if (!quiet)
     std::cout << "shoal run " << s.name << " in-process: " << s.robot_count() << " robots in "
               << s.troops.size() << " troop(s)"
               << (with_coordinator ? ", with the coordinator" : "") << ", no DDS\n  run folder "
               << dir << "\n";
-  InProcessRun run(s, fnv1a64_hex(read_text_file(path)), with_coordinator);
+  InProcessRun run(s, fnv1a64_hex(read_text_file(path)), with_coordinator, losses);
   try {
     run.run();
   } catch (const std::exception& e) {
@@ -156,6 +156,7 @@ int run_scenario(const RunOptions& o) {
   Scenario s;
   std::string text;
   std::vector<Kill> kills;
+  std::vector<run::Loss> losses;
   std::uint32_t domain = 0;
   try {
     if (!o.strategy.empty() && !parse_strategy(o.strategy))
@@ -187,6 +188,7 @@ int run_scenario(const RunOptions& o) {
         throw std::invalid_argument("--kill: robot " + std::to_string(kills.back().robot) +
                                     " is not in scenario " + s.name);
     }
+    losses = run::parse_losses(o.losses, s);
     domain = resolve_domain(o.domain, s.domain);
   } catch (const ScenarioInvalid& e) {
     std::cerr << e.what() << "\n";
@@ -213,7 +215,7 @@ int run_scenario(const RunOptions& o) {
   s = load_scenario_file(path);
   // More than two troops (or `coordinator: on`): a coordinator arbitrates clusters.
   const bool with_coordinator = wants_coordinator(s) && !o.no_coordinator;
-  if (o.in_process) return run_in_process(s, path, dir, with_coordinator, o.quiet);
+  if (o.in_process) return run_in_process(s, path, dir, with_coordinator, losses, o.quiet);
   const std::string bin = executable_dir();
   const std::string run_id = std::to_string(getpid()) + "-" + std::to_string(std::time(nullptr));
   std::vector<std::string> common = {"--domain", std::to_string(domain)};
@@ -239,6 +241,9 @@ int run_scenario(const RunOptions& o) {
   // Kills land on the run's clock, not the wall's: the simulator says when.
   for (const Kill& k : kills)
     sim_args.insert(sim_args.end(), {"--mark-at", number(k.at_s, "%.17g")});
+  for (const run::Loss& l : losses)
+    sim_args.insert(sim_args.end(),
+                    {"--lose", std::to_string(l.robot) + "@" + std::to_string(l.tick)});
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -322,7 +327,17 @@ int run_scenario(const RunOptions& o) {
     const bool was_killed = std::find_if(kills.begin(), kills.end(), [&](const Kill& k) {
                               return k.robot != 0 && host_of.at(k.robot) == a.get();
                             }) != kills.end();
-    if (a->exit_code() != 0 && !was_killed) {
+    // An agent whose every robot was --lose'd exits 1 once it sees them lost
+    // ("every robot of this agent is lost"), or 0 if the run ends first.
+    std::size_t hosted = 0, lost_here = 0;
+    for (const auto& [id, host] : host_of)
+      if (host == a.get()) {
+        ++hosted;
+        lost_here += std::any_of(losses.begin(), losses.end(),
+                                 [id = id](const run::Loss& l) { return l.robot == id; });
+      }
+    const bool all_lost = hosted > 0 && lost_here == hosted && a->exit_code() == 1;
+    if (a->exit_code() != 0 && !was_killed && !all_lost) {
       std::cerr << "shoal run: " << a->label() << " exited with code " << a->exit_code()
                 << " (see its log in " << dir << ")\n";
       crashed = true;
