@@ -1,8 +1,10 @@
 // Bad input: rejected before anything starts, with file:line:col: key: what was expected, exit 2.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <regex>
+#include <utility>
 
 #include "run_support.h"
 
@@ -108,6 +110,40 @@ TEST(BadInput, AKillPastTheTimeLimitIsRefused) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--kill 101@500"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("time limit"), std::string::npos) << r.output;
+}
+
+TEST(BadInput, AMalformedOrImpossibleLoseIsRefused) {
+  // four-way: robots 101..403, dt 0.05, time limit 150 s: ticks 0..2999.
+  const std::pair<const char*, const char*> cases[] = {{"101", "expected ROBOT@TICK"},
+                                                       {"101@", "expected ROBOT@TICK"},
+                                                       {"101@2.5", "expected ROBOT@TICK"},
+                                                       {"101@-1", "expected ROBOT@TICK"},
+                                                       {"one@200", "expected ROBOT@TICK"},
+                                                       {"101@200x", "expected ROBOT@TICK"},
+                                                       {"coordinator@200", "use --kill"},
+                                                       {"999@200", "not in scenario four-way"},
+                                                       {"101@3000", "expected a tick below 3000"}};
+  const std::string out =
+      (std::filesystem::temp_directory_path() / ("shoal-bad-lose-" + std::to_string(::getpid())))
+          .string();
+  for (const auto& [value, says] : cases)
+    for (const bool in_process : {false, true}) {
+      std::vector<std::string> args = {"run",   "four-way", "--lose",   value,
+                                       "--out", out,        "--domain", "1"};
+      if (in_process) args.push_back("--in-process");
+      const auto r = shoal_cmd(args);
+      EXPECT_EQ(r.exit_code, 2) << value << ": " << r.output;
+      EXPECT_NE(r.output.find(std::string("--lose ") + value + ": "), std::string::npos)
+          << r.output;
+      EXPECT_NE(r.output.find(says), std::string::npos) << value << ": " << r.output;
+      EXPECT_FALSE(std::filesystem::exists(out)) << value;  // refused before anything starts
+    }
+  // Once per robot.
+  const auto twice = shoal_cmd(
+      {"run", "four-way", "--in-process", "--lose", "101@10", "--lose", "101@20", "--out", out});
+  EXPECT_EQ(twice.exit_code, 2) << twice.output;
+  EXPECT_NE(twice.output.find("101@20: robot 101 is --lose'd twice"), std::string::npos)
+      << twice.output;
 }
 
 TEST(BadInput, UnreadableFileIsNamed) {

@@ -28,3 +28,70 @@ TEST(Loss, KillNineOfOneFollowerIsReportedLostAndTheOthersArrive) {
     }
   }
 }
+
+// --lose ROBOT@TICK: a loss at a tick of the run's clock, not the wall's, so a
+// run with one is as reproducible as one without: over DDS (lockstep) and
+// in-process, the same recording byte for byte and the same report.
+namespace {
+
+struct LosePair {
+  shoal::test::RunResult dds, in;
+};
+
+LosePair run_both(const std::string& lose, const std::vector<std::string>& dds_flags = {}) {
+  const std::string file = shoal::test::source_path("scenarios/four-way.yaml");
+  std::vector<std::string> dds = {file, "--lose", lose};
+  dds.insert(dds.end(), dds_flags.begin(), dds_flags.end());
+  return {shoal::test::shoal_run(dds),
+          shoal::test::shoal_run({file, "--lose", lose, "--in-process"})};
+}
+
+// The two runs are one: recording, report, and the loss at exactly its tick.
+void expect_identical_with_loss_at(const LosePair& p, int robot, long tick) {
+  using shoal::test::read_file;
+  ASSERT_FALSE(p.dds.report.is_null()) << p.dds.output;
+  ASSERT_FALSE(p.in.report.is_null()) << p.in.output;
+  EXPECT_EQ(read_file(p.in.dir + "/recording.csv"), read_file(p.dds.dir + "/recording.csv"));
+  EXPECT_EQ(shoal::test::deterministic_part(p.in.report),
+            shoal::test::deterministic_part(p.dds.report));
+  for (const auto* r : {&p.dds, &p.in}) {
+    // A robot that did not arrive makes the run a failure, not a crash (2, 3).
+    EXPECT_EQ(r->exit_code, 1) << r->output;
+    const auto& lost = r->report["summary"]["lost"];
+    ASSERT_EQ(lost.size(), 1u) << lost.dump();
+    EXPECT_EQ(lost[0]["id"].get<int>(), robot);
+    EXPECT_EQ(lost[0]["tick"].get<long>(), tick);
+    for (const auto& b : r->report["robots"])
+      if (b["id"].get<int>() == robot) {
+        EXPECT_TRUE(b["lost"].get<bool>());
+        EXPECT_EQ(b["lost_tick"].get<long>(), tick);
+        EXPECT_FALSE(b["arrived"].get<bool>());
+      }
+  }
+}
+
+}  // namespace
+
+// Troop 1's leader, at tick 200 (10 s): troop 1, the priority troop, is
+// crossing while troop 3 goes round it. 102 takes over and troop 1 arrives;
+// but 101 stays where it was lost, on troop 3's way, and troop 3 runs into it
+// (1 collision, tick 1031) and is still 1.04-1.08 m short of its goals at the
+// time limit (8/12 arrived). That outcome is not asserted: a leader lost
+// mid-manoeuvre is known to be fragile; identity and the loss tick are.
+TEST(Loss, LosingALeaderAtATickIsTheSameOverDdsAsInProcess) {
+  const auto p = run_both("101@200");  // one agent process per robot
+  expect_identical_with_loss_at(p, 101, 200);
+}
+
+// A follower of troop 3 while its troop is going round troop 1: the others
+// all arrive, without a collision.
+TEST(Loss, LosingAFollowerAtATickIsTheSameOverDdsAsInProcessAndTheOthersArrive) {
+  const auto p = run_both("302@300", {"--agent-per-troop"});
+  expect_identical_with_loss_at(p, 302, 300);
+  for (const auto* r : {&p.dds, &p.in}) {
+    const auto& s = r->report["summary"];
+    EXPECT_EQ(s["arrived"].get<int>(), 11) << s.dump();
+    EXPECT_EQ(s["collisions"].get<int>(), 0) << s.dump();
+    EXPECT_EQ(s["end"], "all_settled");
+  }
+}
