@@ -43,6 +43,11 @@ void print_summary(std::ostream& out, const nlohmann::json& r) {
   out << "  formation rms       " << num(s.at("formation_rms"), "%.5f m") << " (cruise)\n";
   out << "  ticks               " << s.at("ticks") << " (" << r.at("mode").get<std::string>()
       << ", ended: " << s.at("end").get<std::string>() << ")\n";
+  if (s.contains("claims")) {  // schema 2 on
+    const auto& c = s.at("claims");
+    out << "  claims              " << c.at("conflicts") << " troop-pair ticks in conflict, "
+        << c.at("outside") << " robot-ticks outside (docs/method.md)\n";
+  }
   if (r.contains("wall_clock")) {
     const auto& w = r.at("wall_clock");
     out << "  wall clock          " << num(w.at("seconds"), "%.2f s") << ", "

@@ -98,6 +98,7 @@ void ClaimCheck::judge(Tick k) {
   char buf[64];
   for (const auto& [troop, claim] : claims) {
     ++judged_;
+    if (keep_.erase({troop, k})) kept_.emplace_back(troop, k, claim);
     for (const auto& [robot, where] : pos->second) {
       if (where.first != troop) continue;
       const double out = claim_excursion(claim, k + 1, where.second);

@@ -1,5 +1,7 @@
 #pragma once
 #include <map>
+#include <set>
+#include <tuple>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -31,6 +33,11 @@ class ClaimCheck {
   void observe(const GroupInfo& g);
   /// The robots' states at tick k (after a step, or at tick 0).
   void record(Tick k, const std::vector<RobotState>& states);
+  /// Keeps troop t's whole claim of tick k for the picture (a decision tick),
+  /// when it has not been judged yet.
+  void keep(TroopId t, Tick k) { keep_.insert({t, k}); }
+  /// The claims kept, in the order they were judged.
+  const std::vector<std::tuple<TroopId, Tick, Claim>>& kept() const { return kept_; }
   /// Judges everything still waiting (call before reading the figures).
   void finish();
 
@@ -68,6 +75,8 @@ class ClaimCheck {
   std::uint64_t outside_ = 0, conflicts_ = 0, judged_ = 0, late_ = 0;
   double max_outside_ = 0;
   std::string text_;
+  std::set<std::pair<TroopId, Tick>> keep_;
+  std::vector<std::tuple<TroopId, Tick, Claim>> kept_;
 };
 
 }  // namespace shoal

@@ -56,7 +56,10 @@ void RunRecorder::observe(const LocalInfo& l) {
   newest = l.tick;
   if (timeline.empty() || timeline.back().first != l.mode) timeline.emplace_back(l.mode, l.tick);
   auto& moves = maneuvers_[l.troop];
-  if (moves.empty() || moves.back().first != l.maneuver) moves.emplace_back(l.maneuver, l.tick);
+  if (moves.empty() || moves.back().first != l.maneuver) {
+    moves.emplace_back(l.maneuver, l.tick);
+    claims_.keep(l.troop, l.tick);  // the claim the troop made as it changed course
+  }
   if (l.risk && l.priority) {
     auto& b = priority_beliefs_[l.troop];
     if (!b.empty() && b.back().second + 1 == l.tick)
@@ -205,7 +208,9 @@ void RunRecorder::write(const std::string& dir, const World& w,
   write_file(out / "recording.csv", recording_.text());
   claims_.finish();
   write_file(out / "claims.csv", std::string(ClaimCheck::header()) + claims_.text());
-  write_file(out / "trajectories.svg", trajectory_svg(s_, w, trail_, marks(w)));
+  std::vector<SvgClaim> drawn;
+  for (const auto& [troop, tick, claim] : claims_.kept()) drawn.push_back({troop, tick, claim});
+  write_file(out / "trajectories.svg", trajectory_svg(s_, w, trail_, marks(w), drawn));
   write_file(out / "report.json", report.dump(2) + "\n");
 }
 

@@ -18,7 +18,8 @@ const char* troop_colour(std::size_t i) {
 
 std::string trajectory_svg(const Scenario& s, const World& w,
                            const std::vector<std::vector<Vec2>>& poses,
-                           const std::vector<SvgMark>& marks) {
+                           const std::vector<SvgMark>& marks,
+                           const std::vector<SvgClaim>& claims) {
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   auto grow = [&](const Vec2& p) {
     x0 = std::min(x0, p.x());
@@ -45,6 +46,24 @@ std::string trajectory_svg(const Scenario& s, const World& w,
   o << "<text x=\"8\" y=\"" << height + 20 << "\" font-family=\"sans-serif\" font-size=\"14\">"
     << s.name << " — " << w.setups().size() << " robots, " << w.tick() << " ticks, 1 m = " << scale
     << " px</text>\n";
+  const auto colour_of = [&](TroopId t) {
+    std::size_t index = 0;
+    for (std::size_t i = 0; i < s.troops.size(); ++i)
+      if (s.troops[i].id == t) index = i;
+    return troop_colour(index);
+  };
+  for (const SvgClaim& c : claims) {
+    o << "<g class=\"claim troop-" << c.troop << "\" data-troop=\"" << c.troop << "\" data-tick=\""
+      << c.tick << "\" fill=\"" << colour_of(c.troop) << "\" fill-opacity=\"0.05\" stroke=\""
+      << colour_of(c.troop) << "\" stroke-opacity=\"0.3\" stroke-width=\"0.5\">\n";
+    for (const ClaimEntry& e : c.claim.entries) {
+      o << "<polygon class=\"claim-entry\" data-from=\"" << e.from << "\" data-to=\"" << e.to
+        << "\" points=\"";
+      for (const Vec2& v : e.region) o << X(v.x()) << "," << Y(v.y()) << " ";
+      o << "\"/>\n";
+    }
+    o << "</g>\n";
+  }
   const double r = s.drive.body_radius * scale;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const auto& setup = w.setups()[i];
