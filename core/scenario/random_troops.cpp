@@ -92,8 +92,11 @@ double random_troop_radius(const RandomTroops& p, double body_radius) {
   return wedge_disc(p.robots, p.spacing, body_radius).radius;
 }
 
-std::optional<std::vector<TroopSpec>> generate_random_troops(const RandomTroops& p,
-                                                             const Scenario& s) {
+double random_start_target_gap(double body_radius) {
+  return 2 * body_radius + kRandomRobotClearance;
+}
+
+std::optional<RandomTroopsDraw> generate_random_troops(const RandomTroops& p, const Scenario& s) {
   if (p.robots == 0) return std::nullopt;
   const Disc disc = wedge_disc(p.robots, p.spacing, s.drive.body_radius);
   const double hw = p.width / 2, hh = p.height / 2;
@@ -106,14 +109,19 @@ std::optional<std::vector<TroopSpec>> generate_random_troops(const RandomTroops&
     return std::abs(c.x) + disc.radius <= hw && std::abs(c.y) + disc.radius <= hh;
   };
   const auto clear = [&](P a, P b) { return dist(a, b) - 2 * disc.radius >= kRandomTroopGap; };
+  const double across = random_start_target_gap(s.drive.body_radius);
+  const auto clear_across = [&](P a, P b) { return dist(a, b) - 2 * disc.radius >= across; };
 
   if (hw < disc.radius || hh < disc.radius) return std::nullopt;  // not even one fits
 
+  RandomTroopsDraw out;
   std::mt19937_64 rng(s.seed);
   std::vector<Draw> placed_so_far;
   std::size_t rejected_in_a_row = 0;
-  for (std::size_t draws = 0; placed_so_far.size() < p.count; ++draws) {
-    if (draws == kRandomMaxDraws) return std::nullopt;
+  for (; placed_so_far.size() < p.count; ++out.draws) {
+    if (out.draws == kRandomMaxDraws) return std::nullopt;
+    // Every draw takes the same five numbers from the one stream, accepted or
+    // not, so the stream (and all that follows it) depends on the seed alone.
     // One statement per draw: the order of function arguments is unspecified.
     Draw d;
     d.start.x = uniform(rng, -lx, lx);
@@ -130,20 +138,26 @@ std::optional<std::vector<TroopSpec>> generate_random_troops(const RandomTroops&
       d.start_disc = placed(disc, d.start, u);
       d.target_disc = placed(disc, d.target, u);
       ok = inside(d.start_disc) && inside(d.target_disc);
-      for (std::size_t k = 0; ok && k < placed_so_far.size(); ++k)
-        ok = clear(d.start_disc, placed_so_far[k].start_disc) &&
-             clear(d.target_disc, placed_so_far[k].target_disc);
+      for (std::size_t k = 0; ok && k < placed_so_far.size(); ++k) {
+        const Draw& e = placed_so_far[k];
+        ok = clear(d.start_disc, e.start_disc) && clear(d.target_disc, e.target_disc) &&
+             clear_across(d.start_disc, e.target_disc) && clear_across(d.target_disc, e.start_disc);
+      }
     }
     if (ok) {
       placed_so_far.push_back(d);
       rejected_in_a_row = 0;
-    } else if (++rejected_in_a_row == kRestartAfter) {
-      placed_so_far.clear();
-      rejected_in_a_row = 0;
+    } else {
+      ++out.rejected;
+      if (++rejected_in_a_row == kRestartAfter) {
+        placed_so_far.clear();
+        rejected_in_a_row = 0;
+        ++out.restarts;
+      }
     }
   }
 
-  std::vector<TroopSpec> troops;
+  std::vector<TroopSpec>& troops = out.troops;
   troops.reserve(p.count);
   for (std::size_t k = 0; k < placed_so_far.size(); ++k) {
     const Draw& d = placed_so_far[k];
@@ -157,7 +171,7 @@ std::optional<std::vector<TroopSpec>> generate_random_troops(const RandomTroops&
     t.formation = make_formation("wedge", p.robots - 1, p.spacing, s.sbc.d);
     troops.push_back(std::move(t));
   }
-  return troops;
+  return out;
 }
 
 }  // namespace shoal

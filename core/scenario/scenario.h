@@ -72,6 +72,9 @@ struct Scenario {
   EnergyParams energy;
   MethodParams method;
   std::vector<TroopSpec> troops;
+  /// With random_troops: the draws the generator rejected before it had
+  /// placed every troop (random_troops.h); nullopt when the troops are written out.
+  std::optional<std::size_t> random_rejected;
 
   std::size_t robot_count() const;
   /// The troop a robot belongs to, and its index in that troop's robot list.

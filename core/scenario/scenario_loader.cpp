@@ -850,18 +850,21 @@ void read_random_troops(Checker& c, TroopContext& ctx, const Value& v, bool troo
     return;
   }
   if (troops_given) return;
-  auto troops = generate_random_troops(p, *s);
-  if (!troops) {
+  auto drawn = generate_random_troops(p, *s);
+  if (!drawn) {
     c.error(v, "cannot place " + std::to_string(p.count) + " troops in a " + num(p.width) + " x " +
                    num(p.height) + " m arena from seed " + std::to_string(s->seed) + " in " +
                    std::to_string(kRandomMaxDraws) + " draws: each formation (" + formation +
                    ") must lie inside the arena, " + num(kRandomTroopGap) +
-                   " m clear of the others at the start and at the target, on a route of at "
-                   "least " +
+                   " m clear of the others at the start and at the target, " +
+                   num(random_start_target_gap(s->drive.body_radius)) +
+                   " m clear of the others' targets at its start and of their starts at its "
+                   "target, on a route of at least " +
                    num(kRandomMinRoute) + " m; use a larger arena, fewer troops or another seed");
     return;
   }
-  s->troops = std::move(*troops);
+  s->troops = std::move(drawn->troops);
+  s->random_rejected = drawn->rejected;
 }
 
 void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {

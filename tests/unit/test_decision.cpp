@@ -920,14 +920,38 @@ namespace shoal {
 namespace {
 
 TEST(Decision, ATroopHalfWayRoundOneThatParksReunitesAndGoesRoundIt) {
-  // The sweep's many-n4-s10 (no coordinator): troop 4 begins to go round
-  // troop 2, which then parks on its goal beside 4's way; the lobes waited at
-  // their apogee for 2 to pass, for ever (3 of 12 robots arrived).
+  // The sweep's many-n4-s10 (no coordinator) as the generator drew it before
+  // it kept starts off other troops' targets (written out, so that the case
+  // stays): troop 4 begins to go round troop 2, which then parks on its goal
+  // beside 4's way; the lobes waited at their apogee for 2 to pass, for ever
+  // (3 of 12 robots arrived).
   const Scenario s = parse_scenario(
       "name: many-n4-s10\ndt: 0.05\ntime_limit: 240\nseed: 10\nstrategy: lorenz\n"
-      "coordinator: off\nrandom_troops:\n  count: 4\n  robots: 3\n"
-      "  arena: {width: 4.0, height: 4.0}\n  cruise_speed: {min: 0.07, max: 0.10}\n"
-      "  spacing: 0.12\n",
+      "coordinator: off\ntroops:\n"
+      "  - id: 1\n"
+      "    robots: [101, 102, 103]\n"
+      "    start: {x: 0.38821995197947889, y: 1.5857361839764466}\n"
+      "    target: {x: -0.66814161308250375, y: -1.4568972541043768}\n"
+      "    cruise_speed: 0.071082210131410278\n"
+      "    formation: {shape: wedge, spacing: 0.12}\n"
+      "  - id: 2\n"
+      "    robots: [201, 202, 203]\n"
+      "    start: {x: -0.34477664083754322, y: -1.0533115321219471}\n"
+      "    target: {x: 0.16223550096193201, y: 0.65864374147333926}\n"
+      "    cruise_speed: 0.091732875189862922\n"
+      "    formation: {shape: wedge, spacing: 0.12}\n"
+      "  - id: 3\n"
+      "    robots: [301, 302, 303]\n"
+      "    start: {x: -1.2553540029778656, y: 0.76998688776529778}\n"
+      "    target: {x: 1.8096015477314049, y: -0.88611753755750511}\n"
+      "    cruise_speed: 0.085371039441806504\n"
+      "    formation: {shape: wedge, spacing: 0.12}\n"
+      "  - id: 4\n"
+      "    robots: [401, 402, 403]\n"
+      "    start: {x: -0.53108582775433488, y: 1.5814672789115203}\n"
+      "    target: {x: 1.0745592830243171, y: -1.6962881060612853}\n"
+      "    cruise_speed: 0.095134300103551631\n"
+      "    formation: {shape: wedge, spacing: 0.12}\n",
       "many-n4-s10.yaml");
   Harness h(s);
   h.run();

@@ -98,6 +98,15 @@ TEST(RandomTroops, SeedOneIsPinned) {
   EXPECT_EQ(t.target.y(), 0.81888737100430353);
   EXPECT_EQ(t.cruise_speed, 0.080526943413487595);
   EXPECT_NEAR(t.start.theta, 0.67784119229425066, 1e-12);  // atan2: libm may differ by an ulp
+  // The last troop, and the draws rejected on the way to it (starts kept off
+  // the other troops' targets since the generator checks that).
+  const TroopSpec& last = s.troops.at(7);
+  EXPECT_EQ(last.start.x, 1.7304499567106684);
+  EXPECT_EQ(last.start.y, 0.25435665883351821);
+  EXPECT_EQ(last.target.x(), -1.8229731939820719);
+  EXPECT_EQ(last.target.y(), -0.82544448649890556);
+  EXPECT_EQ(last.cruise_speed, 0.078795485411481986);
+  EXPECT_EQ(s.random_rejected, 468u);
 }
 
 TEST(RandomTroops, IdsFormationAndHeadingAsWrittenOut) {
@@ -211,14 +220,119 @@ TEST(RandomTroops, GeneratorDirectly) {
   Scenario s;
   s.seed = 7;
   const RandomTroops p{5, 3, 4.0, 4.0, 0.08, 0.08, 0.12};
-  const auto troops = generate_random_troops(p, s);
-  ASSERT_TRUE(troops.has_value());
-  ASSERT_EQ(troops->size(), 5u);
-  for (const TroopSpec& t : *troops) EXPECT_EQ(t.cruise_speed, 0.08);  // min == max
+  const auto drawn = generate_random_troops(p, s);
+  ASSERT_TRUE(drawn.has_value());
+  ASSERT_EQ(drawn->troops.size(), 5u);
+  EXPECT_EQ(drawn->restarts, 0u);
+  EXPECT_EQ(drawn->draws, drawn->rejected + 5);
+  for (const TroopSpec& t : drawn->troops) EXPECT_EQ(t.cruise_speed, 0.08);  // min == max
   EXPECT_NEAR(random_troop_radius(p, 0.037), std::hypot(0.04, 0.12) + 0.037, 1e-12);
   EXPECT_FALSE(generate_random_troops({100, 3, 4.0, 4.0, 0.08, 0.09, 0.12}, s).has_value());
   EXPECT_FALSE(generate_random_troops({1, 3, 0.2, 4.0, 0.08, 0.09, 0.12}, s).has_value());
   EXPECT_FALSE(generate_random_troops({1, 0, 4.0, 4.0, 0.08, 0.09, 0.12}, s).has_value());
+}
+
+// A troop's formation disc (random_troop_radius around the axles' centroid)
+// at its start and at its target, from the troops as loaded.
+struct Discs {
+  TroopId troop;
+  Vec2 start, target;
+};
+
+std::vector<Discs> discs_of(const Scenario& s) {
+  std::vector<Discs> out;
+  for (const TroopSpec& t : s.troops) {
+    Discs d{t.id, Vec2::Zero(), Vec2::Zero()};
+    for (std::size_t i = 0; i < t.robots.size(); ++i) {
+      d.start += start_pose(s, t, i).position();
+      d.target += goal_pose(s, t, i).position();
+    }
+    d.start /= static_cast<double>(t.robots.size());
+    d.target /= static_cast<double>(t.robots.size());
+    out.push_back(d);
+  }
+  return out;
+}
+
+// No troop's start disc within random_start_target_gap of another's target
+// disc, and starts and targets kRandomTroopGap apart among themselves; and,
+// robot by robot, no robot's start within the robots' clearance (2 body radii +
+// 0.05 m) of another troop's robot's goal.
+void check_starts_clear_of_targets(const Scenario& s, const RandomTroops& p) {
+  const double r = s.drive.body_radius;
+  const double radius = random_troop_radius(p, r);
+  const double across = random_start_target_gap(r);
+  EXPECT_GE(across, 2 * r + 0.05);
+  const double eps = 1e-9;  // the centroid through formation_axles' trigonometry
+  const std::vector<Discs> d = discs_of(s);
+  for (std::size_t i = 0; i < d.size(); ++i)
+    for (std::size_t j = 0; j < d.size(); ++j) {
+      if (i == j) continue;
+      EXPECT_GE((d[i].start - d[j].target).norm() - 2 * radius, across - eps)
+          << "troop " << d[i].troop << " starts on troop " << d[j].troop << "'s target";
+      if (j < i) continue;
+      EXPECT_GE((d[i].start - d[j].start).norm() - 2 * radius, kRandomTroopGap - eps)
+          << "troops " << d[i].troop << " and " << d[j].troop << " start too close";
+      EXPECT_GE((d[i].target - d[j].target).norm() - 2 * radius, kRandomTroopGap - eps)
+          << "troops " << d[i].troop << " and " << d[j].troop << " end too close";
+    }
+  for (const TroopSpec& a : s.troops)
+    for (const TroopSpec& b : s.troops) {
+      if (a.id == b.id) continue;
+      for (std::size_t i = 0; i < a.robots.size(); ++i)
+        for (std::size_t j = 0; j < b.robots.size(); ++j)
+          EXPECT_GE((start_pose(s, a, i).position() - goal_pose(s, b, j).position()).norm(),
+                    2 * r + 0.05)
+              << "robot " << a.robots[i] << " starts on robot " << b.robots[j] << "'s goal";
+    }
+}
+
+TEST(RandomTroops, NoStartOnAnotherTroopsTarget) {
+  const RandomTroops eight{8, 3, 4.0, 4.0, 0.07, 0.10, 0.12};
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    SCOPED_TRACE("8 troops, seed " + std::to_string(seed));
+    const Scenario s = parse_scenario(random_yaml(seed), "t.yaml");
+    ASSERT_EQ(s.troops.size(), 8u);
+    check_starts_clear_of_targets(s, eight);
+  }
+  const RandomTroops twelve{12, 3, 5.0, 5.0, 0.07, 0.10, 0.12};
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    SCOPED_TRACE("12 troops in 5 m x 5 m, seed " + std::to_string(seed));
+    const Scenario s = parse_scenario(random_yaml(seed, 12, 3, 5.0), "t.yaml");
+    ASSERT_EQ(s.troops.size(), 12u);
+    check_starts_clear_of_targets(s, twelve);
+  }
+}
+
+TEST(RandomTroops, SameSeedSameTroopsAndSameRejectedCount) {
+  for (std::uint64_t seed : {1u, 2u, 3u, 42u, 199u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    Scenario s;
+    s.seed = seed;
+    const RandomTroops p{12, 3, 5.0, 5.0, 0.07, 0.10, 0.12};
+    const auto a = generate_random_troops(p, s);
+    const auto b = generate_random_troops(p, s);
+    ASSERT_TRUE(a.has_value());
+    ASSERT_TRUE(b.has_value());
+    EXPECT_EQ(a->draws, b->draws);
+    EXPECT_EQ(a->rejected, b->rejected);
+    EXPECT_EQ(a->restarts, b->restarts);
+    // Every draw is accepted or rejected; the accepted ones are the troops,
+    // plus those a restart dropped.
+    EXPECT_GE(a->draws, a->rejected + a->troops.size());
+    if (a->restarts == 0) {
+      EXPECT_EQ(a->draws, a->rejected + a->troops.size());
+    }
+    Scenario x, y;
+    x.troops = a->troops;
+    y.troops = b->troops;
+    expect_same_troops(x, y);
+    // The loader keeps the count with the scenario.
+    const Scenario l = parse_scenario(random_yaml(seed, 12, 3, 5.0), "a.yaml");
+    EXPECT_EQ(l.random_rejected, a->rejected);
+    expect_same_troops(l, x);
+  }
+  EXPECT_FALSE(load_scenario_file(load_path("four-way.yaml")).random_rejected.has_value());
 }
 
 // -------------------------------------------------------- random troops: errors ---
