@@ -57,6 +57,16 @@ std::optional<long long> troop_arrival(const nlohmann::json& robots, TroopId tro
 
 }  // namespace
 
+SoloRun run_alone(const Scenario& s, TroopId troop) {
+  Scenario solo = s;
+  solo.troops.erase(std::remove_if(solo.troops.begin(), solo.troops.end(),
+                                   [&](const TroopSpec& t) { return t.id != troop; }),
+                    solo.troops.end());
+  InProcessRun alone(solo, "solo");
+  alone.run();
+  return {alone.report(), alone.recorder().recording().text()};
+}
+
 void add_priority_figures(nlohmann::json& report, const Scenario& s,
                           const std::string& recording_csv) {
   auto& summary = report["summary"];
@@ -67,16 +77,11 @@ void add_priority_figures(nlohmann::json& report, const Scenario& s,
   if (!troop) return;
   summary["priority_troop"] = *troop;
 
-  Scenario solo = s;
-  solo.troops.erase(std::remove_if(solo.troops.begin(), solo.troops.end(),
-                                   [&](const TroopSpec& t) { return t.id != *troop; }),
-                    solo.troops.end());
-  InProcessRun alone(solo, "solo");
-  alone.run();
-  const nlohmann::json solo_report = alone.report();
+  const SoloRun alone = run_alone(s, *troop);
+  const nlohmann::json& solo_report = alone.report;
 
   const Trails with = read_trails(recording_csv, *troop);
-  const Trails without = read_trails(alone.recorder().recording().text(), *troop);
+  const Trails without = read_trails(alone.recording, *troop);
   double deviation = 0;
   for (const auto& [robot, path] : with) {
     const auto it = without.find(robot);

@@ -6,6 +6,14 @@
 
 namespace shoal {
 
+/// One troop of a scenario run alone, in-process: every other troop removed,
+/// the rest of the scenario as it is (no coordinator: one troop has no cluster).
+struct SoloRun {
+  nlohmann::json report;  ///< its report (summary.makespan: when its last robot arrived)
+  std::string recording;  ///< its recording.csv text
+};
+SoloRun run_alone(const Scenario& s, TroopId troop);
+
 /// The priority troop must not notice the other troop (ALGORITHM.md section 5:
 /// it never changes its behaviour). This runs the priority troop of the run's
 /// first decision alone, in-process, and adds to report["summary"]:
