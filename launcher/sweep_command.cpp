@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -17,6 +18,7 @@
 #include <regex>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "child_process.h"
 #include "formation/formation.h"
@@ -68,9 +70,14 @@ struct Cell {
   int troops = 2;  // more than two: seeded random starts and targets (sweep_many.h)
   unsigned seed = 0;
   bool coordinator = false;  // hosts the coordinator's Arbiter
+  std::size_t rejected = 0;  // more than two: the generator's rejected draws
   std::string recording_digest;
   Status status = Status::run;
   std::string name, yaml;
+  // more than two: the longest of its troops' times alone (set before it runs;
+  // unset when one of them does not arrive alone)
+  std::optional<double> longest_solo;
+  std::string solo_error;  // what running them alone raised
   // results
   bool success = false, deadlock = false;
   json report;
@@ -170,9 +177,33 @@ bool deadlocked(const InProcessRun& run) {
   return true;
 }
 
+// The longest of a scenario's troops' times alone: each troop run by itself
+// (priority_check's run_alone), its makespan; nullopt when one does not arrive.
+std::optional<double> longest_solo(const Scenario& s) {
+  double longest = 0;
+  for (const TroopSpec& t : s.troops) {
+    const json report = run_alone(s, t.id).report;
+    const json& makespan = report.at("summary").at("makespan");
+    if (makespan.is_null()) return std::nullopt;
+    longest = std::max(longest, makespan.get<double>());
+  }
+  return longest;
+}
+
+// A many-troop cell's success: every robot arrived, 0 collisions, robots of
+// different troops never closer than 2 body radii + kManyInterTroopMargin, no deadlock.
+bool many_success(const json& summary, const Scenario& s, bool deadlock) {
+  const json& inter = summary.at("min_distance_inter_troop");
+  return summary.at("all_arrived").get<bool>() && summary.at("collisions").get<long>() == 0 &&
+         (inter.is_null() ||
+          inter.get<double>() >= 2 * s.drive.body_radius + kManyInterTroopMargin) &&
+         !deadlock;
+}
+
 void run_cell(Cell& c) {
   try {
     const Scenario s = parse_scenario(c.yaml, c.name);
+    c.rejected = s.random_rejected.value_or(0);
     // (The generator keeps random troops' starts and targets clear of each other.)
     c.status = c.troops == 2 ? classify(s) : Status::run;
     if (c.status != Status::run) return;
@@ -182,10 +213,31 @@ void run_cell(Cell& c) {
     c.recording_digest = fnv1a64_hex(run.recorder().recording().text());
     if (c.troops == 2) add_priority_figures(c.report, s, run.recorder().recording().text());
     const auto& sm = c.report["summary"];
-    c.success = sm["all_arrived"].get<bool>() && sm["collisions"].get<long>() == 0;
     c.deadlock = deadlocked(run);
+    c.success = c.troops == 2 ? sm["all_arrived"].get<bool>() && sm["collisions"].get<long>() == 0
+                              : many_success(sm, s, c.deadlock);
   } catch (const std::exception& e) {
     c.error = e.what();
+  }
+}
+
+// The troops of a many-troop cell alone (longest_solo), shared by the cells
+// that draw the same troops and run them with the same strategy.
+using SoloKey = std::tuple<int, unsigned, Strategy>;
+SoloKey solo_key(const Cell& c) {
+  return {c.troops, c.seed, c.strategy};
+}
+struct Solo {
+  std::string name, yaml;  // of one of those cells
+  std::optional<double> longest;
+  std::string error;
+};
+
+void run_solo(Solo& solo) {
+  try {
+    solo.longest = longest_solo(parse_scenario(solo.yaml, solo.name));
+  } catch (const std::exception& e) {
+    solo.error = e.what();
   }
 }
 
@@ -205,6 +257,15 @@ json deterministic(json r) {
   return r;
 }
 
+// A many-troop cell's makespan over the longest of its troops' times alone;
+// nullopt unless every robot arrived, in the cell and alone.
+std::optional<double> makespan_over_solo(const Cell& c) {
+  if (!c.error.empty() || !c.longest_solo || *c.longest_solo <= 0) return std::nullopt;
+  const json& sm = c.report.at("summary");
+  if (!sm.contains("makespan") || sm["makespan"].is_null()) return std::nullopt;
+  return sm["makespan"].get<double>() / *c.longest_solo;
+}
+
 void print_cell(std::ostream& os, const Cell& c) {
   os << c.name << ": ";
   if (c.status != Status::run) {
@@ -220,7 +281,43 @@ void print_cell(std::ostream& os, const Cell& c) {
      << "/" << c.report["robots"].size() << ", collisions " << sm["collisions"]
      << ", min inter-troop " << sm["min_distance_inter_troop"] << ", makespan " << sm["makespan"];
   if (c.troops == 2) os << ", priority deviation " << sm["priority_deviation"];
+  if (c.troops != 2) {
+    const auto ratio = makespan_over_solo(c);
+    os << ", rejected draws " << c.rejected << ", makespan / longest solo "
+       << (ratio ? fmt(*ratio, 3) : std::string("-"));
+    if (sm.contains("claim_violations")) os << ", claim violations " << sm["claim_violations"];
+  }
   os << "\n";
+}
+
+// The many-troop cells' results, for their tables (sweep_many.h).
+std::vector<ManyTroopsResult> many_results(const std::vector<Cell>& cells) {
+  std::vector<ManyTroopsResult> many;
+  for (const Cell& c : cells) {
+    if (c.troops == 2) continue;
+    ManyTroopsResult m;
+    m.troops = c.troops;
+    m.seed = c.seed;
+    m.strategy = c.strategy;
+    m.coordinator = c.coordinator;
+    m.recording_digest = c.recording_digest;
+    m.ran = c.error.empty();
+    if (m.ran) {
+      const auto& sm = c.report["summary"];
+      m.success = c.success;
+      m.deadlock = c.deadlock;
+      m.collisions = sm["collisions"].get<std::uint64_t>();
+      m.arrived = sm["arrived"].get<std::size_t>();
+      m.robots = c.report["robots"].size();
+      m.rejected = c.rejected;
+      m.makespan_over_solo = makespan_over_solo(c);
+      // Another figure on its way into the report: absent from today's.
+      if (sm.contains("claim_violations") && sm["claim_violations"].is_number_integer())
+        m.claim_violations = sm["claim_violations"].get<std::int64_t>();
+    }
+    many.push_back(m);
+  }
+  return many;
 }
 
 }  // namespace
@@ -279,17 +376,32 @@ int run_sweep(const SweepOptions& o) {
     fs::create_directories(o.scenarios);
     for (const Cell& c : cells) std::ofstream(fs::path(o.scenarios) / (c.name + ".yaml")) << c.yaml;
   }
+  // The many-troop cells' troops alone, once per seed, troop count and
+  // strategy (the coordinator has nothing to do for one troop): run in the same
+  // pool as the cells, before them.
+  std::map<SoloKey, Solo> solos;
+  for (const Cell& c : cells)
+    if (c.troops != 2) solos.try_emplace(solo_key(c), Solo{c.name, c.yaml, std::nullopt, {}});
+  std::vector<Solo*> solo_list;
+  for (auto& [key, solo] : solos) solo_list.push_back(&solo);
+
   const unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  std::cout << "shoal sweep: " << cells.size() << " cells on " << jobs << " thread(s)\n"
-            << std::flush;
+  std::cout << "shoal sweep: " << cells.size() << " cells";
+  if (!solo_list.empty()) std::cout << " and " << solo_list.size() << " solo scenarios";
+  std::cout << " on " << jobs << " thread(s)\n" << std::flush;
   const auto t0 = std::chrono::steady_clock::now();
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex print;
   std::vector<std::thread> pool;
+  const std::size_t tasks = solo_list.size() + cells.size();
   for (unsigned j = 0; j < jobs; ++j)
     pool.emplace_back([&] {
-      for (std::size_t i; (i = next++) < cells.size();) {
-        run_cell(cells[i]);
+      for (std::size_t i; (i = next++) < tasks;) {
+        if (i < solo_list.size()) {
+          run_solo(*solo_list[i]);
+          continue;
+        }
+        run_cell(cells[i - solo_list.size()]);
         const std::size_t n = ++done;
         if (n % 24 == 0 || n == cells.size()) {
           std::lock_guard lk(print);
@@ -298,6 +410,12 @@ int run_sweep(const SweepOptions& o) {
       }
     });
   for (auto& t : pool) t.join();
+  for (Cell& c : cells)
+    if (c.troops != 2) {
+      const Solo& solo = solos.at(solo_key(c));
+      c.longest_solo = solo.longest;
+      c.solo_error = solo.error;
+    }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (filter) {
@@ -307,6 +425,8 @@ int run_sweep(const SweepOptions& o) {
       all_ok = all_ok && (c.status != Status::run || (c.error.empty() && c.success));
     }
     std::cout << cells.size() << " cell(s) in " << fmt(seconds, 1) << " s\n";
+    // The many-troop table of the cells run (printed, not written).
+    std::cout << many_troops_markdown(many_results(cells));
     return all_ok ? 0 : 1;  // 1: some cell that ran failed or could not run
   }
 
@@ -416,7 +536,15 @@ int run_sweep(const SweepOptions& o) {
            {"sizes", std::to_string(c.n_a) + "+" + std::to_string(c.n_b)},
            {"strategy", to_string(c.strategy)},
            {"status", status_name(c.status)}};
-    if (c.troops != 2) j["troops"] = c.troops, j["seed"] = c.seed;
+    if (c.troops != 2) {
+      j["troops"] = c.troops;
+      j["seed"] = c.seed;
+      j["coordinator"] = c.coordinator;
+      j["arena"] = many_troops_arena(c.troops);
+      j["rejected"] = c.rejected;
+      j["longest_solo"] = c.longest_solo ? json(*c.longest_solo) : json(nullptr);
+      if (!c.solo_error.empty()) j["solo_error"] = c.solo_error;
+    }
     if (!c.error.empty()) j["error"] = c.error;
     if (c.status == Status::run && c.error.empty()) {
       const auto& sm = c.report["summary"];
@@ -424,46 +552,36 @@ int run_sweep(const SweepOptions& o) {
       j["deadlock"] = c.deadlock;
       // (A const json's operator[] on a missing key is undefined: many-troop
       // cells have no priority deviation.)
-      for (const char* k :
-           {"collisions", "min_distance_inter_troop", "makespan", "priority_deviation", "ticks"})
+      for (const char* k : {"collisions", "arrived", "min_distance_inter_troop", "makespan",
+                            "priority_deviation", "claim_violations", "ticks"})
         if (sm.contains(k)) j[k] = sm[k];
+      if (c.troops != 2) {
+        const auto ratio = makespan_over_solo(c);
+        j["makespan_over_solo"] = ratio ? json(*ratio) : json(nullptr);
+      }
     }
     out["cells"].push_back(j);
   }
   char date[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  std::vector<ManyTroopsResult> many;
-  for (const Cell& c : cells) {
-    if (c.troops == 2) continue;
-    ManyTroopsResult m;
-    m.troops = c.troops;
-    m.seed = c.seed;
-    m.strategy = c.strategy;
-    m.coordinator = c.coordinator;
-    m.recording_digest = c.recording_digest;
-    m.ran = c.error.empty();
-    if (m.ran) {
-      const auto& sm = c.report["summary"];
-      m.success = c.success;
-      m.deadlock = c.deadlock;
-      m.collisions = sm["collisions"].get<std::uint64_t>();
-      m.arrived = sm["arrived"].get<std::size_t>();
-      m.robots = c.report["robots"].size();
-    }
-    many.push_back(m);
-  }
+  const std::vector<ManyTroopsResult> many = many_results(cells);
   out["strategies"] = per;
   out["many_troops"] = many_troops_json(many);
   out["confirmations"] = confirmations;
-  out["meta"] = {{"date", date}, {"seconds", seconds}, {"threads", jobs}, {"quick", o.quick}};
+  out["meta"] = {{"date", date},
+                 {"seconds", seconds},
+                 {"threads", jobs},
+                 {"quick", o.quick},
+                 {"solo_scenarios", solo_list.size()}};
   fs::create_directories(o.out_dir);
   std::ofstream(o.out_dir + "/sweep.json") << out.dump(2) << "\n";
 
   std::ostringstream md;
   md << "# Shoal sweep: two troops meeting at every angle\n\n"
      << "Produced by `shoal sweep` (part of `make bench`) on " << date << ", " << cells.size()
-     << " cells in-process on " << jobs << " thread(s) in " << fmt(seconds, 0) << " s.\n\n"
+     << " cells in-process (and the many-troop cells' troops alone, " << solo_list.size()
+     << " scenarios) on " << jobs << " thread(s) in " << fmt(seconds, 0) << " s.\n\n"
      << "Each cell: troop 1 heads east, troop 2 at the meeting angle; the faster troop moves at "
      << "0.10 m/s and the other at 0.10 m/s divided by the speed ratio (ratio = v1 / v2, so 0.5 "
      << "makes troop 2 the faster); each centroid starts where, unchanged, it would reach the "
