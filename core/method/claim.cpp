@@ -59,7 +59,7 @@ Region octagon_around(const std::vector<Vec2>& points, double inflate) {
 }
 
 bool is_convex_region(const Region& r) {
-  if (r.size() < 3 || r.size() > kMaxClaimVertices) return false;
+  if (r.overflowed() || r.size() < 3 || r.size() > kMaxClaimVertices) return false;
   for (const Vec2& v : r)
     if (!std::isfinite(v.x()) || !std::isfinite(v.y())) return false;
   double area2 = 0;
@@ -123,8 +123,11 @@ bool claim_holds(const Claim& c, Tick k, const Vec2& p) {
 
 double claim_excursion(const Claim& c, Tick k, const Vec2& p) {
   double best = std::numeric_limits<double>::infinity();
-  for (const ClaimEntry* e : entries_at(c, k))
-    best = std::min(best, region_contains(e->region, p) ? 0.0 : distance_outside(e->region, p));
+  for (const ClaimEntry& e : c.entries) {
+    if (k < e.from || k >= e.to || e.region.size() < 3) continue;
+    if (region_contains(e.region, p)) return 0;
+    best = std::min(best, distance_outside(e.region, p));
+  }
   return best;
 }
 

@@ -1,14 +1,58 @@
 #pragma once
+#include <algorithm>
+#include <array>
 #include <cstddef>
+#include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "world/robot_state.h"
 
 namespace shoal {
 
+/// The wire bounds (idl/shoal.idl: sequence<ClaimEntry, 24>, sequence<Point2, 8>).
+inline constexpr std::size_t kMaxClaimEntries = 24;
+inline constexpr std::size_t kMaxClaimVertices = 8;
+
 /// A convex region of the plane: its vertices counter-clockwise (3 to
 /// kMaxClaimVertices of them), every robot centre it is meant to hold inside.
-using Region = std::vector<Vec2>;
+/// Held in place, not on the heap: every GroupInfo carries up to 24 of them
+/// and each robot's input book keeps a copy of every leader's.
+class Region {
+ public:
+  Region() = default;
+  Region(std::initializer_list<Vec2> points) {
+    for (const Vec2& p : points) push_back(p);
+  }
+  std::size_t size() const { return n_; }
+  bool empty() const { return n_ == 0; }
+  /// A vertex past the bound is not kept, and marks the region as overflowed
+  /// (no valid region: is_convex_region refuses it).
+  void push_back(const Vec2& p) {
+    if (n_ < kMaxClaimVertices)
+      v_[n_++] = p;
+    else
+      overflowed_ = true;
+  }
+  void pop_back() { --n_; }
+  bool overflowed() const { return overflowed_; }
+  const Vec2& operator[](std::size_t i) const { return v_[i]; }
+  Vec2& operator[](std::size_t i) { return v_[i]; }
+  const Vec2& front() const { return v_[0]; }
+  const Vec2& back() const { return v_[n_ - 1]; }
+  const Vec2* begin() const { return v_.data(); }
+  const Vec2* end() const { return v_.data() + n_; }
+  Vec2* begin() { return v_.data(); }
+  Vec2* end() { return v_.data() + n_; }
+  bool operator==(const Region& o) const {
+    return n_ == o.n_ && overflowed_ == o.overflowed_ && std::equal(begin(), end(), o.begin());
+  }
+
+ private:
+  std::array<Vec2, kMaxClaimVertices> v_;
+  std::uint8_t n_ = 0;
+  bool overflowed_ = false;
+};
 
 /// One piece of a troop's claim: a region held over the ticks [from, to).
 struct ClaimEntry {
@@ -25,10 +69,6 @@ struct Claim {
   std::vector<ClaimEntry> entries;  ///< at most kMaxClaimEntries
   bool operator==(const Claim&) const = default;
 };
-
-/// The wire bounds (idl/shoal.idl: sequence<ClaimEntry, 24>, sequence<Point2, 8>).
-inline constexpr std::size_t kMaxClaimEntries = 24;
-inline constexpr std::size_t kMaxClaimVertices = 8;
 
 /// The smallest polygon with edges along the 8 directions k·π/4 that holds
 /// every disc of radius `inflate` about `points` (an 8-DOP): convex,

@@ -12,6 +12,10 @@ namespace {
 // leaders needed each other's to go on), and realtime samples are at most a
 // few ticks late.
 constexpr Tick kSettle = 20;
+// The claims followed over their whole horizon: those of every tenth tick (a
+// claim of every tick would be 200 claims per troop to test each tick, five
+// times the cost of the run itself).
+constexpr Tick kFollowEvery = 10;
 
 struct Box {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
@@ -46,7 +50,7 @@ void ClaimCheck::observe(const GroupInfo& g) {
 void ClaimCheck::record(Tick k, const std::vector<RobotState>& states) {
   auto& at = centres_[k];
   for (const RobotState& s : states)
-    if (!s.lost) at[s.id] = {s.troop, s.pose.position()};
+    if (!s.lost) at[s.troop].push_back(s.pose.position());
   follow(k, at);
   newest_position_ = std::max(newest_position_, k);
   any_position_ = true;
@@ -63,14 +67,16 @@ void ClaimCheck::finish() {
 }
 
 void ClaimCheck::hold(const std::map<TroopId, Claim>& claims, Tick p, const Centres& at) {
-  for (const auto& [troop, claim] : claims)
-    for (const auto& [robot, where] : at) {
-      if (where.first != troop) continue;
-      const double out = claim_excursion(claim, p, where.second);
+  for (const auto& [troop, claim] : claims) {
+    const auto here = at.find(troop);
+    if (here == at.end()) continue;
+    for (const Vec2& where : here->second) {
+      const double out = claim_excursion(claim, p, where);
       if (out <= 0) continue;
       ++horizon_outside_;
       if (std::isfinite(out)) horizon_max_outside_ = std::max(horizon_max_outside_, out);
     }
+  }
 }
 
 void ClaimCheck::follow(Tick p, const Centres& at) {
@@ -90,34 +96,26 @@ void ClaimCheck::judge(Tick k) {
   judged_through_ = std::max(judged_through_, k);
   judged_any_ = true;
   // Followed over its horizon from here on; the centres already in first.
-  for (auto it = centres_.upper_bound(k); it != centres_.end() && it->first <= k + horizon_; ++it)
-    hold(claims, it->first, it->second);
-  following_[k] = claims;
+  if (k % kFollowEvery == 0) {
+    for (auto it = centres_.upper_bound(k); it != centres_.end() && it->first <= k + horizon_; ++it)
+      hold(claims, it->first, it->second);
+    following_[k] = claims;
+  }
   const auto pos = centres_.find(k + 1);
   if (pos == centres_.end()) return;  // the run ended at k: nothing to answer for
-  char buf[64];
   for (const auto& [troop, claim] : claims) {
     ++judged_;
     if (keep_.erase({troop, k})) kept_.emplace_back(troop, k, claim);
-    for (const auto& [robot, where] : pos->second) {
-      if (where.first != troop) continue;
-      const double out = claim_excursion(claim, k + 1, where.second);
-      if (out > 0) {
-        ++outside_;
-        if (std::isfinite(out)) max_outside_ = std::max(max_outside_, out);
+    if (const auto here = pos->second.find(troop); here != pos->second.end())
+      for (const Vec2& where : here->second) {
+        const double out = claim_excursion(claim, k + 1, where);
+        if (out > 0) {
+          ++outside_;
+          if (std::isfinite(out)) max_outside_ = std::max(max_outside_, out);
+        }
       }
-    }
-    for (const ClaimEntry* e : entries_at(claim, k + 1)) {
-      std::snprintf(buf, sizeof buf, "%llu,%u,%llu,%llu", static_cast<unsigned long long>(k + 1),
-                    troop, static_cast<unsigned long long>(e->from),
-                    static_cast<unsigned long long>(e->to));
-      text_ += buf;
-      for (const Vec2& v : e->region) {
-        std::snprintf(buf, sizeof buf, ",%.6f,%.6f", v.x(), v.y());
-        text_ += buf;
-      }
-      text_ += '\n';
-    }
+    for (const ClaimEntry& e : claim.entries)
+      if (e.from <= k + 1 && k + 1 < e.to) held_.push_back({k + 1, troop, e});
   }
   std::vector<std::pair<TroopId, const Claim*>> list;
   std::vector<Box> boxes;
@@ -129,6 +127,23 @@ void ClaimCheck::judge(Tick k) {
     for (std::size_t j = i + 1; j < list.size(); ++j)
       if (boxes[i].meets(boxes[j]) && claims_conflict(*list[i].second, *list[j].second))
         ++conflicts_;
+}
+
+std::string ClaimCheck::text() const {
+  std::string out;
+  char buf[64];
+  for (const Held& h : held_) {
+    std::snprintf(buf, sizeof buf, "%llu,%u,%llu,%llu", static_cast<unsigned long long>(h.tick),
+                  h.troop, static_cast<unsigned long long>(h.entry.from),
+                  static_cast<unsigned long long>(h.entry.to));
+    out += buf;
+    for (const Vec2& v : h.entry.region) {
+      std::snprintf(buf, sizeof buf, ",%.6f,%.6f", v.x(), v.y());
+      out += buf;
+    }
+    out += '\n';
+  }
+  return out;
 }
 
 nlohmann::json ClaimCheck::summary() const {

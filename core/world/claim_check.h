@@ -1,9 +1,9 @@
 #pragma once
 #include <map>
-#include <set>
-#include <tuple>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "method/messages.h"
@@ -19,9 +19,9 @@ namespace shoal {
 /// which is all an after-the-fact check of both promises needs.
 /// A claim promises more than the next tick: it says where the troop will be
 /// over the whole horizon. How well it kept that promise (the claim of k
-/// against the centres at k + 1 ... k + horizon) is measured too, as
-/// `horizon_outside`: a claim that would have to be committed for the horizon
-/// must keep it.
+/// against the centres at k + 1 ... k + horizon) is measured too, on the
+/// claims of every tenth tick, as `horizon_outside`: a claim that would have
+/// to be committed for the horizon must keep it.
 /// Samples may come in any order (a simulator hears GroupInfo on its own
 /// reader); a tick is judged once its positions are known and the newer
 /// ticks show every claim of it has had time to arrive, or at the end.
@@ -52,18 +52,20 @@ class ClaimCheck {
   double horizon_max_outside() const { return horizon_max_outside_; }
   /// The report's `claims` section.
   nlohmann::json summary() const;
-  /// claims.csv: tick,troop,from,to,then the region's vertices x,y, counter-clockwise.
-  const std::string& text() const { return text_; }
+  /// claims.csv's lines: tick,troop,from,to,then the region's vertices x,y,
+  /// counter-clockwise (formatted when asked: a sweep never asks).
+  std::string text() const;
+  std::size_t lines() const { return held_.size(); }
   static const char* header();
 
  private:
   void judge(Tick k);
-  using Centres = std::map<RobotId, std::pair<TroopId, Vec2>>;
+  using Centres = std::map<TroopId, std::vector<Vec2>>;  ///< live robots' centres by troop
   /// Holds each claim followed over its horizon against the centres at p.
   void follow(Tick p, const Centres& at);
   void hold(const std::map<TroopId, Claim>& claims, Tick p, const Centres& at);
-  std::map<Tick, std::map<TroopId, Claim>> waiting_;  ///< claims by the tick they were published
-  std::map<Tick, Centres> centres_;  ///< live robots by tick, for the ticks still to judge
+  std::map<Tick, std::map<TroopId, Claim>> waiting_;    ///< claims by the tick they were published
+  std::map<Tick, Centres> centres_;                     ///< for the ticks still to judge
   std::map<Tick, std::map<TroopId, Claim>> following_;  ///< judged claims, over their horizon
   Tick horizon_;
   std::uint64_t horizon_outside_ = 0;
@@ -74,7 +76,12 @@ class ClaimCheck {
   bool judged_any_ = false;
   std::uint64_t outside_ = 0, conflicts_ = 0, judged_ = 0, late_ = 0;
   double max_outside_ = 0;
-  std::string text_;
+  struct Held {  ///< an entry that holds `tick`, for claims.csv
+    Tick tick = 0;
+    TroopId troop = 0;
+    ClaimEntry entry;
+  };
+  std::vector<Held> held_;
   std::set<std::pair<TroopId, Tick>> keep_;
   std::vector<std::tuple<TroopId, Tick, Claim>> kept_;
 };

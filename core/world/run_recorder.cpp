@@ -118,8 +118,7 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
   claims_.finish();
   report["summary"]["claims"] = claims_.summary();
   report["summary"]["claim_violations"] = claims_.outside() + claims_.conflicts();
-  report["claims"] = {{"file", "claims.csv"},
-                      {"digest", fnv1a64_hex(ClaimCheck::header() + claims_.text())}};
+  report["claims"] = {{"file", "claims.csv"}, {"lines", claims_.lines()}};
   for (auto& t : report["troops"]) {
     const TroopId id = t["id"].get<TroopId>();
     json timeline = json::array();

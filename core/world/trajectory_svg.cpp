@@ -18,8 +18,7 @@ const char* troop_colour(std::size_t i) {
 
 std::string trajectory_svg(const Scenario& s, const World& w,
                            const std::vector<std::vector<Vec2>>& poses,
-                           const std::vector<SvgMark>& marks,
-                           const std::vector<SvgClaim>& claims) {
+                           const std::vector<SvgMark>& marks, const std::vector<SvgClaim>& claims) {
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   auto grow = [&](const Vec2& p) {
     x0 = std::min(x0, p.x());

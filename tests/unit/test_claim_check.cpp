@@ -51,7 +51,9 @@ TEST(ClaimCheck, TwoTroopsWhoseClaimsOfOneTickIntersectAreAConflict) {
   EXPECT_EQ(c.conflicts(), 1u);
   EXPECT_EQ(c.outside(), 0u);
   // claims.csv holds each entry that holds tick 1.
-  EXPECT_EQ(std::count(c.text().begin(), c.text().end(), '\n'), 2);
+  const std::string text = c.text();
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2);
+  EXPECT_EQ(c.lines(), 2u);
 }
 
 TEST(ClaimCheck, ATickIsJudgedOnceItsPositionsAreInAndLateClaimsAreSetApart) {
@@ -82,11 +84,11 @@ TEST(ClaimCheck, AClaimIsHeldToItsWholeHorizonNotOnlyTheNextTick) {
   }
   c.finish();
   EXPECT_EQ(c.outside(), 0u);  // every next tick was inside the claim before it
-  // Tick 0's claim is broken from tick 8 (x = 1.1) to 10, the end of its
-  // horizon, and each later claim two ticks after it was made.
-  EXPECT_GT(c.horizon_outside(), 3u);
-  // The farthest: tick 2's claim (x up to 0.65) at tick 12 (x = 1.5).
-  EXPECT_NEAR(c.horizon_max_outside(), 0.85, 1e-9);
+  // Followed over the horizon: the claims of every tenth tick. Tick 0's is
+  // broken at ticks 8 (x = 1.1), 9 and 10, the end of its horizon; tick 10's
+  // (x up to 1.35) at 12 (x = 1.5).
+  EXPECT_EQ(c.horizon_outside(), 4u);
+  EXPECT_NEAR(c.horizon_max_outside(), 0.3, 1e-9);  // tick 0's claim at tick 10 (x = 1.3)
 }
 
 TEST(ClaimCheck, ALostRobotIsNotHeldToItsTroopsClaim) {
