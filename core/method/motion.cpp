@@ -1,0 +1,318 @@
+#include "method/motion.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/flocking.h"
+#include "control/sbc.h"
+#include "geometry/angle.h"
+#include "geometry/clear_path.h"
+#include "method/lorenz.h"
+#include "method/risk.h"
+#include "method/troop_brain.h"
+#include "method/troop_plan.h"
+
+namespace shoal {
+namespace {
+
+// Closer than this to its goal a robot's final-approach speed is below the
+// arrival speed anyway: it stops.
+constexpr double kStopDistance = 0.002;
+/// rad: inside the arrival radius a leader goes on only for a goal this near its nose.
+constexpr double kArriveHalfAngle = 0.8;
+
+// Parking among a parked troop: the centre-to-centre distance kept from its
+// robots beyond two body radii, and the speed (slow: the gaps are narrow).
+constexpr double kParkMargin = 0.006;
+constexpr double kParkSpeed = 0.05;
+constexpr double kParkHome = 0.05;    ///< m of path left: steer at the goal itself
+constexpr double kParkStop = 0.015;   ///< m from the goal: stop (arrival is 0.03 m)
+constexpr double kHomeRadius = 0.15;  ///< m: a follower of an arrived leader drives home
+constexpr double kViaReached = 0.02;  ///< m from its corner: a reuniting robot has reached it
+
+bool plan_has_roles(const LocalInfo& p) {
+  return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
+}
+
+}  // namespace
+
+std::size_t robot_index(const TroopSpec& t, RobotId id) {
+  const auto& r = t.robots;
+  return static_cast<std::size_t>(std::find(r.begin(), r.end(), id) - r.begin());
+}
+
+double formation_radius(const Scenario& s, const TroopSpec& t) {
+  Vec2 c = Vec2::Zero();
+  for (std::size_t i = 0; i < t.robots.size(); ++i) c += goal_pose(s, t, i).position();
+  c /= static_cast<double>(std::max<std::size_t>(t.robots.size(), 1));
+  double r = 0;
+  for (std::size_t i = 0; i < t.robots.size(); ++i)
+    r = std::max(r, (goal_pose(s, t, i).position() - c).norm());
+  return r;
+}
+
+TroopMotion::TroopMotion(const Scenario& s, const TroopSpec& t, std::size_t index)
+    : scenario_(s), troop_(&t), index_(index) {
+  if (s.troops.size() > 2) formation_radius_ = formation_radius(s, t);
+}
+
+Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const LocalInfo& plan) {
+  const RobotState& me = obs.troop[index_];
+  const LocalInfo& p = plan;
+  const RobotId self = troop_->robots[index_];
+  const Assignment* mine = nullptr;
+  std::size_t anchor = leader;  // the robot on the route: every slot is relative to it
+  if (plan_has_roles(p))
+    for (const Assignment& a : p.assignments) {
+      if (a.robot == self) mine = &a;
+      if (a.role == Role::route) {
+        const std::size_t i = robot_index(*troop_, a.robot);
+        if (i < obs.troop.size() && !obs.troop[i].lost) anchor = i;
+      }
+    }
+  if (p.maneuver == Maneuver::park) return drive_park(me, p.peer);
+  const Role role = mine ? mine->role : (index_ == anchor ? Role::route : Role::slot);
+  const auto slot_or_route = [&]() -> Twist {
+    if (index_ == anchor) return drive_route(me, p.speed_cap, p.route_shift);
+    on_route_ = false;
+    const RobotState& ref = obs.troop[anchor];
+    const Slot slot = slot_relative(troop_->formation, anchor, index_, scenario_.sbc.d);
+    // An arrived leader may stand turned (it stops short rather than circle its
+    // goal): the slots that are the followers' goals hang off its goal pose.
+    if (ref.arrived) {
+      // Near its goal a follower turned away from its leader's heading would
+      // stop with its control point on the slot and its axle up to 2 d off.
+      const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+      if (std::hypot(goal.x - me.pose.x, goal.y - me.pose.y) < kHomeRadius)
+        return drive_home(me, std::min(troop_->cruise_speed, kParkSpeed));
+      return sbc_command(goal_pose(scenario_, *troop_, anchor), Twist{}, me.pose, slot,
+                         scenario_.sbc, scenario_.drive);
+    }
+    return sbc_command(ref.pose, ref.applied, me.pose, slot, scenario_.sbc, scenario_.drive);
+  };
+  switch (role) {
+    case Role::route:
+      return slot_or_route();
+    case Role::slot:
+    case Role::set_lead:
+      if (mine && mine->hold && index_ != anchor) {
+        on_route_ = false;
+        return {};
+      }
+      // (A corner reached already, on a plan not yet renewed: on to the slot.)
+      if (mine && mine->via && index_ != anchor &&
+          (*mine->via - me.pose.position()).norm() > kViaReached) {
+        on_route_ = false;
+        return drive_at(me, *mine->via, troop_->cruise_speed);
+      }
+      return slot_or_route();
+    case Role::bypass:
+      for (const SubLeaderPlan& sp : p.subleaders)
+        if (sp.robot == self) {
+          on_route_ = false;
+          return drive_bypass(me, sp, p);
+        }
+      return slot_or_route();
+    case Role::flock: {
+      const std::size_t ref = robot_index(*troop_, mine->ref);
+      if (ref >= obs.troop.size() || obs.troop[ref].lost) return slot_or_route();
+      on_route_ = false;
+      const double theta_f = std::atan2(p.forward.y(), p.forward.x());
+      return flock_command(obs.troop[ref].pose, obs.troop[ref].applied, me.pose, mine->l_d,
+                           mine->psi_d, theta_f, scenario_.sbc, scenario_.drive);
+    }
+  }
+  return {};
+}
+
+Twist TroopMotion::drive_route(const RobotState& st, double speed_cap, double shift) {
+  const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+  // On its goal already (a leader elected there): no route to build.
+  if (std::hypot(goal.x - st.pose.x, goal.y - st.pose.y) < kStopDistance) return {};
+  if (route_for_ != index_) {
+    // A new leader (at start, or by succession) drives straight to its own goal.
+    route_from_ = st.pose.position();
+    route_for_ = index_;
+    route_.reset();
+  }
+  if (detour_ != std::nullopt && !route_is_detour_) {
+    route_ = PathFollower(detour_->resampled(0.05), scenario_.frenet);
+    route_is_detour_ = true;
+    on_route_ = false;
+  } else if (!detour_ && route_is_detour_) {
+    // Past the parked troop: a fresh straight line from here.
+    route_from_ = st.pose.position();
+    route_.reset();
+    route_is_detour_ = false;
+  }
+  if (!route_ || (shift != route_shift_ && !route_is_detour_)) {
+    // keep-right drives the same line shifted sideways (+ left).
+    const Vec2 along = (goal.position() - route_from_).normalized();
+    const Vec2 n(-along.y(), along.x());
+    route_ = PathFollower(
+        Polyline::straight(route_from_ + shift * n, goal.position() + shift * n).resampled(0.05),
+        scenario_.frenet);
+    route_shift_ = shift;
+    on_route_ = false;
+  }
+  if (!on_route_) {
+    // Back on the route (after a bypass, a shift or a succession): the virtual
+    // target restarts at the robot's projection, not where it was left.
+    route_->reset(route_->path().project(st.pose.position()));
+    on_route_ = true;
+  }
+  const double dist = std::hypot(goal.x - st.pose.x, goal.y - st.pose.y);
+  double v = std::min(troop_->cruise_speed, scenario_.method.final_gain * dist);
+  if (speed_cap >= 0) v = std::min(v, speed_cap);
+  // Pushed past its goal (local avoidance around a troop waiting there), a
+  // leader would follow the route's end on and on: it turns back to the goal.
+  const Vec2 along = (goal.position() - route_from_).normalized();
+  const double beyond = along.dot(st.pose.position() - goal.position());
+  const double err = wrap_pi(std::atan2(goal.y - st.pose.y, goal.x - st.pose.x) - st.pose.theta);
+  if (dist > scenario_.method.arrive_radius && beyond > scenario_.method.arrive_radius)
+    return drive_home(st, v);
+  // Inside the arrival radius with the goal well off its nose, a leader would
+  // circle it on arcs it cannot tighten (and drag its followers round): it stops.
+  if (dist < scenario_.method.arrive_radius && std::abs(err) > kArriveHalfAngle) return {};
+  Twist u{};
+  if (dist > kStopDistance) u = route_->step(st.pose, v, scenario_.dt);
+  if (u.v < 0) u = {};  // a leader that would need v < 0 stops
+  return u;
+}
+
+Twist TroopMotion::drive_bypass(const RobotState& st, const SubLeaderPlan& sp,
+                                const LocalInfo& plan) {
+  const Tick split_tick = plan.split_tick;
+  if (bypass_for_ != split_tick || !bypass_) {
+    const Bypass b =
+        rebuild_bypass(sp.origin, plan.forward, sp.side, plan.sigma, sp.k, sp.i_start, sp.i_end);
+    bypass_ = PathFollower(b.path(), scenario_.frenet);
+    bypass_->reset(bypass_->path().project(st.pose.position(), 0, 0.1));
+    bypass_for_ = split_tick;
+  }
+  const double remaining = bypass_->remaining();
+  // Hold at the apogee (the path's end) until the troop's leader calls unification.
+  if (remaining < kStopDistance) return {};
+  const double v =
+      std::min(sp.speed, scenario_.method.final_gain * remaining + scenario_.drive.v_min);
+  Twist u = bypass_->step(st.pose, std::min(v, sp.speed), scenario_.dt);
+  if (u.v < 0) u = {};
+  return u;
+}
+
+Twist TroopMotion::drive_park(const RobotState& st, TroopId parked) {
+  const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+  if (park_for_ != parked) {
+    // Planned once, from where the robot is when its troop starts to park:
+    // around the parked troop's robots and its own troop's other goals.
+    std::vector<Vec2> standing;
+    for (const TroopSpec& t : scenario_.troops) {
+      if (t.id != parked && t.id != troop_->id) continue;
+      for (std::size_t i = 0; i < t.robots.size(); ++i)
+        if (t.id == parked || i != index_)
+          standing.push_back(goal_pose(scenario_, t, i).position());
+    }
+    ClearPathParams cp;
+    cp.hard = 2 * scenario_.drive.body_radius + kParkMargin;
+    const auto path = plan_clear_path(st.pose.position(), goal.position(), standing, cp);
+    park_ = PathFollower(path ? *path : Polyline::straight(st.pose.position(), goal.position()),
+                         scenario_.frenet);
+    park_for_ = parked;
+  }
+  const double v = std::min(troop_->cruise_speed, kParkSpeed);
+  // The last few centimetres: straight at the goal.
+  if (park_->remaining() < kParkHome) return drive_home(st, v);
+  const double dist = std::hypot(goal.x - st.pose.x, goal.y - st.pose.y);
+  Twist u = park_->step(st.pose, std::min(v, scenario_.method.final_gain * dist), scenario_.dt);
+  if (u.v < 0) u = {};
+  return u;
+}
+
+Twist TroopMotion::drive_home(const RobotState& st, double v) const {
+  const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+  const double dist = std::hypot(goal.x - st.pose.x, goal.y - st.pose.y);
+  // Well inside the arrival radius the robot just stops: a goal met at an
+  // angle would otherwise be circled in a place with no room.
+  if (dist < kParkStop) return {};
+  const double err = wrap_pi(std::atan2(goal.y - st.pose.y, goal.x - st.pose.x) - st.pose.theta);
+  if (dist < scenario_.method.arrive_radius && std::abs(err) > kArriveHalfAngle) return {};
+  return drive_at(st, goal.position(), std::min(v, scenario_.method.final_gain * dist));
+}
+
+Twist TroopMotion::drive_at(const RobotState& st, const Vec2& point, double v) const {
+  const double err =
+      wrap_pi(std::atan2(point.y() - st.pose.y, point.x() - st.pose.x) - st.pose.theta);
+  return {std::max(scenario_.drive.v_min, v * std::cos(err)), 4.0 * err};
+}
+
+// More than two troops: in a cluster a troop answers one decision (the active
+// troop the priority troop only), so a troop parked on its way may be named
+// in none; it is gone round all the same, unless the troop is to park among it.
+void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const GroupInfo* own,
+                                  const StrategyRules& rules) {
+  if (scenario_.troops.size() < 3 || !rules.arbitrates_clusters() || detour_around_ || !own) return;
+  if (mode != TroopMode::maintenance && mode != TroopMode::reaching &&
+      mode != TroopMode::unification)
+    return;
+  const double r = scenario_.drive.body_radius;
+  for (const GroupInfo& g : obs.groups_prev)
+    if (g.mode == TroopMode::arrived && !way_past_parked_clear(*own, g, r) &&
+        !parks_among(*own, g, risk_params(scenario_).clearance) && plan_detour(*own, g))
+      return;
+}
+
+// The leader's path round the parked troop's robots, keeping its formation's
+// radius plus a body and a margin from each of them: the followers in their
+// slots then pass clear too.
+bool TroopMotion::plan_detour(const GroupInfo& own, const GroupInfo& parked) {
+  std::vector<Vec2> standing;
+  for (const auto& h : parked.hull) standing.push_back(h.pose.position());
+  if (standing.empty()) return false;
+  const double reach = formation_radius_ ? *formation_radius_ : own.hull_radius;
+  ClearPathParams cp;
+  cp.hard = reach + 2 * scenario_.drive.body_radius + kDetourMargin;
+  cp.soft = cp.hard + kDetourMargin;
+  cp.cell = 0.02;
+  // The grid spans start and goal and this much round them: room to pass a
+  // troop parked on the straight way at its hard distance.
+  cp.margin = cp.soft + 2 * reach + 0.3;
+  const Vec2 from = own.leader_pose.position();
+  const Vec2 goal = goal_pose(scenario_, *troop_, index_).position();  // the leader's own
+  if ((goal - from).norm() < 0.1) return false;
+  const auto path = plan_clear_path(from, goal, standing, cp);
+  if (!path) return false;
+  detour_ = *path;
+  detour_around_ = parked.troop;
+  return true;
+}
+
+// The detour ends once the straight way on is clear of the parked troop (or
+// the troop has gone, or split to bypass another).
+void TroopMotion::end_detour(const Observation& obs, TroopMode mode, const GroupInfo* own) {
+  if (!detour_around_ || !own) return;
+  const GroupInfo* parked = nullptr;
+  for (const GroupInfo& g : obs.groups_prev)
+    if (g.troop == detour_around_) parked = &g;
+  const bool whole = mode == TroopMode::maintenance || mode == TroopMode::reaching ||
+                     mode == TroopMode::unification;
+  if (parked && whole && !way_past_parked_clear(*own, *parked, scenario_.drive.body_radius)) return;
+  detour_.reset();
+  detour_around_ = 0;
+}
+
+std::vector<Vec2> TroopMotion::way_ahead(const RobotState& me) const {
+  const Vec2 here = me.pose.position();
+  std::vector<Vec2> way{here};
+  if (detour_ && route_is_detour_) {
+    const std::vector<Vec2>& pts = detour_->points();
+    std::size_t near = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if ((pts[i] - here).squaredNorm() < (pts[near] - here).squaredNorm()) near = i;
+    way.insert(way.end(), pts.begin() + static_cast<std::ptrdiff_t>(near) + 1, pts.end());
+    return way;
+  }
+  way.push_back(goal_pose(scenario_, *troop_, index_).position());
+  return way;
+}
+
+}  // namespace shoal

@@ -1,0 +1,80 @@
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "control/frenet.h"
+#include "method/messages.h"
+#include "method/strategy.h"
+#include "scenario/scenario.h"
+
+namespace shoal {
+
+struct Observation;
+
+/// m beyond formation and body kept round a parked troop (a detour, a reunion's way).
+inline constexpr double kDetourMargin = 0.03;
+
+/// The index of robot `id` in troop t's robot order (t.robots.size() when not in it).
+std::size_t robot_index(const TroopSpec& t, RobotId id);
+/// The radius of a troop's formation about its centroid (its goals are the
+/// formation, placed at the target).
+double formation_radius(const Scenario& s, const TroopSpec& t);
+
+/// How one robot moves on its troop's plan (ALGORITHM.md sections 6 and 7,
+/// docs/algorithm.md "Route following"): the leader on its route (straight,
+/// shifted, or a detour round a parked troop), followers in their slots or
+/// flocking, sub-leaders on their bypass paths, every robot of a parking troop
+/// on its own path, and each robot's drive home. Holds the paths it follows.
+class TroopMotion {
+ public:
+  TroopMotion(const Scenario& s, const TroopSpec& t, std::size_t index);
+
+  /// The twist robot `index` wants at this tick on `plan`, `leader` leading.
+  Twist execute(const Observation& obs, std::size_t leader, const LocalInfo& plan);
+
+  /// The troop the leader's detour goes round (0: none).
+  TroopId detour_around() const { return detour_around_; }
+  /// The leader's path to its goal round an arrived troop (false: none found).
+  bool plan_detour(const GroupInfo& own, const GroupInfo& parked);
+  /// More than two troops: a detour round an arrived troop on the straight
+  /// way on, decision or not (`own`: the leader's GroupInfo(k-1), if any).
+  void go_round_parked(const Observation& obs, TroopMode mode, const GroupInfo* own,
+                       const StrategyRules& rules);
+  /// Back to a straight route once the way on is clear of that troop.
+  void end_detour(const Observation& obs, TroopMode mode, const GroupInfo* own);
+  /// The leader's way to its goal from where it stands: its detour's rest, or straight.
+  std::vector<Vec2> way_ahead(const RobotState& me) const;
+
+ private:
+  Twist drive_route(const RobotState& st, double speed_cap, double shift);
+  Twist drive_park(const RobotState& st, TroopId parked);
+  /// Straight at the robot's own goal on forward arcs, at most v; stops well
+  /// inside the arrival radius, or inside it with the goal off its nose.
+  Twist drive_home(const RobotState& st, double v) const;
+  /// Straight at `point` on forward arcs, at most v.
+  Twist drive_at(const RobotState& st, const Vec2& point, double v) const;
+  Twist drive_bypass(const RobotState& st, const SubLeaderPlan& sp, const LocalInfo& plan);
+
+  const Scenario& scenario_;
+  const TroopSpec* troop_;
+  std::size_t index_;                       ///< own index in the troop
+  std::optional<double> formation_radius_;  ///< more than two troops: the own formation's
+  // Route following (as the troop's leader).
+  std::optional<PathFollower> route_;
+  std::optional<std::size_t> route_for_;
+  Vec2 route_from_ = Vec2::Zero();
+  double route_shift_ = 0;
+  // More than two troops: the leader's way round an arrived troop on its route.
+  std::optional<Polyline> detour_;
+  TroopId detour_around_ = 0;
+  bool route_is_detour_ = false;
+  bool on_route_ = false;
+  // Parking among a parked troop: its own path, planned once.
+  std::optional<PathFollower> park_;
+  std::optional<TroopId> park_for_;
+  // Bypass following (as a sub-leader).
+  std::optional<PathFollower> bypass_;
+  std::optional<Tick> bypass_for_;
+};
+
+}  // namespace shoal

@@ -1,0 +1,231 @@
+#include "method/pair_decision.h"
+
+#include <algorithm>
+
+#include "method/lorenz.h"
+#include "method/motion.h"
+#include "method/risk.h"
+#include "method/troop_brain.h"
+#include "method/troop_plan.h"
+
+namespace shoal {
+
+double yield_cap(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
+                 const GroupInfo& q, bool halt_outside, double room) {
+  const double clearance = risk_params(s).clearance;
+  const double wide = yield_speed_cap(s, t, troop, q, clearance + room);
+  if (wide >= 0) return halt_outside ? 0 : wide;
+  return room > 0 ? yield_speed_cap(s, t, troop, q, clearance) : wide;
+}
+
+PairDecision::PairDecision(const Scenario& s, const TroopSpec& t) : scenario_(s), troop_(&t) {}
+
+void PairDecision::cluster_cleared(std::uint64_t epoch, TroopId priority) {
+  cleared_epoch_ = std::max(cleared_epoch_, epoch);
+  if (priority != troop_->id) cleared_priority_[priority] = priority;
+}
+
+const GroupInfo* PairDecision::decide(LocalInfo& p, const Observation& obs, const GroupInfo& own,
+                                      const Arbiter* arbiter, const StrategyRules& rules) {
+  const RiskParams rp = risk_params(scenario_);
+  const double v_ceiling = speed_ceiling(0, scenario_.drive);
+  const PriorityWeights w;
+  const GroupInfo* peer = nullptr;
+  // Only the pair stamped k - 1 decides (section 5): the peer decides from the
+  // very same pair. An older sample (realtime delivers the newest it has) decides
+  // nothing: the leader holds.
+  const auto fresh = [&](const GroupInfo& g) {
+    return g.tick + 1 == obs.tick && own.tick + 1 == obs.tick;
+  };
+  if (!p.risk) {
+    for (const GroupInfo& g : obs.groups_prev) {
+      if (!fresh(g)) continue;
+      // A troop bound by a cluster's arbitration is that cluster's business.
+      if (arbiter && arbiter->of(g.troop)) continue;
+      // Beside a parked troop it must park among, a troop has nothing to go
+      // around (and the parked one nothing to decide): its robots find their
+      // own way in when its formation cannot slide in whole.
+      // (The baselines keep to formation and local avoidance here too.)
+      if (rules.parks_among_parked() && parking_pair(own, g, rp.clearance)) {
+        if (in_formation(p.mode) && parks_among(own, g, rp.clearance) &&
+            !way_past_parked_clear(own, g, scenario_.drive.body_radius)) {
+          p.maneuver = Maneuver::park;
+          p.peer = g.troop;
+          p.speed_cap = -1;
+          return nullptr;
+        }
+        continue;
+      }
+      // A decision the peer already obeys about us is inherited, not retaken.
+      const bool echoed = g.decision_epoch > 0 && g.decision_peer == troop_->id &&
+                          g.decision_epoch > cleared_epoch_;
+      if (!echoed && (!risk_raised(own, g, rp) || still_passed(own, g))) continue;
+      peer = &g;
+      p.risk = true;
+      p.peer = g.troop;
+      p.f_self = priority_score(own, v_ceiling, scenario_.energy.e0, w);
+      p.f_peer = priority_score(g, v_ceiling, scenario_.energy.e0, w);
+      if (echoed) {
+        p.epoch = g.decision_epoch;
+        p.priority = g.decision_priority == troop_->id;
+      } else {
+        p.epoch = obs.tick + 1;
+        TroopId pr = priority_troop(own, g, v_ceiling, scenario_.energy.e0, w);
+        // At a crossing, a troop that can no longer stop short of the other's
+        // corridor cannot yield: the other one, if it can, does.
+        // (The angle is taken lower id first, so both leaders see the same sector.)
+        const bool own_first = own.troop < g.troop;
+        const Sector pair_sector =
+            sector_of(meeting_angle(own_first ? own : g, own_first ? g : own));
+        if (pair_sector == Sector::crossing) {
+          const double r = scenario_.drive.body_radius;
+          const bool own_can = can_stop_short(own, g, r, rp.clearance);
+          const bool peer_can = can_stop_short(g, own, r, rp.clearance);
+          if (own_can != peer_can) pr = own_can ? g.troop : own.troop;
+        }
+        // Same direction, the other troop ahead in P's corridor and unable to
+        // get out of it before P catches up: the troop ahead goes on, the one
+        // behind follows.
+        if (pair_sector == Sector::same_direction) {
+          const GroupInfo& P0 = pr == own.troop ? own : g;
+          const GroupInfo& N0 = pr == own.troop ? g : own;
+          const double a0 = meeting_angle(P0, N0);
+          if (resolution_of(P0, N0, a0, scenario_.drive.body_radius, rp.clearance) ==
+                  Resolution::bypass &&
+              !can_clear_ahead(N0, P0, a0, scenario_.drive, rp.clearance))
+            pr = N0.troop;
+        }
+        // A troop that has arrived cannot move aside: it keeps priority.
+        if (g.mode == TroopMode::arrived) pr = g.troop;
+        if (own.mode == TroopMode::arrived) pr = own.troop;
+        p.priority = pr == troop_->id;
+      }
+      const GroupInfo& P = p.priority ? own : g;
+      const GroupInfo& N = p.priority ? g : own;
+      p.alpha = meeting_angle(P, N);
+      p.speed_cap = -1;
+      // Both leaders latch how N answers, from this very pair.
+      const Resolution res =
+          resolution_of(P, N, p.alpha, scenario_.drive.body_radius, rp.clearance);
+      follows_ = res == Resolution::follow;
+      p.maneuver = p.priority ? Maneuver::none : rules.latched_answer(res);
+      break;
+    }
+  } else {
+    for (const GroupInfo& g : obs.groups_prev)
+      if (g.troop == p.peer && fresh(g)) peer = &g;
+    if (!peer) return nullptr;  // no sample of the peer for k - 1: hold, decide nothing
+    const GroupInfo& P = p.priority ? own : *peer;
+    const GroupInfo& N = p.priority ? *peer : own;
+    if (decision_cleared(P, N, follows_, rp, scenario_.drive.body_radius,
+                         rules.clears_on_parking())) {
+      cleared_epoch_ = p.epoch;
+      cleared_priority_[p.peer] = P.troop;
+      clear_risk(p);
+      return nullptr;
+    }
+  }
+  return p.risk ? peer : nullptr;
+}
+
+// A risk is over: the troop goes back to its own way (a bypass to its reunion).
+void PairDecision::clear_risk(LocalInfo& p) {
+  p.risk = false;
+  p.priority = false;
+  p.epoch = 0;
+  p.speed_cap = -1;
+  p.route_shift = 0;
+  p.maneuver = Maneuver::none;
+  if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
+}
+
+// Once P has passed N, the circles of two troops that go on side by side or
+// one behind the other may still overlap for a while; while the last priority
+// troop of the pair stays ahead of the other, that is the old risk, already
+// answered, not a new one (both leaders remember the same cleared decision).
+bool PairDecision::still_passed(const GroupInfo& own, const GroupInfo& peer) const {
+  const auto it = cleared_priority_.find(peer.troop);
+  if (it == cleared_priority_.end()) return false;
+  const bool own_was_priority = it->second == own.troop;
+  return priority_has_passed(own_was_priority ? own : peer, own_was_priority ? peer : own,
+                             risk_params(scenario_).clearance);
+}
+
+void PairDecision::answer(LocalInfo& p, const Observation& obs, const GroupInfo& own,
+                          const GroupInfo& peer, TroopMotion& motion, double room,
+                          const StrategyRules& rules) {
+  const double r = scenario_.drive.body_radius;
+  const double clearance = 2 * r + 0.05;
+  if (rules.answers_alone(p, own, peer, r)) return;
+  if (p.priority) return;  // the priority troop never changes its behaviour
+  if (peer.mode == TroopMode::arrived && scenario_.troops.size() > 2 && in_formation(p.mode) &&
+      (motion.detour_around() == peer.troop || way_past_parked_clear(own, peer, r) ||
+       motion.plan_detour(own, peer))) {
+    // Round a parked troop on a planned path, in formation (or straight on,
+    // the way being clear already): a Lorenz lobe is timed and sized on P's
+    // motion, and a parked P never passes it.
+    p.maneuver = Maneuver::none;
+    p.speed_cap = -1;
+    return;
+  }
+  if (peer.mode == TroopMode::arrived && scenario_.troops.size() > 2 &&
+      p.mode == TroopMode::bifurcation) {
+    // The troop being gone round has parked: the lobes wait at their apogee
+    // for it to pass, which it never will. The troop reunites and goes round
+    // it in formation, as one that meets it parked.
+    p.mode = TroopMode::unification;
+    p.maneuver = Maneuver::none;
+    bypass_around_ = 0;
+  }
+  const Corridor c = corridor_of(peer, r);
+  if (p.mode == TroopMode::bifurcation) {
+    for (SubLeaderPlan& sp : p.subleaders) {
+      const std::size_t i = robot_index(*troop_, sp.robot);
+      if (i >= obs.troop.size() || obs.troop[i].lost) continue;
+      const Bypass b =
+          rebuild_bypass(sp.origin, p.forward, sp.side, p.sigma, sp.k, sp.i_start, sp.i_end);
+      const Polyline path = b.path();
+      const double remaining = path.length() - path.project(obs.troop[i].pose.position());
+      const bool overtaken = sector_of(p.alpha) == Sector::same_direction;
+      sp.speed = synchronised_speed(scenario_, remaining, b.max_curvature(), c, sp.apogee,
+                                    overtaken ? troop_->cruise_speed : scenario_.drive.v_min);
+    }
+    return;
+  }
+  if (p.mode == TroopMode::unification) {
+    // Still reuniting from an earlier bypass when a new troop has priority
+    // (more than two troops): the troop cannot bypass it yet; it keeps short
+    // of its corridor, or behind it, while its sets close up.
+    if (p.maneuver == Maneuver::follow)
+      p.speed_cap = follow_speed_cap(scenario_, *troop_, own, peer, risk_params(scenario_));
+    else
+      p.speed_cap = yield_speed_cap(scenario_, *troop_, obs.troop, peer, clearance);
+    return;
+  }
+  // Yield and follow were latched at the decision; only a bypass is planned
+  // anew every tick until it starts.
+  if (p.maneuver == Maneuver::none || p.maneuver == Maneuver::pending) {
+    BypassSettings settings;
+    settings.overtaken = sector_of(p.alpha) == Sector::same_direction;
+    const BypassCandidate cand =
+        plan_troop_bypass(scenario_, *troop_, obs.troop, peer, p.alpha, settings);
+    p.sigma = cand.sigma;
+    p.forward = cand.forward;
+    p.maneuver = Maneuver::pending;
+    if (cand.start_now) {
+      p.mode = TroopMode::bifurcation;
+      p.maneuver = cand.maneuver;
+      p.subleaders = cand.subleaders;
+      p.assignments = cand.assignments;
+      p.split_tick = obs.tick;
+      bypass_around_ = peer.troop;
+    }
+  }
+  if (p.maneuver == Maneuver::yield) {
+    p.speed_cap = yield_cap(scenario_, *troop_, obs.troop, peer, false, room);
+  }
+  if (p.maneuver == Maneuver::follow)
+    p.speed_cap = follow_speed_cap(scenario_, *troop_, own, peer, risk_params(scenario_));
+}
+
+}  // namespace shoal

@@ -1,0 +1,47 @@
+#pragma once
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "method/messages.h"
+#include "method/strategy.h"
+#include "scenario/scenario.h"
+
+namespace shoal {
+
+struct Observation;
+
+/// Unification (ALGORITHM.md section 7): the leader splits its troop into
+/// proximity sets, gives each set a leader and each robot its role, routes
+/// sets round parked troops and holds those whose way to their slot crosses
+/// a moving troop's corridor. Remembers each robot's last way round.
+class Reunion {
+ public:
+  Reunion(const Scenario& s, const TroopSpec& t);
+
+  /// The troop's plan in unification at this tick, `l0` its leader's index;
+  /// one troop again: back to `reaching`.
+  void unify(LocalInfo& p, const Observation& obs, std::size_t l0, const StrategyRules& rules);
+
+ private:
+  void route_round_parked(LocalInfo& p, const Observation& obs, const std::vector<int>& sets,
+                          std::size_t l0);
+  void hold_short_of(LocalInfo& p, const Observation& obs, std::size_t l0) const;
+  std::size_t steers_alone(const Assignment& a, const std::vector<RobotState>& troop,
+                           std::size_t l0) const;
+  Vec2 slot_of(const std::vector<RobotState>& troop, std::size_t l0, std::size_t i) const;
+
+  const Scenario& scenario_;
+  const TroopSpec* troop_;
+  // Reuniting round a parked troop: each robot's last plan, by robot.
+  struct Memo {
+    bool valid = false;
+    Vec2 from = Vec2::Zero(), to = Vec2::Zero();
+    std::size_t parked = 0;
+    double hard = 0;
+    std::optional<Vec2> via;
+  };
+  std::map<RobotId, Memo> memo_;
+};
+
+}  // namespace shoal
