@@ -7,11 +7,9 @@
 namespace shoal {
 namespace {
 
-// A tick is judged once positions this many ticks newer are in: by then every
-// leader's GroupInfo of it has reached a simulator's reader in lockstep (the
-// leaders needed each other's to go on), and realtime samples are at most a
-// few ticks late.
-constexpr Tick kSettle = 20;
+// A tick is judged once positions `settle` ticks newer are in (20 by
+// default): by then every leader's GroupInfo of it has reached a simulator's
+// reader in lockstep (each tick since was a round trip through every agent).
 // The claims followed over their whole horizon: those of every tenth tick (a
 // claim of every tick would be 200 claims per troop to test each tick, five
 // times the cost of the run itself).
@@ -54,7 +52,7 @@ void ClaimCheck::record(Tick k, const std::vector<RobotState>& states) {
   follow(k, at);
   newest_position_ = std::max(newest_position_, k);
   any_position_ = true;
-  while (!waiting_.empty() && waiting_.begin()->first + kSettle <= newest_position_)
+  while (!waiting_.empty() && waiting_.begin()->first + settle_ <= newest_position_)
     judge(waiting_.begin()->first);
   // Positions are needed one tick past the claims still waiting.
   const Tick keep_from = waiting_.empty() ? newest_position_ : waiting_.begin()->first + 1;
@@ -63,7 +61,8 @@ void ClaimCheck::record(Tick k, const std::vector<RobotState>& states) {
 }
 
 void ClaimCheck::finish() {
-  while (!waiting_.empty()) judge(waiting_.begin()->first);
+  while (!waiting_.empty() && waiting_.begin()->first + settle_ <= newest_position_)
+    judge(waiting_.begin()->first);
 }
 
 void ClaimCheck::hold(const std::map<TroopId, Claim>& claims, Tick p, const Centres& at) {

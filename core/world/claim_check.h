@@ -27,8 +27,9 @@ namespace shoal {
 /// ticks show every claim of it has had time to arrive, or at the end.
 class ClaimCheck {
  public:
-  /// `horizon`: ticks a claim answers for (ClaimParams::horizon).
-  explicit ClaimCheck(Tick horizon = 200) : horizon_(horizon) {}
+  /// `horizon`: ticks a claim answers for (ClaimParams::horizon); `settle`:
+  /// a tick is judged once positions this many ticks newer are in.
+  explicit ClaimCheck(Tick horizon = 200, Tick settle = 20) : horizon_(horizon), settle_(settle) {}
   /// A leader's GroupInfo (its claim) of tick g.tick.
   void observe(const GroupInfo& g);
   /// The robots' states at tick k (after a step, or at tick 0).
@@ -38,7 +39,9 @@ class ClaimCheck {
   void keep(TroopId t, Tick k) { keep_.insert({t, k}); }
   /// The claims kept, in the order they were judged.
   const std::vector<std::tuple<TroopId, Tick, Claim>>& kept() const { return kept_; }
-  /// Judges everything still waiting (call before reading the figures).
+  /// Ends the run: the claims of its last `settle` ticks are not judged (a
+  /// simulator cannot know whether every one of them has reached it yet, and
+  /// the report must not depend on that).
   void finish();
 
   std::uint64_t outside() const { return outside_; }   ///< robot-ticks out of their claim
@@ -68,6 +71,7 @@ class ClaimCheck {
   std::map<Tick, Centres> centres_;                     ///< for the ticks still to judge
   std::map<Tick, std::map<TroopId, Claim>> following_;  ///< judged claims, over their horizon
   Tick horizon_;
+  Tick settle_;
   std::uint64_t horizon_outside_ = 0;
   double horizon_max_outside_ = 0;
   Tick newest_position_ = 0;

@@ -28,7 +28,7 @@ RobotState robot(RobotId id, TroopId t, double x, double y) {
 }
 
 TEST(ClaimCheck, ARobotOutsideItsTroopsClaimOfTheTickBeforeIsCounted) {
-  ClaimCheck c;
+  ClaimCheck c(200, 0);
   c.record(0, {robot(101, 1, 0.5, 0.5), robot(201, 2, 5.5, 0.5)});
   c.observe(claim_of(1, 0, square(0, 0, 1)));
   c.observe(claim_of(2, 0, square(5, 0, 1)));
@@ -41,7 +41,7 @@ TEST(ClaimCheck, ARobotOutsideItsTroopsClaimOfTheTickBeforeIsCounted) {
 }
 
 TEST(ClaimCheck, TwoTroopsWhoseClaimsOfOneTickIntersectAreAConflict) {
-  ClaimCheck c;
+  ClaimCheck c(200, 0);
   c.record(0, {robot(101, 1, 0.5, 0.5), robot(201, 2, 1.5, 0.5)});
   // Samples in any order: troop 2's before troop 1's.
   c.observe(claim_of(2, 0, square(0.9, 0, 1)));
@@ -57,7 +57,7 @@ TEST(ClaimCheck, TwoTroopsWhoseClaimsOfOneTickIntersectAreAConflict) {
 }
 
 TEST(ClaimCheck, ATickIsJudgedOnceItsPositionsAreInAndLateClaimsAreSetApart) {
-  ClaimCheck c;
+  ClaimCheck c(200, 20);
   for (Tick k = 0; k <= 40; ++k) {
     c.record(k, {robot(101, 1, 0.5, 0.5)});
     c.observe(claim_of(1, k, square(0, 0, 1)));
@@ -65,13 +65,15 @@ TEST(ClaimCheck, ATickIsJudgedOnceItsPositionsAreInAndLateClaimsAreSetApart) {
   EXPECT_GE(c.judged(), 15u);                  // the older ticks are judged as the run goes
   c.observe(claim_of(1, 2, square(0, 0, 1)));  // a tick judged already
   c.finish();
-  EXPECT_EQ(c.judged(), 40u);  // tick 40's claim has no tick 41 to answer for
+  // Ticks 0..20 are judged; the last 20 never are, whether their claims are in
+  // or not, so that a report does not hang on the last samples' timing.
+  EXPECT_EQ(c.judged(), 21u);
   EXPECT_EQ(c.summary()["late"], 1);
   EXPECT_EQ(c.outside(), 0u);
 }
 
 TEST(ClaimCheck, AClaimIsHeldToItsWholeHorizonNotOnlyTheNextTick) {
-  ClaimCheck c(10);
+  ClaimCheck c(10, 0);
   // Troop 1 claims the unit square for ticks [0, 100) at tick 0 only, then
   // drifts out of it by 0.1 m a tick from tick 3 on; later claims follow it.
   for (Tick k = 0; k <= 12; ++k) {
@@ -92,7 +94,7 @@ TEST(ClaimCheck, AClaimIsHeldToItsWholeHorizonNotOnlyTheNextTick) {
 }
 
 TEST(ClaimCheck, ALostRobotIsNotHeldToItsTroopsClaim) {
-  ClaimCheck c;
+  ClaimCheck c(200, 0);
   c.record(0, {robot(101, 1, 0.5, 0.5)});
   c.observe(claim_of(1, 0, square(0, 0, 1)));
   RobotState lost = robot(101, 1, 3, 3);
