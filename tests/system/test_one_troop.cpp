@@ -70,8 +70,10 @@ TEST(OneTroop, SevenProcessesArriveInFormationWithoutCollision) {
   EXPECT_EQ(r.report["schema"], "shoal.report/2");
   // claims.csv: one line per entry holding a tick, for every troop and tick judged.
   const std::string claims = shoal::test::read_file(r.dir + "/claims.csv");
-  EXPECT_GE(static_cast<long>(std::count(claims.begin(), claims.end(), '\n')),
-            s["ticks"].get<long>());
+  // (The claims of the run's last 20 ticks are not judged: docs/report.md.)
+  EXPECT_EQ(static_cast<long>(std::count(claims.begin(), claims.end(), '\n')),
+            1 + r.report["claims"]["lines"].get<long>());
+  EXPECT_GE(r.report["claims"]["lines"].get<long>(), s["ticks"].get<long>() - 20);
 }
 
 TEST(OneTroop, OneProcessHostingTheWholeTroopGivesTheSameRun) {
