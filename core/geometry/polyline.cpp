@@ -114,4 +114,11 @@ Polyline Polyline::resampled(double step) const {
   return Polyline(std::move(out));
 }
 
+std::size_t nearest_index(const std::vector<Vec2>& points, const Vec2& p) {
+  std::size_t near = 0;
+  for (std::size_t i = 1; i < points.size(); ++i)
+    if ((points[i] - p).squaredNorm() < (points[near] - p).squaredNorm()) near = i;
+  return near;
+}
+
 }  // namespace shoal

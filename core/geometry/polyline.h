@@ -35,4 +35,8 @@ class Polyline {
   std::vector<double> kappa_;  ///< curvature at each point
 };
 
+/// The index of the point of `points` nearest to p (the first of equals).
+/// Precondition: points is not empty.
+std::size_t nearest_index(const std::vector<Vec2>& points, const Vec2& p);
+
 }  // namespace shoal

@@ -110,13 +110,6 @@ bool claims_conflict(const Claim& a, const Claim& b) {
   return false;
 }
 
-std::vector<const ClaimEntry*> entries_at(const Claim& c, Tick k) {
-  std::vector<const ClaimEntry*> out;
-  for (const ClaimEntry& e : c.entries)
-    if (e.from <= k && k < e.to) out.push_back(&e);
-  return out;
-}
-
 bool claim_holds(const Claim& c, Tick k, const Vec2& p) {
   return claim_excursion(c, k, p) == 0;
 }

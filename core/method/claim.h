@@ -92,8 +92,6 @@ double distance_outside(const Region& r, const Vec2& p);
 bool entries_intersect(const ClaimEntry& a, const ClaimEntry& b);
 /// Whether two claims conflict: some entry of one intersects some entry of the other.
 bool claims_conflict(const Claim& a, const Claim& b);
-/// The entries of c that hold tick k.
-std::vector<const ClaimEntry*> entries_at(const Claim& c, Tick k);
 /// Whether p lies in some entry of c that holds tick k.
 bool claim_holds(const Claim& c, Tick k, const Vec2& p);
 /// How far p lies outside every entry of c that holds tick k (0 when inside

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <numeric>
 #include <set>
 
 namespace shoal {
@@ -147,7 +146,7 @@ void ClusterOrders::update(Tick stamp, const std::vector<GroupInfo>& groups) {
     while (pos != r.order.end() && cannot_wait_in(*at.at(*pos), all, cp_)) ++pos;
     std::vector<TroopId> ins;
     for (const GroupInfo* g : urgent) ins.push_back(g->troop);
-    pos = r.order.insert(pos, ins.begin(), ins.end());
+    r.order.insert(pos, ins.begin(), ins.end());
     for (const GroupInfo* g : patient) r.order.push_back(g->troop);
     next.push_back(std::move(r));
   }

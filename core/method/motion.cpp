@@ -1,4 +1,5 @@
 #include "method/motion.h"
+#include "geometry/polyline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -305,9 +306,7 @@ std::vector<Vec2> TroopMotion::way_ahead(const RobotState& me) const {
   std::vector<Vec2> way{here};
   if (detour_ && route_is_detour_) {
     const std::vector<Vec2>& pts = detour_->points();
-    std::size_t near = 0;
-    for (std::size_t i = 1; i < pts.size(); ++i)
-      if ((pts[i] - here).squaredNorm() < (pts[near] - here).squaredNorm()) near = i;
+    const std::size_t near = nearest_index(pts, here);
     way.insert(way.end(), pts.begin() + static_cast<std::ptrdiff_t>(near) + 1, pts.end());
     return way;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/polyline.h"
 #include "method/lorenz.h"
 #include "method/troop_plan.h"
 
@@ -149,9 +150,7 @@ Claim troop_claim(const Scenario& s, const TroopSpec& t, const std::vector<Robot
       // The way on from the path point nearest the sub-leader, thinned to at
       // most kLobeCorners corners (the lobe is sampled every millimetre or so).
       const Vec2 here = lead->pose.position();
-      std::size_t near = 0;
-      for (std::size_t i = 1; i < b.points.size(); ++i)
-        if ((b.points[i] - here).squaredNorm() < (b.points[near] - here).squaredNorm()) near = i;
+      const std::size_t near = nearest_index(b.points, here);
       MovingPart m;
       m.way.push_back(here);
       const std::size_t stride = std::max<std::size_t>(1, (b.points.size() - near) / kLobeCorners);

@@ -51,7 +51,6 @@ void ClaimCheck::record(Tick k, const std::vector<RobotState>& states) {
     if (!s.lost) at[s.troop].push_back(s.pose.position());
   follow(k, at);
   newest_position_ = std::max(newest_position_, k);
-  any_position_ = true;
   while (!waiting_.empty() && waiting_.begin()->first + settle_ <= newest_position_)
     judge(waiting_.begin()->first);
   // Positions are needed one tick past the claims still waiting.

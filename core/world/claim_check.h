@@ -75,7 +75,6 @@ class ClaimCheck {
   std::uint64_t horizon_outside_ = 0;
   double horizon_max_outside_ = 0;
   Tick newest_position_ = 0;
-  bool any_position_ = false;
   Tick judged_through_ = 0;
   bool judged_any_ = false;
   std::uint64_t outside_ = 0, conflicts_ = 0, judged_ = 0, late_ = 0;
