@@ -422,7 +422,6 @@ std::optional<StampedArbitration> from_msg(const msg::Arbitration& m, const Wire
       c.troop(t);
       a.standby.push_back(t);
     }
-  std::sort(a.standby.begin(), a.standby.end());
   const auto members = a.members();
   c.fail_if(std::adjacent_find(members.begin(), members.end()) != members.end(),
             "a troop twice in one arbitration");

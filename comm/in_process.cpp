@@ -7,7 +7,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "method/arbitration.h"
+#include "method/cluster_order.h"
 #include "method/input_book.h"
 #include "method/troop_brain.h"
 
@@ -46,7 +46,7 @@ void InProcessRun::run() {
   for (const auto& setup : world_.setups()) agents.push_back(std::make_unique<Agent>(s_, setup.id));
   std::optional<Arbiter> arbiter;
   if (coordinator_) {
-    arbiter.emplace(arbiter_params(s_));
+    arbiter.emplace(claim_params(s_), arbiter_params(s_));
     for (auto& a : agents) a->book.set_coordinator(InputBook::Coordinator::live);
   }
   const bool many_troops = s_.troops.size() > 1;

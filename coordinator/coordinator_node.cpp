@@ -48,7 +48,7 @@ void CoordinatorNode::receive_scenario() {
   if (!scenario_) return;
   const Scenario& s = scenario_->scenario;
   ctx_ = WireContext{&s, &rejects_};
-  arbiter_.emplace(arbiter_params(s));
+  arbiter_.emplace(claim_params(s), arbiter_params(s));
   spdlog::info("scenario {} ({}): {} troops", s.name, scenario_->hash, s.troops.size());
 }
 

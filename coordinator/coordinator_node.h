@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "convert.h"
-#include "method/arbitration.h"
+#include "method/cluster_order.h"
 #include "participant.h"
 #include "run_protocol.h"
 

@@ -121,4 +121,26 @@ std::size_t nearest_index(const std::vector<Vec2>& points, const Vec2& p) {
   return near;
 }
 
+double way_length(const std::vector<Vec2>& points) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) l += (points[i + 1] - points[i]).norm();
+  return l;
+}
+
+std::vector<Vec2> way_until(const std::vector<Vec2>& points, double s) {
+  std::vector<Vec2> out;
+  if (points.empty()) return out;
+  out.push_back(points.front());
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const double len = (points[i + 1] - points[i]).norm();
+    if (s <= len) {
+      if (len > 0 && s > 0) out.push_back(points[i] + (points[i + 1] - points[i]) * (s / len));
+      return out;
+    }
+    s -= len;
+    out.push_back(points[i + 1]);
+  }
+  return out;
+}
+
 }  // namespace shoal

@@ -39,4 +39,9 @@ class Polyline {
 /// Precondition: points is not empty.
 std::size_t nearest_index(const std::vector<Vec2>& points, const Vec2& p);
 
+/// The length of the way through `points` in order (0 for fewer than two).
+double way_length(const std::vector<Vec2>& points);
+/// The way through `points` cut at arc length s (the whole way when longer).
+std::vector<Vec2> way_until(const std::vector<Vec2>& points, double s);
+
 }  // namespace shoal

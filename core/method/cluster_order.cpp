@@ -1,5 +1,9 @@
 #include "method/cluster_order.h"
 
+#include "method/claim_planner.h"
+#include "method/lorenz.h"
+#include "method/risk.h"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -62,9 +66,14 @@ bool cannot_wait_in(const GroupInfo& n, const std::vector<const GroupInfo*>& oth
   const double stopping = std::abs(n.leader_twist.v) * p.dt;
   const Claim standing{{{n.tick, n.tick + p.horizon + 1,
                          octagon_around(here, p.body_radius + p.inflate() + stopping)}}};
-  for (const GroupInfo* o : others)
-    if (o->troop != n.troop && moving(*o) && claims_conflict(standing, nominal_claim(*o, p)))
+  for (const GroupInfo* o : others) {
+    if (o->troop == n.troop || !moving(*o)) continue;
+    if (claims_conflict(standing, nominal_claim(*o, p))) return true;
+    // Standing in the way of a troop that crosses or meets its own.
+    if (sector_of(meeting_angle(*o, n)) != Sector::same_direction &&
+        regions_intersect(standing.entries.front().region, remaining_corridor(*o, p)))
       return true;
+  }
   return false;
 }
 
@@ -167,6 +176,79 @@ std::size_t ClusterOrders::rank_of(TroopId t) const {
   return static_cast<std::size_t>(std::find(c->order.begin(), c->order.end(), t) -
                                   c->order.begin()) +
          1;
+}
+
+void ClusterOrders::assign(const RankedCluster& c) {
+  std::erase_if(current_, [&](const RankedCluster& x) {
+    for (TroopId t : x.order)
+      if (std::find(c.order.begin(), c.order.end(), t) != c.order.end()) return true;
+    return false;
+  });
+  current_.push_back(c);
+  std::sort(current_.begin(), current_.end(),
+            [](const RankedCluster& a, const RankedCluster& b) { return a.cluster < b.cluster; });
+}
+
+Arbitration to_arbitration(const RankedCluster& c) {
+  Arbitration a;
+  a.cluster = c.cluster;
+  a.tick = c.formed;
+  a.epoch = c.formed + 1;
+  if (!c.order.empty()) a.priority = c.order[0];
+  if (c.order.size() > 1) a.active = c.order[1];
+  if (c.order.size() > 2) a.standby.assign(c.order.begin() + 2, c.order.end());
+  return a;
+}
+
+RankedCluster from_arbitration(const Arbitration& a) {
+  RankedCluster c;
+  c.cluster = a.cluster;
+  c.formed = a.tick;
+  c.last_conflict = a.tick;
+  c.order = a.order();
+  return c;
+}
+
+bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
+                     const std::vector<TroopId>& live) {
+  // Only live troops count: a troop just declared lost may still have a sample.
+  std::map<TroopId, const GroupInfo*> at;
+  for (const GroupInfo& g : groups)
+    if (g.tick == stamp && std::find(live.begin(), live.end(), g.troop) != live.end())
+      at[g.troop] = &g;
+  for (TroopId t : live)
+    if (!at.count(t)) return false;  // a sample for this tick is missing: hold
+  std::vector<GroupInfo> now;
+  for (const auto& [t, g] : at) now.push_back(*g);  // once each, even if `live` repeats one
+  orders_.update(stamp, now);
+  publish();
+  return true;
+}
+
+void Arbiter::inherit(const std::vector<Arbitration>& in_force) {
+  for (const Arbitration& a : in_force) orders_.assign(from_arbitration(a));
+  publish();
+}
+
+void Arbiter::adopt(const Arbitration& a) {
+  RankedCluster c = from_arbitration(a);
+  // The cluster's own record of its last conflict stands: only the order is the coordinator's.
+  if (const RankedCluster* mine = orders_.of(a.priority)) c.last_conflict = mine->last_conflict;
+  orders_.assign(c);
+  publish();
+}
+
+const Arbitration* Arbiter::of(TroopId t) const {
+  for (const Arbitration& a : current_) {
+    const auto m = a.order();
+    if (std::find(m.begin(), m.end(), t) != m.end()) return &a;
+  }
+  return nullptr;
+}
+
+void Arbiter::publish() {
+  current_.clear();
+  for (const RankedCluster& c : orders_.current()) current_.push_back(to_arbitration(c));
 }
 
 }  // namespace shoal

@@ -16,7 +16,8 @@ std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<Gro
 
 /// Whether troop n cannot wait for the others of its cluster: where it stands
 /// now (its hull at rest, widened by how far it goes before it can stop: one
-/// tick at its speed) already lies inside another's nominal claim.
+/// tick at its speed) already lies inside another's nominal claim, or in the
+/// remaining way of one that crosses or meets its own.
 bool cannot_wait_in(const GroupInfo& n, const std::vector<const GroupInfo*>& others,
                     const ClaimParams& p);
 
@@ -54,11 +55,48 @@ class ClusterOrders {
   const RankedCluster* of(TroopId t) const;
   /// t's rank in its cluster, 1 first; 0 when it is in none.
   std::size_t rank_of(TroopId t) const;
+  /// Takes an order decided elsewhere (a live coordinator's, or the last one
+  /// heard from it) in place of the one holding any of its troops.
+  void assign(const RankedCluster& c);
 
  private:
   ClaimParams cp_;
   ArbiterParams ap_;
   std::vector<RankedCluster> current_;
+};
+
+/// A cluster's order in its wire form (Arbitration: rank 1 the priority
+/// troop, rank 2 the active one, the others on standby in rank order), and back.
+Arbitration to_arbitration(const RankedCluster& c);
+RankedCluster from_arbitration(const Arbitration& a);
+
+/// The orders of every cluster as the coordinator runs them, and every
+/// leader as its fallback, on the same tick-stamped samples, so that they
+/// agree; a leader takes a live coordinator's order over its own.
+class Arbiter {
+ public:
+  Arbiter(const ClaimParams& cp, const ArbiterParams& ap) : orders_(cp, ap) {}
+
+  /// Steps on the samples stamped `stamp` of every live troop (`live`: their
+  /// ids). Returns false and changes nothing (hold) when a live troop's sample
+  /// for that tick is missing.
+  bool update(Tick stamp, const std::vector<GroupInfo>& groups, const std::vector<TroopId>& live);
+  /// Takes over orders decided elsewhere (a restarted coordinator, or a
+  /// leader whose coordinator was lost): the last ones it heard.
+  void inherit(const std::vector<Arbitration>& in_force);
+  /// Takes one cluster's order from a live coordinator, in place of its own.
+  void adopt(const Arbitration& a);
+
+  const std::vector<Arbitration>& current() const { return current_; }
+  /// The order that ranks troop t, if any.
+  const Arbitration* of(TroopId t) const;
+  const ClusterOrders& orders() const { return orders_; }
+
+ private:
+  void publish();
+
+  ClusterOrders orders_;
+  std::vector<Arbitration> current_;
 };
 
 }  // namespace shoal

@@ -1,7 +1,11 @@
 #include "method/cluster_role.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 
+#include "control/drive.h"
+#include "method/claim_planner.h"
 #include "method/motion.h"
 #include "method/pair_decision.h"
 #include "method/risk.h"
@@ -22,7 +26,8 @@ ClusterRole::ClusterRole(const Scenario& s, const TroopSpec& t) : scenario_(s), 
 bool ClusterRole::obey(LocalInfo& p, const Observation& obs, const GroupInfo& own,
                        PairDecision& pair, TroopMotion& motion, const StrategyRules& rules) {
   if (scenario_.troops.size() < 3 || !rules.arbitrates_clusters()) return false;
-  if (!arbiter_) arbiter_.emplace(arbiter_params(scenario_));
+  room_claim_.reset();
+  if (!arbiter_) arbiter_.emplace(claim_params(scenario_), arbiter_params(scenario_));
   std::vector<GroupInfo> groups = obs.groups_prev;
   groups.push_back(own);
   std::vector<TroopId> live;
@@ -61,101 +66,132 @@ bool ClusterRole::obey(LocalInfo& p, const Observation& obs, const GroupInfo& ow
     PairDecision::clear_risk(p);
     return false;
   }
-  // (A decision whose active troop was handed over keeps its epoch.)
-  const bool fresh_decision = obeyed_epoch_ != a->epoch || obeyed_active_ != a->active;
+  const std::vector<TroopId> order = a->order();
+  const std::size_t rank =
+      static_cast<std::size_t>(std::find(order.begin(), order.end(), troop_->id) - order.begin()) + 1;
+  const bool fresh_order = obeyed_epoch_ != a->epoch;
   obeyed_epoch_ = a->epoch;
-  obeyed_active_ = a->active;
   obeyed_priority_ = a->priority;
   p.risk = true;
   p.epoch = a->epoch;
   const double r = scenario_.drive.body_radius;
   const RiskParams rp = risk_params(scenario_);
-  // Room for the lobes of a bypass around the priority troop: a troop that
-  // waits for it keeps the widest other member's formation (plus clearance)
-  // farther back than its corridor's edge, so that nobody's lobe comes down on
-  // it. (The formation from the scenario, not the current hull: a hull spread
-  // by a bypass would move the line past a troop already waiting.)
+  // Room for the lobes of a bypass: a troop that waits keeps the widest other
+  // member's formation (plus clearance) farther back than a corridor's edge,
+  // so that nobody's lobe comes down on it. (The formation from the scenario,
+  // not the current hull: a hull spread by a bypass would move the line past
+  // a troop already waiting.)
   yield_room_ = 0;
-  for (TroopId t : a->members())
-    if (t != a->priority && t != troop_->id)
+  for (TroopId t : order)
+    if (t != troop_->id)
       if (auto f = formation_radius_.find(t); f != formation_radius_.end())
         yield_room_ = std::max(yield_room_, 2 * f->second + rp.clearance);
-  if (a->priority == troop_->id) {
+  if (rank == 1) {
+    // First in its cluster, a troop goes on; half-way round a troop, it
+    // finishes that bypass (the troops below plan against its lobes' claims).
+    choice_ = {PlanOption::go_on, -1, 0};
+    if (const GroupInfo* B = unfinished_bypass(p, obs, own, pair)) {
+      p.priority = false;
+      p.peer = B->troop;
+      pair.answer(p, obs, own, *B, motion, yield_room_, rules);
+      return true;
+    }
     p.priority = true;
     p.peer = a->active;
-    if (fresh_decision) {
-      p.maneuver = Maneuver::none;
-      p.speed_cap = -1;
-      if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
-    }
+    p.maneuver = Maneuver::none;
+    p.speed_cap = -1;
+    if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
     return true;
   }
   p.priority = false;
   if (p.mode == TroopMode::arrived) {
-    // An arrived troop stands where it ends, whatever its role: the others go round it.
+    // An arrived troop stands where it ends, whatever its rank: the others go round it.
     p.peer = a->priority;
     p.maneuver = Maneuver::none;
     p.speed_cap = -1;
     return true;
   }
-  // Half-way round a troop (the priority one, or one an earlier arbitration
-  // had it avoid), a troop finishes that bypass before it takes another role:
-  // its lobes cannot come back across that troop's corridor.
+  // Half-way round a troop, a troop finishes that bypass before it plans
+  // anew: its lobes cannot come back across that troop's corridor.
   if (const GroupInfo* B = unfinished_bypass(p, obs, own, pair)) {
     p.peer = B->troop;
     pair.answer(p, obs, own, *B, motion, yield_room_, rules);
     return true;
   }
-  p.peer = a->priority;
-  const GroupInfo* P = sample_of(a->priority);
-  if (!P) return true;  // hold: nothing to steer by this tick
-  // A troop on standby already inside the priority troop's corridor, or too
-  // close to stop short of it, cannot wait safely: it is made active too.
-  // Once the priority troop is through against it, a troop reunites and
-  // waits with the others until the cluster is arbitrated again.
-  const bool through = decision_cleared(*P, own, a->active == troop_->id && a->follows, rp, r);
-  // (Not one that stands past the end of the priority troop's travel.)
-  const bool made_active =
-      !through && a->active != troop_->id && !beyond_travel(own, *P, r, rp.clearance) &&
-      (made_active_epoch_ == a->epoch || cannot_wait(own, *P, r, rp.clearance));
-  if (!through && (a->active == troop_->id || made_active)) {
-    // The two-troop method against the priority troop, priority forced.
-    if (fresh_decision || (made_active && made_active_epoch_ != a->epoch)) {
-      made_active_epoch_ = made_active ? a->epoch : 0;
-      p.alpha = meeting_angle(*P, own);
-      p.f_self = priority_score(own, speed_ceiling(0, scenario_.drive), scenario_.energy.e0, {});
-      p.f_peer = priority_score(*P, speed_ceiling(0, scenario_.drive), scenario_.energy.e0, {});
-      pair.latch_follows(a->follows);
-      const Resolution res = resolution_of(*P, own, p.alpha, r, rp.clearance);
-      p.maneuver = res == Resolution::yield    ? Maneuver::yield
-                   : res == Resolution::follow ? Maneuver::follow
-                                               : Maneuver::none;
-      p.speed_cap = -1;
+  std::vector<const GroupInfo*> above, below;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const GroupInfo* g = sample_of(order[i]);
+    if (!g) {
+      if (i + 1 < rank) return true;  // hold: a higher troop's claim is missing this tick
+      continue;
     }
-    pair.answer(p, obs, own, *P, motion, yield_room_, rules);
-    return true;
+    (i + 1 < rank ? above : below).push_back(g);
   }
-  // On standby: halt in formation short of the priority troop's corridor and
-  // of the active troop's, or keep behind them in the same direction.
-  if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
-  p.maneuver = Maneuver::yield;
-  double cap = -1;
-  const auto hold_for = [&](const GroupInfo& q) {
-    const double alpha = meeting_angle(q, own);
-    double c = -1;
-    if (resolution_of(q, own, alpha, r, rp.clearance) == Resolution::follow) {
-      c = follow_speed_cap(scenario_, *troop_, own, q, rp);
-    } else {
-      // Outside the room left for the lobes already: it halts where it is,
-      // rather than close in on the crossing, where the next troop to go
-      // would need the room.
-      c = yield_cap(scenario_, *troop_, obs.troop, q, true, yield_room_);
+  const RobotState* me = &obs.troop.front();
+  for (const RobotState& x : obs.troop)
+    if (!x.lost) {
+      me = &x;
+      break;
     }
-    if (c >= 0) cap = cap < 0 ? c : std::min(cap, c);
-  };
-  hold_for(*P);
-  if (const GroupInfo* A = a->active ? sample_of(a->active) : nullptr) hold_for(*A);
-  p.speed_cap = cap;
+  PlanInput in;
+  in.k = obs.tick;
+  for (const RobotState& x : obs.troop)
+    if (!x.lost) in.centres.push_back(x.pose.position());
+  in.way = motion.way_ahead(*me);
+  in.cruise = troop_->cruise_speed;
+  const ClaimParams cp = claim_params(scenario_);
+  // A bypass chosen holds until its risk clears (the two-troop rule), split
+  // or not; until the lobes split, the troop claims the room they may take.
+  if (choice_.option == PlanOption::bypass && !fresh_order)
+    if (const GroupInfo* B = sample_of(choice_.against))
+      if (!decision_cleared(*B, own, false, rp, r)) {
+        pair.answer(p, obs, own, *B, motion, yield_room_, rules);
+        if (p.mode != TroopMode::bifurcation) room_claim_ = round_claim(in, *B, cp);
+        return true;
+      }
+  const double previous = choice_.option == PlanOption::slow_down ? choice_.speed_cap
+                          : choice_.option == PlanOption::wait    ? 0.0
+                                                                  : -1.0;
+  PlanChoice c = plan_below(in, own, above, below, previous, cp);
+  const GroupInfo* B = c.against ? sample_of(c.against) : nullptr;
+  const bool fresh = fresh_order || c.option != choice_.option || c.against != choice_.against;
+  if (fresh && std::getenv("SHOAL_TRACE_PLAN"))
+    std::fprintf(stderr, "k %lu troop %u rank %zu %s cap %.3f against %u mode %d\n",
+                 (unsigned long)obs.tick, troop_->id, rank, to_string(c.option), c.speed_cap,
+                 c.against, (int)p.mode);
+  choice_ = c;
+  if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
+  switch (c.option) {
+    case PlanOption::go_on:
+    case PlanOption::slow_down:
+    case PlanOption::cannot_wait:
+      p.peer = c.against;
+      p.maneuver = Maneuver::none;
+      p.speed_cap = c.speed_cap;
+      return true;
+    case PlanOption::bypass: {
+      p.peer = c.against;
+      if (fresh) {
+        p.alpha = meeting_angle(*B, own);
+        p.f_self = priority_score(own, speed_ceiling(0, scenario_.drive), scenario_.energy.e0, {});
+        p.f_peer = priority_score(*B, speed_ceiling(0, scenario_.drive), scenario_.energy.e0, {});
+        const Resolution res = resolution_of(*B, own, p.alpha, r, rp.clearance);
+        pair.latch_follows(res == Resolution::follow);
+        p.maneuver = res == Resolution::follow ? Maneuver::follow : Maneuver::none;
+        p.speed_cap = -1;
+      }
+      pair.answer(p, obs, own, *B, motion, yield_room_, rules);
+      if (p.mode != TroopMode::bifurcation) room_claim_ = round_claim(in, *B, cp);
+      return true;
+    }
+    case PlanOption::wait: break;
+  }
+  // Wait: halt where it stands, clear of every higher troop's claim (its
+  // claim is then its robots at rest; a troop whose way it stands on goes
+  // round it).
+  p.peer = c.against;
+  p.maneuver = Maneuver::yield;
+  p.speed_cap = 0;
   return true;
 }
 

@@ -1,4 +1,6 @@
 #include "method/motion.h"
+
+#include "method/troop_claim.h"
 #include "geometry/polyline.h"
 
 #include <algorithm>
@@ -246,28 +248,51 @@ Twist TroopMotion::drive_at(const RobotState& st, const Vec2& point, double v) c
   return {std::max(scenario_.drive.v_min, v * std::cos(err)), 4.0 * err};
 }
 
-// More than two troops: in a cluster a troop answers one decision (the active
-// troop the priority troop only), so a troop parked on its way may be named
-// in none; it is gone round all the same, unless the troop is to park among it.
+// More than two troops: the troops that stand still, as obstacles to go
+// round: those arrived (unless this one is to park among them) and those
+// whose claim is a standing troop's (waiting, for this one or another).
+std::vector<const GroupInfo*> TroopMotion::standing_troops(const Observation& obs,
+                                                           const GroupInfo& own) const {
+  const ClaimParams cp = claim_params(scenario_);
+  const double clearance = risk_params(scenario_).clearance;
+  std::vector<const GroupInfo*> out;
+  for (const GroupInfo& g : obs.groups_prev) {
+    const bool arrived = g.mode == TroopMode::arrived;
+    if (arrived ? parks_among(own, g, clearance) : !is_standing_claim(g.claim, cp)) continue;
+    out.push_back(&g);
+  }
+  return out;
+}
+
+// More than two troops: a troop standing on the way (arrived, or waiting) is
+// gone round, whatever the troop's rank: the leader's path keeps clear of
+// every standing troop's robots, planned anew when the troops standing on the
+// way change.
 void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const GroupInfo* own,
                                   const StrategyRules& rules) {
-  if (scenario_.troops.size() < 3 || !rules.arbitrates_clusters() || detour_around_ || !own) return;
+  if (scenario_.troops.size() < 3 || !rules.arbitrates_clusters() || !own) return;
   if (mode != TroopMode::maintenance && mode != TroopMode::reaching &&
       mode != TroopMode::unification)
     return;
   const double r = scenario_.drive.body_radius;
-  for (const GroupInfo& g : obs.groups_prev)
-    if (g.mode == TroopMode::arrived && !way_past_parked_clear(*own, g, r) &&
-        !parks_among(*own, g, risk_params(scenario_).clearance) && plan_detour(*own, g))
-      return;
+  std::vector<TroopId> blocking;
+  for (const GroupInfo* g : standing_troops(obs, *own))
+    if (!way_past_parked_clear(*own, *g, r)) blocking.push_back(g->troop);
+  if (blocking.empty() || blocking == detour_for_) return;
+  if (plan_detour(*own, standing_troops(obs, *own))) {
+    detour_around_ = blocking.front();
+    detour_for_ = blocking;
+    route_is_detour_ = false;  // the route follows the new path
+  }
 }
 
-// The leader's path round the parked troop's robots, keeping its formation's
+// The leader's path round standing troops' robots, keeping its formation's
 // radius plus a body and a margin from each of them: the followers in their
 // slots then pass clear too.
-bool TroopMotion::plan_detour(const GroupInfo& own, const GroupInfo& parked) {
+bool TroopMotion::plan_detour(const GroupInfo& own, const std::vector<const GroupInfo*>& parked) {
   std::vector<Vec2> standing;
-  for (const auto& h : parked.hull) standing.push_back(h.pose.position());
+  for (const GroupInfo* g : parked)
+    for (const auto& h : g->hull) standing.push_back(h.pose.position());
   if (standing.empty()) return false;
   const double reach = formation_radius_ ? *formation_radius_ : own.hull_radius;
   ClearPathParams cp;
@@ -283,22 +308,26 @@ bool TroopMotion::plan_detour(const GroupInfo& own, const GroupInfo& parked) {
   const auto path = plan_clear_path(from, goal, standing, cp);
   if (!path) return false;
   detour_ = *path;
-  detour_around_ = parked.troop;
+  if (!parked.empty()) detour_around_ = parked.front()->troop;
   return true;
 }
 
-// The detour ends once the straight way on is clear of the parked troop (or
-// the troop has gone, or split to bypass another).
+bool TroopMotion::plan_detour(const GroupInfo& own, const GroupInfo& parked) {
+  return plan_detour(own, std::vector<const GroupInfo*>{&parked});
+}
+
+// The detour ends once the straight way on is clear of every standing troop
+// (or the troop has split to bypass another).
 void TroopMotion::end_detour(const Observation& obs, TroopMode mode, const GroupInfo* own) {
   if (!detour_around_ || !own) return;
-  const GroupInfo* parked = nullptr;
-  for (const GroupInfo& g : obs.groups_prev)
-    if (g.troop == detour_around_) parked = &g;
   const bool whole = mode == TroopMode::maintenance || mode == TroopMode::reaching ||
                      mode == TroopMode::unification;
-  if (parked && whole && !way_past_parked_clear(*own, *parked, scenario_.drive.body_radius)) return;
+  if (whole)
+    for (const GroupInfo* g : standing_troops(obs, *own))
+      if (!way_past_parked_clear(*own, *g, scenario_.drive.body_radius)) return;
   detour_.reset();
   detour_around_ = 0;
+  detour_for_.clear();
 }
 
 std::vector<Vec2> TroopMotion::way_ahead(const RobotState& me) const {

@@ -40,12 +40,15 @@ class TroopMotion {
   /// way on, decision or not (`own`: the leader's GroupInfo(k-1), if any).
   void go_round_parked(const Observation& obs, TroopMode mode, const GroupInfo* own,
                        const StrategyRules& rules);
-  /// Back to a straight route once the way on is clear of that troop.
+  /// The leader's path to its goal round several standing troops.
+  bool plan_detour(const GroupInfo& own, const std::vector<const GroupInfo*>& parked);
+  /// Back to a straight route once the way on is clear of every standing troop.
   void end_detour(const Observation& obs, TroopMode mode, const GroupInfo* own);
   /// The leader's way to its goal from where it stands: its detour's rest, or straight.
   std::vector<Vec2> way_ahead(const RobotState& me) const;
 
  private:
+  std::vector<const GroupInfo*> standing_troops(const Observation& obs, const GroupInfo& own) const;
   Twist drive_route(const RobotState& st, double speed_cap, double shift);
   Twist drive_park(const RobotState& st, TroopId parked);
   /// Straight at the robot's own goal on forward arcs, at most v; stops well
@@ -67,6 +70,7 @@ class TroopMotion {
   // More than two troops: the leader's way round an arrived troop on its route.
   std::optional<Polyline> detour_;
   TroopId detour_around_ = 0;
+  std::vector<TroopId> detour_for_;  ///< the standing troops on the way it was planned round
   bool route_is_detour_ = false;
   bool on_route_ = false;
   // Parking among a parked troop: its own path, planned once.

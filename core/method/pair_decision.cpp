@@ -56,6 +56,9 @@ const GroupInfo* PairDecision::decide(LocalInfo& p, const Observation& obs, cons
         }
         continue;
       }
+      // With more than two troops, the method meets every other troop through
+      // the clusters' ranked plans (ClusterRole), two-troop meetings included.
+      if (scenario_.troops.size() > 2 && rules.arbitrates_clusters()) continue;
       // A decision the peer already obeys about us is inherited, not retaken.
       const bool echoed = g.decision_epoch > 0 && g.decision_peer == troop_->id &&
                           g.decision_epoch > cleared_epoch_;

@@ -3,7 +3,7 @@
 #include <map>
 #include <vector>
 
-#include "method/arbitration.h"
+#include "method/cluster_order.h"
 #include "method/messages.h"
 #include "method/strategy.h"
 #include "scenario/scenario.h"

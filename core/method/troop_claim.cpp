@@ -22,12 +22,6 @@ Vec2 point_along(const std::vector<Vec2>& way, double s) {
   return way.back();
 }
 
-double length_of(const std::vector<Vec2>& way) {
-  double l = 0;
-  for (std::size_t i = 0; i + 1 < way.size(); ++i) l += (way[i + 1] - way[i]).norm();
-  return l;
-}
-
 // The lead's positions from arc length a to b along the way: both ends and
 // every corner between (a convex hull of the part's sweep needs no more).
 std::vector<Vec2> way_between(const std::vector<Vec2>& way, double a, double b) {
@@ -74,6 +68,14 @@ Claim stopped_claim(const std::vector<Vec2>& centres, Tick k, const ClaimParams&
   return c;
 }
 
+bool is_standing_claim(const Claim& c, const ClaimParams& p) {
+  if (c.entries.empty()) return false;
+  const Tick k = c.entries.front().from;
+  return std::all_of(c.entries.begin(), c.entries.end(), [&](const ClaimEntry& e) {
+    return e.from == k && e.to == k + p.horizon + 1;
+  });
+}
+
 Claim moving_claim(const std::vector<MovingPart>& parts, Tick k, const ClaimParams& p) {
   Claim c;
   std::size_t live = 0;
@@ -86,13 +88,14 @@ Claim moving_claim(const std::vector<MovingPart>& parts, Tick k, const ClaimPara
   for (const MovingPart& m : parts) {
     if (m.centres.empty()) continue;
     const Vec2 lead = m.way.empty() ? m.centres.front() : m.way.front();
-    const double total = m.way.size() < 2 ? 0.0 : length_of(m.way);
+    const double total = m.way.size() < 2 ? 0.0 : way_length(m.way);
     const auto travelled = [&](Tick t) { return std::min(total, m.speed * p.dt * t); };
     Tick from = k;
     for (std::size_t i = 0; i < slices; ++i) {
       const Tick to = i + 1 == slices ? k + p.horizon : from + step;
       const std::vector<Vec2> leads =
-          total > 0 ? way_between(m.way, travelled(from - k), travelled(to - k))
+          total > 0 ? way_between(m.way, travelled(from - k > p.lag ? from - k - p.lag : 0),
+                                  travelled(to - k))
                     : std::vector<Vec2>{lead};
       c.entries.push_back({from, to, octagon_around(swept(m.centres, lead, leads), p.inflate())});
       from = to;

@@ -16,6 +16,10 @@ struct ClaimParams {
   double body_radius = 0.037;
   double clearance = 0.124;  ///< c = 2 r + 0.05 m, centre to centre
   double drift = 0.02;       ///< e: how far a robot may stray from its plan (m)
+  /// Ticks a part may fall behind its schedule (starting from rest, held up
+  /// by local avoidance): each moving slice also holds the way back to where
+  /// the part is `lag` ticks earlier, so a late part is still inside it.
+  Tick lag = 40;
   /// The margin about every planned centre: c / 2 + e.
   double inflate() const { return clearance / 2 + drift; }
 };
@@ -43,6 +47,10 @@ struct MovingPart {
 /// (inflated by c / 2 + e), then one entry at the end that holds it at rest.
 /// Parts with no centres are skipped; a part with no way or no speed stands.
 Claim moving_claim(const std::vector<MovingPart>& parts, Tick k, const ClaimParams& p);
+
+/// Whether c is a standing troop's claim (stopped_claim's shape: every entry
+/// holds from its first tick to the end of the horizon).
+bool is_standing_claim(const Claim& c, const ClaimParams& p);
 
 /// A troop's nominal claim (section 5b): what it would claim going on at its
 /// cruise speed straight from its leader to its target, from its GroupInfo
