@@ -9,16 +9,17 @@
 namespace shoal {
 
 /// What a troop ranked below others in its cluster does (docs/method.md
-/// "Plan"), each option with the claim it would publish.
+/// "Plan"), each option with the claim it publishes.
 enum class PlanOption : std::uint8_t {
-  go_on = 0,        ///< its own way at its cruise speed
-  bypass = 1,       ///< the two-troop answer (split, one lobe, follow) to the troop it meets
-  slow_down = 2,    ///< its own way at a fraction of its cruise speed
-  wait = 3,         ///< halt short of the higher troops' corridors, where it is clear
-  cannot_wait = 4,  ///< nothing is clear, and where it stands is not either: it moves out
+  go_on = 0,      ///< its own way at its cruise speed
+  slow_down = 1,  ///< its own way at a fraction of its cruise speed
+  wait = 2,       ///< it stands where it is
 };
-inline constexpr std::uint8_t kPlanOptionCount = 5;
+inline constexpr std::uint8_t kPlanOptionCount = 3;
 const char* to_string(PlanOption o);
+
+/// The speed fractions the slow-down option tries, fastest first.
+inline constexpr double kSlowDownFractions[] = {0.75, 0.5, 0.25};
 
 /// The troop as its leader plans it at tick k: its live robot centres, the
 /// leader's way ahead (its own position first) and its cruise speed.
@@ -29,12 +30,8 @@ struct PlanInput {
   double cruise = 0;
 };
 
-inline constexpr bool kPlannerBypasses = false;
-/// The speed fractions the slow-down option tries, fastest first.
-inline constexpr double kSlowDownFractions[] = {0.75, 0.5, 0.25};
-
-/// What the troop does, the speed it goes at (< 0: its cruise speed; 0: it
-/// halts) and the troop the option answers (0: none).
+/// What the troop does, the speed cap it goes at (< 0: its cruise speed; 0:
+/// it stands) and, when it cannot go on, the higher troop that holds it.
 struct PlanChoice {
   PlanOption option = PlanOption::go_on;
   double speed_cap = -1;
@@ -44,55 +41,36 @@ struct PlanChoice {
 
 /// Whether two claims conflict as promises that end at rest: some entries
 /// meet in space and time, or where the two come to rest meet in space (a
-/// claim's last entries hold from the end of its horizon on, as long as the
-/// troop stands there).
+/// claim's last entries hold on past its horizon, as long as the troop stands).
 bool claims_conflict_at_rest(const Claim& a, const Claim& b);
 
-/// The region q's hull sweeps from where it stands to its target (inflated
-/// as a claim is): where a troop below it must not come to rest.
-Region remaining_corridor(const GroupInfo& q, const ClaimParams& p);
+/// Where q goes from where it stands, as regions inflated as a claim is: its
+/// hull swept straight to its target, and the area its formation takes there
+/// (turned however its goals are). A troop below it must not come to rest there.
+std::vector<Region> remaining_way(const GroupInfo& q, const ClaimParams& p);
 
-/// The claim of going round q along the way: the troop's centres spread to
-/// both sides of its way by q's width, its own and the clearance (the room a
-/// bypass's lobes may take), swept along the way at cruise. A troop that has
-/// chosen to go round q publishes it until its lobes split.
-Claim round_claim(const PlanInput& in, const GroupInfo& q, const ClaimParams& p);
-
-/// The first troop of `others` (in their order) whose claim meets the troop
-/// going on along its way at `speed`, or 0 when none does.
-TroopId first_blocking(const PlanInput& in, double speed, const std::vector<const GroupInfo*>& others,
-                       const ClaimParams& p);
-
-/// The first troop of `above` whose claim meets the troop standing where it
-/// is now (0: it may wait here; a higher troop whose way it stands on goes
-/// round it, as round any standing troop).
-TroopId blocks_waiting(const PlanInput& in, const std::vector<const GroupInfo*>& above,
-                       const ClaimParams& p);
+/// The claim of the troop going on along its way at `speed` from tick k.
+Claim going_claim(const PlanInput& in, double speed, const ClaimParams& p);
 
 /// Whether the troop, at rest where claim c ends, stands in the remaining way
-/// (remaining_corridor) of a higher troop that crosses or meets its own (not
-/// one going the same way: that one comes up behind it). A troop ending at
-/// its own target stands where it must: the others go round it.
+/// (remaining_way) of a troop of `above` that crosses or meets its own
+/// (not one going the same way: that one comes up behind it). A troop ending
+/// at its own target stands where it must: the others go round it.
 bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
                   const std::vector<const GroupInfo*>& above, const ClaimParams& p);
 
 /// The plan of a troop (`own`: its GroupInfo of k - 1) ranked below `above`
-/// (their samples of k - 1, rank 1 first), of the feasible options the one
-/// that arrives first. Every option's claim ends at rest, and must neither
-/// meet a higher troop's claim nor rest in a higher troop's way
-/// (rests_in_way): go on; else the two-troop answer when the first troop it
-/// meets comes at it or overtakes it and the room of its lobes (round_claim)
-/// is clear; else the fastest slow-down; else wait where it stands. A troop
-/// that stands in a higher troop's way already cannot wait there: it moves
-/// on as fast as the higher claims let it, wherever it comes to rest
-/// (`cannot_wait`); when none does, it waits where no claim meets it (the
-/// higher troop goes round a troop standing in its way), else it goes on.
-/// An option faster than `previous_speed` (m/s; < 0: none held back) is
-/// new space: it must also be clear of `committed` (the claims the troops
-/// below already hold), or the troop keeps to the slower ones.
+/// (their samples of k - 1, rank 1 first): the fastest option whose claim
+/// meets no higher troop's claim (claims_conflict_at_rest) and does not come
+/// to rest in a higher troop's way (rests_in_way): go on, else the fastest
+/// slow-down, else wait where it stands, the safety fallback (a higher troop
+/// whose way it stands on goes round it). An option faster than
+/// `previous_speed` (m/s; < 0: the troop held nothing back) takes new space:
+/// it must also be clear of the claims of `below` that move (the troops
+/// ranked lower, already on their way there), or the troop keeps to a slower one.
 PlanChoice plan_below(const PlanInput& in, const GroupInfo& own,
                       const std::vector<const GroupInfo*>& above,
-                      const std::vector<const GroupInfo*>& committed, double previous_speed,
+                      const std::vector<const GroupInfo*>& below, double previous_speed,
                       const ClaimParams& p);
 
 }  // namespace shoal

@@ -52,9 +52,14 @@ std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<Gro
   std::vector<Claim> claims;
   for (const GroupInfo* g : live) claims.push_back(nominal_claim(*g, p));
   std::vector<std::pair<TroopId, TroopId>> out;
+  // The claims they publish count too: a troop that goes round another, or
+  // slows, moves elsewhere than its nominal claim says.
   for (std::size_t i = 0; i < live.size(); ++i)
     for (std::size_t j = i + 1; j < live.size(); ++j)
-      if (claims_conflict(claims[i], claims[j])) out.push_back({live[i]->troop, live[j]->troop});
+      if (claims_conflict(claims[i], claims[j]) ||
+          claims_conflict(live[i]->claim, live[j]->claim) ||
+          claims_conflict(claims[i], live[j]->claim) || claims_conflict(live[i]->claim, claims[j]))
+        out.push_back({live[i]->troop, live[j]->troop});
   return out;
 }
 
@@ -69,10 +74,11 @@ bool cannot_wait_in(const GroupInfo& n, const std::vector<const GroupInfo*>& oth
   for (const GroupInfo* o : others) {
     if (o->troop == n.troop || !moving(*o)) continue;
     if (claims_conflict(standing, nominal_claim(*o, p))) return true;
-    // Standing in the way of a troop that crosses or meets its own.
-    if (sector_of(meeting_angle(*o, n)) != Sector::same_direction &&
-        regions_intersect(standing.entries.front().region, remaining_corridor(*o, p)))
-      return true;
+    // Standing in the way of a troop that crosses its own (one that comes
+    // straight at it, or from behind, goes round it as it stands).
+    if (sector_of(meeting_angle(*o, n)) == Sector::crossing)
+      for (const Region& way : remaining_way(*o, p))
+        if (regions_intersect(standing.entries.front().region, way)) return true;
   }
   return false;
 }

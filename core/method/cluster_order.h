@@ -8,8 +8,8 @@
 
 namespace shoal {
 
-/// Pairs of troops whose nominal claims intersect (section 5b "Nominal claim
-/// and cluster"), each pair ascending, in ascending order. Arrived troops are
+/// Pairs of troops whose claims intersect, nominal or published (docs/method.md
+/// "Order"), each pair ascending, in ascending order. Arrived troops are
 /// stopped obstacles to everyone: they conflict with no one here.
 std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<GroupInfo>& groups,
                                                            const ClaimParams& p);
@@ -17,7 +17,7 @@ std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<Gro
 /// Whether troop n cannot wait for the others of its cluster: where it stands
 /// now (its hull at rest, widened by how far it goes before it can stop: one
 /// tick at its speed) already lies inside another's nominal claim, or in the
-/// remaining way of one that crosses or meets its own.
+/// remaining way of one whose way crosses its own.
 bool cannot_wait_in(const GroupInfo& n, const std::vector<const GroupInfo*>& others,
                     const ClaimParams& p);
 

@@ -1,6 +1,5 @@
 #pragma once
 #include <cstdint>
-#include <map>
 #include <optional>
 
 #include "method/claim_planner.h"
@@ -25,27 +24,20 @@ class ClusterRole {
  public:
   ClusterRole(const Scenario& s, const TroopSpec& t);
 
-  /// Obeys the arbitration in force for the troop (plan p, `own` its
-  /// GroupInfo(k-1)); returns whether the cluster decided, else the two-troop
-  /// decision goes on.
+  /// Obeys the order in force for the troop (plan p, `own` its GroupInfo(k-1)):
+  /// returns whether the troop is in a cluster (then no two-troop decision runs).
   bool obey(LocalInfo& p, const Observation& obs, const GroupInfo& own, PairDecision& pair,
             TroopMotion& motion, const StrategyRules& rules);
 
-  /// The plan taken at the last tick in a cluster.
-  const PlanChoice& choice() const { return choice_; }
-  /// The claim the troop publishes in place of its motion's, when it has one
-  /// (going round a troop, its lobes not yet split).
-  const std::optional<Claim>& room_claim() const { return room_claim_; }
   /// This leader's Arbiter (null before it has one: two troops, or a baseline).
   const Arbiter* arbiter() const { return arbiter_ ? &*arbiter_ : nullptr; }
-  /// Whether the troop obeys a cluster's arbitration (not a two-troop decision).
+  /// Whether the troop obeys a cluster's order (not a two-troop decision).
   bool obeys() const { return obeyed_epoch_ != 0; }
-  /// m kept beyond a corridor's clearance, in a cluster.
-  double yield_room() const { return yield_room_; }
+  /// The plan taken at the last tick, ranked below others in a cluster.
+  const PlanChoice& choice() const { return choice_; }
 
  private:
-  const GroupInfo* unfinished_bypass(const LocalInfo& p, const Observation& obs,
-                                     const GroupInfo& own, const PairDecision& pair) const;
+  PlanInput plan_input(const Observation& obs, const TroopMotion& motion) const;
 
   const Scenario& scenario_;
   const TroopSpec* troop_;
@@ -53,9 +45,6 @@ class ClusterRole {
   std::uint64_t obeyed_epoch_ = 0;
   TroopId obeyed_priority_ = 0;
   PlanChoice choice_;  ///< the plan taken at the last tick in a cluster
-  std::optional<Claim> room_claim_;  ///< going round a troop, not yet split: the lobes' room
-  double yield_room_ = 0;                ///< m kept beyond a corridor's clearance, in a cluster
-  std::map<TroopId, double> formation_radius_;  ///< more than two troops: each formation's radius
 };
 
 }  // namespace shoal

@@ -1,7 +1,7 @@
 #include "method/motion.h"
 
-#include "method/troop_claim.h"
 #include "geometry/polyline.h"
+#include "method/troop_claim.h"
 
 #include <algorithm>
 #include <cmath>

@@ -104,7 +104,7 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
   if (p.maneuver == Maneuver::park) return;
   if (cluster_.obey(p, obs, *own_group_, pair_, motion_, *rules_)) return;
   if (const GroupInfo* peer = pair_.decide(p, obs, *own_group_, cluster_.arbiter(), *rules_))
-    pair_.answer(p, obs, *own_group_, *peer, motion_, cluster_.yield_room(), *rules_);
+    pair_.answer(p, obs, *own_group_, *peer, motion_, 0, *rules_);
 }
 
 GroupInfo TroopBrain::group_info(const Observation& obs, const Twist& u, const LocalInfo& p) const {
@@ -141,9 +141,7 @@ GroupInfo TroopBrain::group_info(const Observation& obs, const Twist& u, const L
   g.decision_peer = pairwise ? p.peer : 0;
   g.decision_priority = pairwise ? (p.priority ? troop_->id : p.peer) : 0;
   g.mode = p.mode;
-  g.claim = cluster_.room_claim() && p.mode != TroopMode::bifurcation
-                ? *cluster_.room_claim()
-                : troop_claim(scenario_, *troop_, obs.troop, p, motion_.way_ahead(me), obs.tick);
+  g.claim = troop_claim(scenario_, *troop_, obs.troop, p, motion_.way_ahead(me), obs.tick);
   return g;
 }
 

@@ -71,9 +71,8 @@ Claim stopped_claim(const std::vector<Vec2>& centres, Tick k, const ClaimParams&
 bool is_standing_claim(const Claim& c, const ClaimParams& p) {
   if (c.entries.empty()) return false;
   const Tick k = c.entries.front().from;
-  return std::all_of(c.entries.begin(), c.entries.end(), [&](const ClaimEntry& e) {
-    return e.from == k && e.to == k + p.horizon + 1;
-  });
+  return std::all_of(c.entries.begin(), c.entries.end(),
+                     [&](const ClaimEntry& e) { return e.from == k && e.to == k + p.horizon + 1; });
 }
 
 Claim moving_claim(const std::vector<MovingPart>& parts, Tick k, const ClaimParams& p) {
@@ -183,7 +182,23 @@ Claim troop_claim(const Scenario& s, const TroopSpec& t, const std::vector<Robot
     m.centres = live;
     m.way = route_ahead;
     m.speed = plan.speed_cap > 0 ? std::min(t.cruise_speed, plan.speed_cap) : t.cruise_speed;
+    const bool arrives = way_length(m.way) <= m.speed * p.dt * static_cast<double>(p.horizon);
     parts.push_back(std::move(m));
+    Claim c = moving_claim(parts, k, p);
+    // Arriving within the horizon, the robots leave the formation for their
+    // goals: the entries from the last slice on hold those too.
+    if (arrives && c.entries.size() >= 2) {
+      std::vector<Vec2> goals;
+      for (std::size_t i = 0; i < troop.size(); ++i)
+        if (!troop[i].lost) goals.push_back(goal_pose(s, t, i).position());
+      const Region at_goals = octagon_around(goals, p.inflate());
+      for (std::size_t e = c.entries.size() - 2; e < c.entries.size(); ++e) {
+        std::vector<Vec2> both(c.entries[e].region.begin(), c.entries[e].region.end());
+        both.insert(both.end(), at_goals.begin(), at_goals.end());
+        c.entries[e].region = octagon_around(both, 0);
+      }
+    }
+    return c;
   }
   return moving_claim(parts, k, p);
 }

@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "priority_beliefs.h"
-
 namespace shoal::test {
 
 nlohmann::json without_decided_by(nlohmann::json arbitrations) {
@@ -21,12 +19,11 @@ void expect_all_arrived_safely(const RunResult& r) {
   const auto& sm = r.report["summary"];
   EXPECT_TRUE(sm["all_arrived"].get<bool>()) << sm;
   EXPECT_EQ(sm["collisions"], 0) << sm;
-  unsigned long ticks = 0;
-  const auto two = two_priorities_in_a_cluster(r.dir, &ticks);
-  EXPECT_GT(ticks, 100u);
-  for (const auto& t : two)
-    ADD_FAILURE() << "tick " << t.tick << ": troops " << t.first << " and " << t.second
-                  << " both move as priority in one cluster";
+  // Two body radii and 2 cm, centre to centre, between troops.
+  EXPECT_GE(sm["min_distance_inter_troop"].get<double>(), 2 * 0.037 + 0.02) << sm;
+  // Every robot centre inside the claim its troop published the tick before.
+  EXPECT_GT(sm["claims"]["judged"].get<long>(), 100) << sm;
+  EXPECT_EQ(sm["claims"]["outside"], 0) << sm;
 }
 
 }  // namespace shoal::test

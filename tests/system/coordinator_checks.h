@@ -12,8 +12,8 @@ nlohmann::json without_decided_by(nlohmann::json arbitrations);
 /// Whether a shoal-coordinator process took part in the run.
 bool has_coordinator_process(const nlohmann::json& report);
 
-/// Every robot arrived, 0 collisions, and at no tick two troops of one
-/// recomputed risk cluster moved as priority (priority_beliefs.h).
+/// Every robot arrived, 0 collisions, troops kept 2 r + 0.02 m apart, and
+/// every robot centre stayed inside its troop's claim.
 void expect_all_arrived_safely(const RunResult& r);
 
 }  // namespace shoal::test

@@ -1,9 +1,8 @@
-// Issue 4 (in part): shoal-coordinator as a real process. It takes part in
-// the start handshake, arbitrates the risk clusters of four-way (and of
-// six-ring and eight-random, test_many_troops.cpp) from the leaders'
-// GroupInfo over DDS, the leaders obey it, its arbitrations are the very ones
-// the leaders reach by themselves (the fallback), and when it is killed the
-// leaders go on with their own.
+// shoal-coordinator as a real process. It takes part in the start handshake,
+// ranks the clusters of four-way (and of six-ring and eight-random,
+// test_many_troops.cpp) from the leaders' GroupInfo over DDS, the leaders
+// obey it, its orders are the very ones the leaders reach by themselves (the
+// fallback), and when it is killed the leaders go on with their own.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -40,17 +39,19 @@ TEST(Coordinator, ArbitratesFourWayAsTheLeadersDo) {
       EXPECT_TRUE(members.insert(a["active"].get<long>()).second) << a;
     }
     for (const auto& t : a["standby"]) EXPECT_TRUE(members.insert(t.get<long>()).second) << a;
-    EXPECT_GE(members.size(), 3u) << a;
+    EXPECT_GE(members.size(), 2u) << a;
     EXPECT_EQ(a["epoch"].get<long>(), a["tick"].get<long>() + 1);
     EXPECT_GE(a["stamp"].get<long>(), a["tick"].get<long>());
   }
-  // The first: troops 1, 2 and 3 meeting at the crossroads (4 joins a tick
-  // later), troop 1 (the fastest: largest f) first, then troop 3, which
-  // starts where 1 is to end and 1 where 3 is (such troops go before the
-  // others by f), while 2 waits.
+  // The first: troops 1 and 2, whose nominal claims meet first, ranked by f
+  // (troop 1, the fastest, first); 3 and 4 join the cluster below them, in
+  // the order they join (a newcomer never outranks troops moving on their plans).
+  ASSERT_GE(arbs.size(), 3u) << arbs;
   EXPECT_EQ(arbs[0]["priority"], 1);
-  EXPECT_EQ(arbs[0]["active"], 3);
-  EXPECT_EQ(arbs[0]["standby"], nlohmann::json::array({2}));
+  EXPECT_EQ(arbs[0]["active"], 2);
+  EXPECT_EQ(arbs[0]["standby"], nlohmann::json::array());
+  EXPECT_EQ(arbs[2]["standby"], nlohmann::json::array({3, 4}));
+  EXPECT_EQ(arbs[2]["epoch"], arbs[0]["epoch"]);  // one cluster, one order, grown
 
   // The in-process runner hosts the same Arbiter: the same history, word for word.
   const auto hosted = shoal_run({file, "--in-process", "--quiet"});
@@ -86,20 +87,20 @@ TEST(Coordinator, WithoutOneTheLeadersArbitrateAlone) {
 
 TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
   const std::string file = source_path("scenarios/four-way.yaml");
-  // At 1.5 s of the run's clock (from tick 30 on, however loaded the machine): past
-  // the first arbitration (tick 12) and long before the priority troop is
-  // through the cluster (tick 486 in-process).
-  const auto r = shoal_run({file, "--agent-per-troop", "--kill", "coordinator@1.5", "--quiet"});
+  // At 6 s of the run's clock (from tick 120 on, however loaded the machine):
+  // past the cluster's first order (tick 84) and long before the cluster
+  // dissolves (tick 1005 in-process).
+  const auto r = shoal_run({file, "--agent-per-troop", "--kill", "coordinator@6", "--quiet"});
   ASSERT_FALSE(r.report.is_null()) << r.output;
   expect_all_arrived_safely(r);
   EXPECT_TRUE(r.report["summary"]["lost"].empty());  // no robot paid for it
   ASSERT_FALSE(r.report["coordinator_lost_tick"].is_null()) << r.output;
   const long lost = r.report["coordinator_lost_tick"].get<long>();
-  EXPECT_GE(lost, 30);  // killed at 1.5 s of the run's clock, not before
+  EXPECT_GE(lost, 120);  // killed at 6 s of the run's clock, not before
   const auto& arbs = r.report["arbitrations"];
   ASSERT_GE(arbs.size(), 2u);
-  // The first decision: taken by the coordinator, then carried on by the
-  // fallback under the same epoch once the coordinator is lost.
+  // The first order: the coordinator's, then carried on by the fallback
+  // under the same epoch once the coordinator is lost.
   EXPECT_EQ(arbs[0]["decided_by"], "coordinator");
   const long first_epoch = arbs[0]["epoch"].get<long>();
   EXPECT_GT(lost, arbs[0]["stamp"].get<long>());
@@ -113,7 +114,7 @@ TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
       EXPECT_EQ(a["decided_by"], "coordinator") << a;
     }
     if (a["decided_by"] == "fallback" && a["epoch"].get<long>() == first_epoch) handed_over = true;
-    // Killed before that decision cleared: any later decision is the fallback's.
+    // Killed before that cluster dissolved: any later order is the fallback's.
     if (a["epoch"].get<long>() != first_epoch) {
       EXPECT_EQ(a["decided_by"], "fallback") << a;
     }

@@ -1,7 +1,8 @@
 // six-ring (six troops crossing the centre of a ring) and eight-random (eight
 // troops of three, seeded random starts and targets) over DDS with the
-// coordinator, on the seeds of 1-12 where today's rules bring every robot home
-// (1 and 5; the sweep counts how often they fail on the others). Their own executable, run
+// coordinator, on two of the seeds of 1-12 where the ranked plans bring every
+// robot home without a contact (3, 6, 8, 9, 10; the sweep counts how often
+// they fail on the others). Their own executable, run
 // serially: two of these at once (20 processes in lockstep on 2 cores) took 590 s each instead
 // of 40.
 #include <gtest/gtest.h>
@@ -39,9 +40,10 @@ void PrintTo(const ManyTroopCase& c, std::ostream* os) {
 }
 
 // One process per troop, the coordinator in its own; the in-process run
-// without it (the leaders' fallback) moves the same way. eight-random: several
-// troops start where another is to end, and troops park on others' ways;
-// six-ring: three head-on pairs through one centre.
+// without it (the leaders' fallback) moves the same way. eight-random: ways
+// that cross in the middle of the arena, troops waiting outside higher ones'
+// ways and going round troops that stand; six-ring: three head-on pairs
+// through one centre.
 class ManyTroops : public ::testing::TestWithParam<ManyTroopCase> {};
 
 TEST_P(ManyTroops, EndWithEveryRobotHomeAndNoContact) {
@@ -68,8 +70,8 @@ TEST_P(ManyTroops, EndWithEveryRobotHomeAndNoContact) {
 
 INSTANTIATE_TEST_SUITE_P(Swarm, ManyTroops,
                          ::testing::Values(ManyTroopCase{"six-ring", std::nullopt},
-                                           ManyTroopCase{"eight-random", 1},
-                                           ManyTroopCase{"eight-random", 5}),
+                                           ManyTroopCase{"eight-random", 3},
+                                           ManyTroopCase{"eight-random", 9}),
                          [](const auto& p) { return case_name(p.param); });
 
 }  // namespace

@@ -828,14 +828,15 @@ TEST(Decision, ATroopGoesRoundAParkedOneInFormationAndEndsOnItsGoals) {
   for (const RobotState& st : w.states()) EXPECT_TRUE(st.arrived) << "robot " << st.id;
   // Troop 1 never splits: a parked troop is gone round on a planned path, not
   // with a Lorenz lobe timed on its (nil) speed.
-  std::size_t met = 0, split = 0;
+  std::size_t split = 0;
+  double aside = 0;  // how far troop 1's leader left the straight line y = 0
   for (const auto& locals : h.locals()) {
     if (!locals.count(1)) continue;
     const LocalInfo& l = locals.at(1);
     split += l.mode == TroopMode::bifurcation;
-    met += l.risk && l.peer == 2;
+    aside = std::max(aside, std::abs(l.leader_pose.y));
   }
-  EXPECT_GT(met, 0u) << "troop 1 never raised a risk with the parked troop";
+  EXPECT_GT(aside, 0.15) << "troop 1 never went round the parked troop";
   EXPECT_EQ(split, 0u) << "ticks troop 1 spent split";
   EXPECT_EQ(w.metrics().collisions, 0u);
   // Round it with room: the detour keeps troop 1's formation radius and a body
@@ -919,12 +920,10 @@ TEST(Decision, AReunitingRobotToldToHoldStops) {
 namespace shoal {
 namespace {
 
-TEST(Decision, ATroopHalfWayRoundOneThatParksReunitesAndGoesRoundIt) {
-  // The sweep's many-n4-s10 (no coordinator) as the generator drew it before
-  // it kept starts off other troops' targets (written out, so that the case
-  // stays): troop 4 begins to go round troop 2, which then parks on its goal
-  // beside 4's way; the lobes waited at their apogee for 2 to pass, for ever
-  // (3 of 12 robots arrived).
+TEST(Decision, FourTroopsOneParkingBesideAnothersWayAllEndHome) {
+  // Four troops whose ways cross, troop 2 parking on its goal beside troop
+  // 4's way (a start beside another troop's target, as the generator no
+  // longer draws): every robot ends home, with no contact.
   const Scenario s = parse_scenario(
       "name: many-n4-s10\ndt: 0.05\ntime_limit: 240\nseed: 10\nstrategy: lorenz\n"
       "coordinator: off\ntroops:\n"
@@ -955,20 +954,9 @@ TEST(Decision, ATroopHalfWayRoundOneThatParksReunitesAndGoesRoundIt) {
       "many-n4-s10.yaml");
   Harness h(s);
   h.run();
-  Tick split = 0, parked = 0, reunited = 0;
-  for (std::size_t k = 0; k < h.locals().size(); ++k) {
-    const auto& l = h.locals()[k];
-    if (l.count(4) && l.at(4).mode == TroopMode::bifurcation && !split) split = k;
-    if (l.count(2) && l.at(2).mode == TroopMode::arrived && !parked) parked = k;
-    if (parked && l.count(4) && l.at(4).mode != TroopMode::bifurcation && !reunited) reunited = k;
-  }
-  ASSERT_GT(split, 0u) << "troop 4 never went round troop 2";
-  ASSERT_GT(parked, split) << "troop 2 parked before troop 4 split: not the case under test";
-  EXPECT_TRUE(reunited > 0 && reunited <= parked + 2)
-      << "troop 4 kept its lobes round a parked troop (split " << split << ", 2 parked " << parked
-      << ", reunited " << reunited << ")";
   for (const RobotState& st : h.world().states()) EXPECT_TRUE(st.arrived) << "robot " << st.id;
   EXPECT_EQ(h.world().metrics().collisions, 0u);
+  EXPECT_GE(h.world().metrics().min_distance_inter, 2 * s.drive.body_radius + 0.02);
 }
 
 }  // namespace
