@@ -142,5 +142,36 @@ TEST(ClusterOrder, AMemberThatArrivesLeavesTheOrder) {
   EXPECT_EQ(o.current()[0].order, (std::vector<TroopId>{1, 3}));
 }
 
+TEST(ClusterOrder, TheArbiterPublishesEachOrderAsAnArbitrationInRankOrder) {
+  std::vector<GroupInfo> g{troop(1, {-0.8, 0}, {2, 0}, 2.0), troop(2, {0.8, 0}, {-2, 0}, 3.0),
+                           troop(3, {0, -0.9}, {0, 2}, 2.5)};
+  Arbiter arb(cp(), ap());
+  // A live troop's sample missing: it holds, and publishes nothing new.
+  EXPECT_FALSE(arb.update(10, g, {1, 2, 3, 4}));
+  EXPECT_TRUE(arb.current().empty());
+  ASSERT_TRUE(arb.update(10, g, {1, 2, 3}));
+  ASSERT_EQ(arb.current().size(), 1u);
+  const Arbitration& a = arb.current()[0];
+  EXPECT_EQ(a.order(), (std::vector<TroopId>{2, 3, 1}));  // by f: 2, 3, 1
+  EXPECT_EQ(a.priority, 2u);
+  EXPECT_EQ(a.active, 3u);
+  EXPECT_EQ(a.standby, (std::vector<TroopId>{1}));
+  EXPECT_EQ(a.members(), (std::vector<TroopId>{1, 2, 3}));
+  EXPECT_EQ(a.epoch, a.tick + 1);
+  EXPECT_EQ(arb.of(1), &a);
+  // A live coordinator's order of that cluster stands over the fallback's.
+  Arbitration theirs = a;
+  theirs.priority = 1;
+  theirs.active = 2;
+  theirs.standby = {3};
+  arb.adopt(theirs);
+  ASSERT_NE(arb.of(3), nullptr);
+  EXPECT_EQ(arb.of(3)->order(), (std::vector<TroopId>{1, 2, 3}));
+  // ...and a fallback that inherits orders carries them on.
+  Arbiter heir(cp(), ap());
+  heir.inherit(arb.current());
+  EXPECT_EQ(heir.current(), arb.current());
+}
+
 }  // namespace
 }  // namespace shoal
