@@ -316,6 +316,9 @@ msg::GroupInfo to_msg(const GroupInfo& g) {
   m.decision_peer(g.decision_peer);
   m.decision_priority(g.decision_priority);
   m.mode(static_cast<std::uint8_t>(g.mode));
+  m.plan_rank(g.plan_rank);
+  m.plan_option(static_cast<std::uint8_t>(g.plan_option));
+  m.plan_against(g.plan_against);
   for (const ClaimEntry& e : g.claim.entries) {
     msg::ClaimEntry me;
     me.from_tick(e.from);
@@ -368,6 +371,12 @@ std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ct
   g.decision_priority = m.decision_priority();
   c.fail_if(m.mode() >= kTroopModeCount, "mode out of range");
   g.mode = static_cast<TroopMode>(m.mode() % kTroopModeCount);
+  c.fail_if(m.plan_option() >= kPlanOptionCount, "plan option out of range");
+  g.plan_option = static_cast<PlanOption>(m.plan_option() % kPlanOptionCount);
+  c.fail_if(m.plan_rank() > wire::kMaxStandby + 2, "plan rank past any cluster's size");
+  g.plan_rank = m.plan_rank();
+  if (m.plan_against() != 0) c.troop(m.plan_against());
+  g.plan_against = m.plan_against();
   c.fail_if(m.claim().size() > wire::kMaxClaimEntries, "claim longer than its bound");
   if (m.claim().size() <= wire::kMaxClaimEntries)
     for (const auto& me : m.claim()) {

@@ -24,18 +24,6 @@ bool moving(const GroupInfo& g) {
 
 }  // namespace
 
-const char* to_string(PlanOption o) {
-  switch (o) {
-    case PlanOption::go_on:
-      return "go_on";
-    case PlanOption::slow_down:
-      return "slow_down";
-    case PlanOption::wait:
-      return "wait";
-  }
-  return "?";
-}
-
 bool claims_conflict_at_rest(const Claim& a, const Claim& b) {
   if (claims_conflict(a, b)) return true;
   for (const Region* x : rests_of(a))

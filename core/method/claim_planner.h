@@ -8,16 +8,6 @@
 
 namespace shoal {
 
-/// What a troop ranked below others in its cluster does (docs/method.md
-/// "Plan"), each option with the claim it publishes.
-enum class PlanOption : std::uint8_t {
-  go_on = 0,      ///< its own way at its cruise speed
-  slow_down = 1,  ///< its own way at a fraction of its cruise speed
-  wait = 2,       ///< it stands where it is
-};
-inline constexpr std::uint8_t kPlanOptionCount = 3;
-const char* to_string(PlanOption o);
-
 /// The speed fractions the slow-down option tries, fastest first.
 inline constexpr double kSlowDownFractions[] = {0.75, 0.5, 0.25};
 

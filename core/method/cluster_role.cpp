@@ -41,6 +41,7 @@ bool ClusterRole::obey(LocalInfo& p, const Observation& obs, const GroupInfo& ow
       PairDecision::clear_risk(p);
     }
     choice_ = {};
+    rank_ = 0;
     return false;
   }
   obeyed_epoch_ = a->epoch;
@@ -50,6 +51,7 @@ bool ClusterRole::obey(LocalInfo& p, const Observation& obs, const GroupInfo& ow
   const std::vector<TroopId> order = a->order();
   const auto at = std::find(order.begin(), order.end(), troop_->id);
   const std::size_t rank = static_cast<std::size_t>(at - order.begin()) + 1;
+  rank_ = static_cast<std::uint32_t>(rank);
   p.priority = rank == 1;
   if (p.mode == TroopMode::bifurcation) p.mode = TroopMode::unification;
   // Beside a parked troop it must park among, its robots find their own way

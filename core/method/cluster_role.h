@@ -35,6 +35,8 @@ class ClusterRole {
   bool obeys() const { return obeyed_epoch_ != 0; }
   /// The plan taken at the last tick, ranked below others in a cluster.
   const PlanChoice& choice() const { return choice_; }
+  /// The troop's rank in its cluster at the last tick (0: in none).
+  std::uint32_t rank() const { return rank_; }
 
  private:
   PlanInput plan_input(const Observation& obs, const TroopMotion& motion) const;
@@ -45,6 +47,7 @@ class ClusterRole {
   std::uint64_t obeyed_epoch_ = 0;
   TroopId obeyed_priority_ = 0;
   PlanChoice choice_;  ///< the plan taken at the last tick in a cluster
+  std::uint32_t rank_ = 0;
 };
 
 }  // namespace shoal

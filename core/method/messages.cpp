@@ -40,4 +40,16 @@ const char* to_string(Maneuver m) {
   return "unknown";
 }
 
+const char* to_string(PlanOption o) {
+  switch (o) {
+    case PlanOption::go_on:
+      return "go_on";
+    case PlanOption::slow_down:
+      return "slow_down";
+    case PlanOption::wait:
+      return "wait";
+  }
+  return "?";
+}
+
 }  // namespace shoal

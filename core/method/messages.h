@@ -38,6 +38,16 @@ enum class Maneuver : std::uint8_t {
 inline constexpr std::uint8_t kManeuverCount = 8;
 const char* to_string(Maneuver m);
 
+/// What a troop ranked below others in its cluster does (docs/method.md
+/// "Plan"), each option with the claim it publishes.
+enum class PlanOption : std::uint8_t {
+  go_on = 0,      ///< its own way at its cruise speed
+  slow_down = 1,  ///< its own way at a fraction of its cruise speed
+  wait = 2,       ///< it stands where it is
+};
+inline constexpr std::uint8_t kPlanOptionCount = 3;
+const char* to_string(PlanOption o);
+
 /// One sub-leader's bypass, as parameters every robot rebuilds the path from.
 struct SubLeaderPlan {
   RobotId robot = 0;
@@ -128,6 +138,11 @@ struct GroupInfo {
   TroopMode mode = TroopMode::maintenance;
   /// Where the troop will be over the horizon (docs/method.md "Claims").
   Claim claim;
+  /// More than two troops: its rank in its cluster (0: in none), the option
+  /// it plans by and the higher troop that holds it (0: none).
+  std::uint32_t plan_rank = 0;
+  PlanOption plan_option = PlanOption::go_on;
+  TroopId plan_against = 0;
 };
 
 /// Limit of GroupInfo::hull on the wire (the IDL bound).

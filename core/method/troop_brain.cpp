@@ -141,6 +141,9 @@ GroupInfo TroopBrain::group_info(const Observation& obs, const Twist& u, const L
   g.decision_peer = pairwise ? p.peer : 0;
   g.decision_priority = pairwise ? (p.priority ? troop_->id : p.peer) : 0;
   g.mode = p.mode;
+  g.plan_rank = cluster_.rank();
+  g.plan_option = cluster_.choice().option;
+  g.plan_against = cluster_.choice().against;
   g.claim = troop_claim(scenario_, *troop_, obs.troop, p, motion_.way_ahead(me), obs.tick);
   return g;
 }

@@ -48,6 +48,11 @@ void RunRecorder::observe(const Arbitration& a, Tick stamp, const std::string& b
                            {"decided_by", by}});
 }
 
+void RunRecorder::observe(const GroupInfo& g) {
+  claims_.observe(g);
+  if (s_.troops.size() > 2) plans_[g.troop][g.tick] = {g.plan_rank, g.plan_option, g.plan_against};
+}
+
 void RunRecorder::observe(const LocalInfo& l) {
   auto& timeline = phases_[l.troop];
   auto& newest = newest_local_[l.troop];
@@ -142,6 +147,21 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
       for (const auto& [m, tick] : it->second)
         moves.push_back({{"maneuver", to_string(m)}, {"tick", tick}});
     t["maneuvers"] = moves;
+    if (s_.troops.size() > 2) {
+      // Each change of rank, option or the troop it is held by, in tick order.
+      json plans = json::array();
+      std::optional<std::tuple<std::uint32_t, PlanOption, TroopId>> last;
+      if (auto it = plans_.find(id); it != plans_.end())
+        for (const auto& [tick, p] : it->second) {
+          if (last == p) continue;
+          last = p;
+          plans.push_back({{"tick", tick},
+                           {"rank", std::get<0>(p)},
+                           {"option", to_string(std::get<1>(p))},
+                           {"against", std::get<2>(p)}});
+        }
+      t["plans"] = plans;
+    }
     const auto d = decisions_.find(id);
     t["decisions"] = d == decisions_.end() ? json::array() : d->second;
     const auto b = bypasses_.find(id);

@@ -32,7 +32,7 @@ class RunRecorder {
   /// A troop's LocalInfo, for its phase timeline (any order within a writer's ticks).
   void observe(const LocalInfo& l);
   /// A leader's GroupInfo, for the claim checks (any order).
-  void observe(const GroupInfo& g) { claims_.observe(g); }
+  void observe(const GroupInfo& g);
   /// An arbitration in force for the samples of `stamp`, decided by `by`
   /// ("coordinator" or "fallback"): the report keeps each decision once per
   /// membership, when first seen.
@@ -67,6 +67,8 @@ class RunRecorder {
   std::map<TroopId, Tick> newest_local_;
   std::map<TroopId, LocalInfo> last_local_;
   std::map<TroopId, std::vector<std::pair<Maneuver, Tick>>> maneuvers_;
+  /// More than two troops: each leader's (rank, option, against) by tick.
+  std::map<TroopId, std::map<Tick, std::tuple<std::uint32_t, PlanOption, TroopId>>> plans_;
   std::map<TroopId, nlohmann::json> decisions_;  ///< arrays of decisions, in order
   std::map<TroopId, nlohmann::json> bypasses_;   ///< arrays of splits, in order
   nlohmann::json arbitrations_ = nlohmann::json::array();

@@ -53,6 +53,23 @@ TEST(Coordinator, ArbitratesFourWayAsTheLeadersDo) {
   EXPECT_EQ(arbs[2]["standby"], nlohmann::json::array({3, 4}));
   EXPECT_EQ(arbs[2]["epoch"], arbs[0]["epoch"]);  // one cluster, one order, grown
 
+  // Each troop's plans, as its leader published them: the first ranked troop
+  // goes on; a troop below it waits at some point, held by a higher one.
+  bool waited = false;
+  for (const auto& t : dds.report["troops"]) {
+    ASSERT_FALSE(t["plans"].empty()) << t;
+    for (const auto& p : t["plans"]) {
+      if (p["rank"] == 1) {
+        EXPECT_EQ(p["option"], "go_on") << t["id"] << p;
+      }
+      if (p["option"] == "wait") {
+        waited = true;
+        EXPECT_GT(p["rank"].get<long>(), 1) << t["id"] << p;
+        EXPECT_NE(p["against"], 0) << t["id"] << p;
+      }
+    }
+  }
+  EXPECT_TRUE(waited);
   // The in-process runner hosts the same Arbiter: the same history, word for word.
   const auto hosted = shoal_run({file, "--in-process", "--quiet"});
   ASSERT_FALSE(hosted.report.is_null()) << hosted.output;
