@@ -157,11 +157,13 @@ void ClusterOrders::update(Tick stamp, const std::vector<GroupInfo>& groups) {
     sort_by_f(urgent, ap_);
     sort_by_f(patient, ap_);
     // Joiners that cannot wait go after the members that cannot wait either.
-    auto pos = r.order.begin();
-    while (pos != r.order.end() && cannot_wait_in(*at.at(*pos), all, cp_)) ++pos;
-    std::vector<TroopId> ins;
-    for (const GroupInfo* g : urgent) ins.push_back(g->troop);
-    r.order.insert(pos, ins.begin(), ins.end());
+    if (!urgent.empty()) {
+      auto pos = r.order.begin();
+      while (pos != r.order.end() && cannot_wait_in(*at.at(*pos), all, cp_)) ++pos;
+      std::vector<TroopId> ins;
+      for (const GroupInfo* g : urgent) ins.push_back(g->troop);
+      r.order.insert(pos, ins.begin(), ins.end());
+    }
     for (const GroupInfo* g : patient) r.order.push_back(g->troop);
     next.push_back(std::move(r));
   }

@@ -58,8 +58,7 @@ bool ClusterRole::obey(LocalInfo& p, const Observation& obs, const GroupInfo& ow
   // in (the method's rule for two troops too).
   if (in_formation(p.mode))
     for (const GroupInfo& g : obs.groups_prev)
-      if (g.mode == TroopMode::arrived && parks_among(own, g, risk_params(scenario_).clearance) &&
-          !way_past_parked_clear(own, g, scenario_.drive.body_radius)) {
+      if (must_park_among(own, g, risk_params(scenario_).clearance, scenario_.drive.body_radius)) {
         p.maneuver = Maneuver::park;
         p.peer = g.troop;
         p.speed_cap = -1;

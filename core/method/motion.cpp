@@ -275,11 +275,12 @@ void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const 
       mode != TroopMode::unification)
     return;
   const double r = scenario_.drive.body_radius;
+  const std::vector<const GroupInfo*> standing = standing_troops(obs, *own);
   std::vector<TroopId> blocking;
-  for (const GroupInfo* g : standing_troops(obs, *own))
+  for (const GroupInfo* g : standing)
     if (!way_past_parked_clear(*own, *g, r)) blocking.push_back(g->troop);
   if (blocking.empty() || blocking == detour_for_) return;
-  if (plan_detour(*own, standing_troops(obs, *own))) {
+  if (plan_detour(*own, standing)) {
     detour_around_ = blocking.front();
     detour_for_ = blocking;
     route_is_detour_ = false;  // the route follows the new path

@@ -10,14 +10,6 @@
 
 namespace shoal {
 
-double yield_cap(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
-                 const GroupInfo& q, bool halt_outside, double room) {
-  const double clearance = risk_params(s).clearance;
-  const double wide = yield_speed_cap(s, t, troop, q, clearance + room);
-  if (wide >= 0) return halt_outside ? 0 : wide;
-  return room > 0 ? yield_speed_cap(s, t, troop, q, clearance) : wide;
-}
-
 PairDecision::PairDecision(const Scenario& s, const TroopSpec& t) : scenario_(s), troop_(&t) {}
 
 void PairDecision::cluster_cleared(std::uint64_t epoch, TroopId priority) {
@@ -47,8 +39,8 @@ const GroupInfo* PairDecision::decide(LocalInfo& p, const Observation& obs, cons
       // own way in when its formation cannot slide in whole.
       // (The baselines keep to formation and local avoidance here too.)
       if (rules.parks_among_parked() && parking_pair(own, g, rp.clearance)) {
-        if (in_formation(p.mode) && parks_among(own, g, rp.clearance) &&
-            !way_past_parked_clear(own, g, scenario_.drive.body_radius)) {
+        if (in_formation(p.mode) &&
+            must_park_among(own, g, rp.clearance, scenario_.drive.body_radius)) {
           p.maneuver = Maneuver::park;
           p.peer = g.troop;
           p.speed_cap = -1;
@@ -155,8 +147,7 @@ bool PairDecision::still_passed(const GroupInfo& own, const GroupInfo& peer) con
 }
 
 void PairDecision::answer(LocalInfo& p, const Observation& obs, const GroupInfo& own,
-                          const GroupInfo& peer, TroopMotion& motion, double room,
-                          const StrategyRules& rules) {
+                          const GroupInfo& peer, TroopMotion& motion, const StrategyRules& rules) {
   const double r = scenario_.drive.body_radius;
   const double clearance = 2 * r + 0.05;
   if (rules.answers_alone(p, own, peer, r)) return;
@@ -225,7 +216,7 @@ void PairDecision::answer(LocalInfo& p, const Observation& obs, const GroupInfo&
     }
   }
   if (p.maneuver == Maneuver::yield) {
-    p.speed_cap = yield_cap(scenario_, *troop_, obs.troop, peer, false, room);
+    p.speed_cap = yield_speed_cap(scenario_, *troop_, obs.troop, peer, clearance);
   }
   if (p.maneuver == Maneuver::follow)
     p.speed_cap = follow_speed_cap(scenario_, *troop_, own, peer, risk_params(scenario_));

@@ -13,13 +13,6 @@ namespace shoal {
 struct Observation;
 class TroopMotion;
 
-/// The speed cap that stops troop t (its states `troop`) short of q's
-/// corridor, keeping `room` m more for the lobes of a bypass (in a cluster);
-/// `halt_outside`: once outside that line, stop where it stands. Already
-/// inside the room: stop short of the corridor itself.
-double yield_cap(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
-                 const GroupInfo& q, bool halt_outside, double room);
-
 /// The two-troop decision (ALGORITHM.md sections 4 to 6, docs/algorithm.md
 /// "Who decides" and "Risk"): a leader raises a risk against the first fresh
 /// peer sample, decides priority (or inherits the peer's decision), latches how
@@ -35,17 +28,12 @@ class PairDecision {
   /// it). Returns the peer to answer this tick, or null.
   const GroupInfo* decide(LocalInfo& p, const Observation& obs, const GroupInfo& own,
                           const Arbiter* arbiter, const StrategyRules& rules);
-  /// How the troop answers `peer` this tick (the priority troop: not at all),
-  /// `room` m kept beyond a corridor's clearance when it yields.
+  /// How the troop answers `peer` this tick (the priority troop: not at all).
   void answer(LocalInfo& p, const Observation& obs, const GroupInfo& own, const GroupInfo& peer,
-              TroopMotion& motion, double room, const StrategyRules& rules);
+              TroopMotion& motion, const StrategyRules& rules);
   /// A risk is over: the troop goes back to its own way (a bypass to its reunion).
   static void clear_risk(LocalInfo& p);
 
-  /// The troop the current bypass goes around (0: none).
-  TroopId bypass_around() const { return bypass_around_; }
-  /// Whether the latched decision has N follow P (it clears by geometry only).
-  void latch_follows(bool follows) { follows_ = follows; }
   /// A cluster's decision `epoch`, with `priority` its priority troop, is
   /// through: remembered as a cleared decision.
   void cluster_cleared(std::uint64_t epoch, TroopId priority);

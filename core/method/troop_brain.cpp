@@ -104,7 +104,7 @@ void TroopBrain::decide(LocalInfo& p, const Observation& obs) {
   if (p.maneuver == Maneuver::park) return;
   if (cluster_.obey(p, obs, *own_group_, pair_, motion_, *rules_)) return;
   if (const GroupInfo* peer = pair_.decide(p, obs, *own_group_, cluster_.arbiter(), *rules_))
-    pair_.answer(p, obs, *own_group_, *peer, motion_, 0, *rules_);
+    pair_.answer(p, obs, *own_group_, *peer, motion_, *rules_);
 }
 
 GroupInfo TroopBrain::group_info(const Observation& obs, const Twist& u, const LocalInfo& p) const {

@@ -212,17 +212,6 @@ double rear_along(const GroupInfo& n, const Vec2& dir) {
 }
 }  // namespace
 
-bool beyond_travel(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance) {
-  const Corridor c = corridor_of(p, body_radius);
-  return rear_along(n, c.dir) - body_radius > c.dir.dot(p.target) + body_radius + clearance;
-}
-
-bool cannot_wait(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance) {
-  if (beyond_travel(n, p, body_radius, clearance)) return false;
-  return approach_to_corridor(n, p, body_radius, clearance).gap <= 0 ||
-         !can_stop_short(n, p, body_radius, clearance);
-}
-
 bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const DriveLimits& drive,
                      double clearance) {
   const double r = drive.body_radius;
@@ -306,14 +295,13 @@ bool heads_for_target(const GroupInfo& n) {
   return std::abs(wrap_pi(std::atan2(to.y(), to.x()) - n.leader_pose.theta)) < kHeadsForTargetAngle;
 }
 
+bool must_park_among(const GroupInfo& n, const GroupInfo& p, double clearance, double body_radius) {
+  return parks_among(n, p, clearance) && !way_past_parked_clear(n, p, body_radius);
+}
+
 bool parks_among(const GroupInfo& n, const GroupInfo& p, double clearance) {
   if (p.mode != TroopMode::arrived || n.mode == TroopMode::arrived) return false;
   return (n.target - p.centroid).norm() < n.hull_radius + p.hull_radius + clearance;
-}
-
-bool stands_on_target(const GroupInfo& g, const GroupInfo& t, double clearance) {
-  if (g.mode == TroopMode::arrived || g.troop == t.troop) return false;
-  return (g.centroid - t.target).norm() < g.hull_radius + 2 * t.hull_radius + clearance;
 }
 
 bool parking_pair(const GroupInfo& a, const GroupInfo& b, double clearance) {

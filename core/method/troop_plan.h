@@ -72,15 +72,6 @@ CorridorApproach approach_to_corridor(const GroupInfo& n, const GroupInfo& p, do
 /// clearance) outside p's corridor, or is moving along or away from it. From
 /// the two GroupInfo samples alone, so both leaders get the same answer.
 bool can_stop_short(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance);
-/// Whether all of n lies, along p's heading, past the end of p's travel (its
-/// target, plus a body radius and `clearance`): p's corridor never reaches it.
-bool beyond_travel(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance);
-/// Whether n, on standby for p in a cluster, cannot wait (ALGORITHM.md section
-/// 5): some of it is inside p's corridor (with clearance) already, or it can
-/// no longer stop short of it; never when it stands past the end of p's
-/// travel. (As can_stop_short is written, a troop that cannot stop short has
-/// spent its gap too: the first test decides.)
-bool cannot_wait(const GroupInfo& n, const GroupInfo& p, double body_radius, double clearance);
 
 /// Same direction, n ahead of p in its corridor: whether n, moving sideways as
 /// fast as a Lorenz lobe for sigma(alpha) lets it at V_m, gets its hull out of
@@ -118,12 +109,11 @@ bool heads_for_target(const GroupInfo& n);
 /// target and p's centroid). Going around p cannot help n then; its robots
 /// have to find their own way in between (Maneuver::park).
 bool parks_among(const GroupInfo& n, const GroupInfo& p, double clearance);
+/// Whether n must park among p now: it parks among it (parks_among) and
+/// its formation cannot slide past p whole (way_past_parked_clear).
+bool must_park_among(const GroupInfo& n, const GroupInfo& p, double clearance, double body_radius);
 /// Either of the pair parks among the other: the pair raises no troop risk.
 bool parking_pair(const GroupInfo& a, const GroupInfo& b, double clearance);
-/// Whether g, not yet arrived, stands on (within `clearance` of) the place
-/// where t's formation will stand at its target: a circle of twice t's hull
-/// radius about t's target covers it, since t's leader is on its target.
-bool stands_on_target(const GroupInfo& g, const GroupInfo& t, double clearance);
 
 /// Whether the risk a decision answers has cleared (docs/algorithm.md
 /// "Clearing"): P has passed N (not for a follower, behind P by design); or

@@ -3,9 +3,8 @@
 // safety fallback, on GroupInfo samples alone (no World, no TroopBrain).
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include "method/claim_planner.h"
+#include "troop_samples.h"
 
 namespace shoal {
 namespace {
@@ -14,26 +13,10 @@ ClaimParams cp() {
   return ClaimParams{};
 }
 
-/// A troop of three robots about `centre`, its leader at the front, heading
-/// for `target` at 0.08 m/s, its claim its nominal one (straight on at cruise).
+/// A wedge of three robots heading for `target` at 0.08 m/s, its claim its
+/// nominal one (straight on at cruise).
 GroupInfo troop(TroopId id, Vec2 centre, Vec2 target, Tick tick = 9) {
-  GroupInfo g;
-  g.troop = id;
-  g.tick = tick;
-  g.target = target;
-  g.cruise_speed = 0.08;
-  g.size = 3;
-  const Vec2 u = (target - centre).normalized();
-  const Vec2 n(-u.y(), u.x());
-  const double th = std::atan2(u.y(), u.x());
-  const Vec2 lead = centre + 0.06 * u;
-  g.leader_pose = {lead.x(), lead.y(), th};
-  g.leader_twist = {0.08, 0};
-  for (const Vec2& p :
-       {lead, Vec2(centre - 0.06 * u + 0.08 * n), Vec2(centre - 0.06 * u - 0.08 * n)})
-    g.hull.push_back({static_cast<RobotId>(g.hull.size() + 1 + id * 100), {p.x(), p.y(), th}});
-  g.centroid = centre;
-  g.hull_radius = 0.1;
+  GroupInfo g = test::wedge_troop(id, centre, target, 1.0, tick);
   g.claim = nominal_claim(g, cp());
   return g;
 }

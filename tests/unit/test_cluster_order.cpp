@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "method/cluster_order.h"
+#include "troop_samples.h"
 
 namespace shoal {
 namespace {
@@ -15,29 +16,8 @@ ArbiterParams ap() {
   return ArbiterParams{};
 }
 
-/// A troop of three robots about `centre`, its leader at the front, heading for
-/// `target` at 0.08 m/s; `remaining` sets its f (more left: higher f).
 GroupInfo troop(TroopId id, Vec2 centre, Vec2 target, double remaining, Tick tick = 10) {
-  GroupInfo g;
-  g.troop = id;
-  g.tick = tick;
-  g.target = target;
-  g.cruise_speed = 0.08;
-  g.initial_distance = 4;
-  g.remaining_distance = remaining;
-  g.size = 3;
-  const Vec2 u = (target - centre).normalized();
-  const Vec2 n(-u.y(), u.x());
-  const double th = std::atan2(u.y(), u.x());
-  const Vec2 lead = centre + 0.06 * u;
-  g.leader_pose = {lead.x(), lead.y(), th};
-  g.leader_twist = {0.08, 0};
-  for (const Vec2& p :
-       {lead, Vec2(centre - 0.06 * u + 0.08 * n), Vec2(centre - 0.06 * u - 0.08 * n)})
-    g.hull.push_back({static_cast<RobotId>(g.hull.size() + 1 + id * 100), {p.x(), p.y(), th}});
-  g.centroid = centre;
-  g.hull_radius = 0.1;
-  return g;
+  return test::wedge_troop(id, centre, target, remaining, tick);
 }
 
 std::vector<const GroupInfo*> ptrs(const std::vector<GroupInfo>& v) {

@@ -567,60 +567,6 @@ TEST(TroopPlan, ResolutionBySectorAndPlace) {
   }
 }
 
-TEST(TroopPlan, StandsOnTargetOnlyANotArrivedTroopNearTheTarget) {
-  const double clearance = 2 * 0.037 + 0.05;
-  GroupInfo t = non_priority_at({0.0, 0.0}, 0.0, 0.1);
-  GroupInfo g = priority_troop_at({2.0, 0.1}, kPi, 0.0);
-  t.target = {2.1, 0.0};
-  EXPECT_TRUE(stands_on_target(g, t, clearance));
-  EXPECT_FALSE(stands_on_target(t, t, clearance));  // not itself
-  g.mode = TroopMode::arrived;                      // parked there: parks_among's business
-  EXPECT_FALSE(stands_on_target(g, t, clearance));
-  g.mode = TroopMode::maintenance;
-  // The reach: g's hull, twice t's hull radius (t's formation about its leader's target),
-  // clearance.
-  const double reach = g.hull_radius + 2 * t.hull_radius + clearance;
-  t.target = g.centroid + Vec2(0.0, reach - 0.01);
-  EXPECT_TRUE(stands_on_target(g, t, clearance));
-  t.target = g.centroid + Vec2(0.0, reach + 0.01);
-  EXPECT_FALSE(stands_on_target(g, t, clearance));
-}
-
-namespace {
-/// P at the origin heading east at 0.1 m/s, its target 1 m on.
-GroupInfo priority_east_to_one_metre() {
-  GroupInfo p = priority_troop_at({0.0, 0.0}, 0.0, 0.1);
-  p.target = {1.0, 0.0};
-  return p;
-}
-}  // namespace
-
-TEST(TroopPlan, BeyondTravelIsPastPsTargetAlongItsHeading) {
-  const double r = 0.037, clearance = 2 * r + 0.05;
-  const GroupInfo p = priority_east_to_one_metre();
-  // On P's line but past its target (and the clearance): the corridor never gets there.
-  EXPECT_TRUE(beyond_travel(non_priority_at({1.6, 0.0}, kPi, 0.0), p, r, clearance));
-  // On its way: in the corridor.
-  EXPECT_FALSE(beyond_travel(non_priority_at({0.7, 0.0}, kPi, 0.0), p, r, clearance));
-  // Behind P is not beyond its travel either (the corridor test decides there).
-  EXPECT_FALSE(beyond_travel(non_priority_at({-1.0, 0.0}, 0.0, 0.0), p, r, clearance));
-}
-
-TEST(TroopPlan, OnlyATroopInOrClosingOnTheCorridorCannotWait) {
-  const double r = 0.037, clearance = 2 * r + 0.05;
-  const GroupInfo p = priority_east_to_one_metre();
-  // Head-on in P's corridor, short of its target: it has to go round P.
-  EXPECT_TRUE(cannot_wait(non_priority_at({0.7, 0.0}, kPi, 0.08), p, r, clearance));
-  // Standing in it, even: P comes to it.
-  EXPECT_TRUE(cannot_wait(non_priority_at({0.7, 0.0}, kPi, 0.0), p, r, clearance));
-  // Past the end of P's travel: P never gets there.
-  EXPECT_FALSE(cannot_wait(non_priority_at({1.6, 0.0}, kPi, 0.08), p, r, clearance));
-  // Far to the south, coming north: it can stop short.
-  EXPECT_FALSE(cannot_wait(non_priority_at({0.3, -0.8}, kPi / 2, 0.05), p, r, clearance));
-  // Moving away from the corridor: nothing to wait for.
-  EXPECT_FALSE(cannot_wait(non_priority_at({0.3, -0.5}, -kPi / 2, 0.05), p, r, clearance));
-}
-
 }  // namespace shoal
 
 namespace shoal {
