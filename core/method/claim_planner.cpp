@@ -1,6 +1,7 @@
 #include "method/claim_planner.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "method/lorenz.h"
 #include "method/risk.h"
@@ -70,10 +71,75 @@ bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
   return false;
 }
 
+namespace {
+
+// The troop's centres and way, all shifted by d and going to where they end.
+PlanInput shifted(const PlanInput& in, const Vec2& d) {
+  PlanInput m = in;
+  const Vec2 lead = in.way.empty() ? in.centres.front() : in.way.front();
+  m.way = {lead, lead + d};
+  return m;
+}
+
+// Whether the troop standing with its centres shifted by d rests in a way of
+// `above`, tested on its standing claim (cheap: before the whole way there).
+bool stands_in_way(const PlanInput& in, const Vec2& d, const GroupInfo& own,
+                   const std::vector<const GroupInfo*>& above, const ClaimParams& p) {
+  std::vector<Vec2> at = in.centres;
+  for (Vec2& c : at) c += d;
+  return rests_in_way(stopped_claim(at, in.k, p), in, own, above, p);
+}
+
+// Whether the troop can go, shifted by d at cruise, and stand there.
+bool shift_clear(const PlanInput& in, const Vec2& d, const GroupInfo& own,
+                 const std::vector<const GroupInfo*>& above,
+                 const std::vector<const GroupInfo*>& others, const ClaimParams& p) {
+  // The spot clears the ways by a margin more than standing where it is
+  // does: the troop waits off their edges, not on them, and once there it
+  // does not flit between waiting and making way as they move.
+  ClaimParams wide = p;
+  wide.drift += kMakeWayMargin / 2;  // about both the spot and each way
+  if (stands_in_way(in, d, own, above, wide)) return false;
+  const Claim c = going_claim(shifted(in, d), in.cruise, p);
+  if (rests_in_way(c, in, own, above, p)) return false;
+  for (const auto* list : {&above, &others})
+    for (const GroupInfo* o : *list)
+      if (claims_conflict_at_rest(c, o->claim)) return false;
+  return true;
+}
+
+}  // namespace
+
+std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
+                                  const std::vector<const GroupInfo*>& above,
+                                  const std::vector<const GroupInfo*>& others,
+                                  const ClaimParams& p) {
+  if (in.centres.empty() || in.cruise <= 0) return std::nullopt;
+  const Vec2 lead = in.way.empty() ? in.centres.front() : in.way.front();
+  // Directions from the troop's own way outward, left before right, so that
+  // of two spots as near the one that keeps it nearer its target wins.
+  const Vec2 to_goal = in.way.size() > 1 ? Vec2(in.way.back() - lead) : Vec2(1, 0);
+  const double heading = to_goal.norm() > 1e-9 ? std::atan2(to_goal.y(), to_goal.x()) : 0.0;
+  const double step = 2 * M_PI / kMakeWayDirections;
+  for (double dist : kMakeWayDistances)
+    for (int j = 0; j < kMakeWayDirections; ++j) {
+      const int turn = (j + 1) / 2 * (j % 2 == 1 ? 1 : -1);  // 0, +1, -1, +2, -2, ...
+      const double a = heading + turn * step;
+      const Vec2 d = dist * Vec2(std::cos(a), std::sin(a));
+      // Never back through its own formation, nor far off its own way: a
+      // leader turned round drives into its followers (and turning back to
+      // its goal, on again).
+      if (std::cos(a - own.leader_pose.theta) < 0 || std::abs(turn) > kMakeWayTurns) continue;
+      if (shift_clear(in, d, own, above, others, p)) return lead + d;
+    }
+  return std::nullopt;
+}
+
 PlanChoice plan_below(const PlanInput& in, const GroupInfo& own,
                       const std::vector<const GroupInfo*>& above,
                       const std::vector<const GroupInfo*>& below, double previous_speed,
-                      const ClaimParams& p) {
+                      const ClaimParams& p, const std::vector<const GroupInfo*>& bystanders,
+                      const std::optional<Vec2>& kept_spot) {
   // The first higher troop that holds the troop going at `speed` (0: none).
   const auto held_by = [&](double speed) -> TroopId {
     const Claim c = going_claim(in, speed, p);
@@ -93,6 +159,22 @@ PlanChoice plan_below(const PlanInput& in, const GroupInfo& own,
   if (first == 0) return {PlanOption::go_on, -1, 0};
   for (double f : kSlowDownFractions)
     if (held_by(f * in.cruise) == 0) return {PlanOption::slow_down, f * in.cruise, 0};
+  // It waits, out of the higher troops' ways.
+  TroopId in_way_of = 0;
+  for (const GroupInfo* q : above)
+    if (stands_in_way(in, Vec2::Zero(), own, {q}, p)) {
+      in_way_of = q->troop;
+      break;
+    }
+  if (in_way_of == 0 || in.centres.empty()) return {PlanOption::wait, 0, first};
+  std::vector<const GroupInfo*> others = below;
+  others.insert(others.end(), bystanders.begin(), bystanders.end());
+  const Vec2 lead = in.way.empty() ? in.centres.front() : in.way.front();
+  if (kept_spot && (*kept_spot - lead).norm() > kMakeWayNear &&
+      shift_clear(in, *kept_spot - lead, own, above, others, p))
+    return {PlanOption::make_way, in.cruise, in_way_of, *kept_spot};
+  if (const auto spot = make_way_spot(in, own, above, others, p))
+    return {PlanOption::make_way, in.cruise, in_way_of, *spot};
   return {PlanOption::wait, 0, first};
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "method/claim.h"
@@ -21,13 +22,30 @@ struct PlanInput {
 };
 
 /// What the troop does, the speed cap it goes at (< 0: its cruise speed; 0:
-/// it stands) and, when it cannot go on, the higher troop that holds it.
+/// it stands), when it cannot go on the higher troop that holds it, and when
+/// it makes way the spot its leader goes to (to stand there).
 struct PlanChoice {
   PlanOption option = PlanOption::go_on;
   double speed_cap = -1;
   TroopId against = 0;
+  Vec2 spot = Vec2::Zero();
   bool operator==(const PlanChoice&) const = default;
 };
+
+/// The shifts of the whole troop the make-way option tries, nearest first
+/// (m); at each distance, directions from the troop's own way outward.
+inline constexpr double kMakeWayDistances[] = {0.15, 0.3, 0.45, 0.6, 0.8, 1.0};
+inline constexpr int kMakeWayDirections = 16;
+/// The widest a make-way shift may turn off the troop's way to its target,
+/// in steps of 2 pi / kMakeWayDirections.
+inline constexpr int kMakeWayTurns = 3;
+/// m: a leader this near its make-way spot has reached it; this near, with
+/// the spot well off its nose, it stops there (it would circle the spot).
+inline constexpr double kMakeWayReached = 0.03;
+inline constexpr double kMakeWayNear = 0.10;
+/// m: how much farther than standing where it is requires a make-way spot
+/// keeps from every higher troop's way.
+inline constexpr double kMakeWayMargin = 0.06;
 
 /// Whether two claims conflict as promises that end at rest: some entries
 /// meet in space and time, or where the two come to rest meet in space (a
@@ -49,18 +67,35 @@ Claim going_claim(const PlanInput& in, double speed, const ClaimParams& p);
 bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
                   const std::vector<const GroupInfo*>& above, const ClaimParams& p);
 
+/// Where the troop may stand out of the way: the nearest shift of all its
+/// centres (kMakeWayDistances x kMakeWayDirections) whose claim, going there
+/// at cruise speed and standing, meets no claim of `above` or `others`
+/// (claims_conflict_at_rest) and comes to rest in no way of `above`
+/// (rests_in_way). Returns the spot of the troop's lead (in.way's first
+/// point) shifted so; nullopt when no shift within reach is clear.
+std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
+                                  const std::vector<const GroupInfo*>& above,
+                                  const std::vector<const GroupInfo*>& others,
+                                  const ClaimParams& p);
+
 /// The plan of a troop (`own`: its GroupInfo of k - 1) ranked below `above`
 /// (their samples of k - 1, rank 1 first): the fastest option whose claim
 /// meets no higher troop's claim (claims_conflict_at_rest) and does not come
 /// to rest in a higher troop's way (rests_in_way): go on, else the fastest
-/// slow-down, else wait where it stands, the safety fallback (a higher troop
-/// whose way it stands on goes round it). An option faster than
-/// `previous_speed` (m/s; < 0: the troop held nothing back) takes new space:
-/// it must also be clear of the claims of `below` that move (the troops
-/// ranked lower, already on their way there), or the troop keeps to a slower one.
+/// slow-down. An option faster than `previous_speed` (m/s; < 0: the troop
+/// held nothing back) takes new space: it must also be clear of the claims of
+/// `below` that move (the troops ranked lower, already on their way there),
+/// or the troop keeps to a slower one. Failing those it waits, and waits
+/// only out of the higher troops' ways: where it stands when that is out of
+/// them, else it makes way, to `kept_spot` (the spot it makes way to
+/// already) while that stays clear, else to make_way_spot's (clear also of
+/// `below` and `bystanders`, the troops outside the cluster). When no spot is
+/// clear it stands where it is, the safety fallback (a higher troop whose way
+/// it stands on goes round it).
 PlanChoice plan_below(const PlanInput& in, const GroupInfo& own,
                       const std::vector<const GroupInfo*>& above,
                       const std::vector<const GroupInfo*>& below, double previous_speed,
-                      const ClaimParams& p);
+                      const ClaimParams& p, const std::vector<const GroupInfo*>& bystanders = {},
+                      const std::optional<Vec2>& kept_spot = std::nullopt);
 
 }  // namespace shoal

@@ -16,6 +16,16 @@ ClusterRole::ClusterRole(const Scenario& s, const TroopSpec& t) : scenario_(s), 
 bool ClusterRole::obey(LocalInfo& p, const Observation& obs, const GroupInfo& own,
                        PairDecision& pair, TroopMotion& motion, const StrategyRules& rules) {
   if (scenario_.troops.size() < 3 || !rules.arbitrates_clusters()) return false;
+  const bool in_cluster = follow_order(p, obs, own, pair, motion);
+  // The leader goes to its make-way spot only while that is its plan.
+  const bool making_way = in_cluster && rank_ > 1 && choice_.option == PlanOption::make_way &&
+                          p.maneuver != Maneuver::park;
+  motion.make_way(making_way ? std::optional<Vec2>(choice_.spot) : std::nullopt);
+  return in_cluster;
+}
+
+bool ClusterRole::follow_order(LocalInfo& p, const Observation& obs, const GroupInfo& own,
+                               PairDecision& pair, const TroopMotion& motion) {
   if (!arbiter_) arbiter_.emplace(claim_params(scenario_), arbiter_params(scenario_));
   std::vector<GroupInfo> groups = obs.groups_prev;
   groups.push_back(own);
@@ -94,11 +104,23 @@ bool ClusterRole::obey(LocalInfo& p, const Observation& obs, const GroupInfo& ow
     if (std::make_pair(c.tick, c.cluster) < std::make_pair(a->tick, a->cluster))
       for (TroopId t : c.order())
         if (const GroupInfo* g = sample_of(t)) above.push_back(g);
+  // The troops outside the cluster: making way keeps clear of their claims too.
+  std::vector<const GroupInfo*> bystanders;
+  for (const GroupInfo& g : obs.groups_prev)
+    if (std::find(order.begin(), order.end(), g.troop) == order.end() &&
+        std::find(above.begin(), above.end(), &g) == above.end())
+      bystanders.push_back(&g);
   const PlanInput in = plan_input(obs, motion);
-  const double previous = choice_.option == PlanOption::go_on ? -1.0 : choice_.speed_cap;
-  choice_ = plan_below(in, own, above, below, previous, claim_params(scenario_));
+  // Back from making way, its own way is new space as after waiting.
+  const double previous = choice_.option == PlanOption::go_on      ? -1.0
+                          : choice_.option == PlanOption::make_way ? 0.0
+                                                                   : choice_.speed_cap;
+  const std::optional<Vec2> kept =
+      choice_.option == PlanOption::make_way ? std::optional<Vec2>(choice_.spot) : std::nullopt;
+  choice_ = plan_below(in, own, above, below, previous, claim_params(scenario_), bystanders, kept);
   p.peer = choice_.against;
-  p.maneuver = choice_.option == PlanOption::wait ? Maneuver::yield : Maneuver::none;
+  const bool yields = choice_.option == PlanOption::wait || choice_.option == PlanOption::make_way;
+  p.maneuver = yields ? Maneuver::yield : Maneuver::none;
   p.speed_cap = choice_.speed_cap;
   return true;
 }
@@ -112,7 +134,7 @@ PlanInput ClusterRole::plan_input(const Observation& obs, const TroopMotion& mot
       in.centres.push_back(x.pose.position());
       if (!leader) leader = &x;
     }
-  if (leader) in.way = motion.way_ahead(*leader);
+  if (leader) in.way = motion.way_on(*leader);
   in.cruise = troop_->cruise_speed;
   return in;
 }

@@ -39,6 +39,9 @@ class ClusterRole {
   std::uint32_t rank() const { return rank_; }
 
  private:
+  /// obey's order and plan; returns whether the troop is in a cluster.
+  bool follow_order(LocalInfo& p, const Observation& obs, const GroupInfo& own, PairDecision& pair,
+                    const TroopMotion& motion);
   PlanInput plan_input(const Observation& obs, const TroopMotion& motion) const;
 
   const Scenario& scenario_;

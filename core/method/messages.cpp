@@ -48,6 +48,8 @@ const char* to_string(PlanOption o) {
       return "slow_down";
     case PlanOption::wait:
       return "wait";
+    case PlanOption::make_way:
+      return "make_way";
   }
   return "?";
 }

@@ -44,8 +44,9 @@ enum class PlanOption : std::uint8_t {
   go_on = 0,      ///< its own way at its cruise speed
   slow_down = 1,  ///< its own way at a fraction of its cruise speed
   wait = 2,       ///< it stands where it is
+  make_way = 3,   ///< it moves out of the higher troops' ways, to stand there
 };
-inline constexpr std::uint8_t kPlanOptionCount = 3;
+inline constexpr std::uint8_t kPlanOptionCount = 4;
 const char* to_string(PlanOption o);
 
 /// One sub-leader's bypass, as parameters every robot rebuilds the path from.

@@ -1,6 +1,7 @@
 #include "method/motion.h"
 
 #include "geometry/polyline.h"
+#include "method/claim_planner.h"
 #include "method/troop_claim.h"
 
 #include <algorithm>
@@ -137,6 +138,25 @@ Twist TroopMotion::drive_route(const RobotState& st, double speed_cap, double sh
     route_from_ = st.pose.position();
     route_for_ = index_;
     route_.reset();
+  }
+  if (make_way_) {
+    // Off its way to stand clear of higher troops' ways: straight at the spot.
+    on_route_ = false;
+    const Vec2 to = *make_way_ - st.pose.position();
+    const double left = to.norm();
+    // Near the spot with it well off its nose, it would circle it: it stops.
+    const double err = wrap_pi(std::atan2(to.y(), to.x()) - st.pose.theta);
+    if (left < kMakeWayReached || (left < kMakeWayNear && std::abs(err) > kArriveHalfAngle))
+      return {};
+    double v = std::min(troop_->cruise_speed, scenario_.method.final_gain * left);
+    if (speed_cap >= 0) v = std::min(v, speed_cap);
+    return drive_at(st, *make_way_, v);
+  }
+  if (fresh_route_) {
+    route_from_ = st.pose.position();
+    route_.reset();
+    route_is_detour_ = false;  // a detour, if any, is followed anew
+    fresh_route_ = false;
   }
   if (detour_ != std::nullopt && !route_is_detour_) {
     route_ = PathFollower(detour_->resampled(0.05), scenario_.frenet);
@@ -331,7 +351,17 @@ void TroopMotion::end_detour(const Observation& obs, TroopMode mode, const Group
   detour_for_.clear();
 }
 
+void TroopMotion::make_way(const std::optional<Vec2>& spot) {
+  if (make_way_ && !spot) fresh_route_ = true;
+  make_way_ = spot;
+}
+
 std::vector<Vec2> TroopMotion::way_ahead(const RobotState& me) const {
+  if (make_way_) return {me.pose.position(), *make_way_};
+  return way_on(me);
+}
+
+std::vector<Vec2> TroopMotion::way_on(const RobotState& me) const {
   const Vec2 here = me.pose.position();
   std::vector<Vec2> way{here};
   if (detour_ && route_is_detour_) {

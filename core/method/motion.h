@@ -44,8 +44,15 @@ class TroopMotion {
   bool plan_detour(const GroupInfo& own, const std::vector<const GroupInfo*>& parked);
   /// Back to a straight route once the way on is clear of every standing troop.
   void end_detour(const Observation& obs, TroopMode mode, const GroupInfo* own);
-  /// The leader's way to its goal from where it stands: its detour's rest, or straight.
+  /// More than two troops, as leader: go to `spot` and stand there while the
+  /// troop makes way (nullopt: back on its own way, on a fresh route from
+  /// where it then is).
+  void make_way(const std::optional<Vec2>& spot);
+  /// The leader's way from where it stands, as it drives it now: to its
+  /// make-way spot, else way_on.
   std::vector<Vec2> way_ahead(const RobotState& me) const;
+  /// The leader's way to its goal from where it stands: its detour's rest, or straight.
+  std::vector<Vec2> way_on(const RobotState& me) const;
 
  private:
   std::vector<const GroupInfo*> standing_troops(const Observation& obs, const GroupInfo& own) const;
@@ -73,6 +80,10 @@ class TroopMotion {
   std::vector<TroopId> detour_for_;  ///< the standing troops on the way it was planned round
   bool route_is_detour_ = false;
   bool on_route_ = false;
+  // More than two troops: the spot the leader makes way to, and whether its
+  // route is to start afresh from where the troop stands once it is left.
+  std::optional<Vec2> make_way_;
+  bool fresh_route_ = false;
   // Parking among a parked troop: its own path, planned once.
   std::optional<PathFollower> park_;
   std::optional<TroopId> park_for_;

@@ -69,12 +69,97 @@ TEST(ClaimPlanner, ATroopThatMeetsAHigherClaimAtEverySpeedWaits) {
   EXPECT_EQ(c.against, 1u);
 }
 
-TEST(ClaimPlanner, WhenNothingIsClearTheTroopStandsEvenInAHigherWay) {
-  // The safety fallback: B already stands on A's line, A's claim upon it.
+// B stands on A's line, A's claim upon it, its own way (south) across A's.
+GroupInfo on_east_line() {
+  return troop(2, {0.0, 0.0}, {0.0, -3.0});
+}
+
+// Whether troop `in` shifted so that its lead stands at `spot` stands in a way of `above`.
+bool stands_in_way_at(const PlanInput& in, const Vec2& spot, const GroupInfo& own,
+                      const std::vector<const GroupInfo*>& above) {
+  std::vector<Vec2> at = in.centres;
+  for (Vec2& c : at) c += spot - in.way.front();
+  return rests_in_way(stopped_claim(at, in.k, cp()), in, own, above, cp());
+}
+
+TEST(ClaimPlanner, ATroopStandingInAHigherWayMakesWayOutOfIt) {
   const GroupInfo A = troop(1, {-0.6, 0.0}, {3.0, 0.0});
-  const GroupInfo B = troop(2, {0.0, 0.0}, {0.0, -3.0});
-  const PlanChoice c = plan_below(input_of(B), B, {&A}, {}, -1, cp());
+  const GroupInfo B = on_east_line();
+  const PlanInput in = input_of(B);
+  ASSERT_TRUE(stands_in_way_at(in, in.way.front(), B, {&A}));
+  const PlanChoice c = plan_below(in, B, {&A}, {}, -1, cp());
+  EXPECT_EQ(c.option, PlanOption::make_way);
+  EXPECT_EQ(c.against, 1u);
+  EXPECT_DOUBLE_EQ(c.speed_cap, in.cruise);
+  // South, off A's line, the nearest such spot: it goes on its own way's side.
+  EXPECT_LT(c.spot.y(), -0.2);
+  EXPECT_LE((c.spot - in.way.front()).norm(),
+            kMakeWayDistances[std::size(kMakeWayDistances) - 1] + 1e-9);
+  EXPECT_FALSE(stands_in_way_at(in, c.spot, B, {&A}));
+  // And the way there meets no claim of A's.
+  PlanInput there = in;
+  there.way = {in.way.front(), c.spot};
+  EXPECT_FALSE(claims_conflict_at_rest(going_claim(there, in.cruise, cp()), A.claim));
+}
+
+TEST(ClaimPlanner, ATroopOutOfEveryHigherWayWaitsWhereItStands) {
+  // B just short of A's way, held at every speed: where it stands is clear.
+  const GroupInfo A = troop(1, {-0.3, 0.0}, {3.0, 0.0});
+  const GroupInfo B = troop(2, {0.0, -0.38}, {0.0, 3.0});
+  const PlanInput in = input_of(B);
+  ASSERT_FALSE(stands_in_way_at(in, in.way.front(), B, {&A}));
+  EXPECT_EQ(plan_below(in, B, {&A}, {}, -1, cp()).option, PlanOption::wait);
+}
+
+TEST(ClaimPlanner, MakingWayKeepsItsSpotWhileThatStaysClear) {
+  const GroupInfo A = troop(1, {-0.6, 0.0}, {3.0, 0.0});
+  const GroupInfo B = on_east_line();
+  const PlanInput in = input_of(B);
+  const PlanChoice first = plan_below(in, B, {&A}, {}, -1, cp());
+  ASSERT_EQ(first.option, PlanOption::make_way);
+  // A spot farther on the same side, clear too: kept over the nearest one.
+  const Vec2 farther = in.way.front() + 1.5 * (first.spot - in.way.front());
+  ASSERT_FALSE(stands_in_way_at(in, farther, B, {&A}));
+  const PlanChoice kept = plan_below(in, B, {&A}, {}, 0, cp(), {}, farther);
+  EXPECT_EQ(kept.option, PlanOption::make_way);
+  EXPECT_TRUE(kept.spot.isApprox(farther));
+  // A kept spot in A's way is given up for a clear one.
+  const PlanChoice renewed = plan_below(in, B, {&A}, {}, 0, cp(), {}, Vec2(0.3, 0.0));
+  EXPECT_EQ(renewed.option, PlanOption::make_way);
+  EXPECT_TRUE(renewed.spot.isApprox(first.spot));
+}
+
+TEST(ClaimPlanner, MakingWayKeepsClearOfTroopsOutsideTheCluster) {
+  // A farther off: B has room to make way in several directions.
+  const GroupInfo A = troop(1, {-1.2, 0.0}, {3.0, 0.0});
+  const GroupInfo B = on_east_line();
+  const PlanInput in = input_of(B);
+  const auto nearest = make_way_spot(in, B, {&A}, {}, cp());
+  ASSERT_TRUE(nearest);
+  // A troop outside the cluster stands right there: another spot, clear of it.
+  GroupInfo C = troop(3, *nearest, {3.0, -3.0});
+  C.claim = stopped_claim({*nearest}, C.tick, cp());
+  const auto other = make_way_spot(in, B, {&A}, {&C}, cp());
+  ASSERT_TRUE(other);
+  EXPECT_FALSE(other->isApprox(*nearest));
+  PlanInput there = in;
+  there.way = {in.way.front(), *other};
+  EXPECT_FALSE(claims_conflict_at_rest(going_claim(there, in.cruise, cp()), C.claim));
+  EXPECT_FALSE(stands_in_way_at(in, *other, B, {&A}));
+}
+
+TEST(ClaimPlanner, WhenNothingIsClearTheTroopStandsEvenInAHigherWay) {
+  // The safety fallback: B stands on A's line, and every spot off it lies
+  // behind B (it faces away from its target; a troop never backs through its
+  // own formation).
+  const GroupInfo A = troop(1, {-0.6, 0.0}, {3.0, 0.0});
+  GroupInfo B = on_east_line();
+  B.leader_pose.theta = M_PI / 2;
+  const PlanInput in = input_of(B);
+  EXPECT_FALSE(make_way_spot(in, B, {&A}, {}, cp()));
+  const PlanChoice c = plan_below(in, B, {&A}, {}, -1, cp());
   EXPECT_EQ(c.option, PlanOption::wait);
+  EXPECT_EQ(c.speed_cap, 0);
   EXPECT_EQ(c.against, 1u);
 }
 
