@@ -9,12 +9,16 @@ namespace {
 // Rays whose bearing is within this of the heading see what lies ahead: the
 // e-puck's +-0.30 and +-0.80 rad sensors. Only they slow the robot.
 constexpr double kFrontHalfAngle = 1.0;
+// The share of d_avoid left free where the robot stops for what it sees ahead.
+constexpr double kStopGap = 0.3;
 
-// Proximity of one ray in [0, 1]: 0 at d_avoid and beyond, 1 at contact (or
-// overlap). Non-finite readings (a broken sensor) count as "nothing seen".
+// Proximity of one ray in [0, 1]: 0 at d_avoid and beyond, 1 at kStopGap
+// of d_avoid (or closer). Non-finite readings (a broken sensor) count as
+// "nothing seen".
 double proximity(double free_distance, double d_avoid) {
   if (std::isnan(free_distance) || !(d_avoid > 0)) return 0.0;
-  return std::clamp((d_avoid - free_distance) / d_avoid, 0.0, 1.0);
+  const double stop = kStopGap * d_avoid;
+  return std::clamp((d_avoid - free_distance) / (d_avoid - stop), 0.0, 1.0);
 }
 }  // namespace
 
@@ -29,8 +33,10 @@ double proximity(double free_distance, double d_avoid) {
 //   from that side; on a tie it turns right, so two robots meeting head-on
 //   both swerve right and pass, rather than freezing nose to nose.
 // - Speed: scaled by (1 - front proximity), the largest proximity among the
-//   front rays, so the robot reaches v = 0 at contact with what it sees ahead
-//   and never drives into it; it never reverses (v >= 0). The turn is added
+//   front rays, so the robot reaches v = 0 with kStopGap of d_avoid still
+//   free of what it sees ahead: stopping at contact, a robot pushed on by its
+//   formation or its route ended touching (a collision at 2 r), which was
+//   most of the contacts with more than two troops. It never reverses (v >= 0). The turn is added
 //   before the curvature cap of saturate(), so as v falls the turn shrinks with
 //   it to the tightest forward arc; there is no turning on the spot.
 // - Every output is finite for finite input, whatever the rays report.

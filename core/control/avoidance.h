@@ -25,7 +25,8 @@ struct Avoided {
 
 /// The safety layer of ALGORITHM.md section 8: when any ray is below d_avoid it
 /// adds a turn away from the nearer side and scales the forward speed down with
-/// the front rays' proximity (a robot never drives into what it sees ahead).
+/// the front rays' proximity, to 0 with 30 % of d_avoid still free (a robot
+/// never drives into what it sees ahead, and stops short of touching it).
 /// Otherwise desired passes unchanged. Runs before the wheel saturation.
 Avoided avoid_collisions(const Twist& desired, const RayReadings& rays, const AvoidanceParams& p);
 

@@ -533,6 +533,25 @@ TEST(Avoidance, ContactAheadStopsAndNeverReverses) {
   EXPECT_GE(avoid_collisions({-0.05, 0.0}, rays, p).u.v, 0.0);
 }
 
+TEST(Avoidance, StopsShortOfContactWithWhatItSeesAhead) {
+  // It stops with 30 % of d_avoid still free, not at contact: a robot pushed
+  // on by its formation or its route would otherwise end touching.
+  const AvoidanceParams p;
+  const auto ahead = [&](double free) {
+    RayReadings rays = clear_rays();
+    rays[0] = free;
+    rays[7] = free;
+    return avoid_collisions({0.08, 0.0}, rays, p).u.v;
+  };
+  EXPECT_EQ(ahead(0.3 * p.d_avoid), 0.0);
+  EXPECT_EQ(ahead(0.1 * p.d_avoid), 0.0);
+  const double half = ahead(0.5 * p.d_avoid);
+  EXPECT_GT(half, 0.0);
+  EXPECT_LT(half, 0.08);
+  // One step at that speed closes less than the free distance it sees.
+  EXPECT_LT(half * 0.05, 0.5 * p.d_avoid);
+}
+
 TEST(Avoidance, NeverProducesNaN) {
   const AvoidanceParams p;
   const double inf = std::numeric_limits<double>::infinity();
