@@ -36,9 +36,10 @@ double proximity(double free_distance, double d_avoid) {
 //   front rays, so the robot reaches v = 0 with kStopGap of d_avoid still
 //   free of what it sees ahead: stopping at contact, a robot pushed on by its
 //   formation or its route ended touching (a collision at 2 r), which was
-//   most of the contacts with more than two troops. It never reverses (v >= 0). The turn is added
-//   before the curvature cap of saturate(), so as v falls the turn shrinks with
-//   it to the tightest forward arc; there is no turning on the spot.
+//   most of the contacts with more than two troops. It never reverses
+//   (v >= 0). The turn is added before the curvature cap of saturate(), so as
+//   v falls the turn shrinks with it to the tightest forward arc; there is no
+//   turning on the spot.
 // - Every output is finite for finite input, whatever the rays report.
 Avoided avoid_collisions(const Twist& desired, const RayReadings& rays, const AvoidanceParams& p) {
   Avoided out{desired, false};

@@ -73,11 +73,16 @@ bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
 
 namespace {
 
+// Where the troop's lead stands: its way's first point (the leader), else its
+// first centre. The troop must have centres.
+Vec2 lead_of(const PlanInput& in) {
+  return in.way.empty() ? in.centres.front() : in.way.front();
+}
+
 // The troop's centres and way, all shifted by d and going to where they end.
 PlanInput shifted(const PlanInput& in, const Vec2& d) {
   PlanInput m = in;
-  const Vec2 lead = in.way.empty() ? in.centres.front() : in.way.front();
-  m.way = {lead, lead + d};
+  m.way = {lead_of(in), lead_of(in) + d};
   return m;
 }
 
@@ -115,7 +120,7 @@ std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
                                   const std::vector<const GroupInfo*>& others,
                                   const ClaimParams& p) {
   if (in.centres.empty() || in.cruise <= 0) return std::nullopt;
-  const Vec2 lead = in.way.empty() ? in.centres.front() : in.way.front();
+  const Vec2 lead = lead_of(in);
   // Directions from the troop's own way outward, left before right, so that
   // of two spots as near the one that keeps it nearer its target wins.
   const Vec2 to_goal = in.way.size() > 1 ? Vec2(in.way.back() - lead) : Vec2(1, 0);
@@ -160,16 +165,18 @@ PlanChoice plan_below(const PlanInput& in, const GroupInfo& own,
   for (double f : kSlowDownFractions)
     if (held_by(f * in.cruise) == 0) return {PlanOption::slow_down, f * in.cruise, 0};
   // It waits, out of the higher troops' ways.
+  if (in.centres.empty()) return {PlanOption::wait, 0, first};
+  const Claim here = stopped_claim(in.centres, in.k, p);
   TroopId in_way_of = 0;
   for (const GroupInfo* q : above)
-    if (stands_in_way(in, Vec2::Zero(), own, {q}, p)) {
+    if (rests_in_way(here, in, own, {q}, p)) {
       in_way_of = q->troop;
       break;
     }
-  if (in_way_of == 0 || in.centres.empty()) return {PlanOption::wait, 0, first};
+  if (in_way_of == 0) return {PlanOption::wait, 0, first};
   std::vector<const GroupInfo*> others = below;
   others.insert(others.end(), bystanders.begin(), bystanders.end());
-  const Vec2 lead = in.way.empty() ? in.centres.front() : in.way.front();
+  const Vec2 lead = lead_of(in);
   if (kept_spot && (*kept_spot - lead).norm() > kMakeWayNear &&
       shift_clear(in, *kept_spot - lead, own, above, others, p))
     return {PlanOption::make_way, in.cruise, in_way_of, *kept_spot};
