@@ -72,6 +72,11 @@ int main(int argc, char** argv) {
       run->add_option("--kill", ro.kills,
                       "ROBOT@SECONDS or coordinator@SECONDS: kill -9 that robot's agent (or the "
                       "coordinator) once the run's clock (tick x dt) reaches SECONDS");
+  auto* stall = run->add_option(
+      "--stall", ro.stalls,
+      "ROBOT@SECONDS:DURATION or coordinator@SECONDS:DURATION: freeze that robot's agent (or the "
+      "coordinator) with SIGSTOP once the run's clock reaches SECONDS, for DURATION wall-clock "
+      "seconds, then SIGCONT it (repeatable)");
   run->add_option("--lose", ro.losses,
                   "ROBOT@TICK: declare that robot lost at tick TICK (before the tick's "
                   "RunStatus) and hear it no more, the same in-process and over DDS "
@@ -103,6 +108,7 @@ int main(int argc, char** argv) {
                 "the coordinator's Arbiter, when one would run); lockstep only")
       // No process to kill, no clock to run by, no pose source to delay.
       ->excludes(kill)
+      ->excludes(stall)
       ->excludes(mode)
       ->excludes(rate)
       ->excludes(delay);

@@ -3,6 +3,7 @@
 #include <poll.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <ctime>
@@ -15,6 +16,7 @@
 #include <regex>
 
 #include "child_process.h"
+#include "faults.h"
 #include "in_process.h"
 #include "participant.h"
 #include "paths.h"
@@ -35,36 +37,11 @@ void on_signal(int) {
   g_interrupted = 1;
 }
 
-struct Kill {
-  RobotId robot = 0;  ///< 0: the coordinator
-  double at_s = 0;
-};
-
 /// x as printf's `fmt` writes it ("%g" for messages; "%.17g" reads back exactly).
 std::string number(double x, const char* fmt = "%g") {
   char b[32];
   std::snprintf(b, sizeof b, fmt, x);
   return b;
-}
-
-Kill parse_kill(const std::string& k) {
-  const auto at = k.find('@');
-  try {
-    if (at == std::string::npos) throw std::invalid_argument(k);
-    std::size_t used = 0;
-    const std::string who = k.substr(0, at);
-    unsigned long robot = 0;
-    if (who != "coordinator") {
-      robot = std::stoul(who, &used);
-      if (used != at || robot == 0) throw std::invalid_argument(k);
-    }
-    const double s = std::stod(k.substr(at + 1), &used);
-    if (used != k.size() - at - 1 || s < 0) throw std::invalid_argument(k);
-    return {static_cast<RobotId>(robot), s};
-  } catch (const std::logic_error&) {
-    throw std::invalid_argument("--kill " + k +
-                                ": expected ROBOT@SECONDS or coordinator@SECONDS, e.g. 4@3.5");
-  }
 }
 
 std::string run_folder(const RunOptions& o, const std::string& name) {
@@ -155,7 +132,7 @@ int run_scenario(const RunOptions& o) {
   std::string path = given;
   Scenario s;
   std::string text;
-  std::vector<Kill> kills;
+  std::vector<Fault> faults;
   std::vector<run::Loss> losses;
   std::uint32_t domain = 0;
   try {
@@ -170,24 +147,12 @@ int run_scenario(const RunOptions& o) {
       throw std::invalid_argument(path + ": " + std::to_string(text.size()) +
                                   " bytes; a scenario file must be at most " +
                                   std::to_string(wire::kMaxScenarioText) + " bytes");
-    for (const auto& k : o.kills) {
-      kills.push_back(parse_kill(k));
-      // The run's clock never gets there: the kill would silently not happen.
-      if (kills.back().at_s >= s.time_limit) {
-        throw std::invalid_argument("--kill " + k + ": at " + number(kills.back().at_s) +
-                                    " s, not before scenario " + s.name + "'s time limit of " +
-                                    number(s.time_limit) + " s");
-      }
-      if (kills.back().robot == 0) {
-        if (!wants_coordinator(s) || o.no_coordinator)
-          throw std::invalid_argument("--kill " + k + ": no coordinator runs in scenario " +
-                                      s.name + (o.no_coordinator ? " with --no-coordinator" : ""));
-        continue;
-      }
-      if (!s.troop_of(kills.back().robot))
-        throw std::invalid_argument("--kill: robot " + std::to_string(kills.back().robot) +
-                                    " is not in scenario " + s.name);
-    }
+    const std::string why_not = o.no_coordinator ? " with --no-coordinator" : "";
+    const bool coordinator_runs = wants_coordinator(s) && !o.no_coordinator;
+    for (const auto& k : o.kills)
+      faults.push_back(parse_fault(k, false, s, coordinator_runs, why_not));
+    for (const auto& k : o.stalls)
+      faults.push_back(parse_fault(k, true, s, coordinator_runs, why_not));
     losses = run::parse_losses(o.losses, s);
     domain = resolve_domain(o.domain, s.domain);
   } catch (const ScenarioInvalid& e) {
@@ -238,9 +203,9 @@ int run_scenario(const RunOptions& o) {
   sim_args.insert(sim_args.end(), common.begin(), common.end());
   for (const auto& d : o.tracking_delays) sim_args.insert(sim_args.end(), {"--tracking-delay", d});
   if (with_coordinator) sim_args.push_back("--coordinator");
-  // Kills land on the run's clock, not the wall's: the simulator says when.
-  for (const Kill& k : kills)
-    sim_args.insert(sim_args.end(), {"--mark-at", number(k.at_s, "%.17g")});
+  // Faults land on the run's clock, not the wall's: the simulator says when.
+  for (const Fault& f : faults)
+    sim_args.insert(sim_args.end(), {"--mark-at", number(f.at_s, "%.17g")});
   for (const run::Loss& l : losses)
     sim_args.insert(sim_args.end(),
                     {"--lose", std::to_string(l.robot) + "@" + std::to_string(l.tick)});
@@ -276,7 +241,9 @@ int run_scenario(const RunOptions& o) {
   }
 
   std::string pending;
-  std::vector<bool> fired(kills.size(), false);
+  std::vector<bool> fired(faults.size(), false);
+  // Stalled processes and when to let each go on (wall clock).
+  std::vector<std::pair<ChildProcess*, std::chrono::steady_clock::time_point>> stalled;
   double run_clock = -1;  ///< the last mark the simulator printed (s)
   auto pump_sim_output = [&](int timeout_ms) {
     pollfd p{sim->stdout_fd(), POLLIN, 0};
@@ -299,23 +266,45 @@ int run_scenario(const RunOptions& o) {
       if (!o.quiet) std::cout << "  " << line << "\n" << std::flush;
     }
   };
+  auto resume_stalled = [&](bool all) {
+    const auto now = std::chrono::steady_clock::now();
+    for (auto it = stalled.begin(); it != stalled.end();) {
+      if (!all && it->second > now) {
+        ++it;
+        continue;
+      }
+      it->first->signal(SIGCONT);
+      it = stalled.erase(it);
+    }
+  };
   while (!sim->poll()) {
-    pump_sim_output(100);
+    pump_sim_output(stalled.empty() ? 100 : 10);
     if (g_interrupted) {
       std::cerr << "shoal run: interrupted; stopping the simulator (it writes the report)\n";
       sim->signal(SIGTERM);
       g_interrupted = 0;
     }
-    for (std::size_t i = 0; i < kills.size(); ++i) {
-      if (fired[i] || kills[i].at_s > run_clock) continue;
-      ChildProcess* victim = kills[i].robot == 0 ? coordinator.get() : host_of.at(kills[i].robot);
+    for (std::size_t i = 0; i < faults.size(); ++i) {
+      if (fired[i] || faults[i].at_s > run_clock) continue;
+      const Fault& f = faults[i];
+      ChildProcess* victim = f.robot == 0 ? coordinator.get() : host_of.at(f.robot);
       if (!o.quiet)
-        std::cout << "  fault injection: kill -9 " << victim->label() << " (pid " << victim->pid()
-                  << ")\n";
-      victim->signal(SIGKILL);
+        std::cout << "  fault injection: " << (f.for_s > 0 ? "stall " : "kill -9 ")
+                  << victim->label() << " (pid " << victim->pid() << ")"
+                  << (f.for_s > 0 ? " for " + number(f.for_s) + " s" : "") << "\n";
+      if (f.for_s > 0) {
+        victim->signal(SIGSTOP);
+        stalled.emplace_back(victim, std::chrono::steady_clock::now() +
+                                         std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                             std::chrono::duration<double>(f.for_s)));
+      } else {
+        victim->signal(SIGKILL);
+      }
       fired[i] = true;
     }
+    resume_stalled(false);
   }
+  resume_stalled(true);  // a run that ends during a stall: its processes must exit
   pump_sim_output(0);
 
   bool crashed = false;
@@ -324,9 +313,9 @@ int run_scenario(const RunOptions& o) {
       std::cerr << "shoal run: " << a->label() << " did not exit after the run; terminating it\n";
       a->terminate(2.0);
     }
-    const bool was_killed = std::find_if(kills.begin(), kills.end(), [&](const Kill& k) {
-                              return k.robot != 0 && host_of.at(k.robot) == a.get();
-                            }) != kills.end();
+    const bool was_killed = std::any_of(faults.begin(), faults.end(), [&](const Fault& f) {
+      return f.for_s == 0 && f.robot != 0 && host_of.at(f.robot) == a.get();
+    });
     // An agent whose every robot was --lose'd exits 1 once it sees them lost
     // ("every robot of this agent is lost"), or 0 if the run ends first.
     std::size_t hosted = 0, lost_here = 0;
@@ -348,8 +337,8 @@ int run_scenario(const RunOptions& o) {
       std::cerr << "shoal run: shoal-coordinator did not exit after the run; terminating it\n";
       coordinator->terminate(2.0);
     }
-    const bool was_killed =
-        std::any_of(kills.begin(), kills.end(), [](const Kill& k) { return k.robot == 0; });
+    const bool was_killed = std::any_of(
+        faults.begin(), faults.end(), [](const Fault& f) { return f.for_s == 0 && f.robot == 0; });
     if (coordinator->exit_code() != 0 && !was_killed) {
       std::cerr << "shoal run: shoal-coordinator exited with code " << coordinator->exit_code()
                 << " (see " << dir << "/coordinator.log)\n";

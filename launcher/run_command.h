@@ -15,6 +15,7 @@ struct RunOptions {
   unsigned robots_per_agent = 1;             ///< robots hosted per agent process (within a troop)
   bool agent_per_troop = false;              ///< one agent process per troop
   std::vector<std::string> kills;            ///< ROBOT@SECONDS: SIGKILL that robot's agent
+  std::vector<std::string> stalls;           ///< ROBOT@SECONDS:DURATION: SIGSTOP it that long
   std::vector<std::string> losses;           ///< ROBOT@TICK: declare that robot lost at TICK
   std::vector<std::string> tracking_delays;  ///< ROBOT=TICKS, passed to the simulator
   double loss_timeout_s = 3;

@@ -160,7 +160,15 @@ void SimNode::check_coordinator() {
   const Tick k = world_.tick();
   if (coordinator_ != 1 || k == 0) return;
   if (coordinator_stamp_ && *coordinator_stamp_ + 1 >= k) return;
-  if (Clock::now() - coordinator_heard_ < seconds(opt_.loss_timeout_s / 2)) return;
+  // Silence counts from when the oldest unanswered stamp s became answerable:
+  // tick s + 1 went out once every leader had published its GroupInfo of s.
+  // Counted from the last answer instead, one slow tick of the swarm (a loaded
+  // machine) would make a live coordinator look lost.
+  const Tick unanswered = coordinator_stamp_ ? *coordinator_stamp_ + 1 : 0;
+  auto due = coordinator_heard_;
+  if (auto at = published_at_.find(unanswered + 1); at != published_at_.end())
+    due = std::max(due, at->second);
+  if (Clock::now() - due < seconds(opt_.loss_timeout_s / 2)) return;
   coordinator_ = 2;
   coordinator_lost_ = k;
   spdlog::warn("coordinator lost at tick {}: no answer for tick {} within {} s", k, k - 1,

@@ -2,7 +2,8 @@
 // ranks the clusters of four-way (and of six-ring and eight-random,
 // test_many_troops.cpp) from the leaders' GroupInfo over DDS, the leaders
 // obey it, its orders are the very ones the leaders reach by themselves (the
-// fallback), and when it is killed the leaders go on with their own.
+// fallback), when it is killed the leaders go on with their own, and a
+// leader frozen for a while (below the loss timeout) costs nothing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -138,6 +139,29 @@ TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
   }
   EXPECT_TRUE(handed_over) << arbs;
   // The robots move as they do with a coordinator throughout.
+  const auto in = shoal_run({file, "--in-process", "--quiet"});
+  ASSERT_FALSE(in.report.is_null()) << in.output;
+  EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
+            shoal::test::read_file(r.dir + "/recording.csv"));
+}
+
+TEST(Coordinator, ALeaderStalledBelowTheLossTimeoutLosesNobody) {
+  const std::string file = source_path("scenarios/four-way.yaml");
+  // With the default loss timeout, 3 s (tests otherwise take 20 s, for slow
+  // machines): a robot may be silent 3 s, a live coordinator 1.5 s. Each
+  // troop's agent (its leader among its robots) is frozen in turn for 2.2 s
+  // while the cluster of all four is ranked (ticks 400-700). The coordinator's
+  // silence counts from when it could answer, so waiting on a frozen leader
+  // does not make it look lost.
+  const auto r = shoal_run({file, "--agent-per-troop", "--loss-timeout", "3", "--stall",
+                            "101@20:2.2", "--stall", "201@25:2.2", "--stall", "301@30:2.2",
+                            "--stall", "401@35:2.2", "--quiet"});
+  ASSERT_FALSE(r.report.is_null()) << r.output;
+  expect_all_arrived_safely(r);
+  EXPECT_TRUE(r.report["summary"]["lost"].empty()) << r.report["summary"];
+  EXPECT_TRUE(r.report["coordinator_lost_tick"].is_null()) << r.report["coordinator_lost_tick"];
+  for (const auto& a : r.report["arbitrations"]) EXPECT_EQ(a["decided_by"], "coordinator") << a;
+  // Lockstep waits out a stall: the robots move as they do in-process.
   const auto in = shoal_run({file, "--in-process", "--quiet"});
   ASSERT_FALSE(in.report.is_null()) << in.output;
   EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),

@@ -1,0 +1,70 @@
+#include "faults.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace shoal {
+namespace {
+
+std::string number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", x);
+  return b;
+}
+
+/// A whole non-negative decimal number, or throws.
+double whole_number(const std::string& t) {
+  std::size_t used = 0;
+  const double v = std::stod(t, &used);
+  if (used != t.size() || !(v >= 0)) throw std::invalid_argument(t);
+  return v;
+}
+
+}  // namespace
+
+Fault parse_fault(const std::string& text, bool stall, const Scenario& s, bool coordinator_runs,
+                  const std::string& why_no_coordinator) {
+  Fault f;
+  f.flag = stall ? "--stall" : "--kill";
+  f.text = text;
+  const std::string form = stall ? "ROBOT@SECONDS:DURATION or coordinator@SECONDS:DURATION, "
+                                   "e.g. 4@3.5:2"
+                                 : "ROBOT@SECONDS or coordinator@SECONDS, e.g. 4@3.5";
+  const std::string where = f.flag + " " + text + ": ";
+  try {
+    const auto at = text.find('@');
+    if (at == std::string::npos) throw std::invalid_argument(text);
+    const std::string who = text.substr(0, at);
+    if (who != "coordinator") {
+      std::size_t used = 0;
+      const unsigned long robot = std::stoul(who, &used);
+      if (used != who.size() || robot == 0 || who[0] == '-' || who[0] == '+')
+        throw std::invalid_argument(text);
+      f.robot = static_cast<RobotId>(robot);
+    }
+    std::string when = text.substr(at + 1);
+    if (stall) {
+      const auto colon = when.find(':');
+      if (colon == std::string::npos) throw std::invalid_argument(text);
+      f.for_s = whole_number(when.substr(colon + 1));
+      when = when.substr(0, colon);
+      if (f.for_s <= 0) throw std::invalid_argument(text);
+    }
+    f.at_s = whole_number(when);
+  } catch (const std::logic_error&) {
+    throw std::invalid_argument(where + "expected " + form);
+  }
+  // The run's clock never gets there: the fault would silently not happen.
+  if (f.at_s >= s.time_limit)
+    throw std::invalid_argument(where + "at " + number(f.at_s) + " s, not before scenario " +
+                                s.name + "'s time limit of " + number(s.time_limit) + " s");
+  if (f.robot == 0 && !coordinator_runs)
+    throw std::invalid_argument(where + "no coordinator runs in scenario " + s.name +
+                                why_no_coordinator);
+  if (f.robot != 0 && !s.troop_of(f.robot))
+    throw std::invalid_argument(f.flag + ": robot " + std::to_string(f.robot) +
+                                " is not in scenario " + s.name);
+  return f;
+}
+
+}  // namespace shoal
