@@ -95,6 +95,7 @@ TEST(BadInput, UnknownFlagPrintsUsageAndExitsTwo) {
         {},
         // In-process: nothing to kill, no realtime clock, no pose source to delay.
         {"run", "four-way", "--in-process", "--kill", "coordinator@1"},
+        {"run", "four-way", "--in-process", "--stall", "101@1:1"},
         {"run", "four-way", "--in-process", "--mode", "realtime"},
         {"run", "four-way", "--in-process", "--rate", "10"},
         {"run", "four-way", "--in-process", "--tracking-delay", "101=3"}}) {
@@ -110,6 +111,24 @@ TEST(BadInput, AKillPastTheTimeLimitIsRefused) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--kill 101@500"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("time limit"), std::string::npos) << r.output;
+}
+
+TEST(BadInput, AMalformedOrImpossibleStallIsRefused) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"101@3", "expected ROBOT@SECONDS:DURATION"},   {"101@3:", "expected ROBOT@SECONDS:DURATION"},
+      {"101@3:0", "expected ROBOT@SECONDS:DURATION"}, {"101@-1:2", "expected ROBOT@SECONDS"},
+      {"one@3:2", "expected ROBOT@SECONDS"},          {"101@3:2x", "expected ROBOT@SECONDS"},
+      {"999@3:2", "not in scenario four-way"},        {"101@500:2", "time limit"}};
+  for (const auto& [value, says] : cases) {
+    const auto r = shoal_cmd({"run", "four-way", "--stall", value});
+    EXPECT_EQ(r.exit_code, 2) << value << ": " << r.output;
+    EXPECT_NE(r.output.find(std::string("--stall")), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(says), std::string::npos) << value << ": " << r.output;
+  }
+  const auto none =
+      shoal_cmd({"run", "four-way", "--no-coordinator", "--stall", "coordinator@3:1"});
+  EXPECT_EQ(none.exit_code, 2) << none.output;
+  EXPECT_NE(none.output.find("no coordinator runs"), std::string::npos) << none.output;
 }
 
 TEST(BadInput, AMalformedOrImpossibleLoseIsRefused) {

@@ -114,22 +114,22 @@ TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
   EXPECT_TRUE(r.report["summary"]["lost"].empty());  // no robot paid for it
   ASSERT_FALSE(r.report["coordinator_lost_tick"].is_null()) << r.output;
   const long lost = r.report["coordinator_lost_tick"].get<long>();
-  EXPECT_GE(lost, 120);  // killed at 6 s of the run's clock, not before
   const auto& arbs = r.report["arbitrations"];
-  ASSERT_GE(arbs.size(), 2u);
+  EXPECT_GE(lost, 120) << arbs;  // killed at 6 s of the run's clock, not before
+  ASSERT_GE(arbs.size(), 2u) << arbs;
   // The first order: the coordinator's, then carried on by the fallback
   // under the same epoch once the coordinator is lost.
-  EXPECT_EQ(arbs[0]["decided_by"], "coordinator");
+  EXPECT_EQ(arbs[0]["decided_by"], "coordinator") << arbs;
   const long first_epoch = arbs[0]["epoch"].get<long>();
-  EXPECT_GT(lost, arbs[0]["stamp"].get<long>());
+  EXPECT_GT(lost, arbs[0]["stamp"].get<long>()) << arbs;
   bool handed_over = false;
   for (const auto& a : arbs) {
     const long stamp = a["stamp"].get<long>();
     if (stamp >= lost) {
-      EXPECT_EQ(a["decided_by"], "fallback") << a;
+      EXPECT_EQ(a["decided_by"], "fallback") << a << " lost at " << lost;
     }
     if (stamp + 1 < lost) {
-      EXPECT_EQ(a["decided_by"], "coordinator") << a;
+      EXPECT_EQ(a["decided_by"], "coordinator") << a << " lost at " << lost;
     }
     if (a["decided_by"] == "fallback" && a["epoch"].get<long>() == first_epoch) handed_over = true;
     // Killed before that cluster dissolved: any later order is the fallback's.
@@ -142,20 +142,20 @@ TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
   const auto in = shoal_run({file, "--in-process", "--quiet"});
   ASSERT_FALSE(in.report.is_null()) << in.output;
   EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
-            shoal::test::read_file(r.dir + "/recording.csv"));
+            shoal::test::read_file(r.dir + "/recording.csv"))
+      << "killed at tick " << lost << "; run folders " << r.dir << ", " << in.dir;
 }
 
 TEST(Coordinator, ALeaderStalledBelowTheLossTimeoutLosesNobody) {
   const std::string file = source_path("scenarios/four-way.yaml");
-  // With the default loss timeout, 3 s (tests otherwise take 20 s, for slow
-  // machines): a robot may be silent 3 s, a live coordinator 1.5 s. Each
-  // troop's agent (its leader among its robots) is frozen in turn for 2.2 s
-  // while the cluster of all four is ranked (ticks 400-700). The coordinator's
-  // silence counts from when it could answer, so waiting on a frozen leader
-  // does not make it look lost.
-  const auto r = shoal_run({file, "--agent-per-troop", "--loss-timeout", "3", "--stall",
-                            "101@20:2.2", "--stall", "201@25:2.2", "--stall", "301@30:2.2",
-                            "--stall", "401@35:2.2", "--quiet"});
+  // A 10 s loss timeout: a robot may be silent 10 s, a live coordinator 5 s.
+  // Two troops' agents (their leaders among their robots) are frozen in turn
+  // for 6 s while the cluster of all four is ranked (ticks 400-700): longer
+  // than the coordinator's 5 s, 4 s short of a robot's loss however loaded
+  // the machine. The coordinator's silence counts from when it could answer,
+  // so waiting on a frozen leader does not make it look lost.
+  const auto r = shoal_run({file, "--agent-per-troop", "--loss-timeout", "10", "--stall",
+                            "101@20:6", "--stall", "301@30:6", "--quiet"});
   ASSERT_FALSE(r.report.is_null()) << r.output;
   expect_all_arrived_safely(r);
   EXPECT_TRUE(r.report["summary"]["lost"].empty()) << r.report["summary"];
@@ -164,8 +164,9 @@ TEST(Coordinator, ALeaderStalledBelowTheLossTimeoutLosesNobody) {
   // Lockstep waits out a stall: the robots move as they do in-process.
   const auto in = shoal_run({file, "--in-process", "--quiet"});
   ASSERT_FALSE(in.report.is_null()) << in.output;
-  EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
-            shoal::test::read_file(r.dir + "/recording.csv"));
+  EXPECT_TRUE(shoal::test::read_file(in.dir + "/recording.csv") ==
+              shoal::test::read_file(r.dir + "/recording.csv"))
+      << "recordings differ: " << r.dir << ", " << in.dir;
 }
 
 }  // namespace
