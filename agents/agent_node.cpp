@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "method/input_book.h"
 #include "scenario/scenario_loader.h"
@@ -113,9 +114,17 @@ void AgentNode::drain() {
       rejects_.reject("run_status", "out of bounds");
       return;
     }
+    for (const auto& l : m.lost())
+      if (!std::isfinite(l.at().x()) || !std::isfinite(l.at().y())) {
+        rejects_.reject("run_status", "lost robot at a non-finite position");
+        return;
+      }
     phase_ = static_cast<run::Phase>(m.phase());
     if (phase_ == run::Phase::running) status_tick = std::max(status_tick.value_or(0), m.tick());
-    for (const auto& l : m.lost()) lost_at_.emplace(l.robot_id(), l.tick());
+    for (const auto& l : m.lost()) {
+      lost_at_.emplace(l.robot_id(), l.tick());
+      wrecks_.emplace(l.robot_id(), Vec2(l.at().x(), l.at().y()));
+    }
     if (m.coordinator() <= 2 && coordinator_ != 2) {
       coordinator_ = m.coordinator();
       coordinator_lost_ = m.coordinator_lost();
@@ -134,7 +143,7 @@ void AgentNode::drain() {
   using C = InputBook::Coordinator;
   const C state = coordinator_ == 1 ? C::live : coordinator_ == 2 ? C::lost : C::none;
   for (auto& r : robots_) {
-    if (status_tick) r->book.set_status(*status_tick, lost_at_);
+    if (status_tick) r->book.set_status(*status_tick, lost_at_, wrecks_);
     r->book.set_coordinator(state, coordinator_lost_);
     for (const auto& a : answers) r->book.add_arbitration(a.stamp, a.arbitration);
     for (Tick t : answered) r->book.add_coordinator_tick(t);

@@ -68,12 +68,16 @@ void InProcessRun::run() {
       if (l.tick == k) world_.mark_lost(world_.index_of(l.robot));
     // RunStatus(k), then RobotState(k) into each robot's troop partition.
     std::map<RobotId, Tick> lost_at;
+    std::map<RobotId, Vec2> wrecks;
     for (std::size_t i = 0; i < world_.states().size(); ++i)
-      if (const auto& lt = world_.tallies()[i].lost_tick) lost_at[world_.states()[i].id] = *lt;
+      if (const auto& lt = world_.tallies()[i].lost_tick) {
+        lost_at[world_.states()[i].id] = *lt;
+        wrecks[world_.states()[i].id] = world_.states()[i].pose.position();
+      }
     std::vector<RobotState> sent;
     for (const auto& st : world_.states()) sent.push_back(through_wire(st, ctx_));
     for (auto& a : agents) {
-      a->book.set_status(k, lost_at);
+      a->book.set_status(k, lost_at, wrecks);
       for (const auto& st : sent)
         if (st.troop == a->brain.troop()) a->book.add(st);
     }

@@ -139,6 +139,8 @@ msg::RunStatus SimNode::status_of_tick() const {
       msg::LostRobot l;
       l.robot_id(world_.states()[i].id);
       l.tick(*lt);
+      l.at().x(world_.states()[i].pose.x);
+      l.at().y(world_.states()[i].pose.y);
       st.lost().push_back(l);
     }
   st.coordinator(coordinator_);

@@ -99,6 +99,7 @@ bool stands_in_way(const PlanInput& in, const Vec2& d, const GroupInfo& own,
 bool shift_clear(const PlanInput& in, const Vec2& d, const GroupInfo& own,
                  const std::vector<const GroupInfo*>& above,
                  const std::vector<const GroupInfo*>& others, const ClaimParams& p) {
+  if (!shift_clear_of_wrecks(in.centres, d, in.wrecks, in.wreck_keep)) return false;
   // The spot clears the ways by a margin more than standing where it is
   // does: the troop waits off their edges, not on them, and once there it
   // does not flit between waiting and making way as they move.
@@ -114,6 +115,19 @@ bool shift_clear(const PlanInput& in, const Vec2& d, const GroupInfo& own,
 }
 
 }  // namespace
+
+bool shift_clear_of_wrecks(const std::vector<Vec2>& centres, const Vec2& d,
+                           const std::vector<Vec2>& wrecks, double keep) {
+  const double len2 = d.squaredNorm();
+  for (const Vec2& w : wrecks)
+    for (const Vec2& c : centres) {
+      const double t = len2 > 0 ? std::clamp((w - c).dot(d) / len2, 0.0, 1.0) : 0.0;
+      const double passes = (c + t * d - w).norm();
+      // Already closer: it may only move away (1 mm for rounding).
+      if (passes < std::min(keep, (c - w).norm() - 1e-3)) return false;
+    }
+  return true;
+}
 
 std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
                                   const std::vector<const GroupInfo*>& above,

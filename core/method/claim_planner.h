@@ -13,13 +13,22 @@ namespace shoal {
 inline constexpr double kSlowDownFractions[] = {0.75, 0.5, 0.25};
 
 /// The troop as its leader plans it at tick k: its live robot centres, the
-/// leader's way ahead (its own position first) and its cruise speed.
+/// leader's way ahead (its own position first), its cruise speed, and where
+/// its lost robots stand (wrecks: they stop where they were lost).
 struct PlanInput {
   Tick k = 0;
   std::vector<Vec2> centres;
   std::vector<Vec2> way;
   double cruise = 0;
+  std::vector<Vec2> wrecks;
+  double wreck_keep = 0;  ///< m, centre to centre, kept from a wreck (motion.h)
 };
+
+/// Whether every centre, shifted straight by d, keeps `keep` (centre to
+/// centre) from every wreck, or, one closer already, gets no closer: a troop
+/// beside its lost leader may leave it, never drive through it.
+bool shift_clear_of_wrecks(const std::vector<Vec2>& centres, const Vec2& d,
+                           const std::vector<Vec2>& wrecks, double keep);
 
 /// What the troop does, the speed cap it goes at (< 0: its cruise speed; 0:
 /// it stands), when it cannot go on the higher troop that holds it, and when
@@ -70,8 +79,9 @@ bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
 /// Where the troop may stand out of the way: the nearest shift of all its
 /// centres (kMakeWayDistances x kMakeWayDirections) whose claim, going there
 /// at cruise speed and standing, meets no claim of `above` or `others`
-/// (claims_conflict_at_rest) and comes to rest in no way of `above`
-/// (rests_in_way). Returns the spot of the troop's lead (in.way's first
+/// (claims_conflict_at_rest), comes to rest in no way of `above`
+/// (rests_in_way) and goes past no wreck closer than in.wreck_keep
+/// (shift_clear_of_wrecks). Returns the spot of the troop's lead (in.way's first
 /// point) shifted so; nullopt when no shift within reach is clear.
 std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
                                   const std::vector<const GroupInfo*>& above,

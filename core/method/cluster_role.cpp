@@ -134,6 +134,8 @@ PlanInput ClusterRole::plan_input(const Observation& obs, const TroopMotion& mot
       in.centres.push_back(x.pose.position());
       if (!leader) leader = &x;
     }
+  for (const auto& w : wrecks_in(obs)) in.wrecks.push_back(w.second);
+  in.wreck_keep = wreck_keep(scenario_);
   if (leader) in.way = motion.way_on(*leader);
   in.cruise = troop_->cruise_speed;
   return in;

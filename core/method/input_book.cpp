@@ -4,9 +4,11 @@
 
 namespace shoal {
 
-void InputBook::set_status(Tick k, const std::map<RobotId, Tick>& lost_at) {
+void InputBook::set_status(Tick k, const std::map<RobotId, Tick>& lost_at,
+                           const std::map<RobotId, Vec2>& wrecks) {
   if (!status_tick_ || k > *status_tick_) status_tick_ = k;
   for (const auto& [id, t] : lost_at) lost_at_.emplace(id, t);
+  for (const auto& [id, at] : wrecks) wrecks_.emplace(id, at);
 }
 
 void InputBook::set_coordinator(Coordinator c, Tick lost_at) {
@@ -97,6 +99,13 @@ std::optional<Observation> InputBook::assemble(const TroopBrain& b, Tick k, bool
         return std::nullopt;
       }
     }
+  }
+  {
+    // Where the robots lost by k stand, from RunStatus(k) (sent before RobotState(k)).
+    if (strict && (!status_tick_ || *status_tick_ < k)) return std::nullopt;
+    for (const auto& [id, t] : lost_at_)
+      if (const auto w = wrecks_.find(id); t <= k && w != wrecks_.end())
+        obs.wrecks.emplace_back(id, w->second);
   }
   return obs;
 }

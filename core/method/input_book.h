@@ -19,8 +19,10 @@ class InputBook {
   void add(const RobotState& st) { states_[st.tick][st.id] = st; }
   void add(const LocalInfo& l) { local_[l.tick] = l; }
   void add(const GroupInfo& g) { groups_[g.tick][g.troop] = g; }
-  /// RunStatus(k): the robots lost so far, each with the tick it was declared lost.
-  void set_status(Tick k, const std::map<RobotId, Tick>& lost_at);
+  /// RunStatus(k): the robots lost so far, each with the tick it was declared
+  /// lost, and where each stands (a lost robot stops there: a wreck).
+  void set_status(Tick k, const std::map<RobotId, Tick>& lost_at,
+                  const std::map<RobotId, Vec2>& wrecks = {});
   /// RunStatus's word on the coordinator: none in the run, live, or lost from
   /// tick `lost_at` on (a leader waits for a live coordinator's answer).
   enum class Coordinator { none, live, lost };
@@ -51,6 +53,7 @@ class InputBook {
   std::map<Tick, std::map<TroopId, GroupInfo>> groups_;
   std::optional<Tick> status_tick_;
   std::map<RobotId, Tick> lost_at_;
+  std::map<RobotId, Vec2> wrecks_;
   Coordinator coordinator_ = Coordinator::none;
   Tick coordinator_lost_at_ = 0;
   std::map<Tick, std::vector<Arbitration>> arbitrations_;

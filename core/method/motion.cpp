@@ -55,9 +55,34 @@ double formation_radius(const Scenario& s, const TroopSpec& t) {
   return r;
 }
 
+double wreck_keep(const Scenario& s) {
+  return 2 * s.drive.body_radius + 2 * s.drive.half_axle + 0.02;
+}
+
+std::vector<std::pair<RobotId, Vec2>> wrecks_in(const Observation& obs) {
+  std::vector<std::pair<RobotId, Vec2>> out = obs.wrecks;
+  for (const RobotState& st : obs.troop)
+    if (st.lost &&
+        std::none_of(out.begin(), out.end(), [&](const auto& w) { return w.first == st.id; }))
+      out.emplace_back(st.id, st.pose.position());
+  return out;
+}
+
 TroopMotion::TroopMotion(const Scenario& s, const TroopSpec& t, std::size_t index)
     : scenario_(s), troop_(&t), index_(index) {
   if (s.troops.size() > 2) formation_radius_ = formation_radius(s, t);
+  // The farthest slot from robot i, as the troop's leader. A successor
+  // leads a formation it is not at the head of: its followers' slots reach
+  // farther from it than from the first leader (in a wedge of three, 0.24 m
+  // sideways rather than 0.12 m), and its detours keep that much more.
+  const std::vector<Vec2> axles = formation_axles(t.formation, s.sbc.d);
+  const auto slot_reach = [&](std::size_t i) {
+    double r = 0;
+    for (const Vec2& a : axles)
+      if (i < axles.size()) r = std::max(r, (a - axles[i]).norm());
+    return r;
+  };
+  successor_reach_ = std::max(0.0, slot_reach(index) - slot_reach(0));
 }
 
 Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const LocalInfo& plan) {
@@ -74,7 +99,8 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
         if (i < obs.troop.size() && !obs.troop[i].lost) anchor = i;
       }
     }
-  if (p.maneuver == Maneuver::park) return drive_park(me, p.peer);
+  const auto wrecks = wrecks_in(obs);
+  if (p.maneuver == Maneuver::park) return drive_park(me, p.peer, wrecks);
   const Role role = mine ? mine->role : (index_ == anchor ? Role::route : Role::slot);
   const auto slot_or_route = [&]() -> Twist {
     if (index_ == anchor) return drive_route(me, p.speed_cap, p.route_shift);
@@ -92,6 +118,7 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
       return sbc_command(goal_pose(scenario_, *troop_, anchor), Twist{}, me.pose, slot,
                          scenario_.sbc, scenario_.drive);
     }
+    if (const auto round = round_wreck(me, slot_point(ref.pose, slot), wrecks)) return *round;
     return sbc_command(ref.pose, ref.applied, me.pose, slot, scenario_.sbc, scenario_.drive);
   };
   switch (role) {
@@ -223,7 +250,8 @@ Twist TroopMotion::drive_bypass(const RobotState& st, const SubLeaderPlan& sp,
   return u;
 }
 
-Twist TroopMotion::drive_park(const RobotState& st, TroopId parked) {
+Twist TroopMotion::drive_park(const RobotState& st, TroopId parked,
+                              const std::vector<std::pair<RobotId, Vec2>>& wrecks) {
   const Pose2 goal = goal_pose(scenario_, *troop_, index_);
   if (park_for_ != parked) {
     // Planned once, from where the robot is when its troop starts to park:
@@ -235,6 +263,7 @@ Twist TroopMotion::drive_park(const RobotState& st, TroopId parked) {
         if (t.id == parked || i != index_)
           standing.push_back(goal_pose(scenario_, t, i).position());
     }
+    for (const auto& w : wrecks) standing.push_back(w.second);
     ClearPathParams cp;
     cp.hard = 2 * scenario_.drive.body_radius + kParkMargin;
     const auto path = plan_clear_path(st.pose.position(), goal.position(), standing, cp);
@@ -249,6 +278,45 @@ Twist TroopMotion::drive_park(const RobotState& st, TroopId parked) {
   Twist u = park_->step(st.pose, std::min(v, scenario_.method.final_gain * dist), scenario_.dt);
   if (u.v < 0) u = {};
   return u;
+}
+
+// The SBC law drives a follower straight for its slot; a wreck on that way
+// would stop it nose to a robot that never moves. It goes round first: for
+// the point wreck_keep off the wreck on the side of the way away from it,
+// until the way on is clear. A slot on the wreck cannot be reached: it waits
+// wreck_keep off it, on its own side, for its leader to move the slot on.
+std::optional<Twist> TroopMotion::round_wreck(
+    const RobotState& st, const Vec2& slot,
+    const std::vector<std::pair<RobotId, Vec2>>& wrecks) const {
+  const double keep = wreck_keep(scenario_);
+  const Vec2 from = st.pose.position();
+  const Vec2 way = slot - from;
+  const double len2 = way.squaredNorm();
+  if (len2 < 1e-12) return std::nullopt;
+  const std::pair<RobotId, Vec2>* nearest = nullptr;
+  for (const auto& w : wrecks) {
+    const Vec2 to_w = w.second - from;
+    if (to_w.dot(way) <= 0) continue;  // behind: the robot moves away from it
+    const double t = std::clamp(to_w.dot(way) / len2, 0.0, 1.0);
+    if ((from + t * way - w.second).norm() >= keep) continue;
+    if (!nearest || to_w.norm() < (nearest->second - from).norm()) nearest = &w;
+  }
+  if (!nearest) return std::nullopt;
+  const Vec2 w = nearest->second;
+  Vec2 via;
+  if ((slot - w).norm() < keep) {
+    const Vec2 out = from - w;
+    via = w + keep * (out.norm() > 1e-9 ? Vec2(out.normalized()) : Vec2(-way.normalized()));
+  } else {
+    const Vec2 u = way.normalized();
+    const Vec2 left(-u.y(), u.x());
+    const double side = u.x() * (w - from).y() - u.y() * (w - from).x();  // > 0: w on the left
+    via = w + (side > 0 ? -keep : keep) * left;
+  }
+  const double left_to_go = (via - from).norm();
+  if (left_to_go < kViaReached) return Twist{};
+  return drive_at(st, via,
+                  std::min(troop_->cruise_speed, scenario_.method.final_gain * left_to_go));
 }
 
 Twist TroopMotion::drive_home(const RobotState& st, double v) const {
@@ -284,25 +352,42 @@ std::vector<const GroupInfo*> TroopMotion::standing_troops(const Observation& ob
   return out;
 }
 
-// More than two troops: a troop standing on the way (arrived, or waiting) is
-// gone round, whatever the troop's rank: the leader's path keeps clear of
-// every standing troop's robots, planned anew when the troops standing on the
-// way change.
+std::vector<RobotId> TroopMotion::wrecks_on_way(const GroupInfo& own) const {
+  std::vector<RobotId> out;
+  for (const auto& [id, at] : wrecks_)
+    if (!way_past_wreck_clear(own, at, wreck_keep(scenario_))) out.push_back(id);
+  return out;
+}
+
+// What stands on the way is gone round, whatever the troop's rank: the
+// leader's path keeps clear of every standing troop's robots and of the
+// troop's own wrecks, planned anew when what stands on the way changes. A
+// wreck matters at any number of troops: a successor is often right behind
+// its predecessor, and local avoidance only stops a robot at a robot that
+// does not move (it never turns on the spot or reverses). More than two
+// troops: a troop standing on the way (arrived, or waiting) too.
 void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const GroupInfo* own,
                                   const StrategyRules& rules) {
-  if (scenario_.troops.size() < 3 || !rules.arbitrates_clusters() || !own) return;
+  wrecks_ = wrecks_in(obs);
+  const bool troops = scenario_.troops.size() > 2 && rules.arbitrates_clusters();
+  if (!own || (!troops && wrecks_.empty())) return;
   if (mode != TroopMode::maintenance && mode != TroopMode::reaching &&
       mode != TroopMode::unification)
     return;
   const double r = scenario_.drive.body_radius;
-  const std::vector<const GroupInfo*> standing = standing_troops(obs, *own);
+  std::vector<const GroupInfo*> standing;
+  if (troops) standing = standing_troops(obs, *own);
   std::vector<TroopId> blocking;
   for (const GroupInfo* g : standing)
     if (!way_past_parked_clear(*own, *g, r)) blocking.push_back(g->troop);
-  if (blocking.empty() || blocking == detour_for_) return;
+  const std::vector<RobotId> wrecked = wrecks_on_way(*own);
+  if (blocking.empty() && wrecked.empty()) return;
+  if (blocking == detour_for_ && wrecked == wrecks_for_) return;
   if (plan_detour(*own, standing)) {
-    detour_around_ = blocking.front();
+    // A detour round wrecks alone is round the troop's own: never a peer's.
+    detour_around_ = blocking.empty() ? troop_->id : blocking.front();
     detour_for_ = blocking;
+    wrecks_for_ = wrecked;
     route_is_detour_ = false;  // the route follows the new path
   }
 }
@@ -314,8 +399,10 @@ bool TroopMotion::plan_detour(const GroupInfo& own, const std::vector<const Grou
   std::vector<Vec2> standing;
   for (const GroupInfo* g : parked)
     for (const auto& h : g->hull) standing.push_back(h.pose.position());
+  for (const auto& w : wrecks_) standing.push_back(w.second);
   if (standing.empty()) return false;
-  const double reach = formation_radius_ ? *formation_radius_ : own.hull_radius;
+  const double reach =
+      (formation_radius_ ? *formation_radius_ : own.hull_radius) + successor_reach_;
   ClearPathParams cp;
   cp.hard = reach + 2 * scenario_.drive.body_radius + kDetourMargin;
   cp.soft = cp.hard + kDetourMargin;
@@ -329,7 +416,7 @@ bool TroopMotion::plan_detour(const GroupInfo& own, const std::vector<const Grou
   const auto path = plan_clear_path(from, goal, standing, cp);
   if (!path) return false;
   detour_ = *path;
-  if (!parked.empty()) detour_around_ = parked.front()->troop;
+  detour_around_ = parked.empty() ? troop_->id : parked.front()->troop;
   return true;
 }
 
@@ -338,17 +425,21 @@ bool TroopMotion::plan_detour(const GroupInfo& own, const GroupInfo& parked) {
 }
 
 // The detour ends once the straight way on is clear of every standing troop
-// (or the troop has split to bypass another).
+// and wreck (or the troop has split to bypass another).
 void TroopMotion::end_detour(const Observation& obs, TroopMode mode, const GroupInfo* own) {
   if (!detour_around_ || !own) return;
   const bool whole = mode == TroopMode::maintenance || mode == TroopMode::reaching ||
                      mode == TroopMode::unification;
-  if (whole)
-    for (const GroupInfo* g : standing_troops(obs, *own))
-      if (!way_past_parked_clear(*own, *g, scenario_.drive.body_radius)) return;
+  if (whole) {
+    if (scenario_.troops.size() > 2)
+      for (const GroupInfo* g : standing_troops(obs, *own))
+        if (!way_past_parked_clear(*own, *g, scenario_.drive.body_radius)) return;
+    if (!wrecks_on_way(*own).empty()) return;
+  }
   detour_.reset();
   detour_around_ = 0;
   detour_for_.clear();
+  wrecks_for_.clear();
 }
 
 void TroopMotion::make_way(const std::optional<Vec2>& spot) {

@@ -1,5 +1,6 @@
 #pragma once
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "control/frenet.h"
@@ -13,6 +14,16 @@ struct Observation;
 
 /// m beyond formation and body kept round a parked troop (a detour, a reunion's way).
 inline constexpr double kDetourMargin = 0.03;
+
+/// m, centre to centre, a robot keeps from a wreck (a lost robot, which stops
+/// where it is): room to turn on its tightest arc either way (2 r + 2 b, a
+/// pivot on one wheel) and 2 cm. Local avoidance stops a robot short of what
+/// it sees ahead, but it never turns on the spot nor reverses: nose to a
+/// robot that never moves, it would stand there for good.
+double wreck_keep(const Scenario& s);
+/// The robots lost by the observation's tick, where they stand: RunStatus's,
+/// and the own troop's lost robots in any case.
+std::vector<std::pair<RobotId, Vec2>> wrecks_in(const Observation& obs);
 
 /// The index of robot `id` in troop t's robot order (t.robots.size() when not in it).
 std::size_t robot_index(const TroopSpec& t, RobotId id);
@@ -36,11 +47,13 @@ class TroopMotion {
   TroopId detour_around() const { return detour_around_; }
   /// The leader's path to its goal round an arrived troop (false: none found).
   bool plan_detour(const GroupInfo& own, const GroupInfo& parked);
-  /// More than two troops: a detour round an arrived troop on the straight
-  /// way on, decision or not (`own`: the leader's GroupInfo(k-1), if any).
+  /// A detour round what stands on the straight way on, decision or not
+  /// (`own`: the leader's GroupInfo(k-1), if any): the troop's own lost robots
+  /// (wrecks: they stop where they were lost), and with more than two troops
+  /// an arrived or waiting troop.
   void go_round_parked(const Observation& obs, TroopMode mode, const GroupInfo* own,
                        const StrategyRules& rules);
-  /// The leader's path to its goal round several standing troops.
+  /// The leader's path to its goal round several standing troops (and the wrecks).
   bool plan_detour(const GroupInfo& own, const std::vector<const GroupInfo*>& parked);
   /// Back to a straight route once the way on is clear of every standing troop.
   void end_detour(const Observation& obs, TroopMode mode, const GroupInfo* own);
@@ -56,8 +69,14 @@ class TroopMotion {
 
  private:
   std::vector<const GroupInfo*> standing_troops(const Observation& obs, const GroupInfo& own) const;
+  /// The wrecks that the troop's hull, going straight on, would pass too close to.
+  std::vector<RobotId> wrecks_on_way(const GroupInfo& own) const;
   Twist drive_route(const RobotState& st, double speed_cap, double shift);
-  Twist drive_park(const RobotState& st, TroopId parked);
+  Twist drive_park(const RobotState& st, TroopId parked,
+                   const std::vector<std::pair<RobotId, Vec2>>& wrecks);
+  /// A follower's way to its slot round a wreck on it (nullopt: none on it).
+  std::optional<Twist> round_wreck(const RobotState& st, const Vec2& slot,
+                                   const std::vector<std::pair<RobotId, Vec2>>& wrecks) const;
   /// Straight at the robot's own goal on forward arcs, at most v; stops well
   /// inside the arrival radius, or inside it with the goal off its nose.
   Twist drive_home(const RobotState& st, double v) const;
@@ -69,6 +88,7 @@ class TroopMotion {
   const TroopSpec* troop_;
   std::size_t index_;                       ///< own index in the troop
   std::optional<double> formation_radius_;  ///< more than two troops: the own formation's
+  double successor_reach_ = 0;  ///< m its slots reach farther from it, leading, than from the first
   // Route following (as the troop's leader).
   std::optional<PathFollower> route_;
   std::optional<std::size_t> route_for_;
@@ -78,6 +98,9 @@ class TroopMotion {
   std::optional<Polyline> detour_;
   TroopId detour_around_ = 0;
   std::vector<TroopId> detour_for_;  ///< the standing troops on the way it was planned round
+  /// The troop's own lost robots, where they stand (from the last go_round_parked).
+  std::vector<std::pair<RobotId, Vec2>> wrecks_;
+  std::vector<RobotId> wrecks_for_;  ///< the wrecks on the way it was planned round
   bool route_is_detour_ = false;
   bool on_route_ = false;
   // More than two troops: the spot the leader makes way to, and whether its

@@ -2,6 +2,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "method/arbitration.h"
@@ -27,6 +28,9 @@ struct Observation {
   /// published for that stamp): a leader obeys the one that binds its troop
   /// rather than its own fallback's.
   std::optional<std::vector<Arbitration>> arbitrations_prev;
+  /// The robots lost by k (RunStatus(k)), where they stand. A lost robot
+  /// stops there for good, an obstacle to route round.
+  std::vector<std::pair<RobotId, Vec2>> wrecks;
 };
 
 /// What one robot does at tick k: its wheel command and, when it leads, the

@@ -243,15 +243,15 @@ bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const
   return escape / lateral_speed <= gap / closing;
 }
 
-bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance) {
-  // The troop's target is its leader's: a rigid formation moves by this.
+namespace {
+// n's hull robots, translated straight to n's target (a rigid formation moves
+// by its leader's way), each kept `clearance` from every centre of `ps`.
+bool hull_way_clear_of(const GroupInfo& n, const std::vector<Vec2>& ps, double clearance) {
   const Vec2 move = n.target - n.leader_pose.position();
   const double len2 = move.squaredNorm();
-  std::vector<Vec2> ns, ps;
+  std::vector<Vec2> ns;
   for (const auto& h : n.hull) ns.push_back(h.pose.position());
   if (ns.empty()) ns.push_back(n.leader_pose.position());
-  for (const auto& h : p.hull) ps.push_back(h.pose.position());
-  if (ps.empty()) ps.push_back(p.leader_pose.position());
   for (const Vec2& a : ns)
     for (const Vec2& q : ps) {
       const double t = len2 > 0 ? std::clamp((q - a).dot(move) / len2, 0.0, 1.0) : 0.0;
@@ -259,9 +259,21 @@ bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance) {
     }
   return true;
 }
+}  // namespace
+
+bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance) {
+  std::vector<Vec2> ps;
+  for (const auto& h : p.hull) ps.push_back(h.pose.position());
+  if (ps.empty()) ps.push_back(p.leader_pose.position());
+  return hull_way_clear_of(n, ps, clearance);
+}
 
 bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_radius) {
   return path_clear_of(n, p, 2 * body_radius + 0.02);
+}
+
+bool way_past_wreck_clear(const GroupInfo& n, const Vec2& q, double keep) {
+  return hull_way_clear_of(n, {q}, keep);
 }
 
 std::vector<Vec2> parked_outline(const GroupInfo& p, double step) {

@@ -89,6 +89,9 @@ bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance);
 /// path_clear_of an arrived p at the distance kept past a parked troop: 2
 /// body radii + 0.02 m, centre to centre (closer than from a moving one).
 bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_radius);
+/// path_clear_of a robot that stands where it was lost (a wreck) at `q`,
+/// keeping `keep` centre to centre.
+bool way_past_wreck_clear(const GroupInfo& n, const Vec2& q, double keep);
 /// Where a parked troop stands, as centres to keep clear of: its hull robots
 /// and points every `step` m along the hull's edges (its inner robots, which
 /// GroupInfo does not carry, are inside them).

@@ -72,15 +72,40 @@ void expect_identical_with_loss_at(const LosePair& p, int robot, long tick) {
 
 }  // namespace
 
+// The robots that are not lost all arrive, without a collision.
+void expect_survivors_arrive(const shoal::test::RunResult& r) {
+  const auto& s = r.report["summary"];
+  EXPECT_EQ(s["arrived"].get<int>(), s["robots"].get<int>() - static_cast<int>(s["lost"].size()))
+      << s.dump();
+  EXPECT_EQ(s["collisions"].get<int>(), 0) << s.dump();
+  EXPECT_EQ(s["end"], "all_settled") << s.dump();
+}
+
 // Troop 1's leader, at tick 200 (10 s): troop 1, the priority troop, is
-// crossing while troop 3 goes round it. 102 takes over and troop 1 arrives;
-// but 101 stays where it was lost, on troop 3's way, and troop 3 runs into it
-// (1 collision, tick 1031) and is still 1.04-1.08 m short of its goals at the
-// time limit (8/12 arrived). That outcome is not asserted: a leader lost
-// mid-manoeuvre is known to be fragile; identity and the loss tick are.
+// crossing while troop 3 goes round it. 102 takes over; 101 stays where it
+// was lost, a wreck every leader routes round (it is in RunStatus, where it
+// stands), and the 11 others arrive.
 TEST(Loss, LosingALeaderAtATickIsTheSameOverDdsAsInProcess) {
   const auto p = run_both("101@200");  // one agent process per robot
   expect_identical_with_loss_at(p, 101, 200);
+  for (const auto* r : {&p.dds, &p.in}) expect_survivors_arrive(*r);
+}
+
+// Troop 3's leader while troop 3 makes way for troop 1 (four-way's cluster
+// of four, from tick 235): its successor 302, right behind the wreck,
+// drove into it and stood there for good, and troop 4, ranked below troop
+// 3, waited for it to the time limit (6 of 11 arrived). Now the successor's
+// way, its make-way spot and its followers' ways go round the wreck.
+TEST(Loss, ALeaderLostWhileItsTroopMakesWayIsGoneRoundByItsSuccessor) {
+  const auto p = run_both("301@300", {"--agent-per-troop"});
+  expect_identical_with_loss_at(p, 301, 300);
+  bool making_way = false;  // the loss came mid-manoeuvre
+  for (const auto& t : p.in.report["troops"])
+    if (t["id"] == 3)
+      for (const auto& plan : t["plans"])
+        if (plan["tick"].get<long>() < 300) making_way = plan["option"] == "make_way";
+  EXPECT_TRUE(making_way) << p.in.report["troops"];
+  for (const auto* r : {&p.dds, &p.in}) expect_survivors_arrive(*r);
 }
 
 // A follower of troop 3 while its troop is going round troop 1: the others

@@ -6,9 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "geometry/polyline.h"
 #include "method/motion.h"
 #include "method/pair_decision.h"
 #include "method/reunion.h"
+#include "method/strategy.h"
 #include "method/troop_brain.h"
 #include "scenario/scenario_loader.h"
 
@@ -50,6 +52,75 @@ TEST(BrainParts, WayAheadWithoutDetourIsStraightToTheOwnGoal) {
   EXPECT_EQ(way[0], me.pose.position());
   EXPECT_EQ(way[1], goal_pose(s, t, 0).position());
   EXPECT_EQ(motion.detour_around(), 0u);
+}
+
+// A leader lost on the successor's straight way stays there (a wreck): the
+// successor's way goes round it, far enough for the formation behind it, and
+// is straight again once nothing stands on it. Without the wreck on its way:
+// straight.
+TEST(BrainParts, ASuccessorGoesRoundTheWreckOfItsPredecessor) {
+  const Scenario s = head_on();
+  const TroopSpec& t = s.troops.front();
+  const auto rules = make_strategy_rules(s.strategy);
+  std::vector<RobotState> troop = at_start(s, t);
+  const Vec2 from = troop[1].pose.position();
+  const Vec2 to = goal_pose(s, t, 1).position();
+  const Vec2 wreck = from + 0.15 * (to - from).normalized();
+  troop[0].lost = true;
+  troop[0].pose = {wreck.x(), wreck.y(), troop[1].pose.theta};
+  GroupInfo own;  // the successor's GroupInfo(k-1): the live robots only
+  own.troop = t.id;
+  own.target = t.target;
+  own.leader = troop[1].id;
+  own.leader_pose = troop[1].pose;
+  for (std::size_t i = 1; i < troop.size(); ++i) own.hull.push_back({troop[i].id, troop[i].pose});
+  own.hull_radius = formation_radius(s, t);
+  Observation obs;
+  obs.troop = troop;
+
+  TroopMotion motion(s, t, 1);
+  motion.go_round_parked(obs, TroopMode::maintenance, &own, *rules);
+  EXPECT_EQ(motion.detour_around(), t.id);
+  // The way as driven once the route is taken up.
+  motion.execute(obs, 1, LocalInfo{});
+  const std::vector<Vec2> way = motion.way_on(troop[1]);
+  ASSERT_GT(way.size(), 2u);
+  EXPECT_LT((way.back() - to).norm(), 1e-9);
+  // It starts 15 cm behind the wreck and never gets closer; once out to the
+  // formation's radius and a body (as from a parked troop's robots), it stays out.
+  const Polyline path(way);
+  const double keep = formation_radius(s, t) + 2 * s.drive.body_radius;
+  bool out = false;
+  for (double at = 0; at <= path.length(); at += 0.005) {
+    const double d = (path.point(at) - wreck).norm();
+    EXPECT_GE(d, 0.15 - 0.01) << at;
+    if (out) {
+      EXPECT_GE(d, keep) << at;
+    }
+    out = out || d >= keep;
+  }
+  EXPECT_TRUE(out);
+
+  // Past it (the troop ahead of the wreck): the detour ends.
+  for (auto& h : own.hull) h.pose.x += (to - from).x() * 0.5, h.pose.y += (to - from).y() * 0.5;
+  own.leader_pose = own.hull.front().pose;
+  obs.troop[1].pose = own.leader_pose;
+  motion.go_round_parked(obs, TroopMode::maintenance, &own, *rules);
+  motion.end_detour(obs, TroopMode::maintenance, &own);
+  EXPECT_EQ(motion.detour_around(), 0u);
+
+  // A wreck beside the way, not on it: no detour.
+  TroopMotion beside(s, t, 1);
+  GroupInfo start = own;
+  start.leader_pose = troop[1].pose;
+  start.hull.clear();
+  for (std::size_t i = 1; i < troop.size(); ++i) start.hull.push_back({troop[i].id, troop[i].pose});
+  const Vec2 n(-(to - from).normalized().y(), (to - from).normalized().x());
+  obs.troop = troop;
+  const Vec2 aside = wreck + 0.6 * n;
+  obs.troop[0].pose = {aside.x(), aside.y(), 0};
+  beside.go_round_parked(obs, TroopMode::maintenance, &start, *rules);
+  EXPECT_EQ(beside.detour_around(), 0u);
 }
 
 TEST(BrainParts, ClearingARiskSendsABypassToItsReunion) {

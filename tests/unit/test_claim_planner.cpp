@@ -148,6 +148,36 @@ TEST(ClaimPlanner, MakingWayKeepsClearOfTroopsOutsideTheCluster) {
   EXPECT_FALSE(stands_in_way_at(in, *other, B, {&A}));
 }
 
+TEST(ClaimPlanner, AShiftPastAWreckKeepsItsDistanceOrGetsNoCloser) {
+  const std::vector<Vec2> at = {{0, 0}};
+  const std::vector<Vec2> wreck = {{0.3, 0.0}};
+  const double keep = 0.15;
+  EXPECT_TRUE(shift_clear_of_wrecks(at, {0.5, 0}, {}, keep));
+  EXPECT_FALSE(shift_clear_of_wrecks(at, {0.5, 0}, wreck, keep));   // through it
+  EXPECT_TRUE(shift_clear_of_wrecks(at, {0.5, 0.5}, wreck, keep));  // clear of it
+  EXPECT_TRUE(shift_clear_of_wrecks(at, {-0.5, 0}, wreck, keep));   // away from it
+  // Closer than keep already: only away.
+  const std::vector<Vec2> beside = {{0.25, 0.0}};
+  EXPECT_TRUE(shift_clear_of_wrecks(beside, {-0.3, 0}, wreck, keep));
+  EXPECT_TRUE(shift_clear_of_wrecks(beside, {0, -0.3}, wreck, keep));  // sideways: away too
+  EXPECT_FALSE(shift_clear_of_wrecks(beside, {0.02, 0}, wreck, keep));
+}
+
+TEST(ClaimPlanner, MakingWayGoesPastNoWreck) {
+  const GroupInfo A = troop(1, {-1.2, 0.0}, {3.0, 0.0});
+  const GroupInfo B = on_east_line();
+  PlanInput in = input_of(B);
+  in.wreck_keep = 0.147;
+  const auto nearest = make_way_spot(in, B, {&A}, {}, cp());
+  ASSERT_TRUE(nearest);
+  // A robot of B lost half-way to that spot: another spot, whose way passes it wide.
+  in.wrecks = {in.way.front() + 0.5 * (*nearest - in.way.front())};
+  const auto other = make_way_spot(in, B, {&A}, {}, cp());
+  ASSERT_TRUE(other);
+  EXPECT_FALSE(other->isApprox(*nearest));
+  EXPECT_TRUE(shift_clear_of_wrecks(in.centres, *other - in.way.front(), in.wrecks, 0.147));
+}
+
 TEST(ClaimPlanner, WhenNothingIsClearTheTroopStandsEvenInAHigherWay) {
   // The safety fallback: B stands on A's line, and every spot off it lies
   // behind B (it faces away from its target; a troop never backs through its
