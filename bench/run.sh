@@ -5,7 +5,8 @@
 #      raw Fast DDS ping-pong of the same payload and QoS (shoal-bench-pingpong);
 #  (b) lockstep ticks per second for 7, 14 and 28 robots, one agent process each
 #      (bench/scenarios/lockstep-N.yaml);
-#  (c) World::step time for 100, 1000 and 10000 robots (shoal-bench-world).
+#  (c) World::step time for 100, 1000 and 10000 robots (shoal-bench-world);
+#  (d) the two-troop sweep (shoal sweep), (e) lost leaders (bench/loss.sh, loss.md).
 #
 # Writes RESULTS_DIR/foundation.json and RESULTS_DIR/foundation.md. Every DDS run
 # gets its own domain id, derived from this script's pid. Nothing here asserts on
@@ -376,6 +377,11 @@ if [[ "${SHOAL_BENCH_SKIP_SWEEP:-0}" != 1 ]]; then
   RC[sweep]=0
   "$BIN/shoal" sweep --out "$OUT" --domain "$D0" || RC[sweep]=$?
 fi
+
+# (e) A troop's leader lost mid-run, at every tick of a grid (in-process, a few minutes).
+step "lost leaders: bench/loss.sh $BIN $OUT/loss.md"
+RC[loss]=0
+"$ROOT/bench/loss.sh" "$BIN" "$OUT/loss.md" >"$WORK/loss.log" 2>&1 || RC[loss]=$?
 
 failed=0
 for k in "${!RC[@]}"; do
