@@ -14,7 +14,7 @@ inline constexpr double kSlowDownFractions[] = {0.75, 0.5, 0.25};
 
 /// The troop as its leader plans it at tick k: its live robot centres, the
 /// leader's way ahead (its own position first), its cruise speed, and where
-/// its lost robots stand (wrecks: they stop where they were lost).
+/// lost robots stand (wrecks, any troop's: they stop where they were lost).
 struct PlanInput {
   Tick k = 0;
   std::vector<Vec2> centres;

@@ -78,11 +78,10 @@ TroopMotion::TroopMotion(const Scenario& s, const TroopSpec& t, std::size_t inde
   const std::vector<Vec2> axles = formation_axles(t.formation, s.sbc.d);
   const auto slot_reach = [&](std::size_t i) {
     double r = 0;
-    for (const Vec2& a : axles)
-      if (i < axles.size()) r = std::max(r, (a - axles[i]).norm());
+    for (const Vec2& a : axles) r = std::max(r, (a - axles[i]).norm());
     return r;
   };
-  successor_reach_ = std::max(0.0, slot_reach(index) - slot_reach(0));
+  if (index < axles.size()) successor_reach_ = std::max(0.0, slot_reach(index) - slot_reach(0));
 }
 
 Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const LocalInfo& plan) {
@@ -360,12 +359,12 @@ std::vector<RobotId> TroopMotion::wrecks_on_way(const GroupInfo& own) const {
 }
 
 // What stands on the way is gone round, whatever the troop's rank: the
-// leader's path keeps clear of every standing troop's robots and of the
-// troop's own wrecks, planned anew when what stands on the way changes. A
-// wreck matters at any number of troops: a successor is often right behind
-// its predecessor, and local avoidance only stops a robot at a robot that
-// does not move (it never turns on the spot or reverses). More than two
-// troops: a troop standing on the way (arrived, or waiting) too.
+// leader's path keeps clear of every wreck (a lost robot, any troop's) and,
+// with more than two troops, of every standing troop's robots (arrived, or
+// waiting), planned anew when what stands on the way changes. Wrecks matter
+// at any number of troops: a successor is often right behind its
+// predecessor, and local avoidance only stops a robot at a robot that does
+// not move (it never turns on the spot or reverses).
 void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const GroupInfo* own,
                                   const StrategyRules& rules) {
   wrecks_ = wrecks_in(obs);

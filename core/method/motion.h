@@ -48,8 +48,8 @@ class TroopMotion {
   /// The leader's path to its goal round an arrived troop (false: none found).
   bool plan_detour(const GroupInfo& own, const GroupInfo& parked);
   /// A detour round what stands on the straight way on, decision or not
-  /// (`own`: the leader's GroupInfo(k-1), if any): the troop's own lost robots
-  /// (wrecks: they stop where they were lost), and with more than two troops
+  /// (`own`: the leader's GroupInfo(k-1), if any): lost robots (wrecks, any
+  /// troop's: they stop where they were lost), and with more than two troops
   /// an arrived or waiting troop.
   void go_round_parked(const Observation& obs, TroopMode mode, const GroupInfo* own,
                        const StrategyRules& rules);
@@ -98,7 +98,7 @@ class TroopMotion {
   std::optional<Polyline> detour_;
   TroopId detour_around_ = 0;
   std::vector<TroopId> detour_for_;  ///< the standing troops on the way it was planned round
-  /// The troop's own lost robots, where they stand (from the last go_round_parked).
+  /// The wrecks (lost robots, any troop's), where they stand (from the last go_round_parked).
   std::vector<std::pair<RobotId, Vec2>> wrecks_;
   std::vector<RobotId> wrecks_for_;  ///< the wrecks on the way it was planned round
   bool route_is_detour_ = false;
