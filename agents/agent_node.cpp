@@ -124,6 +124,7 @@ void AgentNode::drain() {
     for (const auto& l : m.lost()) {
       lost_at_.emplace(l.robot_id(), l.tick());
       wrecks_.emplace(l.robot_id(), Vec2(l.at().x(), l.at().y()));
+      if (l.silent()) silent_.insert(l.robot_id());
     }
     if (m.coordinator() <= 2 && coordinator_ != 2) {
       coordinator_ = m.coordinator();
@@ -143,7 +144,7 @@ void AgentNode::drain() {
   using C = InputBook::Coordinator;
   const C state = coordinator_ == 1 ? C::live : coordinator_ == 2 ? C::lost : C::none;
   for (auto& r : robots_) {
-    if (status_tick) r->book.set_status(*status_tick, lost_at_, wrecks_);
+    if (status_tick) r->book.set_status(*status_tick, lost_at_, wrecks_, silent_);
     r->book.set_coordinator(state, coordinator_lost_);
     for (const auto& a : answers) r->book.add_arbitration(a.stamp, a.arbitration);
     for (Tick t : answered) r->book.add_coordinator_tick(t);

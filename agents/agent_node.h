@@ -62,6 +62,7 @@ class AgentNode {
   std::vector<std::unique_ptr<Robot>> robots_;
   std::map<RobotId, Tick> lost_at_;
   std::map<RobotId, Vec2> wrecks_;  ///< where each lost robot stands
+  std::set<RobotId> silent_;        ///< those lost for silence
   run::Phase phase_ = run::Phase::waiting;
   // More than two troops: the coordinator's answers, and where leaders publish
   // their fallback's decisions when no coordinator is live.

@@ -61,8 +61,8 @@ void CoordinatorNode::publish_ready() {
   ready_out_->write(m);
 }
 
-std::vector<TroopId> CoordinatorNode::live_troops() const {
-  return shoal::live_troops(scenario_->scenario, lost_at_, status_tick_);
+std::vector<TroopId> CoordinatorNode::live_troops(Tick stamp) const {
+  return shoal::live_troops(scenario_->scenario, lost_at_, stamp, silent_);
 }
 
 void CoordinatorNode::drain() {
@@ -73,7 +73,10 @@ void CoordinatorNode::drain() {
     }
     phase_ = static_cast<run::Phase>(m.phase());
     status_tick_ = std::max(status_tick_, m.tick());
-    for (const auto& l : m.lost()) lost_at_.emplace(l.robot_id(), l.tick());
+    for (const auto& l : m.lost()) {
+      lost_at_.emplace(l.robot_id(), l.tick());
+      if (l.silent()) silent_.insert(l.robot_id());
+    }
   });
   groups_in_->take([&](const msg::GroupInfo& m) {
     if (auto g = from_msg(m, ctx_); g && (!next_ || g->tick >= *next_))
@@ -108,7 +111,7 @@ bool CoordinatorNode::try_step() {
     if (samples_.rbegin()->first > *next_ + 1) next_ = samples_.rbegin()->first;
     return false;
   }
-  const std::vector<TroopId> live = live_troops();
+  const std::vector<TroopId> live = live_troops(*next_);
   std::vector<GroupInfo> groups;
   for (const auto& [t, g] : it->second) groups.push_back(g);
   // Lockstep: the simulator's RunStatus of the tick says who is lost at it.

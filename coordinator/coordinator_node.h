@@ -42,7 +42,8 @@ class CoordinatorNode {
   void publish_ready();
   void drain();
   bool try_step();
-  std::vector<TroopId> live_troops() const;
+  /// The troops whose samples of `stamp` to wait for (published_at).
+  std::vector<TroopId> live_troops(Tick stamp) const;
 
   CoordinatorOptions opt_;
   Wakeup wake_;
@@ -61,6 +62,7 @@ class CoordinatorNode {
   std::optional<Arbiter> arbiter_;
   std::map<Tick, std::map<TroopId, GroupInfo>> samples_;  ///< by tick, by troop
   std::map<RobotId, Tick> lost_at_;
+  std::set<RobotId> silent_;  ///< robots lost for silence (published_at)
   Tick status_tick_ = 0;
   std::optional<Tick> next_;  ///< the tick of samples it arbitrates next
   run::Phase phase_ = run::Phase::waiting;

@@ -141,6 +141,7 @@ msg::RunStatus SimNode::status_of_tick() const {
       l.tick(*lt);
       l.at().x(world_.states()[i].pose.x);
       l.at().y(world_.states()[i].pose.y);
+      l.silent(silent_.count(i) > 0);
       st.lost().push_back(l);
     }
   st.coordinator(coordinator_);
@@ -245,6 +246,7 @@ void SimNode::lockstep_tick() {
         spdlog::warn("robot {} lost at tick {}: no command within {} s", world_.states()[i].id, k,
                      opt_.loss_timeout_s);
         world_.mark_lost(i);
+        silent_.insert(i);
       }
       break;
     }
@@ -283,6 +285,7 @@ void SimNode::realtime_tick(Clock::time_point deadline) {
       spdlog::warn("robot {} lost at tick {}: silent for {} s", world_.states()[i].id, k,
                    opt_.loss_timeout_s);
       world_.mark_lost(i);
+      silent_.insert(i);
     }
   }
 }

@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,7 @@ class SimNode {
   std::uint64_t held_ = 0, late_ = 0;
   // Control-loop latency: RobotState(k) published -> WheelCommand(k) received.
   std::map<Tick, std::chrono::steady_clock::time_point> published_at_;  ///< recent ticks
+  std::set<std::size_t> silent_;  ///< robots lost for silence (not --lose'd)
   std::vector<double> latency_us_;
   std::chrono::steady_clock::time_point started_, last_progress_;
 };

@@ -31,15 +31,21 @@ ArbiterParams arbiter_params(const Scenario& s) {
   return ap;
 }
 
-std::vector<TroopId> live_troops(const Scenario& s, const std::map<RobotId, Tick>& lost_at,
-                                 Tick k) {
+bool published_at(const TroopSpec& t, const std::map<RobotId, Tick>& lost_at,
+                  const std::set<RobotId>& silent, Tick k) {
+  for (RobotId r : t.robots) {
+    const auto l = lost_at.find(r);
+    if (l == lost_at.end() || l->second > k) return true;  // it leads at k, and acts
+    if (l->second == k && silent.count(r)) return false;   // it led at k, and fell silent
+  }
+  return false;
+}
+
+std::vector<TroopId> live_troops(const Scenario& s, const std::map<RobotId, Tick>& lost_at, Tick k,
+                                 const std::set<RobotId>& silent) {
   std::vector<TroopId> live;
   for (const TroopSpec& t : s.troops)
-    for (RobotId r : t.robots)
-      if (!lost_at.count(r) || lost_at.at(r) > k) {
-        live.push_back(t.id);
-        break;
-      }
+    if (published_at(t, lost_at, silent, k)) live.push_back(t.id);
   return live;
 }
 

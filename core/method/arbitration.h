@@ -41,8 +41,17 @@ struct ArbiterParams {
 };
 /// The one set of parameters the coordinator and every leader's fallback use.
 ArbiterParams arbiter_params(const Scenario& s);
-/// The troops with a robot not lost at tick k (`lost_at`: each lost robot's
-/// tick of loss), in scenario order: the coordinator's live troops.
-std::vector<TroopId> live_troops(const Scenario& s, const std::map<RobotId, Tick>& lost_at, Tick k);
+/// Whether troop t published GroupInfo(k): its leader at k (its first robot
+/// not lost as RobotState(k) said) acted at k. `lost_at`: each lost robot's
+/// tick of loss; `silent`: those lost for silence, whose RobotState of that
+/// tick still said live (a leader lost so led nobody at that tick: its
+/// successor leads from the next). Waiting for a sample nobody published
+/// would lose every leader in turn.
+bool published_at(const TroopSpec& t, const std::map<RobotId, Tick>& lost_at,
+                  const std::set<RobotId>& silent, Tick k);
+/// The troops that published their samples of tick k (published_at), in
+/// scenario order: the coordinator's live troops.
+std::vector<TroopId> live_troops(const Scenario& s, const std::map<RobotId, Tick>& lost_at, Tick k,
+                                 const std::set<RobotId>& silent = {});
 
 }  // namespace shoal

@@ -2,13 +2,16 @@
 
 #include <set>
 
+#include "method/arbitration.h"
+
 namespace shoal {
 
 void InputBook::set_status(Tick k, const std::map<RobotId, Tick>& lost_at,
-                           const std::map<RobotId, Vec2>& wrecks) {
+                           const std::map<RobotId, Vec2>& wrecks, const std::set<RobotId>& silent) {
   if (!status_tick_ || k > *status_tick_) status_tick_ = k;
   for (const auto& [id, t] : lost_at) lost_at_.emplace(id, t);
   for (const auto& [id, at] : wrecks) wrecks_.emplace(id, at);
+  silent_.insert(silent.begin(), silent.end());
 }
 
 void InputBook::set_coordinator(Coordinator c, Tick lost_at) {
@@ -65,10 +68,7 @@ std::optional<Observation> InputBook::assemble(const TroopBrain& b, Tick k, bool
     if (strict && (!status_tick_ || *status_tick_ < k)) return std::nullopt;
     std::set<TroopId> live;
     for (const auto& t : s_.troops)
-      for (RobotId id : t.robots) {
-        auto l = lost_at_.find(id);
-        if (l == lost_at_.end() || l->second >= k) live.insert(t.id);
-      }
+      if (published_at(t, lost_at_, silent_, k - 1)) live.insert(t.id);
     live.erase(b.troop());
     for (TroopId t : live) {
       const GroupInfo* g = nullptr;

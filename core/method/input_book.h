@@ -20,9 +20,10 @@ class InputBook {
   void add(const LocalInfo& l) { local_[l.tick] = l; }
   void add(const GroupInfo& g) { groups_[g.tick][g.troop] = g; }
   /// RunStatus(k): the robots lost so far, each with the tick it was declared
-  /// lost, and where each stands (a lost robot stops there: a wreck).
+  /// lost, where each stands (a lost robot stops there: a wreck), and which
+  /// were lost for silence (published_at: whose troop published nothing then).
   void set_status(Tick k, const std::map<RobotId, Tick>& lost_at,
-                  const std::map<RobotId, Vec2>& wrecks = {});
+                  const std::map<RobotId, Vec2>& wrecks = {}, const std::set<RobotId>& silent = {});
   /// RunStatus's word on the coordinator: none in the run, live, or lost from
   /// tick `lost_at` on (a leader waits for a live coordinator's answer).
   enum class Coordinator { none, live, lost };
@@ -54,6 +55,7 @@ class InputBook {
   std::optional<Tick> status_tick_;
   std::map<RobotId, Tick> lost_at_;
   std::map<RobotId, Vec2> wrecks_;
+  std::set<RobotId> silent_;
   Coordinator coordinator_ = Coordinator::none;
   Tick coordinator_lost_at_ = 0;
   std::map<Tick, std::vector<Arbitration>> arbitrations_;

@@ -108,6 +108,31 @@ TEST(Loss, ALeaderLostWhileItsTroopMakesWayIsGoneRoundByItsSuccessor) {
   for (const auto* r : {&p.dds, &p.in}) expect_survivors_arrive(*r);
 }
 
+// A real kill -9 of troop 3's leader's agent (one process per robot) while
+// troop 3 makes way. The simulator declares it lost for silence at the tick
+// it stopped answering, when RobotState had already said it was live: nobody
+// led troop 3 at that tick. Every leader and the coordinator waited for troop
+// 3's GroupInfo of that tick, which nobody published, and each was lost in
+// turn (all 12 robots lost by tick 303). Now RunStatus says the loss was
+// for silence and nobody waits for that sample: the successor leads from the
+// next tick, and the outcome is the one of --lose at that tick in-process.
+TEST(Loss, KillNineOfALeaderMidManoeuvreLosesOnlyThatRobot) {
+  const std::string file = shoal::test::source_path("scenarios/four-way.yaml");
+  const auto r = shoal::test::shoal_run({file, "--kill", "301@15", "--loss-timeout", "4"});
+  ASSERT_FALSE(r.report.is_null()) << r.output;
+  const auto& lost = r.report["summary"]["lost"];
+  ASSERT_EQ(lost.size(), 1u) << lost.dump();
+  EXPECT_EQ(lost[0]["id"].get<int>(), 301);
+  const long tick = lost[0]["tick"].get<long>();
+  EXPECT_GE(tick, 300);  // killed at 15 s of the run's clock
+  EXPECT_TRUE(r.report["coordinator_lost_tick"].is_null()) << r.report["coordinator_lost_tick"];
+  expect_survivors_arrive(r);
+  const auto in =
+      shoal::test::shoal_run({file, "--lose", "301@" + std::to_string(tick), "--in-process"});
+  ASSERT_FALSE(in.report.is_null()) << in.output;
+  expect_survivors_arrive(in);
+}
+
 // A follower of troop 3 while its troop is going round troop 1: the others
 // all arrive, without a collision.
 TEST(Loss, LosingAFollowerAtATickIsTheSameOverDdsAsInProcessAndTheOthersArrive) {

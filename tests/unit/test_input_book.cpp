@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "method/arbitration.h"
 #include "method/input_book.h"
 #include "scenario/scenario_loader.h"
 
@@ -93,6 +94,45 @@ TEST(InputBook, NoCoordinatorNoWait) {
   ASSERT_TRUE(obs);
   EXPECT_EQ(obs->groups_prev.size(), 3u);
   EXPECT_FALSE(obs->arbitrations_prev);
+}
+
+// A troop's leader lost for silence at tick 4 led nobody at 4 (RobotState(4)
+// had said it was live): nobody published troop 3's GroupInfo(4), and a
+// leader at 5 that waited for it would wait for good. One --lose'd at 4 was
+// lost before RobotState(4): its successor led at 4 and published it.
+TEST(InputBook, NoLeaderWaitsForTheSampleOfATroopWhoseLeaderFellSilent) {
+  const Scenario s = four_way();
+  const TroopBrain leader(s, 101);
+  const TroopSpec& three = s.troops[2];
+  const RobotId lead3 = three.robots.front();
+  EXPECT_TRUE(published_at(three, {{lead3, 4}}, {}, 4));        // --lose: the successor leads
+  EXPECT_FALSE(published_at(three, {{lead3, 4}}, {lead3}, 4));  // silent: nobody led
+  EXPECT_TRUE(published_at(three, {{lead3, 4}}, {lead3}, 5));   // the successor leads from 5
+  EXPECT_TRUE(published_at(three, {{three.robots[1], 4}}, {three.robots[1]}, 4));  // a follower
+  InputBook book(s);
+  for (const TroopSpec& t : s.troops)
+    for (std::size_t i = 0; i < t.robots.size(); ++i) {
+      RobotState st;
+      st.id = t.robots[i];
+      st.troop = t.id;
+      st.tick = 5;
+      st.pose = start_pose(s, t, i);
+      if (t.id == 1) book.add(st);
+    }
+  for (const TroopSpec& t : s.troops) {
+    if (t.id == 3) continue;  // troop 3 published nothing at 4
+    GroupInfo g;
+    g.troop = t.id;
+    g.tick = 4;
+    g.leader = t.robots.front();
+    book.add(g);
+  }
+  book.set_status(5, {{lead3, 4}});
+  EXPECT_FALSE(book.assemble(leader, 5, true));  // as if --lose'd: it waits for troop 3
+  book.set_status(5, {{lead3, 4}}, {}, {lead3});
+  const auto obs = book.assemble(leader, 5, true);
+  ASSERT_TRUE(obs);
+  EXPECT_EQ(obs->groups_prev.size(), 2u);  // troops 2 and 4
 }
 
 }  // namespace
