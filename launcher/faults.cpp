@@ -12,8 +12,8 @@ std::string number(double x) {
   return b;
 }
 
-/// A whole non-negative decimal number, or throws.
-double whole_number(const std::string& t) {
+/// All of t as a non-negative decimal number, or throws.
+double non_negative(const std::string& t) {
   std::size_t used = 0;
   const double v = std::stod(t, &used);
   if (used != t.size() || !(v >= 0)) throw std::invalid_argument(t);
@@ -25,12 +25,11 @@ double whole_number(const std::string& t) {
 Fault parse_fault(const std::string& text, bool stall, const Scenario& s, bool coordinator_runs,
                   const std::string& why_no_coordinator) {
   Fault f;
-  f.flag = stall ? "--stall" : "--kill";
-  f.text = text;
+  const std::string flag = stall ? "--stall" : "--kill";
   const std::string form = stall ? "ROBOT@SECONDS:DURATION or coordinator@SECONDS:DURATION, "
                                    "e.g. 4@3.5:2"
                                  : "ROBOT@SECONDS or coordinator@SECONDS, e.g. 4@3.5";
-  const std::string where = f.flag + " " + text + ": ";
+  const std::string where = flag + " " + text + ": ";
   try {
     const auto at = text.find('@');
     if (at == std::string::npos) throw std::invalid_argument(text);
@@ -46,11 +45,11 @@ Fault parse_fault(const std::string& text, bool stall, const Scenario& s, bool c
     if (stall) {
       const auto colon = when.find(':');
       if (colon == std::string::npos) throw std::invalid_argument(text);
-      f.for_s = whole_number(when.substr(colon + 1));
+      f.for_s = non_negative(when.substr(colon + 1));
       when = when.substr(0, colon);
       if (f.for_s <= 0) throw std::invalid_argument(text);
     }
-    f.at_s = whole_number(when);
+    f.at_s = non_negative(when);
   } catch (const std::logic_error&) {
     throw std::invalid_argument(where + "expected " + form);
   }
@@ -62,7 +61,7 @@ Fault parse_fault(const std::string& text, bool stall, const Scenario& s, bool c
     throw std::invalid_argument(where + "no coordinator runs in scenario " + s.name +
                                 why_no_coordinator);
   if (f.robot != 0 && !s.troop_of(f.robot))
-    throw std::invalid_argument(f.flag + ": robot " + std::to_string(f.robot) +
+    throw std::invalid_argument(flag + ": robot " + std::to_string(f.robot) +
                                 " is not in scenario " + s.name);
   return f;
 }

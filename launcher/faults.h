@@ -13,8 +13,6 @@ struct Fault {
   RobotId robot = 0;  ///< 0: the coordinator
   double at_s = 0;    ///< run's clock (tick x dt) at which it strikes
   double for_s = 0;   ///< 0: a kill; > 0: a stall of that many wall-clock seconds
-  std::string flag;   ///< "--kill" or "--stall", for messages
-  std::string text;   ///< as given, for messages
 };
 
 /// Parses a --kill (`stall` false) or --stall value, checking it against the

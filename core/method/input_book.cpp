@@ -62,10 +62,14 @@ std::optional<Observation> InputBook::assemble(const TroopBrain& b, Tick k, bool
     else if (strict)
       return std::nullopt;
   }
+  // RunStatus(k), which the simulator publishes before RobotState(k), says
+  // which robots are lost by k, where they stand, and so which troops'
+  // samples of k - 1 to wait for.
+  if (strict && (!status_tick_ || *status_tick_ < k)) return std::nullopt;
+  for (const auto& [id, t] : lost_at_)
+    if (const auto w = wrecks_.find(id); t <= k && w != wrecks_.end())
+      obs.wrecks.emplace_back(id, w->second);
   if (needs.groups_prev) {
-    // Which troops are live at k is known from RunStatus(k), which the
-    // simulator publishes before RobotState(k).
-    if (strict && (!status_tick_ || *status_tick_ < k)) return std::nullopt;
     std::set<TroopId> live;
     for (const auto& t : s_.troops)
       if (published_at(t, lost_at_, silent_, k - 1)) live.insert(t.id);
@@ -99,13 +103,6 @@ std::optional<Observation> InputBook::assemble(const TroopBrain& b, Tick k, bool
         return std::nullopt;
       }
     }
-  }
-  {
-    // Where the robots lost by k stand, from RunStatus(k) (sent before RobotState(k)).
-    if (strict && (!status_tick_ || *status_tick_ < k)) return std::nullopt;
-    for (const auto& [id, t] : lost_at_)
-      if (const auto w = wrecks_.find(id); t <= k && w != wrecks_.end())
-        obs.wrecks.emplace_back(id, w->second);
   }
   return obs;
 }
