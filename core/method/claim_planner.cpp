@@ -56,7 +56,8 @@ Claim going_claim(const PlanInput& in, double speed, const ClaimParams& p) {
 }
 
 bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
-                  const std::vector<const GroupInfo*>& above, const ClaimParams& p) {
+                  const std::vector<const GroupInfo*>& above, const ClaimParams& p,
+                  WayPart part) {
   const auto rests = rests_of(c);
   // Within reach of its own target, the troop is where it ends.
   if (!in.way.empty())
@@ -64,9 +65,10 @@ bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
       if (distance_outside(*r, in.way.back()) < p.inflate() + p.clearance) return false;
   for (const GroupInfo* q : above) {
     if (!moving(*q) || sector_of(meeting_angle(*q, own)) == Sector::same_direction) continue;
-    for (const Region& way : remaining_way(*q, p))
+    const std::vector<Region> ways = remaining_way(*q, p);
+    for (std::size_t i = part == WayPart::target ? 1 : 0; i < ways.size(); ++i)
       for (const Region* r : rests)
-        if (regions_intersect(*r, way)) return true;
+        if (regions_intersect(*r, ways[i])) return true;
   }
   return false;
 }
@@ -89,25 +91,27 @@ PlanInput shifted(const PlanInput& in, const Vec2& d) {
 // Whether the troop standing with its centres shifted by d rests in a way of
 // `above`, tested on its standing claim (cheap: before the whole way there).
 bool stands_in_way(const PlanInput& in, const Vec2& d, const GroupInfo& own,
-                   const std::vector<const GroupInfo*>& above, const ClaimParams& p) {
+                   const std::vector<const GroupInfo*>& above, const ClaimParams& p,
+                   WayPart part) {
   std::vector<Vec2> at = in.centres;
   for (Vec2& c : at) c += d;
-  return rests_in_way(stopped_claim(at, in.k, p), in, own, above, p);
+  return rests_in_way(stopped_claim(at, in.k, p), in, own, above, p, part);
 }
 
 // Whether the troop can go, shifted by d at cruise, and stand there.
 bool shift_clear(const PlanInput& in, const Vec2& d, const GroupInfo& own,
                  const std::vector<const GroupInfo*>& above,
-                 const std::vector<const GroupInfo*>& others, const ClaimParams& p) {
+                 const std::vector<const GroupInfo*>& others, const ClaimParams& p,
+                 WayPart part) {
   if (!shift_clear_of_wrecks(in.centres, d, in.wrecks, in.wreck_keep)) return false;
   // The spot clears the ways by a margin more than standing where it is
   // does: the troop waits off their edges, not on them, and once there it
   // does not flit between waiting and making way as they move.
   ClaimParams wide = p;
   wide.drift += kMakeWayMargin / 2;  // about both the spot and each way
-  if (stands_in_way(in, d, own, above, wide)) return false;
+  if (stands_in_way(in, d, own, above, wide, part)) return false;
   const Claim c = going_claim(shifted(in, d), in.cruise, p);
-  if (rests_in_way(c, in, own, above, p)) return false;
+  if (rests_in_way(c, in, own, above, p, part)) return false;
   for (const auto* list : {&above, &others})
     for (const GroupInfo* o : *list)
       if (claims_conflict_at_rest(c, o->claim)) return false;
@@ -132,7 +136,7 @@ bool shift_clear_of_wrecks(const std::vector<Vec2>& centres, const Vec2& d,
 std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
                                   const std::vector<const GroupInfo*>& above,
                                   const std::vector<const GroupInfo*>& others,
-                                  const ClaimParams& p) {
+                                  const ClaimParams& p, WayPart part) {
   if (in.centres.empty() || in.cruise <= 0) return std::nullopt;
   const Vec2 lead = lead_of(in);
   // Directions from the troop's own way outward, left before right, so that
@@ -149,7 +153,7 @@ std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
       // leader turned round drives into its followers (and turning back to
       // its goal, on again).
       if (std::cos(a - own.leader_pose.theta) < 0 || std::abs(turn) > kMakeWayTurns) continue;
-      if (shift_clear(in, d, own, above, others, p)) return lead + d;
+      if (shift_clear(in, d, own, above, others, p, part)) return lead + d;
     }
   return std::nullopt;
 }
@@ -191,11 +195,17 @@ PlanChoice plan_below(const PlanInput& in, const GroupInfo& own,
   std::vector<const GroupInfo*> others = below;
   others.insert(others.end(), bystanders.begin(), bystanders.end());
   const Vec2 lead = lead_of(in);
-  if (kept_spot && (*kept_spot - lead).norm() > kMakeWayNear &&
-      shift_clear(in, *kept_spot - lead, own, above, others, p))
-    return {PlanOption::make_way, in.cruise, in_way_of, *kept_spot};
-  if (const auto spot = make_way_spot(in, own, above, others, p))
-    return {PlanOption::make_way, in.cruise, in_way_of, *spot};
+  // Out of the whole ways if it can be; else, standing where a higher troop
+  // parks, out of where they park.
+  std::vector<WayPart> parts{WayPart::whole};
+  if (rests_in_way(here, in, own, above, p, WayPart::target)) parts.push_back(WayPart::target);
+  for (WayPart part : parts) {
+    if (kept_spot && (*kept_spot - lead).norm() > kMakeWayNear &&
+        shift_clear(in, *kept_spot - lead, own, above, others, p, part))
+      return {PlanOption::make_way, in.cruise, in_way_of, *kept_spot};
+    if (const auto spot = make_way_spot(in, own, above, others, p, part))
+      return {PlanOption::make_way, in.cruise, in_way_of, *spot};
+  }
   return {PlanOption::wait, 0, first};
 }
 

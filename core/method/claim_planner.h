@@ -69,24 +69,31 @@ std::vector<Region> remaining_way(const GroupInfo& q, const ClaimParams& p);
 /// The claim of the troop going on along its way at `speed` from tick k.
 Claim going_claim(const PlanInput& in, double speed, const ClaimParams& p);
 
+/// Which part of a higher troop's remaining way a troop below keeps out of:
+/// all of it, or only the area the troop takes at its target. A troop that
+/// stands on another's way to its target is gone round (a detour); one that
+/// stands where the other parks cannot be: that is the last place to leave.
+enum class WayPart { whole, target };
+
 /// Whether the troop, at rest where claim c ends, stands in the remaining way
-/// (remaining_way) of a troop of `above` that crosses or meets its own
-/// (not one going the same way: that one comes up behind it). A troop ending
-/// at its own target stands where it must: the others go round it.
+/// (remaining_way, or its target part) of a troop of `above` that crosses or
+/// meets its own (not one going the same way: that one comes up behind it). A
+/// troop ending at its own target stands where it must: the others go round it.
 bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
-                  const std::vector<const GroupInfo*>& above, const ClaimParams& p);
+                  const std::vector<const GroupInfo*>& above, const ClaimParams& p,
+                  WayPart part = WayPart::whole);
 
 /// Where the troop may stand out of the way: the nearest shift of all its
 /// centres (kMakeWayDistances x kMakeWayDirections) whose claim, going there
 /// at cruise speed and standing, meets no claim of `above` or `others`
 /// (claims_conflict_at_rest), comes to rest in no way of `above`
-/// (rests_in_way) and goes past no wreck closer than in.wreck_keep
-/// (shift_clear_of_wrecks). Returns the spot of the troop's lead (in.way's first
-/// point) shifted so; nullopt when no shift within reach is clear.
+/// (rests_in_way, that part of them) and goes past no wreck closer than
+/// in.wreck_keep (shift_clear_of_wrecks). Returns the spot of the troop's lead
+/// (in.way's first point) shifted so; nullopt when no shift within reach is clear.
 std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
                                   const std::vector<const GroupInfo*>& above,
                                   const std::vector<const GroupInfo*>& others,
-                                  const ClaimParams& p);
+                                  const ClaimParams& p, WayPart part = WayPart::whole);
 
 /// The plan of a troop (`own`: its GroupInfo of k - 1) ranked below `above`
 /// (their samples of k - 1, rank 1 first): the fastest option whose claim
@@ -100,8 +107,10 @@ std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
 /// them, else it makes way, to `kept_spot` (the spot it makes way to
 /// already) while that stays clear, else to make_way_spot's (clear also of
 /// `below` and `bystanders`, the troops outside the cluster). When no spot is
-/// clear it stands where it is, the safety fallback (a higher troop whose way
-/// it stands on goes round it).
+/// clear of the whole ways and the troop stands where a higher troop parks, it
+/// makes way to a spot clear of their target areas alone (they go round it on
+/// their way; where they park they cannot). Failing that it stands where it
+/// is, the safety fallback (a higher troop whose way it stands on goes round it).
 PlanChoice plan_below(const PlanInput& in, const GroupInfo& own,
                       const std::vector<const GroupInfo*>& above,
                       const std::vector<const GroupInfo*>& below, double previous_speed,

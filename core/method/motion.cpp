@@ -376,9 +376,12 @@ void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const 
   const double r = scenario_.drive.body_radius;
   std::vector<const GroupInfo*> standing;
   if (troops) standing = standing_troops(obs, *own);
+  // Along the way the leader drives: on a detour, a troop that has parked
+  // since on the detour blocks it, though not the straight way.
+  const std::vector<Vec2> way = way_on(obs.troop[index_]);
   std::vector<TroopId> blocking;
   for (const GroupInfo* g : standing)
-    if (!way_past_parked_clear(*own, *g, r)) blocking.push_back(g->troop);
+    if (!way_past_parked_clear(*own, *g, r, way)) blocking.push_back(g->troop);
   const std::vector<RobotId> wrecked = wrecks_on_way(*own);
   if (blocking.empty() && wrecked.empty()) return;
   if (blocking == detour_for_ && wrecked == wrecks_for_) return;

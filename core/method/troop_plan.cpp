@@ -244,20 +244,30 @@ bool can_clear_ahead(const GroupInfo& n, const GroupInfo& p, double alpha, const
 }
 
 namespace {
-// n's hull robots, translated straight to n's target (a rigid formation moves
-// by its leader's way), each kept `clearance` from every centre of `ps`.
-bool hull_way_clear_of(const GroupInfo& n, const std::vector<Vec2>& ps, double clearance) {
-  const Vec2 move = n.target - n.leader_pose.position();
-  const double len2 = move.squaredNorm();
-  std::vector<Vec2> ns;
-  for (const auto& h : n.hull) ns.push_back(h.pose.position());
-  if (ns.empty()) ns.push_back(n.leader_pose.position());
-  for (const Vec2& a : ns)
-    for (const Vec2& q : ps) {
-      const double t = len2 > 0 ? std::clamp((q - a).dot(move) / len2, 0.0, 1.0) : 0.0;
-      if ((a + t * move - q).norm() < clearance) return false;
-    }
+// n's hull robots carried rigidly along `way` (a rigid formation moves by its
+// leader's way), each kept `clearance` from every centre of `ps`.
+bool hull_along_clear_of(const GroupInfo& n, const std::vector<Vec2>& way,
+                         const std::vector<Vec2>& ps, double clearance) {
+  const Vec2 lead = n.leader_pose.position();
+  std::vector<Vec2> offsets;
+  for (const auto& h : n.hull) offsets.push_back(h.pose.position() - lead);
+  if (offsets.empty()) offsets.push_back(Vec2::Zero());
+  for (std::size_t i = 0; i + 1 < way.size(); ++i) {
+    const Vec2 move = way[i + 1] - way[i];
+    const double len2 = move.squaredNorm();
+    for (const Vec2& off : offsets)
+      for (const Vec2& q : ps) {
+        const Vec2 a = way[i] + off;
+        const double t = len2 > 0 ? std::clamp((q - a).dot(move) / len2, 0.0, 1.0) : 0.0;
+        if ((a + t * move - q).norm() < clearance) return false;
+      }
+  }
   return true;
+}
+
+// n's hull robots, translated straight to n's target.
+bool hull_way_clear_of(const GroupInfo& n, const std::vector<Vec2>& ps, double clearance) {
+  return hull_along_clear_of(n, {n.leader_pose.position(), n.target}, ps, clearance);
 }
 }  // namespace
 
@@ -270,6 +280,14 @@ bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance) {
 
 bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_radius) {
   return path_clear_of(n, p, 2 * body_radius + 0.02);
+}
+
+bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_radius,
+                           const std::vector<Vec2>& way) {
+  std::vector<Vec2> ps;
+  for (const auto& h : p.hull) ps.push_back(h.pose.position());
+  if (ps.empty()) ps.push_back(p.leader_pose.position());
+  return hull_along_clear_of(n, way, ps, 2 * body_radius + 0.02);
 }
 
 bool way_past_wreck_clear(const GroupInfo& n, const Vec2& q, double keep) {

@@ -193,6 +193,31 @@ TEST(ClaimPlanner, WhenNothingIsClearTheTroopStandsEvenInAHigherWay) {
   EXPECT_EQ(c.against, 1u);
 }
 
+TEST(ClaimPlanner, StandingWhereAHigherTroopParksItMakesWayOutOfThereAtLeast) {
+  // B stands on A's target, facing south to its own. Two more higher troops,
+  // C and D, cross east just south of it: every spot B may shift to lies in
+  // their ways, so none is clear of the whole ways. They can go round B on
+  // their way; A cannot park where B stands: B makes way out of A's target
+  // area, onto C's or D's way.
+  const GroupInfo A = troop(1, {-1.0, 0.0}, {0.0, 0.0});
+  const GroupInfo B = on_east_line();
+  const GroupInfo C = troop(3, {-3.0, -0.3}, {3.0, -0.3});
+  const GroupInfo D = troop(4, {-3.0, -0.8}, {3.0, -0.8});
+  const std::vector<const GroupInfo*> above{&A, &C, &D};
+  const PlanInput in = input_of(B);
+  const Claim here = stopped_claim(in.centres, in.k, cp());
+  ASSERT_TRUE(rests_in_way(here, in, B, {&A}, cp(), WayPart::target));
+  ASSERT_FALSE(make_way_spot(in, B, above, {}, cp()));
+  const PlanChoice c = plan_below(in, B, above, {}, -1, cp());
+  EXPECT_EQ(c.option, PlanOption::make_way);
+  EXPECT_EQ(c.against, 1u);
+  std::vector<Vec2> there = in.centres;
+  for (Vec2& x : there) x += c.spot - in.way.front();
+  const Claim rest = stopped_claim(there, in.k, cp());
+  EXPECT_FALSE(rests_in_way(rest, in, B, above, cp(), WayPart::target));
+  EXPECT_TRUE(rests_in_way(rest, in, B, above, cp()));  // on C's or D's way, to be gone round
+}
+
 TEST(ClaimPlanner, ATroopGoingTheSameWayAheadOfAHigherOneGoesOn) {
   // B ahead of A on A's line, both eastward: A comes up behind it, so B may
   // come to rest in A's way (A goes round a troop that stands).

@@ -637,6 +637,23 @@ TEST(TroopPlan, ParksAmongAParkedTroopWhoseSpotItsTargetAdjoins) {
 
 namespace shoal {
 
+TEST(TroopPlan, TheWayPastAParkedTroopIsJudgedAlongTheWayTheLeaderDrives) {
+  const double r = 0.037;
+  GroupInfo p = priority_troop_at({1.0, 0.5}, 0.0, 0.0);
+  p.mode = TroopMode::arrived;
+  // N heads east along y = 0; P parked 0.5 m north of its line.
+  GroupInfo n = non_priority_at({0.0, 0.0}, 0.0, 0.08);
+  n.target = {2.5, 0.0};
+  const Vec2 from = n.leader_pose.position();
+  EXPECT_TRUE(way_past_parked_clear(n, p, r));
+  EXPECT_TRUE(way_past_parked_clear(n, p, r, {from, n.target}));
+  // On a detour (planned round another troop) that swings north through
+  // where P has parked since: blocked, though the straight way is clear.
+  EXPECT_FALSE(way_past_parked_clear(n, p, r, {from, {1.0, 0.5}, n.target}));
+  // One that swings south, away from P: clear.
+  EXPECT_TRUE(way_past_parked_clear(n, p, r, {from, {1.0, -0.5}, n.target}));
+}
+
 TEST(TroopPlan, GoingRoundAParkedTroopClearsPastItAndHeadingOn) {
   const double r = 0.037;
   const RiskParams rp{.clearance = 2 * r + 0.05};
