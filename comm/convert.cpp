@@ -12,6 +12,8 @@ namespace shoal {
 static_assert(wire::kMaxClaimEntries == kMaxClaimEntries &&
                   wire::kMaxClaimVertices == kMaxClaimVertices,
               "the claim bounds of idl/shoal.idl and core/method/claim.h");
+static_assert(wire::kMaxStanding == kMaxStanding,
+              "LocalInfo.standing's bound in idl/shoal.idl and core/method/messages.h");
 
 void RejectCounter::reject(const std::string& topic, const std::string& cause) {
   const std::string key = topic + ": " + cause;
@@ -212,6 +214,12 @@ msg::LocalInfo to_msg(const LocalInfo& l) {
     ma.hold(a.hold);
     m.assignments().push_back(ma);
   }
+  for (const Vec2& v : l.standing) {
+    msg::Point2 mp;
+    mp.x(v.x());
+    mp.y(v.y());
+    m.standing().push_back(mp);
+  }
   return m;
 }
 
@@ -226,6 +234,7 @@ std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ct
   c.fail_if(m.maneuver() >= kManeuverCount, "maneuver out of range");
   c.fail_if(m.subleaders().size() > wire::kMaxSubLeaders, "subleaders longer than its bound");
   c.fail_if(m.assignments().size() > wire::kMaxAssignments, "assignments longer than its bound");
+  c.fail_if(m.standing().size() > wire::kMaxStanding, "standing longer than its bound");
   for (double v : {m.f_self(), m.f_peer(), m.alpha(), m.sigma(), m.forward_x(), m.forward_y(),
                    m.speed_cap(), m.route_shift()})
     c.finite(v, "plan field");
@@ -266,6 +275,12 @@ std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ct
       }
       l.assignments.push_back({a.robot_id(), static_cast<Role>(a.role() % kRoleCount), a.ref_id(),
                                a.l_d(), a.psi_d(), a.set_index(), via, a.hold()});
+    }
+  if (m.standing().size() <= wire::kMaxStanding)
+    for (const auto& v : m.standing()) {
+      c.finite(v.x(), "standing x");
+      c.finite(v.y(), "standing y");
+      l.standing.push_back({v.x(), v.y()});
     }
   l.maneuver = static_cast<Maneuver>(m.maneuver() % kManeuverCount);
   l.peer = m.peer();

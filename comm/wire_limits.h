@@ -9,6 +9,7 @@ inline constexpr std::size_t kMaxClaimEntries = 24;
 inline constexpr std::size_t kMaxClaimVertices = 8;
 inline constexpr std::size_t kMaxSubLeaders = 2;
 inline constexpr std::size_t kMaxAssignments = 64;
+inline constexpr std::size_t kMaxStanding = 48;
 inline constexpr std::size_t kMaxStandby = 64;
 inline constexpr std::size_t kMaxLost = 1024;
 inline constexpr std::size_t kMaxReadyRobots = 1024;

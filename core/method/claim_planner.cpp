@@ -56,8 +56,7 @@ Claim going_claim(const PlanInput& in, double speed, const ClaimParams& p) {
 }
 
 bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
-                  const std::vector<const GroupInfo*>& above, const ClaimParams& p,
-                  WayPart part) {
+                  const std::vector<const GroupInfo*>& above, const ClaimParams& p, WayPart part) {
   const auto rests = rests_of(c);
   // Within reach of its own target, the troop is where it ends.
   if (!in.way.empty())
@@ -91,8 +90,7 @@ PlanInput shifted(const PlanInput& in, const Vec2& d) {
 // Whether the troop standing with its centres shifted by d rests in a way of
 // `above`, tested on its standing claim (cheap: before the whole way there).
 bool stands_in_way(const PlanInput& in, const Vec2& d, const GroupInfo& own,
-                   const std::vector<const GroupInfo*>& above, const ClaimParams& p,
-                   WayPart part) {
+                   const std::vector<const GroupInfo*>& above, const ClaimParams& p, WayPart part) {
   std::vector<Vec2> at = in.centres;
   for (Vec2& c : at) c += d;
   return rests_in_way(stopped_claim(at, in.k, p), in, own, above, p, part);
@@ -101,8 +99,7 @@ bool stands_in_way(const PlanInput& in, const Vec2& d, const GroupInfo& own,
 // Whether the troop can go, shifted by d at cruise, and stand there.
 bool shift_clear(const PlanInput& in, const Vec2& d, const GroupInfo& own,
                  const std::vector<const GroupInfo*>& above,
-                 const std::vector<const GroupInfo*>& others, const ClaimParams& p,
-                 WayPart part) {
+                 const std::vector<const GroupInfo*>& others, const ClaimParams& p, WayPart part) {
   if (!shift_clear_of_wrecks(in.centres, d, in.wrecks, in.wreck_keep)) return false;
   // The spot clears the ways by a margin more than standing where it is
   // does: the troop waits off their edges, not on them, and once there it
@@ -135,8 +132,8 @@ bool shift_clear_of_wrecks(const std::vector<Vec2>& centres, const Vec2& d,
 
 std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
                                   const std::vector<const GroupInfo*>& above,
-                                  const std::vector<const GroupInfo*>& others,
-                                  const ClaimParams& p, WayPart part) {
+                                  const std::vector<const GroupInfo*>& others, const ClaimParams& p,
+                                  WayPart part) {
   if (in.centres.empty() || in.cruise <= 0) return std::nullopt;
   const Vec2 lead = lead_of(in);
   // Directions from the troop's own way outward, left before right, so that
@@ -152,7 +149,9 @@ std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
       // Never back through its own formation, nor far off its own way: a
       // leader turned round drives into its followers (and turning back to
       // its goal, on again).
-      if (std::cos(a - own.leader_pose.theta) < 0 || std::abs(turn) > kMakeWayTurns) continue;
+      // Out of where a higher troop parks, any side of its own way will do.
+      const int widest = part == WayPart::target ? kMakeWayDirections / 2 : kMakeWayTurns;
+      if (std::cos(a - own.leader_pose.theta) < 0 || std::abs(turn) > widest) continue;
       if (shift_clear(in, d, own, above, others, p, part)) return lead + d;
     }
   return std::nullopt;

@@ -108,6 +108,11 @@ struct LocalInfo {
   double route_shift = 0;                 ///< m, lateral shift of the route (keep-right), + left
   std::vector<SubLeaderPlan> subleaders;  ///< at most 2
   std::vector<Assignment> assignments;    ///< one per robot while not in maintenance
+  /// More than two troops: where robots of other troops stand still near the
+  /// troop (arrived or waiting; from their leaders' GroupInfo, which the
+  /// followers do not get), nearest the leader first: a follower off its slot
+  /// goes round them on its way back to it.
+  std::vector<Vec2> standing;
 };
 
 struct Posture {
@@ -150,5 +155,6 @@ struct GroupInfo {
 inline constexpr std::size_t kMaxHullPostures = 64;
 inline constexpr std::size_t kMaxSubLeaders = 2;
 inline constexpr std::size_t kMaxAssignments = 64;
+inline constexpr std::size_t kMaxStanding = 48;
 
 }  // namespace shoal

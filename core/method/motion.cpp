@@ -33,6 +33,9 @@ constexpr double kParkHome = 0.05;    ///< m of path left: steer at the goal its
 constexpr double kParkStop = 0.015;   ///< m from the goal: stop (arrival is 0.03 m)
 constexpr double kHomeRadius = 0.15;  ///< m: a follower of an arrived leader drives home
 constexpr double kViaReached = 0.02;  ///< m from its corner: a reuniting robot has reached it
+/// rad ahead on the circle round what stands on a follower's way that it
+/// aims at (about 6 cm on: a point its tightest arc can reach).
+constexpr double kRoundStep = 0.6;
 
 bool plan_has_roles(const LocalInfo& p) {
   return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
@@ -57,6 +60,27 @@ double formation_radius(const Scenario& s, const TroopSpec& t) {
 
 double wreck_keep(const Scenario& s) {
   return 2 * s.drive.body_radius + 2 * s.drive.half_axle + 0.02;
+}
+
+double standing_keep(const Scenario& s) {
+  return 2 * s.drive.body_radius + kDetourMargin;
+}
+
+std::vector<Vec2> standing_near(const std::vector<GroupInfo>& groups, const Vec2& at,
+                                const ClaimParams& p) {
+  // Spaced no wider than a robot's keep, so that none passes between two.
+  const double step = 2 * p.body_radius;
+  std::vector<Vec2> out;
+  for (const GroupInfo& g : groups) {
+    if (g.mode != TroopMode::arrived && !is_standing_claim(g.claim, p)) continue;
+    for (const Vec2& q : parked_outline(g, step))
+      if ((q - at).norm() <= kStandingReach) out.push_back(q);
+  }
+  std::stable_sort(out.begin(), out.end(), [&](const Vec2& a, const Vec2& b) {
+    return (a - at).squaredNorm() < (b - at).squaredNorm();
+  });
+  if (out.size() > kMaxStanding) out.resize(kMaxStanding);
+  return out;
 }
 
 std::vector<std::pair<RobotId, Vec2>> wrecks_in(const Observation& obs) {
@@ -105,6 +129,11 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
     if (index_ == anchor) return drive_route(me, p.speed_cap, p.route_shift);
     on_route_ = false;
     const RobotState& ref = obs.troop[anchor];
+    // With more than two troops a troop that waits stands, every robot where
+    // its claim holds it (one disc each): a follower off its slot (a new
+    // leader's slots lie elsewhere) would walk into a way it keeps out of.
+    if (formation_radius_ && p.maneuver == Maneuver::yield && p.speed_cap == 0 && !ref.arrived)
+      return {};
     const Slot slot = slot_relative(troop_->formation, anchor, index_, scenario_.sbc.d);
     // An arrived leader may stand turned (it stops short rather than circle its
     // goal): the slots that are the followers' goals hang off its goal pose.
@@ -114,10 +143,12 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
       const Pose2 goal = goal_pose(scenario_, *troop_, index_);
       if (std::hypot(goal.x - me.pose.x, goal.y - me.pose.y) < kHomeRadius)
         return drive_home(me, std::min(troop_->cruise_speed, kParkSpeed));
+      if (const auto round = round_obstacles(me, goal.position(), wrecks, p)) return *round;
       return sbc_command(goal_pose(scenario_, *troop_, anchor), Twist{}, me.pose, slot,
                          scenario_.sbc, scenario_.drive);
     }
-    if (const auto round = round_wreck(me, slot_point(ref.pose, slot), wrecks)) return *round;
+    if (const auto round = round_obstacles(me, slot_point(ref.pose, slot), wrecks, p))
+      return *round;
     return sbc_command(ref.pose, ref.applied, me.pose, slot, scenario_.sbc, scenario_.drive);
   };
   switch (role) {
@@ -279,43 +310,64 @@ Twist TroopMotion::drive_park(const RobotState& st, TroopId parked,
   return u;
 }
 
-// The SBC law drives a follower straight for its slot; a wreck on that way
-// would stop it nose to a robot that never moves. It goes round first: for
-// the point wreck_keep off the wreck on the side of the way away from it,
-// until the way on is clear. A slot on the wreck cannot be reached: it waits
-// wreck_keep off it, on its own side, for its leader to move the slot on.
-std::optional<Twist> TroopMotion::round_wreck(
-    const RobotState& st, const Vec2& slot,
-    const std::vector<std::pair<RobotId, Vec2>>& wrecks) const {
-  const double keep = wreck_keep(scenario_);
+// The SBC law drives a follower straight for its slot; a wreck or a standing
+// robot of another troop on that way would stop it nose to a robot that does
+// not move (a follower off its slot, after a wait, takes a way its leader's
+// detour does not cover). It goes round first: for the point `keep` off the
+// nearest one on the side of the way away from it, until the way on is clear.
+// A slot on it cannot be reached: it waits `keep` off it, on its own side, for
+// its leader to move the slot on.
+std::optional<Twist> TroopMotion::round_obstacles(
+    const RobotState& st, const Vec2& slot, const std::vector<std::pair<RobotId, Vec2>>& wrecks,
+    const LocalInfo& plan) const {
+  std::vector<Vec2> at;
+  for (const auto& w : wrecks) at.push_back(w.second);
+  if (auto round = go_round(st, slot, at, wreck_keep(scenario_))) return round;
+  return go_round(st, slot, plan.standing, standing_keep(scenario_));
+}
+
+std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slot,
+                                           const std::vector<Vec2>& points, double keep) const {
   const Vec2 from = st.pose.position();
   const Vec2 way = slot - from;
   const double len2 = way.squaredNorm();
   if (len2 < 1e-12) return std::nullopt;
-  const std::pair<RobotId, Vec2>* nearest = nullptr;
-  for (const auto& w : wrecks) {
-    const Vec2 to_w = w.second - from;
+  const Vec2* nearest = nullptr;
+  for (const Vec2& q : points) {
+    const Vec2 to_w = q - from;
     if (to_w.dot(way) <= 0) continue;  // behind: the robot moves away from it
     const double t = std::clamp(to_w.dot(way) / len2, 0.0, 1.0);
-    if ((from + t * way - w.second).norm() >= keep) continue;
-    if (!nearest || to_w.norm() < (nearest->second - from).norm()) nearest = &w;
+    if ((from + t * way - q).norm() >= keep) continue;
+    if (!nearest || to_w.norm() < (*nearest - from).norm()) nearest = &q;
   }
   if (!nearest) return std::nullopt;
-  const Vec2 w = nearest->second;
-  Vec2 via;
+  const Vec2 w = *nearest;
+  const Vec2 out = from - w;
   if ((slot - w).norm() < keep) {
-    const Vec2 out = from - w;
-    via = w + keep * (out.norm() > 1e-9 ? Vec2(out.normalized()) : Vec2(-way.normalized()));
-  } else {
-    const Vec2 u = way.normalized();
-    const Vec2 left(-u.y(), u.x());
-    const double side = u.x() * (w - from).y() - u.y() * (w - from).x();  // > 0: w on the left
-    via = w + (side > 0 ? -keep : keep) * left;
+    const Vec2 via =
+        w + keep * (out.norm() > 1e-9 ? Vec2(out.normalized()) : Vec2(-way.normalized()));
+    const double left_to_go = (via - from).norm();
+    if (left_to_go < kViaReached) return Twist{};
+    return drive_at(st, via,
+                    std::min(troop_->cruise_speed, scenario_.method.final_gain * left_to_go));
   }
-  const double left_to_go = (via - from).norm();
-  if (left_to_go < kViaReached) return Twist{};
-  return drive_at(st, via,
-                  std::min(troop_->cruise_speed, scenario_.method.final_gain * left_to_go));
+  const Vec2 u = way.normalized();
+  const Vec2 left(-u.y(), u.x());
+  const double side = u.x() * (w - from).y() - u.y() * (w - from).x();  // > 0: w on the left
+  const double speed =
+      std::min(troop_->cruise_speed, scenario_.method.final_gain * std::sqrt(len2));
+  if (out.norm() < keep + kViaReached) {
+    // On the circle `keep` round it already: on along the circle, keeping it
+    // on the side it passes it, until the way to the slot clears it (at the
+    // abeam point the way on can still cut the circle: stopping there, it
+    // would stand for good).
+    const double turn = (side > 0 ? 1.0 : -1.0) * kRoundStep;
+    const Vec2 radial = out.norm() > 1e-9 ? Vec2(out.normalized()) : Vec2(-left);
+    const Vec2 ahead(std::cos(turn) * radial.x() - std::sin(turn) * radial.y(),
+                     std::sin(turn) * radial.x() + std::cos(turn) * radial.y());
+    return drive_at(st, w + keep * ahead, speed);
+  }
+  return drive_at(st, w + (side > 0 ? -keep : keep) * left, speed);
 }
 
 Twist TroopMotion::drive_home(const RobotState& st, double v) const {

@@ -6,6 +6,7 @@
 #include "control/frenet.h"
 #include "method/messages.h"
 #include "method/strategy.h"
+#include "method/troop_claim.h"
 #include "scenario/scenario.h"
 
 namespace shoal {
@@ -24,6 +25,18 @@ double wreck_keep(const Scenario& s);
 /// The robots lost by the observation's tick, where they stand: RunStatus's,
 /// and the own troop's lost robots in any case.
 std::vector<std::pair<RobotId, Vec2>> wrecks_in(const Observation& obs);
+
+/// m, centre to centre, a follower keeps from a robot of another troop that
+/// stands (LocalInfo::standing): 2 r and the detour's margin, what its
+/// leader's detour keeps its slot from them.
+double standing_keep(const Scenario& s);
+/// The robots of `groups` that stand still (arrived, or a standing claim) as
+/// points to keep clear of, nearest `at` first, at most kMaxStanding within
+/// kStandingReach of it: their hull robots and points along the hull's edges
+/// (parked_outline: inner robots lie within). For LocalInfo::standing.
+inline constexpr double kStandingReach = 1.5;  ///< m
+std::vector<Vec2> standing_near(const std::vector<GroupInfo>& groups, const Vec2& at,
+                                const ClaimParams& p);
 
 /// The index of robot `id` in troop t's robot order (t.robots.size() when not in it).
 std::size_t robot_index(const TroopSpec& t, RobotId id);
@@ -74,9 +87,14 @@ class TroopMotion {
   Twist drive_route(const RobotState& st, double speed_cap, double shift);
   Twist drive_park(const RobotState& st, TroopId parked,
                    const std::vector<std::pair<RobotId, Vec2>>& wrecks);
-  /// A follower's way to its slot round a wreck on it (nullopt: none on it).
-  std::optional<Twist> round_wreck(const RobotState& st, const Vec2& slot,
-                                   const std::vector<std::pair<RobotId, Vec2>>& wrecks) const;
+  /// A follower's way to its slot round what stands on it, each of `points`
+  /// kept `keep` (centre to centre) (nullopt: none on it).
+  std::optional<Twist> go_round(const RobotState& st, const Vec2& slot,
+                                const std::vector<Vec2>& points, double keep) const;
+  /// go_round the wrecks (wreck_keep), else the plan's standing robots (standing_keep).
+  std::optional<Twist> round_obstacles(const RobotState& st, const Vec2& slot,
+                                       const std::vector<std::pair<RobotId, Vec2>>& wrecks,
+                                       const LocalInfo& plan) const;
   /// Straight at the robot's own goal on forward arcs, at most v; stops well
   /// inside the arrival radius, or inside it with the goal off its nose.
   Twist drive_home(const RobotState& st, double v) const;

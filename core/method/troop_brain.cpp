@@ -92,6 +92,11 @@ LocalInfo TroopBrain::coordinate(const Observation& obs, const Twist& applied) {
   const GroupInfo* own = own_group_ ? &*own_group_ : nullptr;
   motion_.go_round_parked(obs, p.mode, own, *rules_);
   motion_.end_detour(obs, p.mode, own);
+  // With more than two troops the followers learn what stands round them
+  // from their leader (they hear no other troop).
+  p.standing.clear();
+  if (scenario_.troops.size() > 2 && rules_->arbitrates_clusters())
+    p.standing = standing_near(obs.groups_prev, me.pose.position(), claim_params(scenario_));
   return p;
 }
 

@@ -146,6 +146,8 @@ void expect_bits(const LocalInfo& a, const LocalInfo& b) {
     if (x.via) expect_bits(*x.via, *y.via);
     EXPECT_EQ(x.hold, y.hold) << "assignment " << i;
   }
+  ASSERT_EQ(a.standing.size(), b.standing.size());
+  for (std::size_t i = 0; i < a.standing.size(); ++i) expect_bits(a.standing[i], b.standing[i]);
 }
 void expect_bits(const GroupInfo& a, const GroupInfo& b) {
   EXPECT_EQ(a.troop, b.troop);
@@ -455,6 +457,10 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
       l.assignments.push_back(a);
     }
     expect_round_trip(l, ctx);
+    // Other troops' standing robots, exactly the bound.
+    for (std::size_t i = 0; i < kMaxStanding; ++i)
+      l.standing.push_back({third * static_cast<double>(i), i % 2 ? -0.0 : tiny});
+    expect_round_trip(l, ctx);
   }
   {
     SCOPED_TRACE("GroupInfo");
@@ -498,6 +504,24 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
   ASSERT_EQ(off->assignments.size(), 1u);
   EXPECT_FALSE(off->assignments[0].via) << "via_x/via_y read with has_via off";
   EXPECT_EQ(rejects.total(), 1u);
+}
+
+TEST(WireValidation, StandingRobotsThatAreNoPointsOrTooManyAreRefused) {
+  const Scenario s = load_scenario_file(one_troop_path());
+  const Tick0 t0 = tick0(s);
+  RejectCounter rejects;
+  const WireContext ctx{&s, &rejects};
+  LocalInfo l = *t0.leader.local;
+  l.standing = {{0.1, 0.2}, {0.3, 0.4}};
+  const msg::LocalInfo good = to_msg(l);
+  ASSERT_TRUE(from_msg(through_cdr(good), ctx));
+  msg::LocalInfo m = good;
+  m.standing()[1].y(kNaN);
+  EXPECT_FALSE(from_msg(through_cdr(m), ctx)) << "a standing robot at NaN";
+  m = good;
+  m.standing().resize(kMaxStanding + 1);
+  EXPECT_FALSE(from_msg(m, ctx)) << "more standing robots than the bound";
+  EXPECT_EQ(rejects.total(), 2u);
 }
 
 TEST(WireValidation, ABadClaimIsRefused) {

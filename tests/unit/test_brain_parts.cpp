@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "control/drive.h"
+#include "control/unicycle.h"
 #include "geometry/polyline.h"
 #include "method/motion.h"
 #include "method/pair_decision.h"
@@ -121,6 +123,50 @@ TEST(BrainParts, ASuccessorGoesRoundTheWreckOfItsPredecessor) {
   obs.troop[0].pose = {aside.x(), aside.y(), 0};
   beside.go_round_parked(obs, TroopMode::maintenance, &start, *rules);
   EXPECT_EQ(beside.detour_around(), 0u);
+}
+
+// Follower 1 starts 0.5 m behind its slot, its leader standing, and drives
+// for the slot by the plan; how close it comes to `standing` on the way, and
+// where it ends (after 60 s).
+struct FollowerRun {
+  double closest = 1e9;
+  double left = 0;  ///< m from its slot at the end
+};
+FollowerRun follow_to_slot(const Scenario& s, const TroopSpec& t, const LocalInfo& plan,
+                           const Vec2& standing) {
+  std::vector<RobotState> troop = at_start(s, t);
+  const Pose2 slot = troop[1].pose;
+  const Vec2 back(-std::cos(slot.theta), -std::sin(slot.theta));
+  troop[1].pose = {slot.x + 0.5 * back.x(), slot.y + 0.5 * back.y(), slot.theta};
+  Observation obs;
+  obs.troop = troop;
+  TroopMotion motion(s, t, 1);
+  FollowerRun out;
+  for (int k = 0; k < 1200; ++k) {
+    const Twist u = saturate(motion.execute(obs, 0, plan), s.drive);
+    obs.troop[1].pose = integrate_unicycle(obs.troop[1].pose, u, s.dt);
+    out.closest = std::min(out.closest, (obs.troop[1].pose.position() - standing).norm());
+  }
+  out.left = (obs.troop[1].pose.position() - slot.position()).norm();
+  return out;
+}
+
+// A follower off its slot whose straight way back passes a robot of another
+// troop that stands (LocalInfo::standing) goes round it, near standing_keep
+// off and at least the 2 r + 2 cm robots of two troops keep, and on to its
+// slot; told nothing, it passes far closer.
+TEST(BrainParts, AFollowerOffItsSlotGoesRoundAStandingRobotOnItsWay) {
+  const Scenario s = head_on();
+  const TroopSpec& t = s.troops.front();
+  const Pose2 slot = at_start(s, t)[1].pose;
+  const Vec2 mid = slot.position() - 0.25 * Vec2(std::cos(slot.theta), std::sin(slot.theta));
+  LocalInfo plan;
+  plan.standing = {mid};
+  const FollowerRun round = follow_to_slot(s, t, plan, mid);
+  EXPECT_GE(round.closest, 2 * s.drive.body_radius + 0.02);
+  EXPECT_LT(round.left, 0.05);
+  const FollowerRun blind = follow_to_slot(s, t, LocalInfo{}, mid);
+  EXPECT_LT(blind.closest, 2 * s.drive.body_radius + 0.01);
 }
 
 TEST(BrainParts, ClearingARiskSendsABypassToItsReunion) {
