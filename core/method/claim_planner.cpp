@@ -194,17 +194,18 @@ PlanChoice plan_below(const PlanInput& in, const GroupInfo& own,
   std::vector<const GroupInfo*> others = below;
   others.insert(others.end(), bystanders.begin(), bystanders.end());
   const Vec2 lead = lead_of(in);
-  // Out of the whole ways if it can be; else, standing where a higher troop
-  // parks, out of where they park.
-  std::vector<WayPart> parts{WayPart::whole};
-  if (rests_in_way(here, in, own, above, p, WayPart::target)) parts.push_back(WayPart::target);
-  for (WayPart part : parts) {
+  const auto spot_clear_of = [&](WayPart part) -> std::optional<Vec2> {
     if (kept_spot && (*kept_spot - lead).norm() > kMakeWayNear &&
         shift_clear(in, *kept_spot - lead, own, above, others, p, part))
-      return {PlanOption::make_way, in.cruise, in_way_of, *kept_spot};
-    if (const auto spot = make_way_spot(in, own, above, others, p, part))
-      return {PlanOption::make_way, in.cruise, in_way_of, *spot};
-  }
+      return kept_spot;
+    return make_way_spot(in, own, above, others, p, part);
+  };
+  // Out of the whole ways if it can be; else, standing where a higher troop
+  // parks, out of where they park.
+  auto spot = spot_clear_of(WayPart::whole);
+  if (!spot && rests_in_way(here, in, own, above, p, WayPart::target))
+    spot = spot_clear_of(WayPart::target);
+  if (spot) return {PlanOption::make_way, in.cruise, in_way_of, *spot};
   return {PlanOption::wait, 0, first};
 }
 

@@ -269,13 +269,18 @@ bool hull_along_clear_of(const GroupInfo& n, const std::vector<Vec2>& way,
 bool hull_way_clear_of(const GroupInfo& n, const std::vector<Vec2>& ps, double clearance) {
   return hull_along_clear_of(n, {n.leader_pose.position(), n.target}, ps, clearance);
 }
-}  // namespace
 
-bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance) {
+// Where p's robots stand, as GroupInfo tells: its hull, else its leader.
+std::vector<Vec2> hull_centres(const GroupInfo& p) {
   std::vector<Vec2> ps;
   for (const auto& h : p.hull) ps.push_back(h.pose.position());
   if (ps.empty()) ps.push_back(p.leader_pose.position());
-  return hull_way_clear_of(n, ps, clearance);
+  return ps;
+}
+}  // namespace
+
+bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance) {
+  return hull_way_clear_of(n, hull_centres(p), clearance);
 }
 
 bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_radius) {
@@ -284,10 +289,7 @@ bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_r
 
 bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_radius,
                            const std::vector<Vec2>& way) {
-  std::vector<Vec2> ps;
-  for (const auto& h : p.hull) ps.push_back(h.pose.position());
-  if (ps.empty()) ps.push_back(p.leader_pose.position());
-  return hull_along_clear_of(n, way, ps, 2 * body_radius + 0.02);
+  return hull_along_clear_of(n, way, hull_centres(p), 2 * body_radius + 0.02);
 }
 
 bool way_past_wreck_clear(const GroupInfo& n, const Vec2& q, double keep) {
