@@ -14,6 +14,9 @@ static_assert(wire::kMaxClaimEntries == kMaxClaimEntries &&
               "the claim bounds of idl/shoal.idl and core/method/claim.h");
 static_assert(wire::kMaxStanding == kMaxStanding,
               "LocalInfo.standing's bound in idl/shoal.idl and core/method/messages.h");
+static_assert(wire::kMaxOrders == kMaxOrders && wire::kMaxClusterSize == kMaxClusterSize &&
+                  wire::kMaxClusterSize == wire::kMaxStandby + 2,
+              "GroupInfo.orders' bounds in idl/shoal.idl and core/method/messages.h");
 
 void RejectCounter::reject(const std::string& topic, const std::string& cause) {
   const std::string key = topic + ": " + cause;
@@ -334,6 +337,22 @@ msg::GroupInfo to_msg(const GroupInfo& g) {
   m.plan_rank(g.plan_rank);
   m.plan_option(static_cast<std::uint8_t>(g.plan_option));
   m.plan_against(g.plan_against);
+  m.plan_speed_cap(g.plan_speed_cap);
+  m.plan_spot().x(g.plan_spot.x());
+  m.plan_spot().y(g.plan_spot.y());
+  // Past the bounds an echo is cut short: a successor then rebuilds the rest.
+  for (const RankedCluster& c : g.orders) {
+    if (m.orders().size() == kMaxOrders ||
+        m.order_troops().size() + c.order.size() > kMaxClusterSize)
+      break;
+    msg::ClusterHead h;
+    h.cluster_id(c.cluster);
+    h.formed(c.formed);
+    h.last_conflict(c.last_conflict);
+    h.size(static_cast<std::uint32_t>(c.order.size()));
+    m.orders().push_back(h);
+    m.order_troops().insert(m.order_troops().end(), c.order.begin(), c.order.end());
+  }
   for (const ClaimEntry& e : g.claim.entries) {
     msg::ClaimEntry me;
     me.from_tick(e.from);
@@ -392,6 +411,32 @@ std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ct
   g.plan_rank = m.plan_rank();
   if (m.plan_against() != 0) c.troop(m.plan_against());
   g.plan_against = m.plan_against();
+  c.finite(m.plan_speed_cap(), "plan_speed_cap");
+  c.finite(m.plan_spot().x(), "plan_spot");
+  c.finite(m.plan_spot().y(), "plan_spot");
+  g.plan_speed_cap = m.plan_speed_cap();
+  g.plan_spot = {m.plan_spot().x(), m.plan_spot().y()};
+  c.fail_if(m.orders().size() > wire::kMaxOrders, "orders longer than their bound");
+  c.fail_if(m.order_troops().size() > wire::kMaxClusterSize, "order_troops longer than its bound");
+  std::size_t next = 0;
+  if (m.orders().size() <= wire::kMaxOrders && m.order_troops().size() <= wire::kMaxClusterSize)
+    for (const auto& h : m.orders()) {
+      c.troop(h.cluster_id());
+      c.fail_if(h.size() == 0 || h.size() > m.order_troops().size() - next,
+                "a cluster order empty or past order_troops");
+      c.fail_if(h.formed() > h.last_conflict() || h.last_conflict() > m.tick(),
+                "a cluster order's ticks out of order");
+      RankedCluster rc{h.cluster_id(), h.formed(), h.last_conflict(), {}};
+      for (; next < m.order_troops().size() && rc.order.size() < h.size(); ++next)
+        rc.order.push_back(m.order_troops()[next]);
+      g.orders.push_back(std::move(rc));
+    }
+  c.fail_if(next != m.order_troops().size(), "order_troops not all in a cluster order");
+  std::vector<TroopId> seen(m.order_troops().begin(), m.order_troops().end());
+  for (TroopId id : seen) c.troop(id);
+  std::sort(seen.begin(), seen.end());
+  c.fail_if(std::adjacent_find(seen.begin(), seen.end()) != seen.end(),
+            "a troop in two cluster orders, or twice in one");
   c.fail_if(m.claim().size() > wire::kMaxClaimEntries, "claim longer than its bound");
   if (m.claim().size() <= wire::kMaxClaimEntries)
     for (const auto& me : m.claim()) {

@@ -197,6 +197,12 @@ void ClusterOrders::assign(const RankedCluster& c) {
             [](const RankedCluster& a, const RankedCluster& b) { return a.cluster < b.cluster; });
 }
 
+void ClusterOrders::restore(std::vector<RankedCluster> orders) {
+  std::sort(orders.begin(), orders.end(),
+            [](const RankedCluster& a, const RankedCluster& b) { return a.cluster < b.cluster; });
+  current_ = std::move(orders);
+}
+
 Arbitration to_arbitration(const RankedCluster& c) {
   Arbitration a;
   a.cluster = c.cluster;
@@ -235,6 +241,11 @@ bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
 
 void Arbiter::inherit(const std::vector<Arbitration>& in_force) {
   for (const Arbitration& a : in_force) orders_.assign(from_arbitration(a));
+  publish();
+}
+
+void Arbiter::take_over(const std::vector<RankedCluster>& orders) {
+  orders_.restore(orders);
   publish();
 }
 

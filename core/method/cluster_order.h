@@ -26,15 +26,6 @@ bool cannot_wait_in(const GroupInfo& n, const std::vector<const GroupInfo*>& oth
 std::vector<TroopId> rank_cluster(const std::vector<const GroupInfo*>& members,
                                   const ClaimParams& p, const ArbiterParams& ap);
 
-/// One cluster's strict order, latched.
-struct RankedCluster {
-  std::uint32_t cluster = 0;   ///< the smallest troop id when it formed
-  Tick formed = 0;             ///< the samples' tick it formed at
-  Tick last_conflict = 0;      ///< the last samples' tick with a nominal conflict among its members
-  std::vector<TroopId> order;  ///< rank 1 first
-  bool operator==(const RankedCluster&) const = default;
-};
-
 /// The orders of all clusters, carried from tick to tick: the coordinator
 /// runs one and every leader's fallback another, on the same tick-stamped
 /// samples, so that they agree. An order is computed once when its cluster
@@ -58,6 +49,9 @@ class ClusterOrders {
   /// Takes an order decided elsewhere (a live coordinator's, or the last one
   /// heard from it) in place of the one holding any of its troops.
   void assign(const RankedCluster& c);
+  /// Takes every order over as another holder of the same history holds
+  /// them (a successor from its predecessor's echo).
+  void restore(std::vector<RankedCluster> orders);
 
  private:
   ClaimParams cp_;
@@ -84,6 +78,9 @@ class Arbiter {
   /// Takes over orders decided elsewhere (a restarted coordinator, or a
   /// leader whose coordinator was lost): the last ones it heard.
   void inherit(const std::vector<Arbitration>& in_force);
+  /// Becomes the fallback its troop's last leader held (the orders echoed in
+  /// its last GroupInfo), so that a successor agrees with every other leader.
+  void take_over(const std::vector<RankedCluster>& orders);
   /// Takes one cluster's order from a live coordinator, in place of its own.
   void adopt(const Arbitration& a);
 

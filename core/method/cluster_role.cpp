@@ -24,6 +24,17 @@ bool ClusterRole::obey(LocalInfo& p, const Observation& obs, const GroupInfo& ow
   return in_cluster;
 }
 
+void ClusterRole::take_over(const GroupInfo& echo, const StrategyRules& rules) {
+  if (scenario_.troops.size() < 3 || !rules.arbitrates_clusters()) return;
+  if (!arbiter_) arbiter_.emplace(claim_params(scenario_), arbiter_params(scenario_));
+  arbiter_->take_over(echo.orders);
+  rank_ = echo.plan_rank;
+  choice_ = {echo.plan_option, echo.plan_speed_cap, echo.plan_against, echo.plan_spot};
+  const Arbitration* a = arbiter_->of(troop_->id);
+  obeyed_epoch_ = a ? a->epoch : 0;
+  obeyed_priority_ = a ? a->priority : 0;
+}
+
 bool ClusterRole::follow_order(LocalInfo& p, const Observation& obs, const GroupInfo& own,
                                PairDecision& pair, const TroopMotion& motion) {
   if (!arbiter_) arbiter_.emplace(claim_params(scenario_), arbiter_params(scenario_));

@@ -29,6 +29,12 @@ class ClusterRole {
   bool obey(LocalInfo& p, const Observation& obs, const GroupInfo& own, PairDecision& pair,
             TroopMotion& motion, const StrategyRules& rules);
 
+  /// A successor's first tick as leader: the troop's rank, option and every
+  /// cluster's order as its predecessor held them (`echo`: the last
+  /// GroupInfo it published), so the troop goes on with the same plan and
+  /// its fallback agrees with every other leader's.
+  void take_over(const GroupInfo& echo, const StrategyRules& rules);
+
   /// This leader's Arbiter (null before it has one: two troops, or a baseline).
   const Arbiter* arbiter() const { return arbiter_ ? &*arbiter_ : nullptr; }
   /// Whether the troop obeys a cluster's order (not a two-troop decision).

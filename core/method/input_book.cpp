@@ -43,6 +43,31 @@ std::optional<std::vector<RobotState>> InputBook::troop_states(const TroopBrain&
   return out;
 }
 
+namespace {
+
+// The sample of exactly `k` (exact), else the newest one not after it.
+template <class T>
+const T* sample_of(const std::map<Tick, T>& m, Tick k, bool exact) {
+  if (exact) {
+    auto it = m.find(k);
+    return it == m.end() ? nullptr : &it->second;
+  }
+  auto it = m.upper_bound(k);
+  return it == m.begin() ? nullptr : &std::prev(it)->second;
+}
+
+}  // namespace
+
+const GroupInfo* InputBook::group_sample(TroopId t, Tick k, bool exact) const {
+  for (auto it = groups_.upper_bound(k); it != groups_.begin();) {
+    --it;
+    if (exact && it->first != k) break;
+    if (auto j = it->second.find(t); j != it->second.end()) return &j->second;
+    if (exact) break;
+  }
+  return nullptr;
+}
+
 std::optional<Observation> InputBook::assemble(const TroopBrain& b, Tick k, bool strict) const {
   auto troop = troop_states(b, k);
   if (!troop) return std::nullopt;
@@ -50,22 +75,26 @@ std::optional<Observation> InputBook::assemble(const TroopBrain& b, Tick k, bool
   Observation obs;
   obs.tick = k;
   obs.troop = std::move(*troop);
-  if (needs.local_prev) {
-    const LocalInfo* li = nullptr;
-    if (strict) {
-      if (auto it = local_.find(k - 1); it != local_.end()) li = &it->second;
-    } else if (auto it = local_.upper_bound(k - 1); it != local_.begin()) {
-      li = &std::prev(it)->second;
-    }
-    if (li)
-      obs.local_prev = *li;
-    else if (strict)
-      return std::nullopt;
-  }
   // RunStatus(k), which the simulator publishes before RobotState(k), says
   // which robots are lost by k, where they stand, and so which troops'
   // samples of k - 1 to wait for.
   if (strict && (!status_tick_ || *status_tick_ < k)) return std::nullopt;
+  // After a succession the predecessor's last samples are waited for only if
+  // it published at k - 1.
+  const bool exact = strict && (!needs.succession ||
+                                published_at(*s_.troop_of(b.self()), lost_at_, silent_, k - 1));
+  if (needs.local_prev) {
+    if (const LocalInfo* li = sample_of(local_, k - 1, exact))
+      obs.local_prev = *li;
+    else if (exact)
+      return std::nullopt;
+  }
+  if (needs.own_prev) {
+    if (const GroupInfo* own = group_sample(b.troop(), k - 1, exact))
+      obs.own_prev = *own;
+    else if (exact)
+      return std::nullopt;
+  }
   for (const auto& [id, t] : lost_at_)
     if (const auto w = wrecks_.find(id); t <= k && w != wrecks_.end())
       obs.wrecks.emplace_back(id, w->second);
@@ -75,17 +104,7 @@ std::optional<Observation> InputBook::assemble(const TroopBrain& b, Tick k, bool
       if (published_at(t, lost_at_, silent_, k - 1)) live.insert(t.id);
     live.erase(b.troop());
     for (TroopId t : live) {
-      const GroupInfo* g = nullptr;
-      if (strict) {
-        auto it = groups_.find(k - 1);
-        if (it != groups_.end())
-          if (auto j = it->second.find(t); j != it->second.end()) g = &j->second;
-      } else {
-        for (auto it = groups_.upper_bound(k - 1); it != groups_.begin() && !g;) {
-          --it;
-          if (auto j = it->second.find(t); j != it->second.end()) g = &j->second;
-        }
-      }
+      const GroupInfo* g = group_sample(t, k - 1, strict);
       if (g)
         obs.groups_prev.push_back(*g);
       else if (strict)

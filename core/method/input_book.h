@@ -47,6 +47,8 @@ class InputBook {
 
  private:
   std::optional<std::vector<RobotState>> troop_states(const TroopBrain& b, Tick k) const;
+  /// Troop t's GroupInfo of exactly k (exact), else its newest one not after k.
+  const GroupInfo* group_sample(TroopId t, Tick k, bool exact) const;
 
   const Scenario& s_;
   std::map<Tick, std::map<RobotId, RobotState>> states_;

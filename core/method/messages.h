@@ -120,6 +120,16 @@ struct Posture {
   Pose2 pose;
 };
 
+/// One cluster's strict order, latched (docs/method.md "Order"), as the
+/// leaders' fallback holds it and echoes it in GroupInfo.
+struct RankedCluster {
+  std::uint32_t cluster = 0;   ///< the smallest troop id when it formed
+  Tick formed = 0;             ///< the samples' tick it formed at
+  Tick last_conflict = 0;      ///< the last samples' tick with a nominal conflict among its members
+  std::vector<TroopId> order;  ///< rank 1 first
+  bool operator==(const RankedCluster&) const = default;
+};
+
 /// Lg_i: what a leader tells the other leaders each tick (section 3): the
 /// troop's progress and only its convex-hull postures.
 struct GroupInfo {
@@ -149,6 +159,13 @@ struct GroupInfo {
   std::uint32_t plan_rank = 0;
   PlanOption plan_option = PlanOption::go_on;
   TroopId plan_against = 0;
+  double plan_speed_cap = -1;     ///< slow down: the speed it plans by (m/s); < 0: none
+  Vec2 plan_spot = Vec2::Zero();  ///< make way: where the leader goes to stand
+  /// More than two troops: every cluster's order as this leader's fallback
+  /// holds it after this tick, so that a successor takes the troop's rank,
+  /// option and orders over from the last GroupInfo its predecessor sent
+  /// (docs/method.md "Succession").
+  std::vector<RankedCluster> orders;
 };
 
 /// Limit of GroupInfo::hull on the wire (the IDL bound).
@@ -156,5 +173,9 @@ inline constexpr std::size_t kMaxHullPostures = 64;
 inline constexpr std::size_t kMaxSubLeaders = 2;
 inline constexpr std::size_t kMaxAssignments = 64;
 inline constexpr std::size_t kMaxStanding = 48;
+/// Limits of GroupInfo::orders on the wire: clusters, and troops in all of
+/// them (a troop is in one cluster at most).
+inline constexpr std::size_t kMaxOrders = 32;
+inline constexpr std::size_t kMaxClusterSize = 66;
 
 }  // namespace shoal

@@ -43,9 +43,12 @@ Needs TroopBrain::needs(Tick k, const std::vector<RobotState>& troop) const {
   const std::size_t leader = leader_index(troop);
   n.leads = leader == index_;
   n.groups_prev = n.leads && k > 0 && scenario_.troops.size() > 1;
-  // A follower needs the LocalInfo(k-1) of a leader that led at k-1 too: after
-  // a succession the new leader published nothing at k-1.
-  n.local_prev = !n.leads && k > 0 && prev_leader_ == leader;
+  n.succession = k > 0 && prev_leader_ && *prev_leader_ != leader;
+  // A follower acts on its leader's LocalInfo(k-1); after a succession the
+  // whole troop goes on from the predecessor's last one, and the new leader
+  // from its last GroupInfo too (the echo of its rank, option and orders).
+  n.local_prev = k > 0 && (n.succession || (!n.leads && prev_leader_ == leader));
+  n.own_prev = n.leads && n.succession && scenario_.troops.size() > 1;
   return n;
 }
 
@@ -54,7 +57,12 @@ Decision TroopBrain::step(const Observation& obs) {
     throw std::invalid_argument("observation holds the wrong number of troop states");
   const std::size_t leader = leader_index(obs.troop);
   const bool leads = leader == index_;
-  if (!leads && obs.local_prev) plan_ = *obs.local_prev;
+  const bool succeeds = leads && prev_leader_ && *prev_leader_ != leader;
+  if ((!leads || succeeds) && obs.local_prev) plan_ = *obs.local_prev;
+  if (succeeds && obs.own_prev) {
+    own_group_ = *obs.own_prev;
+    cluster_.take_over(*obs.own_prev, *rules_);
+  }
   Decision d;
   d.command = finish(motion_.execute(obs, leader, plan_), obs.troop[index_], obs.tick);
   if (leads) {
@@ -89,7 +97,9 @@ LocalInfo TroopBrain::coordinate(const Observation& obs, const Twist& applied) {
   decide(p, obs);
   if (p.mode == TroopMode::unification) reunion_.unify(p, obs, leader_index(obs.troop), *rules_);
   if (me.arrived && in_formation(p.mode)) p.mode = TroopMode::arrived;
-  const GroupInfo* own = own_group_ ? &*own_group_ : nullptr;
+  // The way round what stands starts where this leader is: not from a
+  // predecessor's last GroupInfo, which stands at its wreck.
+  const GroupInfo* own = own_group_ && own_group_->leader == self_ ? &*own_group_ : nullptr;
   motion_.go_round_parked(obs, p.mode, own, *rules_);
   motion_.end_detour(obs, p.mode, own);
   // With more than two troops the followers learn what stands round them
@@ -149,6 +159,9 @@ GroupInfo TroopBrain::group_info(const Observation& obs, const Twist& u, const L
   g.plan_rank = cluster_.rank();
   g.plan_option = cluster_.choice().option;
   g.plan_against = cluster_.choice().against;
+  g.plan_speed_cap = cluster_.choice().speed_cap;
+  g.plan_spot = cluster_.choice().spot;
+  if (cluster_.arbiter()) g.orders = cluster_.arbiter()->orders().current();
   g.claim = troop_claim(scenario_, *troop_, obs.troop, p, motion_.way_ahead(me), obs.tick);
   return g;
 }

@@ -24,6 +24,9 @@ struct Observation {
   std::vector<RobotState> troop;        ///< own troop at k, in the troop's robot order
   std::optional<LocalInfo> local_prev;  ///< own troop's LocalInfo(k-1), when required
   std::vector<GroupInfo> groups_prev;   ///< GroupInfo(k-1) of the other live leaders, by troop id
+  /// A new leader's first tick: the last GroupInfo its predecessor published
+  /// (of k-1 unless it fell silent first), whose echo it goes on from.
+  std::optional<GroupInfo> own_prev;
   /// A live coordinator's Arbitrations answering the samples of k-1 (all it
   /// published for that stamp): a leader obeys the one that binds its troop
   /// rather than its own fallback's.
@@ -46,6 +49,12 @@ struct Needs {
   bool leads = false;
   bool local_prev = false;   ///< own troop's LocalInfo(k-1)
   bool groups_prev = false;  ///< GroupInfo(k-1) of every other live leader
+  /// The troop's leader is another than at this robot's last tick. Its
+  /// predecessor's LocalInfo(k-1) (and, for the new leader, GroupInfo(k-1))
+  /// are waited for only if the troop published at k-1: one that fell silent
+  /// first sent nothing, and the newest held stand in.
+  bool succession = false;
+  bool own_prev = false;  ///< the new leader: its troop's GroupInfo(k-1)
 };
 
 /// One robot's controller: a pure state machine, the same object in an agent

@@ -270,15 +270,14 @@ TEST(WireValidation, BadSamplesAreRejectedAndCountedThroughDds) {
   ASSERT_TRUE(send_state(state(6, 7), true));
 
   // GroupInfo: the leader's, then 40 and 64 hull postures (within the IDL
-  // bound of 64), then 65 and 100 (beyond it). Measured with Fast DDS 2.9.1:
+  // bound of 64), then 65 and 300 (beyond it). Measured with Fast DDS 2.9.1:
   // GroupInfo is generated as a bounded type, so the DataWriter serializes
-  // into a payload sized for the largest sample (64 postures and a full claim);
-  // 100 postures run out of room and write() returns false, nothing goes on the
-  // wire; 65 fit in the room an empty claim leaves, so the reader gets them. The
-  // receive side checks no bound (deserialize takes 100 postures, below), so a
-  // peer built from another IDL could still send them: those two cases go
-  // through from_msg directly, on messages deserialized from CDR as a reader
-  // deserializes them.
+  // into a payload sized for the largest sample (64 postures, a full claim and
+  // full cluster orders); 300 postures run out of room and write() returns false, nothing goes on
+  // the wire; 65 fit in the room an empty claim leaves, so the reader gets them. The receive side
+  // checks no bound (deserialize takes 100 postures, below), so a peer built from another IDL could
+  // still send them: those two cases go through from_msg directly, on messages deserialized from
+  // CDR as a reader deserializes them.
   const msg::GroupInfo group = to_msg(*t0.leader.group);
   ASSERT_TRUE(groups_out->write(group));
   group_ok[group.tick()] = true;
@@ -287,10 +286,10 @@ TEST(WireValidation, BadSamplesAreRejectedAndCountedThroughDds) {
   ASSERT_TRUE(groups_out->write(with_hull(group, 64, t0.troop, 5)));  // exactly the bound
   group_ok[5] = true;
   // 65 postures fit the payload when the claim leaves its room unused, so the
-  // sample goes out and the reader refuses it; 100 do not fit at all.
+  // sample goes out and the reader refuses it; 300 do not fit at all.
   ASSERT_TRUE(groups_out->write(with_hull(group, 65, t0.troop, 2)));
   group_ok[2] = false;
-  EXPECT_FALSE(groups_out->write(with_hull(group, 100, t0.troop, 3)));
+  EXPECT_FALSE(groups_out->write(with_hull(group, 300, t0.troop, 3)));
   ASSERT_TRUE(groups_out->write(with_hull(group, 7, t0.troop, 4)));
   group_ok[4] = true;
 
@@ -612,6 +611,73 @@ TEST(WireValidation, ArbitrationRoundTripsAndBadOnesAreRejected) {
   bad = a;
   bad.standby.assign(wire::kMaxStandby + 1, 1);
   rejected(bad, 57, "standby longer than its bound");
+}
+
+// The echo a successor takes over (docs/method.md "Succession"): the plan's
+// speed and spot, and every cluster's order with its ticks.
+TEST(WireValidation, EchoedClusterOrdersRoundTripAndBadOnesAreRefused) {
+  const Scenario s = load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
+  RejectCounter rejects;
+  const WireContext ctx{&s, &rejects};
+  GroupInfo g;
+  g.troop = 3;
+  g.leader = 301;
+  g.tick = 500;
+  g.plan_rank = 2;
+  g.plan_option = PlanOption::make_way;
+  g.plan_against = 1;
+  g.plan_speed_cap = 0.08;
+  g.plan_spot = {0.25, -1.5};
+  g.orders = {{1, 10, 499, {1, 3, 2}}, {4, 100, 100, {4}}};
+  const auto back = from_msg(through_cdr(to_msg(g)), ctx);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->orders, g.orders);
+  EXPECT_EQ(back->plan_spot, g.plan_spot);
+  EXPECT_EQ(back->plan_speed_cap, g.plan_speed_cap);
+  EXPECT_EQ(rejects.total(), 0u);
+
+  const msg::GroupInfo good = to_msg(g);
+  const auto refused = [&](const msg::GroupInfo& m, const std::string& cause) {
+    const std::uint64_t before = rejects.by_cause()["group_info: " + cause];
+    EXPECT_FALSE(from_msg(through_cdr(m), ctx)) << cause;
+    EXPECT_EQ(rejects.by_cause()["group_info: " + cause], before + 1) << cause;
+  };
+  msg::GroupInfo m = good;
+  m.order_troops()[3] = 2;
+  refused(m, "a troop in two cluster orders, or twice in one");
+  m = good;
+  m.orders()[1].size(2);
+  refused(m, "a cluster order empty or past order_troops");
+  m = good;
+  m.orders()[1].size(0);
+  refused(m, "a cluster order empty or past order_troops");
+  m = good;
+  m.order_troops().push_back(2);
+  refused(m, "order_troops not all in a cluster order");
+  m = good;
+  m.orders()[0].last_conflict(501);
+  refused(m, "a cluster order's ticks out of order");
+  m = good;
+  m.orders()[0].formed(500);
+  refused(m, "a cluster order's ticks out of order");
+  m = good;
+  m.order_troops()[0] = 9;
+  refused(m, "unknown troop id");
+  m = good;
+  m.plan_spot().y(kNaN);
+  refused(m, "non-finite plan_spot");
+  m = good;
+  m.orders().resize(wire::kMaxOrders + 1);
+  EXPECT_FALSE(from_msg(m, ctx)) << "more cluster orders than the bound";
+  // A sender past the bounds cuts the echo short rather than sending what no
+  // reader takes.
+  GroupInfo many = g;
+  many.orders.assign(wire::kMaxOrders + 3, {1, 10, 499, {1}});
+  EXPECT_EQ(to_msg(many).orders().size(), wire::kMaxOrders);
+  many.orders = {{1, 10, 499, {1, 2}},
+                 {3, 10, 499, std::vector<TroopId>(wire::kMaxClusterSize, 3)}};
+  EXPECT_EQ(to_msg(many).orders().size(), 1u);
+  EXPECT_EQ(to_msg(many).order_troops().size(), 2u);
 }
 
 // --- run protocol -------------------------------------------------------------

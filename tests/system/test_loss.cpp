@@ -96,16 +96,44 @@ TEST(Loss, LosingALeaderAtATickIsTheSameOverDdsAsInProcess) {
 // drove into it and stood there for good, and troop 4, ranked below troop
 // 3, waited for it to the time limit (6 of 11 arrived). Now the successor's
 // way, its make-way spot and its followers' ways go round the wreck.
+// The successor takes troop 3's rank and every cluster's order over from
+// its predecessor's last GroupInfo: it published rank 0 at the loss, and
+// without a coordinator its fallback, which had not seen the cluster form,
+// ranked apart from the other leaders' (4 of 11 arrived, at the time limit).
 TEST(Loss, ALeaderLostWhileItsTroopMakesWayIsGoneRoundByItsSuccessor) {
   const auto p = run_both("301@300", {"--agent-per-troop"});
   expect_identical_with_loss_at(p, 301, 300);
   bool making_way = false;  // the loss came mid-manoeuvre
-  for (const auto& t : p.in.report["troops"])
-    if (t["id"] == 3)
-      for (const auto& plan : t["plans"])
-        if (plan["tick"].get<long>() < 300) making_way = plan["option"] == "make_way";
+  for (const auto& t : p.in.report["troops"]) {
+    if (t["id"] != 3) continue;
+    for (const auto& plan : t["plans"]) {
+      const long tick = plan["tick"].get<long>();
+      if (tick < 300) making_way = plan["option"] == "make_way";
+      if (tick == 300) {
+        EXPECT_EQ(plan["rank"], 3) << "the successor's rank at the loss";
+      }
+    }
+  }
   EXPECT_TRUE(making_way) << p.in.report["troops"];
   for (const auto* r : {&p.dds, &p.in}) expect_survivors_arrive(*r);
+  const auto fallback =
+      shoal::test::shoal_run({shoal::test::source_path("scenarios/four-way.yaml"), "--lose",
+                              "301@300", "--in-process", "--no-coordinator"});
+  ASSERT_FALSE(fallback.report.is_null()) << fallback.output;
+  EXPECT_EQ(shoal::test::read_file(fallback.dir + "/recording.csv"),
+            shoal::test::read_file(p.in.dir + "/recording.csv"));
+}
+
+// Troop 1's leader while troop 1 goes first through the crossing. Its
+// successor 102 first planned its way round the wreck from its
+// predecessor's last GroupInfo, that is from the wreck itself, drove nose to
+// it and stood there: no robot arrived. The way round starts where the new
+// leader stands.
+TEST(Loss, ASuccessorGoesRoundItsPredecessorsWreckFromWhereItStands) {
+  const auto r = shoal::test::shoal_run(
+      {shoal::test::source_path("scenarios/four-way.yaml"), "--lose", "101@350", "--in-process"});
+  ASSERT_FALSE(r.report.is_null()) << r.output;
+  expect_survivors_arrive(r);
 }
 
 // A real kill -9 of troop 3's leader's agent (one process per robot) while
