@@ -15,6 +15,7 @@
 #include "method/risk.h"
 #include "method/troop_brain.h"
 #include "method/troop_plan.h"
+#include "world/goal_handover.h"
 
 namespace shoal {
 namespace {
@@ -59,7 +60,24 @@ double formation_radius(const Scenario& s, const TroopSpec& t) {
 }
 
 double wreck_keep(const Scenario& s) {
-  return 2 * s.drive.body_radius + 2 * s.drive.half_axle + 0.02;
+  return wreck_keep(s.drive);
+}
+
+std::vector<Pose2> goals_given_losses(const Scenario& s, const TroopSpec& t,
+                                      const std::vector<RobotState>& troop) {
+  std::vector<Pose2> own;
+  for (std::size_t j = 0; j < t.robots.size(); ++j) own.push_back(goal_pose(s, t, j));
+  if (troop.size() != t.robots.size()) return own;
+  std::vector<Vec2> goals, at;
+  std::vector<bool> lost;
+  for (std::size_t j = 0; j < troop.size(); ++j) {
+    goals.push_back(own[j].position());
+    lost.push_back(troop[j].lost);
+    at.push_back(troop[j].pose.position());
+  }
+  std::vector<Pose2> out;
+  for (std::size_t j : handed_goals(goals, lost, at, wreck_keep(s))) out.push_back(own[j]);
+  return out;
 }
 
 double standing_keep(const Scenario& s) {
@@ -108,7 +126,12 @@ TroopMotion::TroopMotion(const Scenario& s, const TroopSpec& t, std::size_t inde
   if (index < axles.size()) successor_reach_ = std::max(0.0, slot_reach(index) - slot_reach(0));
 }
 
+Pose2 TroopMotion::goal_of(std::size_t i) const {
+  return i < goals_.size() ? goals_[i] : goal_pose(scenario_, *troop_, i);
+}
+
 Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const LocalInfo& plan) {
+  goals_ = goals_given_losses(scenario_, *troop_, obs.troop);
   const RobotState& me = obs.troop[index_];
   const LocalInfo& p = plan;
   const RobotId self = troop_->robots[index_];
@@ -140,10 +163,14 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
     if (ref.arrived) {
       // Near its goal a follower turned away from its leader's heading would
       // stop with its control point on the slot and its axle up to 2 d off.
-      const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+      const Pose2 goal = goal_of(index_);
       if (std::hypot(goal.x - me.pose.x, goal.y - me.pose.y) < kHomeRadius)
         return drive_home(me, std::min(troop_->cruise_speed, kParkSpeed));
       if (const auto round = round_obstacles(me, goal.position(), wrecks, p)) return *round;
+      // A goal handed over from a lost troop-mate is no slot of its own: straight at it.
+      const Pose2 own = goal_pose(scenario_, *troop_, index_);
+      if (goal.x != own.x || goal.y != own.y)
+        return drive_at(me, goal.position(), std::min(troop_->cruise_speed, kParkSpeed));
       return sbc_command(goal_pose(scenario_, *troop_, anchor), Twist{}, me.pose, slot,
                          scenario_.sbc, scenario_.drive);
     }
@@ -187,7 +214,7 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
 }
 
 Twist TroopMotion::drive_route(const RobotState& st, double speed_cap, double shift) {
-  const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+  const Pose2 goal = goal_of(index_);
   // On its goal already (a leader elected there): no route to build.
   if (std::hypot(goal.x - st.pose.x, goal.y - st.pose.y) < kStopDistance) return {};
   if (route_for_ != index_) {
@@ -282,7 +309,7 @@ Twist TroopMotion::drive_bypass(const RobotState& st, const SubLeaderPlan& sp,
 
 Twist TroopMotion::drive_park(const RobotState& st, TroopId parked,
                               const std::vector<std::pair<RobotId, Vec2>>& wrecks) {
-  const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+  const Pose2 goal = goal_of(index_);
   if (park_for_ != parked) {
     // Planned once, from where the robot is when its troop starts to park:
     // around the parked troop's robots and its own troop's other goals.
@@ -291,7 +318,8 @@ Twist TroopMotion::drive_park(const RobotState& st, TroopId parked,
       if (t.id != parked && t.id != troop_->id) continue;
       for (std::size_t i = 0; i < t.robots.size(); ++i)
         if (t.id == parked || i != index_)
-          standing.push_back(goal_pose(scenario_, t, i).position());
+          standing.push_back(t.id == parked ? goal_pose(scenario_, t, i).position()
+                                            : goal_of(i).position());
     }
     for (const auto& w : wrecks) standing.push_back(w.second);
     ClearPathParams cp;
@@ -371,7 +399,7 @@ std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slo
 }
 
 Twist TroopMotion::drive_home(const RobotState& st, double v) const {
-  const Pose2 goal = goal_pose(scenario_, *troop_, index_);
+  const Pose2 goal = goal_of(index_);
   const double dist = std::hypot(goal.x - st.pose.x, goal.y - st.pose.y);
   // Well inside the arrival radius the robot just stops: a goal met at an
   // angle would otherwise be circled in a place with no room.
@@ -465,7 +493,7 @@ bool TroopMotion::plan_detour(const GroupInfo& own, const std::vector<const Grou
   // troop parked on the straight way at its hard distance.
   cp.margin = cp.soft + 2 * reach + 0.3;
   const Vec2 from = own.leader_pose.position();
-  const Vec2 goal = goal_pose(scenario_, *troop_, index_).position();  // the leader's own
+  const Vec2 goal = goal_of(index_).position();  // the leader's own
   if ((goal - from).norm() < 0.1) return false;
   const auto path = plan_clear_path(from, goal, standing, cp);
   if (!path) return false;
@@ -515,7 +543,7 @@ std::vector<Vec2> TroopMotion::way_on(const RobotState& me) const {
     way.insert(way.end(), pts.begin() + static_cast<std::ptrdiff_t>(near) + 1, pts.end());
     return way;
   }
-  way.push_back(goal_pose(scenario_, *troop_, index_).position());
+  way.push_back(goal_of(index_).position());
   return way;
 }
 

@@ -22,6 +22,12 @@ inline constexpr double kDetourMargin = 0.03;
 /// it sees ahead, but it never turns on the spot nor reverses: nose to a
 /// robot that never moves, it would stand there for good.
 double wreck_keep(const Scenario& s);
+/// The troop's goals once its losses are known (`troop`: its states, in its
+/// robot order), by index: each robot's own, or a lost troop-mate's handed
+/// over because a wreck blocks its own (world/goal_handover, as the World
+/// judges arrival).
+std::vector<Pose2> goals_given_losses(const Scenario& s, const TroopSpec& t,
+                                      const std::vector<RobotState>& troop);
 /// The robots lost by the observation's tick, where they stand: RunStatus's,
 /// and the own troop's lost robots in any case.
 std::vector<std::pair<RobotId, Vec2>> wrecks_in(const Observation& obs);
@@ -84,6 +90,8 @@ class TroopMotion {
   std::vector<const GroupInfo*> standing_troops(const Observation& obs, const GroupInfo& own) const;
   /// The wrecks that the troop's hull, going straight on, would pass too close to.
   std::vector<RobotId> wrecks_on_way(const GroupInfo& own) const;
+  /// Robot i's goal at this tick (goal_given_losses, set by execute).
+  Pose2 goal_of(std::size_t i) const;
   Twist drive_route(const RobotState& st, double speed_cap, double shift);
   Twist drive_park(const RobotState& st, TroopId parked,
                    const std::vector<std::pair<RobotId, Vec2>>& wrecks);
@@ -105,6 +113,7 @@ class TroopMotion {
   const Scenario& scenario_;
   const TroopSpec* troop_;
   std::size_t index_;                       ///< own index in the troop
+  std::vector<Pose2> goals_;                ///< the troop's goals at this tick, by index
   std::optional<double> formation_radius_;  ///< more than two troops: the own formation's
   double successor_reach_ = 0;  ///< m its slots reach farther from it, leading, than from the first
   // Route following (as the troop's leader).

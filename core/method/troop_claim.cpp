@@ -5,6 +5,7 @@
 
 #include "geometry/polyline.h"
 #include "method/lorenz.h"
+#include "method/motion.h"
 #include "method/troop_plan.h"
 
 namespace shoal {
@@ -189,8 +190,9 @@ Claim troop_claim(const Scenario& s, const TroopSpec& t, const std::vector<Robot
     // goals: the entries from the last slice on hold those too.
     if (arrives && c.entries.size() >= 2) {
       std::vector<Vec2> goals;
+      const std::vector<Pose2> handed = goals_given_losses(s, t, troop);
       for (std::size_t i = 0; i < troop.size(); ++i)
-        if (!troop[i].lost) goals.push_back(goal_pose(s, t, i).position());
+        if (!troop[i].lost) goals.push_back(handed[i].position());
       const Region at_goals = octagon_around(goals, p.inflate());
       for (std::size_t e = c.entries.size() - 2; e < c.entries.size(); ++e) {
         std::vector<Vec2> both(c.entries[e].region.begin(), c.entries[e].region.end());

@@ -5,6 +5,7 @@
 
 #include "control/energy.h"
 #include "control/unicycle.h"
+#include "world/goal_handover.h"
 #include "world/spatial_grid.h"
 
 namespace shoal {
@@ -34,6 +35,7 @@ World::World(WorldConfig config, std::vector<RobotSetup> robots)
   commands_.resize(setups_.size());
   tallies_.resize(setups_.size());
   for (std::size_t i = 0; i < setups_.size(); ++i) {
+    own_goals_.push_back(setups_[i].goal);
     states_[i].id = setups_[i].id;
     states_[i].troop = setups_[i].troop;
     states_[i].pose = setups_[i].start;
@@ -66,6 +68,20 @@ void World::mark_lost(std::size_t i) {
   if (states_[i].lost) return;
   states_[i].lost = true;
   tallies_[i].lost_tick = tick_;
+  // The troop's robots in setup order (its robot order).
+  std::vector<std::size_t> members;
+  std::vector<Vec2> goals, at;
+  std::vector<bool> lost;
+  for (std::size_t j = 0; j < setups_.size(); ++j)
+    if (setups_[j].troop == setups_[i].troop) {
+      members.push_back(j);
+      goals.push_back(own_goals_[j].position());
+      lost.push_back(states_[j].lost);
+      at.push_back(states_[j].pose.position());
+    }
+  const auto handed = handed_goals(goals, lost, at, wreck_keep(cfg_.drive));
+  for (std::size_t m = 0; m < members.size(); ++m)
+    setups_[members[m]].goal = own_goals_[members[handed[m]]];
 }
 
 void World::step() {

@@ -63,7 +63,9 @@ class World {
   /// Sets the command robot i applies from now on (held until replaced).
   void set_command(std::size_t i, const WheelCommand& c);
   const WheelCommand& command(std::size_t i) const { return commands_[i]; }
-  /// Declares robot i lost: it stops where it is and stays as an obstacle.
+  /// Declares robot i lost: it stops where it is and stays as an obstacle. A
+  /// troop-mate whose goal it now blocks takes a lost robot's goal over
+  /// (handed_goals): setups() then hold the goals the robots arrive at.
   void mark_lost(std::size_t i);
   /// Step k -> k+1 with every robot's held command.
   void step();
@@ -79,6 +81,7 @@ class World {
 
   WorldConfig cfg_;
   std::vector<RobotSetup> setups_;
+  std::vector<Pose2> own_goals_;  ///< each robot's goal before any was handed over
   std::vector<RobotState> states_;
   std::vector<WheelCommand> commands_;
   std::vector<RobotTally> tallies_;

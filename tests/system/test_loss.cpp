@@ -136,6 +136,22 @@ TEST(Loss, ASuccessorGoesRoundItsPredecessorsWreckFromWhereItStands) {
   expect_survivors_arrive(r);
 }
 
+// Troop 1's leader on the troop's target area, as it parks: the wreck stands
+// 4 cm from follower 103's goal, which 103 could never reach (16 of 17
+// arrived, at the time limit). 103 takes the lost leader's goal over, and
+// the World judges its arrival there.
+TEST(Loss, AMateWhoseGoalAWreckBlocksArrivesAtTheLostRobotsGoal) {
+  const auto r = shoal::test::shoal_run(
+      {shoal::test::source_path("scenarios/six-ring.yaml"), "--lose", "101@650", "--in-process"});
+  ASSERT_FALSE(r.report.is_null()) << r.output;
+  expect_survivors_arrive(r);
+  for (const auto& b : r.report["robots"])
+    if (b["id"] == 103) {
+      EXPECT_DOUBLE_EQ(b["goal"]["x"].get<double>(), -1.6) << b.dump();  // 101's goal
+      EXPECT_DOUBLE_EQ(b["goal"]["y"].get<double>(), 0.0) << b.dump();
+    }
+}
+
 // A real kill -9 of troop 3's leader's agent (one process per robot) while
 // troop 3 makes way. The simulator declares it lost for silence at the tick
 // it stopped answering, when RobotState had already said it was live: nobody
