@@ -59,12 +59,16 @@ const T* sample_of(const std::map<Tick, T>& m, Tick k, bool exact) {
 }  // namespace
 
 const GroupInfo* InputBook::group_sample(TroopId t, Tick k, bool exact) const {
-  for (auto it = groups_.upper_bound(k); it != groups_.begin();) {
-    --it;
-    if (exact && it->first != k) break;
-    if (auto j = it->second.find(t); j != it->second.end()) return &j->second;
-    if (exact) break;
+  const auto of_t = [t](const std::map<TroopId, GroupInfo>& at) -> const GroupInfo* {
+    const auto j = at.find(t);
+    return j == at.end() ? nullptr : &j->second;
+  };
+  if (exact) {
+    const auto it = groups_.find(k);
+    return it == groups_.end() ? nullptr : of_t(it->second);
   }
+  for (auto it = groups_.upper_bound(k); it != groups_.begin();)
+    if (const GroupInfo* g = of_t((--it)->second)) return g;
   return nullptr;
 }
 

@@ -44,6 +44,15 @@ GroupInfo sample(const Scenario& s, TroopId troop, Tick k) {
   return g;
 }
 
+// 301's LocalInfo(k), the plan troop 3 acts on at k + 1.
+LocalInfo plan_of_301(Tick k) {
+  LocalInfo l;
+  l.troop = 3;
+  l.tick = k;
+  l.leader = 301;
+  return l;
+}
+
 // 302 follows 301 at tick 4; 301 is lost at 5.
 struct Heir {
   explicit Heir(const Scenario& s) : brain(s, 302), book(s) {
@@ -64,12 +73,7 @@ TEST(Succession, TheNewLeaderWaitsForItsPredecessorsLastSamplesWhenItSentThem) {
   Heir h(s);
   h.book.set_status(5, {{301, 5}});                 // --lose'd at 5: 301 led at 4
   EXPECT_FALSE(h.book.assemble(h.brain, 5, true));  // neither LocalInfo(4) nor GroupInfo(4)
-  LocalInfo l;
-  l.troop = 3;
-  l.tick = 4;
-  l.leader = 301;
-  l.speed_cap = 0.05;
-  h.book.add(l);
+  h.book.add(plan_of_301(4));
   EXPECT_FALSE(h.book.assemble(h.brain, 5, true));  // its GroupInfo(4) still missing
   GroupInfo echo = sample(s, 3, 4);
   echo.plan_rank = 3;
@@ -88,11 +92,7 @@ TEST(Succession, APredecessorThatFellSilentIsNotWaitedForAndItsNewestSamplesStan
   Heir h(s);
   // Silent at 4: nobody led troop 3 at 4, so nothing of troop 3 is stamped 4.
   h.book.set_status(5, {{301, 4}}, {}, {301});
-  LocalInfo l;
-  l.troop = 3;
-  l.tick = 3;
-  l.leader = 301;
-  h.book.add(l);
+  h.book.add(plan_of_301(3));
   h.book.add(sample(s, 3, 3));
   const auto obs = h.book.assemble(h.brain, 5, true);
   ASSERT_TRUE(obs);
@@ -111,11 +111,7 @@ TEST(Succession, TheNewLeaderTakesTheRankAndEveryOrderOverFromTheEcho) {
     SCOPED_TRACE(echoed ? "with the echo" : "without it");
     Heir h(s);
     h.book.set_status(5, {{301, 5}});
-    LocalInfo l;
-    l.troop = 3;
-    l.tick = 4;
-    l.leader = 301;
-    h.book.add(l);
+    h.book.add(plan_of_301(4));
     GroupInfo echo = sample(s, 3, 4);
     echo.plan_rank = 2;
     if (echoed) echo.orders = {{1, 2, 4, {1, 3, 2, 4}}};
