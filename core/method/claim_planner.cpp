@@ -149,8 +149,8 @@ std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
       // Never back through its own formation, nor far off its own way: a
       // leader turned round drives into its followers (and turning back to
       // its goal, on again).
-      // Out of where a higher troop parks, up to a quarter turn off it.
-      const int widest = part == WayPart::target ? kMakeWayTurnsOutOfTargets : kMakeWayTurns;
+      // Out of where a higher troop parks, any side of its own way will do.
+      const int widest = part == WayPart::target ? kMakeWayDirections / 2 : kMakeWayTurns;
       if (std::cos(a - own.leader_pose.theta) < 0 || std::abs(turn) > widest) continue;
       if (shift_clear(in, d, own, above, others, p, part)) return lead + d;
     }

@@ -48,11 +48,6 @@ inline constexpr int kMakeWayDirections = 16;
 /// The widest a make-way shift may turn off the troop's way to its target,
 /// in steps of 2 pi / kMakeWayDirections.
 inline constexpr int kMakeWayTurns = 3;
-/// The widest out of a higher troop's target area, when no spot clear of the
-/// whole ways is found: a quarter turn off its way. Wider (up to a half turn)
-/// left troops waiting faced away from their targets, to turn back into their
-/// own followers (8 troops, seeds 1641-1760: 113 -> 117 of 120).
-inline constexpr int kMakeWayTurnsOutOfTargets = kMakeWayDirections / 4;
 /// m: a leader this near its make-way spot has reached it; this near, with
 /// the spot well off its nose, it stops there (it would circle the spot).
 inline constexpr double kMakeWayReached = 0.03;
@@ -97,8 +92,8 @@ bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
 /// (in.way's first point) shifted so; nullopt when no shift within reach is clear.
 std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
                                   const std::vector<const GroupInfo*>& above,
-                                  const std::vector<const GroupInfo*>& others, const ClaimParams& p,
-                                  WayPart part = WayPart::whole);
+                                  const std::vector<const GroupInfo*>& others,
+                                  const ClaimParams& p, WayPart part = WayPart::whole);
 
 /// The plan of a troop (`own`: its GroupInfo of k - 1) ranked below `above`
 /// (their samples of k - 1, rank 1 first): the fastest option whose claim
