@@ -133,13 +133,13 @@ void AgentNode::drain() {
   });
   // The coordinator's own answers only (the leaders' fallback ones are for the record).
   std::vector<StampedArbitration> answers;
-  std::vector<Tick> answered;
+  std::vector<std::pair<Tick, std::size_t>> answered;  // stamp, answers written for it
   if (arbitration_in_) {
     arbitration_in_->take([&](const msg::Arbitration& m) {
       if (auto a = from_msg(m, ctx_); a && a->decided_by == 0) answers.push_back(*a);
     });
     coordinator_tick_in_->take(
-        [&](const msg::CoordinatorTick& m) { answered.push_back(m.stamp()); });
+        [&](const msg::CoordinatorTick& m) { answered.emplace_back(m.stamp(), m.arbitrations()); });
   }
   using C = InputBook::Coordinator;
   const C state = coordinator_ == 1 ? C::live : coordinator_ == 2 ? C::lost : C::none;
@@ -147,7 +147,7 @@ void AgentNode::drain() {
     if (status_tick) r->book.set_status(*status_tick, lost_at_, wrecks_, silent_);
     r->book.set_coordinator(state, coordinator_lost_);
     for (const auto& a : answers) r->book.add_arbitration(a.stamp, a.arbitration);
-    for (Tick t : answered) r->book.add_coordinator_tick(t);
+    for (const auto& [t, n] : answered) r->book.add_coordinator_tick(t, n);
     r->states_in->take([&](const msg::RobotState& m) {
       if (auto st = from_msg(m, ctx_); st && (!r->next || st->tick >= *r->next)) r->book.add(*st);
     });

@@ -118,13 +118,14 @@ void InProcessRun::run() {
         recorder_.observe(back->arbitration, k, "coordinator");
         for (auto& a : agents) a->book.add_arbitration(k, back->arbitration);
       }
-      for (auto& a : agents) a->book.add_coordinator_tick(k);
+      for (auto& a : agents) a->book.add_coordinator_tick(k, arbiter->current().size());
     }
     for (const auto& l : locals) recorder_.observe(l);
     for (const auto& g : groups) recorder_.observe(g);
     world_.step();
     recorder_.record(world_);
   }
+  recorder_.flush();
   seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

@@ -122,6 +122,7 @@ bool CoordinatorNode::try_step() {
   // simulator tells a live coordinator from a lost one by it.
   msg::CoordinatorTick done;
   done.stamp(*next_);
+  done.arbitrations(static_cast<std::uint32_t>(arbiter_->current().size()));
   tick_out_->write(done);
   samples_.erase(samples_.begin(), std::next(it));
   ++*next_;

@@ -119,9 +119,13 @@ std::optional<Observation> InputBook::assemble(const TroopBrain& b, Tick k, bool
     const bool answers = coordinator_ == Coordinator::live ||
                          (coordinator_ == Coordinator::lost && k < coordinator_lost_at_);
     if (answers && s_.troops.size() > 2) {
-      if (coordinator_ticks_.count(k - 1)) {
-        auto it = arbitrations_.find(k - 1);
-        obs.arbitrations_prev = it == arbitrations_.end() ? std::vector<Arbitration>{} : it->second;
+      const auto mark = coordinator_ticks_.find(k - 1);
+      const auto it = arbitrations_.find(k - 1);
+      const std::size_t held = it == arbitrations_.end() ? 0 : it->second.size();
+      if (mark != coordinator_ticks_.end() && held >= mark->second) {
+        obs.arbitrations_prev.emplace();
+        if (held)
+          for (const auto& [c, a] : it->second) obs.arbitrations_prev->push_back(a);
       } else if (strict) {
         return std::nullopt;
       }

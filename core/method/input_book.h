@@ -28,10 +28,14 @@ class InputBook {
   /// tick `lost_at` on (a leader waits for a live coordinator's answer).
   enum class Coordinator { none, live, lost };
   void set_coordinator(Coordinator c, Tick lost_at = 0);
-  /// A coordinator's Arbitration answering the GroupInfo samples of `stamp`,
-  /// and its mark that it has published every one for that stamp.
-  void add_arbitration(Tick stamp, const Arbitration& a) { arbitrations_[stamp].push_back(a); }
-  void add_coordinator_tick(Tick stamp) { coordinator_ticks_.insert(stamp); }
+  /// A coordinator's Arbitration answering the GroupInfo samples of `stamp`
+  /// (one per cluster: a repeat replaces it), and its mark that it has
+  /// published `answers` of them for that stamp. The two come on different
+  /// topics, in any order: the stamp is answered once both are in.
+  void add_arbitration(Tick stamp, const Arbitration& a) { arbitrations_[stamp][a.cluster] = a; }
+  void add_coordinator_tick(Tick stamp, std::size_t answers) {
+    coordinator_ticks_[stamp] = answers;
+  }
 
   /// The oldest and newest ticks with any state filed.
   std::optional<Tick> oldest_state_tick() const;
@@ -60,8 +64,8 @@ class InputBook {
   std::set<RobotId> silent_;
   Coordinator coordinator_ = Coordinator::none;
   Tick coordinator_lost_at_ = 0;
-  std::map<Tick, std::vector<Arbitration>> arbitrations_;
-  std::set<Tick> coordinator_ticks_;
+  std::map<Tick, std::map<TroopId, Arbitration>> arbitrations_;  ///< by stamp, then cluster
+  std::map<Tick, std::size_t> coordinator_ticks_;                ///< stamp -> answers written
 };
 
 }  // namespace shoal

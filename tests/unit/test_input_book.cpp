@@ -55,7 +55,7 @@ TEST(InputBook, ALeaderWaitsForALiveCoordinatorsAnswer) {
   a.standby = {3, 4};
   book.add_arbitration(4, a);
   EXPECT_FALSE(book.assemble(leader, 5, true));  // its answer may hold more: wait for the mark
-  book.add_coordinator_tick(4);
+  book.add_coordinator_tick(4, 1);
   const auto obs = book.assemble(leader, 5, true);
   ASSERT_TRUE(obs);
   ASSERT_TRUE(obs->arbitrations_prev);
@@ -66,6 +66,38 @@ TEST(InputBook, ALeaderWaitsForALiveCoordinatorsAnswer) {
   const auto rt = book.assemble(leader, 6, false);
   ASSERT_TRUE(rt);
   EXPECT_FALSE(rt->arbitrations_prev);
+}
+
+// The mark and the answers come on two topics: a mark that arrives before
+// the answers it counts is not an answer of none.
+TEST(InputBook, AMarkAheadOfItsAnswersIsWaitedOn) {
+  const Scenario s = four_way();
+  const TroopBrain leader(s, 101);
+  InputBook book(s);
+  book.set_coordinator(InputBook::Coordinator::live);
+  file_tick(book, s, 5);
+  book.add_coordinator_tick(4, 2);
+  EXPECT_FALSE(book.assemble(leader, 5, true));  // it wrote two answers, none is in
+  Arbitration a;
+  a.cluster = 1;
+  a.epoch = 4;
+  a.priority = 1;
+  a.active = 2;
+  Arbitration b = a;
+  b.cluster = 3;
+  b.priority = 3;
+  b.active = 4;
+  book.add_arbitration(4, b);
+  EXPECT_FALSE(book.assemble(leader, 5, true));
+  book.add_arbitration(4, b);  // a repeat is still one cluster's answer
+  EXPECT_FALSE(book.assemble(leader, 5, true));
+  book.add_arbitration(4, a);
+  const auto obs = book.assemble(leader, 5, true);
+  ASSERT_TRUE(obs);
+  ASSERT_TRUE(obs->arbitrations_prev);
+  ASSERT_EQ(obs->arbitrations_prev->size(), 2u);
+  EXPECT_EQ(obs->arbitrations_prev->front(), a);  // in cluster order, whatever came first
+  EXPECT_EQ(obs->arbitrations_prev->back(), b);
 }
 
 TEST(InputBook, ALostCoordinatorIsNotWaitedForFromTheTickItWasLost) {
