@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "method/arbitration.h"
 #include "topics.h"
 #include "wire_limits.h"
 
@@ -225,10 +226,31 @@ void SimNode::drain_side_channels() {
     });
 }
 
+std::vector<TroopId> SimNode::publishers_at(Tick j) const {
+  std::map<RobotId, Tick> lost_at;
+  std::set<RobotId> silent;
+  for (std::size_t i = 0; i < world_.states().size(); ++i)
+    if (const auto& lt = world_.tallies()[i].lost_tick) {
+      lost_at[world_.states()[i].id] = *lt;
+      if (silent_.count(i)) silent.insert(world_.states()[i].id);
+    }
+  return live_troops(scenario_, lost_at, j, silent);
+}
+
+bool SimNode::samples_in(Tick from, Tick to) const {
+  for (Tick j = from; j <= to; ++j)
+    if (!recorder_.holds(j, publishers_at(j))) return false;
+  return true;
+}
+
+// Lockstep steps tick k once every live robot's command of k is in, and the
+// leaders' samples of k - kLag too: the recorder takes those in at the next
+// record, and the report must not depend on when a sample came.
 void SimNode::lockstep_tick() {
   const Tick k = world_.tick();
   publish_tick();
   const auto deadline = Clock::now() + seconds(opt_.loss_timeout_s);
+  const Tick lag = RunRecorder::kLag;
   for (;;) {
     take_commands(pending_);
     drain_side_channels();
@@ -239,9 +261,14 @@ void SimNode::lockstep_tick() {
       auto it = pending_.find(i);
       if (it == pending_.end() || it->second.tick != k) missing.push_back(i);
     }
-    if (missing.empty() || stop_) break;
+    if (stop_ || (missing.empty() && (k < lag || samples_in(k - lag, k - lag)))) break;
     if (Clock::now() > deadline) {
       check_coordinator();
+      if (missing.empty())
+        spdlog::warn(
+            "the leaders' samples of tick {} are not all in after {} s: the report goes "
+            "on without them",
+            k - lag, opt_.loss_timeout_s);
       for (std::size_t i : missing) {
         spdlog::warn("robot {} lost at tick {}: no command within {} s", world_.states()[i].id, k,
                      opt_.loss_timeout_s);
@@ -388,9 +415,27 @@ void SimNode::finish(EndReason why) {
   st.tick(world_.tick());
   st.phase(static_cast<std::uint8_t>(run::Phase::finished));
   status_out_->write(st);
-  // Give the leaders' last LocalInfo a moment to arrive for the phase timeline.
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  drain_side_channels();
+  // The leaders' samples of the last ticks, for the phase timeline and the
+  // claims: lockstep waits for every one (a loaded machine delivers late);
+  // realtime leaders skip ticks, so there is nothing to wait for but a moment.
+  const Tick last = world_.tick();
+  const Tick from = last > RunRecorder::kLag ? last - RunRecorder::kLag : 0;
+  const auto deadline =
+      std::chrono::time_point_cast<Clock::duration>(Clock::now() + seconds(opt_.loss_timeout_s));
+  if (opt_.mode == run::Mode::lockstep && why != EndReason::interrupted && last > 0) {
+    for (drain_side_channels(); !samples_in(from, last - 1); drain_side_channels()) {
+      if (Clock::now() > deadline) {
+        spdlog::warn("the leaders' samples of ticks {}-{} are not all in after {} s", from,
+                     last - 1, opt_.loss_timeout_s);
+        break;
+      }
+      wake_.wait_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(100)));
+    }
+  } else {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    drain_side_channels();
+  }
+  recorder_.flush();
 
   json report = recorder_.report(world_, hash_, run::to_string(opt_.mode), why);
   const double ticks = static_cast<double>(world_.tick());
@@ -400,6 +445,7 @@ void SimNode::finish(EndReason why) {
       {"target_rate_hz", opt_.mode == run::Mode::realtime ? json(opt_.rate_hz) : json(nullptr)},
       {"held_commands", held_},
       {"late_commands", late_},
+      {"late_samples", recorder_.late()},
       {"commands_expected", static_cast<std::uint64_t>(ticks) * world_.states().size()}};
   report["wall_clock"]["loop_latency_us"] = latency_summary(latency_us_);
   json robots = json::object();

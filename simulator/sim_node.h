@@ -59,6 +59,10 @@ class SimNode {
   msg::RunStatus status_of_tick() const;
   void check_coordinator();
   void drain_side_channels();
+  /// The troops whose leader computed tick j (and so published its samples).
+  std::vector<TroopId> publishers_at(Tick j) const;
+  /// Whether the recorder holds every publisher's samples of ticks from..to.
+  bool samples_in(Tick from, Tick to) const;
   void lockstep_tick();
   void realtime_tick(std::chrono::steady_clock::time_point deadline);
   void take_commands(std::map<std::size_t, WheelCommand>& into);

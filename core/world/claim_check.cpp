@@ -45,6 +45,12 @@ void ClaimCheck::observe(const GroupInfo& g) {
   waiting_[g.tick][g.troop] = g.claim;
 }
 
+bool ClaimCheck::holds(Tick k, TroopId t) const {
+  if (judged_any_ && k <= judged_through_) return true;  // judged: waiting for it is over
+  const auto it = waiting_.find(k);
+  return it != waiting_.end() && it->second.count(t);
+}
+
 void ClaimCheck::record(Tick k, const std::vector<RobotState>& states) {
   auto& at = centres_[k];
   for (const RobotState& s : states)
@@ -53,10 +59,11 @@ void ClaimCheck::record(Tick k, const std::vector<RobotState>& states) {
   newest_position_ = std::max(newest_position_, k);
   while (!waiting_.empty() && waiting_.begin()->first + settle_ <= newest_position_)
     judge(waiting_.begin()->first);
-  // Positions are needed one tick past the claims still waiting.
-  const Tick keep_from = waiting_.empty() ? newest_position_ : waiting_.begin()->first + 1;
-  while (!centres_.empty() && centres_.begin()->first < std::min(keep_from, newest_position_))
-    centres_.erase(centres_.begin());
+  // Positions are needed one tick past the claims still waiting, and past
+  // those that may still come: any of the last `settle` ticks.
+  Tick keep_from = newest_position_ + 1 - std::min(newest_position_ + 1, settle_);
+  if (!waiting_.empty()) keep_from = std::min(keep_from, waiting_.begin()->first + 1);
+  while (!centres_.empty() && centres_.begin()->first < keep_from) centres_.erase(centres_.begin());
 }
 
 void ClaimCheck::finish() {

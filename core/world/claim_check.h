@@ -32,6 +32,8 @@ class ClaimCheck {
   explicit ClaimCheck(Tick horizon = 200, Tick settle = 20) : horizon_(horizon), settle_(settle) {}
   /// A leader's GroupInfo (its claim) of tick g.tick.
   void observe(const GroupInfo& g);
+  /// Whether troop t's claim of tick k is in (or k is judged already).
+  bool holds(Tick k, TroopId t) const;
   /// The robots' states at tick k (after a step, or at tick 0).
   void record(Tick k, const std::vector<RobotState>& states);
   /// Keeps troop t's whole claim of tick k for the picture (a decision tick),

@@ -21,6 +21,7 @@ RunRecorder::RunRecorder(const Scenario& s)
     : s_(s), claims_(claim_params(s).horizon), formation_(s) {}
 
 void RunRecorder::record(const World& w) {
+  if (w.tick() > kLag) take_in(w.tick() - 1 - kLag);
   std::vector<WheelCommand> held;
   held.reserve(w.states().size());
   for (std::size_t i = 0; i < w.states().size(); ++i) held.push_back(w.command(i));
@@ -37,15 +38,34 @@ void RunRecorder::observe(const Arbitration& a, Tick stamp, const std::string& b
   // a change, and so is an active troop handed over).
   std::string key = by + ":" + std::to_string(a.active);
   for (TroopId t : a.members()) key += "," + std::to_string(t);
-  if (!arbitrations_seen_.insert({a.cluster, a.epoch, key}).second) return;
-  arbitrations_.push_back({{"stamp", stamp},
-                           {"tick", a.tick},
-                           {"epoch", a.epoch},
-                           {"cluster", a.cluster},
-                           {"priority", a.priority},
-                           {"active", a.active},
-                           {"standby", a.standby},
-                           {"decided_by", by}});
+  nlohmann::json record = {{"stamp", stamp},       {"tick", a.tick},         {"epoch", a.epoch},
+                           {"cluster", a.cluster}, {"priority", a.priority}, {"active", a.active},
+                           {"standby", a.standby}, {"decided_by", by}};
+  // The earliest stamp wins, whatever came first; at one stamp, the smaller record.
+  auto [it, fresh] = arbitrations_.try_emplace({a.cluster, a.epoch, key}, stamp, record);
+  if (!fresh &&
+      std::pair(stamp, record.dump()) < std::pair(it->second.first, it->second.second.dump()))
+    it->second = {stamp, std::move(record)};
+}
+
+bool RunRecorder::holds(Tick j, const std::vector<TroopId>& troops) const {
+  if (taken_through_ && j <= *taken_through_) return true;  // taken in: waiting for it is over
+  const auto at = filed_.find(j);
+  for (TroopId t : troops)
+    if (at == filed_.end() || !at->second.count(t) || !claims_.holds(j, t)) return false;
+  return true;
+}
+
+void RunRecorder::flush() {
+  if (!filed_.empty()) take_in(filed_.rbegin()->first);
+}
+
+void RunRecorder::take_in(Tick through) {
+  while (!filed_.empty() && filed_.begin()->first <= through) {
+    for (const auto& [t, l] : filed_.begin()->second) take(l);
+    filed_.erase(filed_.begin());
+  }
+  if (!taken_through_ || through > *taken_through_) taken_through_ = through;
 }
 
 void RunRecorder::observe(const GroupInfo& g) {
@@ -54,6 +74,14 @@ void RunRecorder::observe(const GroupInfo& g) {
 }
 
 void RunRecorder::observe(const LocalInfo& l) {
+  if (taken_through_ && l.tick <= *taken_through_) {
+    ++late_;  // its tick is taken in without it
+    return;
+  }
+  filed_[l.tick].emplace(l.troop, l);
+}
+
+void RunRecorder::take(const LocalInfo& l) {
   auto& timeline = phases_[l.troop];
   auto& newest = newest_local_[l.troop];
   // Samples of one writer arrive in order; an older one changes nothing.
@@ -109,6 +137,7 @@ void RunRecorder::observe(const LocalInfo& l) {
 nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_hash,
                                    const std::string& mode, EndReason end) const {
   using nlohmann::json;
+  if (!filed_.empty()) throw std::logic_error("RunRecorder::report() before flush()");
   // The state at tick k results from the plan of k - 1: it holds its formation
   // unless the troop's mode at k - 1 was a bypass or a reunion.
   const FormationTracker::InFormation held = [this](TroopId t, Tick k) {
@@ -168,12 +197,13 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
     t["bypasses"] = b == bypasses_.end() ? json::array() : b->second;
   }
   if (s_.troops.size() > 2) {
-    // In the order of the samples they answer (DDS delivers two writers' in any order).
-    nlohmann::json arbs = arbitrations_;
-    std::stable_sort(arbs.begin(), arbs.end(),
-                     [](const nlohmann::json& a, const nlohmann::json& b) {
-                       return a["stamp"].get<Tick>() < b["stamp"].get<Tick>();
-                     });
+    // In the order of the samples they answer, then of cluster and epoch.
+    std::vector<std::pair<Tick, const nlohmann::json*>> order;
+    for (const auto& [key, first] : arbitrations_) order.emplace_back(first.first, &first.second);
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    nlohmann::json arbs = nlohmann::json::array();
+    for (const auto& [stamp, rec] : order) arbs.push_back(*rec);
     report["arbitrations"] = arbs;
     report["coordinator_lost_tick"] =
         coordinator_lost_ ? nlohmann::json(*coordinator_lost_) : nlohmann::json(nullptr);

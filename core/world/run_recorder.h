@@ -23,20 +23,36 @@ namespace shoal {
 /// formation error, each robot's trail, each troop's phase timeline — and the
 /// run folder it writes at the end. The simulator and the in-process runner
 /// both use it, so both write the same report for the same run.
+///
+/// The leaders' samples come in any order (a simulator hears them on its own
+/// readers, beside the commands it steps on); what the report makes of them
+/// must not depend on that. So the LocalInfo of tick j is filed and taken in
+/// only when the state of tick j + 1 + kLag is recorded, troop by troop; a
+/// simulator in lockstep holds every live troop's samples of j by then
+/// (holds()), and the in-process runner trivially does.
 class RunRecorder {
  public:
+  /// Ticks a leader's samples may trail the commands of their tick.
+  static constexpr Tick kLag = 4;
+
   explicit RunRecorder(const Scenario& s);
 
   /// Call at tick 0 and after every step.
   void record(const World& w);
-  /// A troop's LocalInfo, for its phase timeline (any order within a writer's ticks).
+  /// A troop's LocalInfo, for its phase timeline (any order).
   void observe(const LocalInfo& l);
   /// A leader's GroupInfo, for the claim checks (any order).
   void observe(const GroupInfo& g);
   /// An arbitration in force for the samples of `stamp`, decided by `by`
   /// ("coordinator" or "fallback"): the report keeps each decision once per
-  /// membership, when first seen.
+  /// membership, at the first stamp it was in force (any order).
   void observe(const Arbitration& a, Tick stamp, const std::string& by);
+  /// Whether the LocalInfo and GroupInfo of tick j are in from each of `troops`.
+  bool holds(Tick j, const std::vector<TroopId>& troops) const;
+  /// Takes in every LocalInfo filed: the run is over (call before report()).
+  void flush();
+  /// LocalInfo samples that came after their tick was taken in (left out).
+  std::uint64_t late() const { return late_; }
   /// The simulator declared the coordinator lost at tick k (the leaders'
   /// fallback decides from then on).
   void coordinator_lost(Tick k) { coordinator_lost_ = k; }
@@ -57,12 +73,18 @@ class RunRecorder {
 
  private:
   Vec2 troop_centroid(const World& w, TroopId t, Tick k) const;
+  /// Takes in the LocalInfo filed for ticks up to `through`, in tick order.
+  void take_in(Tick through);
+  void take(const LocalInfo& l);
   const Scenario& s_;
   Recording recording_;
   /// Judging the ticks still waiting changes no figure already given: report() may finish it.
   mutable ClaimCheck claims_;
   FormationTracker formation_;
   std::vector<std::vector<Vec2>> trail_;
+  std::map<Tick, std::map<TroopId, LocalInfo>> filed_;  ///< LocalInfo not taken in yet
+  std::optional<Tick> taken_through_;
+  std::uint64_t late_ = 0;
   std::map<TroopId, std::vector<std::pair<TroopMode, Tick>>> phases_;
   std::map<TroopId, Tick> newest_local_;
   std::map<TroopId, LocalInfo> last_local_;
@@ -71,8 +93,10 @@ class RunRecorder {
   std::map<TroopId, std::map<Tick, std::tuple<std::uint32_t, PlanOption, TroopId>>> plans_;
   std::map<TroopId, nlohmann::json> decisions_;  ///< arrays of decisions, in order
   std::map<TroopId, nlohmann::json> bypasses_;   ///< arrays of splits, in order
-  nlohmann::json arbitrations_ = nlohmann::json::array();
-  std::set<std::tuple<std::uint32_t, std::uint64_t, std::string>> arbitrations_seen_;
+  /// Each decision by (cluster, epoch, who decided, active, members): its
+  /// first stamp, and the record made of it then.
+  std::map<std::tuple<std::uint32_t, std::uint64_t, std::string>, std::pair<Tick, nlohmann::json>>
+      arbitrations_;
   std::optional<Tick> coordinator_lost_;
   /// Per troop, the tick intervals [from, to] its leader believed it had
   /// priority (LocalInfo: a risk in force and priority), for the check that no

@@ -90,4 +90,32 @@ nlohmann::json deterministic_part(nlohmann::json report) {
   return report;
 }
 
+std::string recording_difference(const std::string& dir_a, const std::string& dir_b) {
+  const std::string a = read_file(dir_a + "/recording.csv"),
+                    b = read_file(dir_b + "/recording.csv");
+  if (a == b) return "";
+  std::size_t line = 1, at = 0;
+  while (at < a.size() && at < b.size() && a[at] == b[at])
+    if (a[at++] == '\n') ++line;
+  const auto line_of = [&](const std::string& s) {
+    const std::size_t from = s.rfind('\n', at ? at - 1 : 0);
+    const std::size_t start = from == std::string::npos || at == 0 ? 0 : from + 1;
+    return s.substr(start, s.find('\n', start) - start);
+  };
+  return "recording.csv of " + dir_a + " and " + dir_b + " part at line " + std::to_string(line) +
+         ":\n  " + line_of(a) + "\n  " + line_of(b);
+}
+
+std::string report_difference(const nlohmann::json& a, const nlohmann::json& b) {
+  const nlohmann::json patch = nlohmann::json::diff(deterministic_part(a), deterministic_part(b));
+  if (patch.empty()) return "";
+  std::string out = std::to_string(patch.size()) + " difference(s):";
+  for (std::size_t i = 0; i < patch.size() && i < 12; ++i) {
+    std::string op = patch[i].dump();
+    if (op.size() > 300) op = op.substr(0, 300) + "...";
+    out += "\n  " + op;
+  }
+  return out;
+}
+
 }  // namespace shoal::test

@@ -26,5 +26,12 @@ std::string source_path(const std::string& relative);
 
 /// The report without what depends on the machine or the moment.
 nlohmann::json deterministic_part(nlohmann::json report);
+/// Empty when two reports' deterministic parts are equal; else the first
+/// operations of the JSON patch from a to b (a whole report is too long for a
+/// CI log to show where two differ).
+std::string report_difference(const nlohmann::json& a, const nlohmann::json& b);
+/// Empty when two run folders' recording.csv are byte-identical; else the
+/// first line where they part.
+std::string recording_difference(const std::string& dir_a, const std::string& dir_b);
 
 }  // namespace shoal::test

@@ -81,10 +81,8 @@ TEST(Coordinator, ArbitratesFourWayAsTheLeadersDo) {
   for (const auto& a : in.report["arbitrations"]) EXPECT_EQ(a["decided_by"], "fallback");
   EXPECT_EQ(without_decided_by(in.report["arbitrations"]), without_decided_by(arbs));
   // The robots move the same way whether a coordinator runs or not.
-  EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
-            shoal::test::read_file(dds.dir + "/recording.csv"));
-  EXPECT_EQ(shoal::test::read_file(hosted.dir + "/recording.csv"),
-            shoal::test::read_file(dds.dir + "/recording.csv"));
+  EXPECT_EQ(shoal::test::recording_difference(in.dir, dds.dir), "");
+  EXPECT_EQ(shoal::test::recording_difference(hosted.dir, dds.dir), "");
 }
 
 TEST(Coordinator, WithoutOneTheLeadersArbitrateAlone) {
@@ -141,8 +139,7 @@ TEST(Coordinator, KilledMidDecisionTheLeadersCarryItOn) {
   // The robots move as they do with a coordinator throughout.
   const auto in = shoal_run({file, "--in-process", "--quiet"});
   ASSERT_FALSE(in.report.is_null()) << in.output;
-  EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
-            shoal::test::read_file(r.dir + "/recording.csv"))
+  EXPECT_EQ(shoal::test::recording_difference(in.dir, r.dir), "")
       << "killed at tick " << lost << "; run folders " << r.dir << ", " << in.dir;
 }
 
@@ -164,8 +161,7 @@ TEST(Coordinator, ALeaderStalledBelowTheLossTimeoutLosesNobody) {
   // Lockstep waits out a stall: the robots move as they do in-process.
   const auto in = shoal_run({file, "--in-process", "--quiet"});
   ASSERT_FALSE(in.report.is_null()) << in.output;
-  EXPECT_TRUE(shoal::test::read_file(in.dir + "/recording.csv") ==
-              shoal::test::read_file(r.dir + "/recording.csv"))
+  EXPECT_EQ(shoal::test::recording_difference(in.dir, r.dir), "")
       << "recordings differ: " << r.dir << ", " << in.dir;
 }
 

@@ -3,7 +3,6 @@
 
 #include "run_support.h"
 
-using shoal::test::deterministic_part;
 using shoal::test::shoal_run;
 using shoal::test::source_path;
 
@@ -13,9 +12,8 @@ TEST(Determinism, TwoLockstepRunsGiveIdenticalReportsAndRecordings) {
   ASSERT_EQ(a.exit_code, 0) << a.output;
   ASSERT_EQ(b.exit_code, 0) << b.output;
   EXPECT_EQ(a.report["recording_digest"], b.report["recording_digest"]);
-  EXPECT_EQ(deterministic_part(a.report), deterministic_part(b.report));
-  EXPECT_EQ(shoal::test::read_file(a.dir + "/recording.csv"),
-            shoal::test::read_file(b.dir + "/recording.csv"));
+  EXPECT_EQ(shoal::test::report_difference(a.report, b.report), "");
+  EXPECT_EQ(shoal::test::recording_difference(a.dir, b.dir), "");
   // What is left out differs between runs: the two runs really were two.
   EXPECT_NE(a.report["meta"]["simulator"]["pid"], b.report["meta"]["simulator"]["pid"]);
 }

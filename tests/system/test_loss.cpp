@@ -51,9 +51,8 @@ void expect_identical_with_loss_at(const LosePair& p, int robot, long tick) {
   using shoal::test::read_file;
   ASSERT_FALSE(p.dds.report.is_null()) << p.dds.output;
   ASSERT_FALSE(p.in.report.is_null()) << p.in.output;
-  EXPECT_EQ(read_file(p.in.dir + "/recording.csv"), read_file(p.dds.dir + "/recording.csv"));
-  EXPECT_EQ(shoal::test::deterministic_part(p.in.report),
-            shoal::test::deterministic_part(p.dds.report));
+  EXPECT_EQ(shoal::test::recording_difference(p.in.dir, p.dds.dir), "");
+  EXPECT_EQ(shoal::test::report_difference(p.in.report, p.dds.report), "");
   for (const auto* r : {&p.dds, &p.in}) {
     // A robot that did not arrive makes the run a failure, not a crash (2, 3).
     EXPECT_EQ(r->exit_code, 1) << r->output;
@@ -120,8 +119,7 @@ TEST(Loss, ALeaderLostWhileItsTroopMakesWayIsGoneRoundByItsSuccessor) {
       shoal::test::shoal_run({shoal::test::source_path("scenarios/four-way.yaml"), "--lose",
                               "301@300", "--in-process", "--no-coordinator"});
   ASSERT_FALSE(fallback.report.is_null()) << fallback.output;
-  EXPECT_EQ(shoal::test::read_file(fallback.dir + "/recording.csv"),
-            shoal::test::read_file(p.in.dir + "/recording.csv"));
+  EXPECT_EQ(shoal::test::recording_difference(fallback.dir, p.in.dir), "");
 }
 
 // Troop 1's leader while troop 1 goes first through the crossing. Its

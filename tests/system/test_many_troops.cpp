@@ -64,8 +64,7 @@ TEST_P(ManyTroops, EndWithEveryRobotHomeAndNoContact) {
   const auto in = shoal_run(fallback);
   ASSERT_FALSE(in.report.is_null()) << in.output;
   EXPECT_EQ(without_decided_by(in.report["arbitrations"]), without_decided_by(arbs));
-  EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
-            shoal::test::read_file(r.dir + "/recording.csv"));
+  EXPECT_EQ(shoal::test::recording_difference(in.dir, r.dir), "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Swarm, ManyTroops,

@@ -6,7 +6,6 @@
 
 #include "run_support.h"
 
-using shoal::test::deterministic_part;
 using shoal::test::shoal_run;
 using shoal::test::source_path;
 
@@ -74,9 +73,8 @@ TEST_P(PaperScenario, EveryRobotArrivesAndThePriorityTroopIsUndisturbed) {
   ASSERT_EQ(in.exit_code, 0) << in.output;
   EXPECT_EQ(in.report["meta"]["runner"], "in-process");
   EXPECT_EQ(rep["meta"]["runner"], "dds");
-  EXPECT_EQ(deterministic_part(in.report), deterministic_part(rep));
-  EXPECT_EQ(shoal::test::read_file(in.dir + "/recording.csv"),
-            shoal::test::read_file(r.dir + "/recording.csv"));
+  EXPECT_EQ(shoal::test::report_difference(in.report, rep), "");
+  EXPECT_EQ(shoal::test::recording_difference(in.dir, r.dir), "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperScenario,
