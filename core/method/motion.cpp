@@ -68,15 +68,10 @@ std::vector<Pose2> goals_given_losses(const Scenario& s, const TroopSpec& t,
   std::vector<Pose2> own;
   for (std::size_t j = 0; j < t.robots.size(); ++j) own.push_back(goal_pose(s, t, j));
   if (troop.size() != t.robots.size()) return own;
-  std::vector<Vec2> goals, at;
-  std::vector<bool> lost;
-  for (std::size_t j = 0; j < troop.size(); ++j) {
-    goals.push_back(own[j].position());
-    lost.push_back(troop[j].lost);
-    at.push_back(troop[j].pose.position());
-  }
+  std::vector<Vec2> goals;
+  for (const Pose2& g : own) goals.push_back(g.position());
   std::vector<Pose2> out;
-  for (std::size_t j : handed_goals(goals, lost, at, wreck_keep(s))) out.push_back(own[j]);
+  for (std::size_t j : handed_goals(goals, troop, wreck_keep(s))) out.push_back(own[j]);
   return out;
 }
 

@@ -35,4 +35,15 @@ std::vector<std::size_t> handed_goals(const std::vector<Vec2>& goals, const std:
   return out;
 }
 
+std::vector<std::size_t> handed_goals(const std::vector<Vec2>& goals,
+                                      const std::vector<RobotState>& troop, double keep) {
+  std::vector<bool> lost;
+  std::vector<Vec2> at;
+  for (const RobotState& s : troop) {
+    lost.push_back(s.lost);
+    at.push_back(s.pose.position());
+  }
+  return handed_goals(goals, lost, at, keep);
+}
+
 }  // namespace shoal

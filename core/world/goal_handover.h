@@ -4,6 +4,7 @@
 
 #include "control/drive.h"
 #include "geometry/pose.h"
+#include "world/robot_state.h"
 
 namespace shoal {
 
@@ -23,5 +24,9 @@ double wreck_keep(const DriveLimits& d);
 /// arrival) and every robot's brain agree on it at every tick.
 std::vector<std::size_t> handed_goals(const std::vector<Vec2>& goals, const std::vector<bool>& lost,
                                       const std::vector<Vec2>& at, double keep);
+/// The same, with each robot's loss and position read from its state
+/// (`troop`, in the troop's robot order, as the World and every brain hold it).
+std::vector<std::size_t> handed_goals(const std::vector<Vec2>& goals,
+                                      const std::vector<RobotState>& troop, double keep);
 
 }  // namespace shoal

@@ -70,16 +70,15 @@ void World::mark_lost(std::size_t i) {
   tallies_[i].lost_tick = tick_;
   // The troop's robots in setup order (its robot order).
   std::vector<std::size_t> members;
-  std::vector<Vec2> goals, at;
-  std::vector<bool> lost;
+  std::vector<Vec2> goals;
+  std::vector<RobotState> troop;
   for (std::size_t j = 0; j < setups_.size(); ++j)
     if (setups_[j].troop == setups_[i].troop) {
       members.push_back(j);
       goals.push_back(own_goals_[j].position());
-      lost.push_back(states_[j].lost);
-      at.push_back(states_[j].pose.position());
+      troop.push_back(states_[j]);
     }
-  const auto handed = handed_goals(goals, lost, at, wreck_keep(cfg_.drive));
+  const auto handed = handed_goals(goals, troop, wreck_keep(cfg_.drive));
   for (std::size_t m = 0; m < members.size(); ++m)
     setups_[members[m]].goal = own_goals_[members[handed[m]]];
 }

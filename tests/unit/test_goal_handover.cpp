@@ -27,6 +27,16 @@ TEST(GoalHandover, AMateWhoseGoalAWreckBlocksTakesTheLostOnesGoal) {
             (std::vector<std::size_t>{0, 1, 2}));
 }
 
+TEST(GoalHandover, ATroopsStatesSayWhoIsLostAndWhere) {
+  std::vector<RobotState> troop(3);
+  const std::vector<Vec2> at = {{0.14, -0.09}, {1, 1}, {2, 2}};
+  for (std::size_t i = 0; i < troop.size(); ++i) troop[i].pose = {at[i].x(), at[i].y(), 0};
+  troop[0].lost = true;
+  EXPECT_EQ(handed_goals(kGoals, troop, kKeep), (std::vector<std::size_t>{0, 1, 0}));
+  troop[0].lost = false;
+  EXPECT_EQ(handed_goals(kGoals, troop, kKeep), (std::vector<std::size_t>{0, 1, 2}));
+}
+
 TEST(GoalHandover, AGoalAWreckBlocksIsHandedToNobody) {
   // Robot 0 lost between its own goal and robot 1's: both are blocked, and
   // robot 1 has no goal to take.
