@@ -147,6 +147,23 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
     if (index_ == anchor) return drive_route(me, p.speed_cap, p.route_shift);
     on_route_ = false;
     const RobotState& ref = obs.troop[anchor];
+    // The mates that go first (the anchor, then every lower index) and face
+    // against this robot's way to `to`. Re-forming after a sharp turn, two
+    // followers whose ways to their slots cross would meet nose to nose and,
+    // unable to reverse or turn on the spot, stand so for good; the later one
+    // goes round the earlier (a strict order: no two wait on each other). A
+    // mate going the same way is followed, as before.
+    const auto first = [&](const Vec2& to) {
+      std::vector<Vec2> out;
+      const Vec2 way = to - me.pose.position();
+      for (std::size_t i = 0; i < obs.troop.size(); ++i) {
+        const Pose2& q = obs.troop[i].pose;
+        if (i == index_ || obs.troop[i].lost || (i != anchor && i > index_)) continue;
+        if (std::cos(q.theta) * way.x() + std::sin(q.theta) * way.y() < 0)
+          out.push_back(q.position());
+      }
+      return out;
+    };
     // With more than two troops a troop that waits stands, every robot where
     // its claim holds it (one disc each): a follower off its slot (a new
     // leader's slots lie elsewhere) would walk into a way it keeps out of.
@@ -161,7 +178,9 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
       const Pose2 goal = goal_of(index_);
       if (std::hypot(goal.x - me.pose.x, goal.y - me.pose.y) < kHomeRadius)
         return drive_home(me, std::min(troop_->cruise_speed, kParkSpeed));
-      if (const auto round = round_obstacles(me, goal.position(), wrecks, p)) return *round;
+      if (const auto round =
+              round_obstacles(me, goal.position(), wrecks, p, first(goal.position())))
+        return *round;
       // A goal handed over from a lost troop-mate is no slot of its own: straight at it.
       const Pose2 own = goal_pose(scenario_, *troop_, index_);
       if (goal.x != own.x || goal.y != own.y)
@@ -169,8 +188,8 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
       return sbc_command(goal_pose(scenario_, *troop_, anchor), Twist{}, me.pose, slot,
                          scenario_.sbc, scenario_.drive);
     }
-    if (const auto round = round_obstacles(me, slot_point(ref.pose, slot), wrecks, p))
-      return *round;
+    const Vec2 to = slot_point(ref.pose, slot);
+    if (const auto round = round_obstacles(me, to, wrecks, p, first(to))) return *round;
     return sbc_command(ref.pose, ref.applied, me.pose, slot, scenario_.sbc, scenario_.drive);
   };
   switch (role) {
@@ -342,11 +361,13 @@ Twist TroopMotion::drive_park(const RobotState& st, TroopId parked,
 // its leader to move the slot on.
 std::optional<Twist> TroopMotion::round_obstacles(
     const RobotState& st, const Vec2& slot, const std::vector<std::pair<RobotId, Vec2>>& wrecks,
-    const LocalInfo& plan) const {
+    const LocalInfo& plan, const std::vector<Vec2>& mates_first) const {
   std::vector<Vec2> at;
   for (const auto& w : wrecks) at.push_back(w.second);
   if (auto round = go_round(st, slot, at, wreck_keep(scenario_))) return round;
-  return go_round(st, slot, plan.standing, standing_keep(scenario_));
+  std::vector<Vec2> standing = plan.standing;
+  standing.insert(standing.end(), mates_first.begin(), mates_first.end());
+  return go_round(st, slot, standing, standing_keep(scenario_));
 }
 
 std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slot,

@@ -99,10 +99,12 @@ class TroopMotion {
   /// kept `keep` (centre to centre) (nullopt: none on it).
   std::optional<Twist> go_round(const RobotState& st, const Vec2& slot,
                                 const std::vector<Vec2>& points, double keep) const;
-  /// go_round the wrecks (wreck_keep), else the plan's standing robots (standing_keep).
+  /// go_round the wrecks (wreck_keep), else the plan's standing robots and
+  /// the troop-mates that go first (standing_keep).
   std::optional<Twist> round_obstacles(const RobotState& st, const Vec2& slot,
                                        const std::vector<std::pair<RobotId, Vec2>>& wrecks,
-                                       const LocalInfo& plan) const;
+                                       const LocalInfo& plan,
+                                       const std::vector<Vec2>& mates_first) const;
   /// Straight at the robot's own goal on forward arcs, at most v; stops well
   /// inside the arrival radius, or inside it with the goal off its nose.
   Twist drive_home(const RobotState& st, double v) const;

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "control/drive.h"
+#include "control/sbc.h"
 #include "control/unicycle.h"
+#include "formation/formation.h"
 #include "geometry/polyline.h"
 #include "method/motion.h"
 #include "method/pair_decision.h"
@@ -167,6 +169,52 @@ TEST(BrainParts, AFollowerOffItsSlotGoesRoundAStandingRobotOnItsWay) {
   EXPECT_LT(round.left, 0.05);
   const FollowerRun blind = follow_to_slot(s, t, LocalInfo{}, mid);
   EXPECT_LT(blind.closest, 2 * s.drive.body_radius + 0.01);
+}
+
+// Troop 2 of the head-on scenario (a wedge of three) re-forming after its
+// leader, standing, turned a quarter turn (as seed 2027 of eight-random had
+// it): follower 1 must go north past follower 2's way west to its slot, and
+// faces against it. Both step by their own TroopMotion (no rays here: only
+// the plan keeps them apart); how close they come and how far each ends from
+// its slot.
+struct Reforming {
+  double closest = 1e9;
+  double left = 0;  ///< m, the larger of the two followers' distances to their slots
+};
+Reforming reform(const Scenario& s, const TroopSpec& t) {
+  std::vector<RobotState> troop = at_start(s, t);
+  const Pose2 lead{0, 0, 0};
+  const auto at = [&](double x, double y, double th) { return Pose2{x, y, th}; };
+  troop[0].pose = lead;
+  troop[1].pose = at(-0.09, -0.20, 0.16);
+  troop[2].pose = at(0.08, -0.17, 3.07);
+  Observation obs;
+  obs.troop = troop;
+  TroopMotion one(s, t, 1), two(s, t, 2);
+  const LocalInfo plan;
+  Reforming out;
+  for (int k = 0; k < 1200; ++k) {
+    const Twist u1 = saturate(one.execute(obs, 0, plan), s.drive);
+    const Twist u2 = saturate(two.execute(obs, 0, plan), s.drive);
+    obs.troop[1].pose = integrate_unicycle(obs.troop[1].pose, u1, s.dt);
+    obs.troop[2].pose = integrate_unicycle(obs.troop[2].pose, u2, s.dt);
+    out.closest =
+        std::min(out.closest, (obs.troop[1].pose.position() - obs.troop[2].pose.position()).norm());
+  }
+  for (std::size_t i : {1u, 2u}) {
+    const Vec2 slot = slot_point(lead, slot_relative(t.formation, 0, i, s.sbc.d));
+    out.left = std::max(out.left, (obs.troop[i].pose.position() - slot).norm());
+  }
+  return out;
+}
+
+// The later follower goes round the earlier one that faces against its way:
+// they never touch, and both end on their slots.
+TEST(BrainParts, AFollowerGoesRoundAnEarlierMateComingAcrossItsWay) {
+  const Scenario s = head_on();
+  const Reforming r = reform(s, s.troops.back());
+  EXPECT_GE(r.closest, 2 * s.drive.body_radius + 0.01);
+  EXPECT_LT(r.left, 0.05);
 }
 
 TEST(BrainParts, ClearingARiskSendsABypassToItsReunion) {
