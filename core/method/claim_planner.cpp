@@ -63,9 +63,12 @@ bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
     for (const Region* r : rests)
       if (distance_outside(*r, in.way.back()) < p.inflate() + p.clearance) return false;
   for (const GroupInfo* q : above) {
-    if (!moving(*q) || sector_of(meeting_angle(*q, own)) == Sector::same_direction) continue;
+    if (!moving(*q)) continue;
+    // One going the same way comes up behind the troop on its way, but it
+    // parks where it parks whatever its way: its target area counts still.
+    const bool same_way = sector_of(meeting_angle(*q, own)) == Sector::same_direction;
     const std::vector<Region> ways = remaining_way(*q, p);
-    for (std::size_t i = part == WayPart::target ? 1 : 0; i < ways.size(); ++i)
+    for (std::size_t i = part == WayPart::target || same_way ? 1 : 0; i < ways.size(); ++i)
       for (const Region* r : rests)
         if (regions_intersect(*r, ways[i])) return true;
   }

@@ -76,9 +76,11 @@ Claim going_claim(const PlanInput& in, double speed, const ClaimParams& p);
 enum class WayPart { whole, target };
 
 /// Whether the troop, at rest where claim c ends, stands in the remaining way
-/// (remaining_way, or its target part) of a troop of `above` that crosses or
-/// meets its own (not one going the same way: that one comes up behind it). A
-/// troop ending at its own target stands where it must: the others go round it.
+/// (remaining_way, or its target part) of a troop of `above`: the whole of it
+/// for one that crosses or meets its own way, the target part alone for one
+/// going the same way (that one comes up behind it on its way, but parks where
+/// it parks). A troop ending at its own target stands where it must: the
+/// others go round it.
 bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
                   const std::vector<const GroupInfo*>& above, const ClaimParams& p,
                   WayPart part = WayPart::whole);

@@ -111,6 +111,19 @@ TEST(ClaimPlanner, ATroopOutOfEveryHigherWayWaitsWhereItStands) {
   EXPECT_EQ(plan_below(in, B, {&A}, {}, -1, cp()).option, PlanOption::wait);
 }
 
+// A higher troop going the same way comes up behind on its way (not kept out
+// of), but parks where it parks: standing at its target is standing in its way.
+TEST(ClaimPlanner, AHigherTroopGoingTheSameWayParksWhereItParks) {
+  const GroupInfo A = troop(1, {-1.5, 0.0}, {0.6, 0.0});
+  const auto standing_at = [&](Vec2 centre) {
+    const GroupInfo B = troop(2, centre, centre + Vec2(2.4, 0.0));  // east, as A
+    const PlanInput in = input_of(B);
+    return rests_in_way(stopped_claim(in.centres, in.k, cp()), in, B, {&A}, cp());
+  };
+  EXPECT_TRUE(standing_at({0.6, 0.1}));    // on A's target
+  EXPECT_FALSE(standing_at({-0.5, 0.0}));  // on A's way to it
+}
+
 TEST(ClaimPlanner, MakingWayKeepsItsSpotWhileThatStaysClear) {
   const GroupInfo A = troop(1, {-0.6, 0.0}, {3.0, 0.0});
   const GroupInfo B = on_east_line();
