@@ -39,6 +39,19 @@ void file_tick(InputBook& book, const Scenario& s, Tick k) {
   book.set_status(k, {});
 }
 
+// One cluster's order as the coordinator answers tick 4 with it.
+Arbitration order(std::uint32_t cluster, TroopId priority, TroopId active,
+                  std::vector<TroopId> standby = {}) {
+  Arbitration a;
+  a.cluster = cluster;
+  a.tick = 3;
+  a.epoch = 4;
+  a.priority = priority;
+  a.active = active;
+  a.standby = std::move(standby);
+  return a;
+}
+
 TEST(InputBook, ALeaderWaitsForALiveCoordinatorsAnswer) {
   const Scenario s = four_way();
   const TroopBrain leader(s, 101);
@@ -46,13 +59,7 @@ TEST(InputBook, ALeaderWaitsForALiveCoordinatorsAnswer) {
   book.set_coordinator(InputBook::Coordinator::live);
   file_tick(book, s, 5);
   EXPECT_FALSE(book.assemble(leader, 5, true));  // no answer for tick 4 yet
-  Arbitration a;
-  a.cluster = 1;
-  a.tick = 3;
-  a.epoch = 4;
-  a.priority = 1;
-  a.active = 2;
-  a.standby = {3, 4};
+  const Arbitration a = order(1, 1, 2, {3, 4});
   book.add_arbitration(4, a);
   EXPECT_FALSE(book.assemble(leader, 5, true));  // its answer may hold more: wait for the mark
   book.add_coordinator_tick(4, 1);
@@ -78,15 +85,7 @@ TEST(InputBook, AMarkAheadOfItsAnswersIsWaitedOn) {
   file_tick(book, s, 5);
   book.add_coordinator_tick(4, 2);
   EXPECT_FALSE(book.assemble(leader, 5, true));  // it wrote two answers, none is in
-  Arbitration a;
-  a.cluster = 1;
-  a.epoch = 4;
-  a.priority = 1;
-  a.active = 2;
-  Arbitration b = a;
-  b.cluster = 3;
-  b.priority = 3;
-  b.active = 4;
+  const Arbitration a = order(1, 1, 2), b = order(3, 3, 4);
   book.add_arbitration(4, b);
   EXPECT_FALSE(book.assemble(leader, 5, true));
   book.add_arbitration(4, b);  // a repeat is still one cluster's answer
