@@ -147,18 +147,19 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
     if (index_ == anchor) return drive_route(me, p.speed_cap, p.route_shift);
     on_route_ = false;
     const RobotState& ref = obs.troop[anchor];
-    // The mates that go first (the anchor, then every lower index) and face
-    // against this robot's way to `to`. Re-forming after a sharp turn, two
-    // followers whose ways to their slots cross would meet nose to nose and,
-    // unable to reverse or turn on the spot, stand so for good; the later one
-    // goes round the earlier (a strict order: no two wait on each other). A
-    // mate going the same way is followed, as before.
+    // The followers that go first (every lower index) and face against this
+    // robot's way to `to`. Re-forming after a sharp turn, two followers whose
+    // ways to their slots cross would meet nose to nose and, unable to
+    // reverse or turn on the spot, stand so for good; the later one goes round
+    // the earlier (a strict order: no two wait on each other). A mate going
+    // the same way is followed, as before. Not the anchor: it drives its
+    // route on, and a follower going round it in front of it stays in its way.
     const auto first = [&](const Vec2& to) {
       std::vector<Vec2> out;
       const Vec2 way = to - me.pose.position();
       for (std::size_t i = 0; i < obs.troop.size(); ++i) {
         const Pose2& q = obs.troop[i].pose;
-        if (i == index_ || obs.troop[i].lost || (i != anchor && i > index_)) continue;
+        if (i == index_ || i == anchor || i > index_ || obs.troop[i].lost) continue;
         if (std::cos(q.theta) * way.x() + std::sin(q.theta) * way.y() < 0)
           out.push_back(q.position());
       }
