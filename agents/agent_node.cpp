@@ -138,8 +138,9 @@ void AgentNode::drain() {
     arbitration_in_->take([&](const msg::Arbitration& m) {
       if (auto a = from_msg(m, ctx_); a && a->decided_by == 0) answers.push_back(*a);
     });
-    coordinator_tick_in_->take(
-        [&](const msg::CoordinatorTick& m) { answered.emplace_back(m.stamp(), m.arbitrations()); });
+    coordinator_tick_in_->take([&](const msg::CoordinatorTick& m) {
+      if (const auto mark = from_msg(m, ctx_)) answered.emplace_back(mark->stamp, mark->answers);
+    });
   }
   using C = InputBook::Coordinator;
   const C state = coordinator_ == 1 ? C::live : coordinator_ == 2 ? C::lost : C::none;

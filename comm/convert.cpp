@@ -497,4 +497,12 @@ std::optional<StampedArbitration> from_msg(const msg::Arbitration& m, const Wire
   return c.result(out);
 }
 
+std::optional<CoordinatorMark> from_msg(const msg::CoordinatorTick& m, const WireContext& ctx) {
+  Check c(ctx, "coordinator_tick");
+  const std::size_t most =
+      ctx.scenario ? std::min(wire::kMaxOrders, ctx.scenario->troops.size()) : wire::kMaxOrders;
+  c.fail_if(m.arbitrations() > most, "more answers than clusters can be");
+  return c.result(CoordinatorMark{m.stamp(), m.arbitrations()});
+}
+
 }  // namespace shoal

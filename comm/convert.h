@@ -56,4 +56,13 @@ struct StampedArbitration {
 };
 std::optional<StampedArbitration> from_msg(const msg::Arbitration& m, const WireContext& ctx);
 
+/// A CoordinatorTick: the stamp it has answered, and how many Arbitrations
+/// it wrote for it. Rejected: more than one per cluster can be (kMaxOrders,
+/// and no more than the scenario's troops), which leaders would wait for.
+struct CoordinatorMark {
+  Tick stamp = 0;
+  std::size_t answers = 0;
+};
+std::optional<CoordinatorMark> from_msg(const msg::CoordinatorTick& m, const WireContext& ctx);
+
 }  // namespace shoal

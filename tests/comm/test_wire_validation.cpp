@@ -613,6 +613,26 @@ TEST(WireValidation, ArbitrationRoundTripsAndBadOnesAreRejected) {
   rejected(bad, 57, "standby longer than its bound");
 }
 
+// A coordinator's mark counts its answers; a count no run can have is refused
+// (leaders would wait on answers that never come).
+TEST(WireValidation, ACoordinatorMarkCountsAtMostOneAnswerPerCluster) {
+  const Scenario s = load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
+  RejectCounter rejects;
+  const WireContext ctx{&s, &rejects};
+  msg::CoordinatorTick m;
+  m.stamp(57);
+  m.arbitrations(1);
+  const auto mark = from_msg(m, ctx);
+  ASSERT_TRUE(mark);
+  EXPECT_EQ(mark->stamp, 57u);
+  EXPECT_EQ(mark->answers, 1u);
+  m.arbitrations(s.troops.size() + 1);  // more clusters than troops
+  EXPECT_FALSE(from_msg(m, ctx));
+  m.arbitrations(4000000000u);
+  EXPECT_FALSE(from_msg(m, ctx));
+  EXPECT_EQ(rejects.by_cause()["coordinator_tick: more answers than clusters can be"], 2u);
+}
+
 // The echo a successor takes over (docs/method.md "Succession"): the plan's
 // speed and spot, and every cluster's order with its ticks.
 TEST(WireValidation, EchoedClusterOrdersRoundTripAndBadOnesAreRefused) {
