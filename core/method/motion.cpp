@@ -37,6 +37,18 @@ constexpr double kViaReached = 0.02;  ///< m from its corner: a reuniting robot 
 /// rad ahead on the circle round what stands on a follower's way that it
 /// aims at (about 6 cm on: a point its tightest arc can reach).
 constexpr double kRoundStep = 0.6;
+// A troop-mate heading within acos(kAlongMate) of a follower's way moves on
+// along it, and is followed; one heading further off crosses it or comes
+// against it, and is gone round (see slot_or_route).
+constexpr double kAlongMate = 0.5;
+// m of the leader's way ahead kept clear of its followers (mate_in_way):
+// room for one to turn past it at the tightest arc, twice what a follower
+// keeps from a robot it goes round.
+constexpr double kMateWayReach = 0.23;
+constexpr double kMateWayTurned = 1.0;
+// The share of its slot's distance from the anchor that a follower keeps from
+// the anchor when it goes round it: the slot stays outside the circle.
+constexpr double kLeadKeepShare = 0.9;  ///< rad: heading off its way, the leader turns first
 
 bool plan_has_roles(const LocalInfo& p) {
   return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
@@ -75,8 +87,12 @@ std::vector<Pose2> goals_given_losses(const Scenario& s, const TroopSpec& t,
   return out;
 }
 
+double pass_keep(const Scenario& s) {
+  return 2 * s.drive.body_radius + kPassMargin;
+}
+
 double standing_keep(const Scenario& s) {
-  return 2 * s.drive.body_radius + kDetourMargin;
+  return 2 * s.drive.body_radius + kPassMargin;
 }
 
 std::vector<Vec2> standing_near(const std::vector<GroupInfo>& groups, const Vec2& at,
@@ -144,24 +160,32 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
   if (p.maneuver == Maneuver::park) return drive_park(me, p.peer, wrecks);
   const Role role = mine ? mine->role : (index_ == anchor ? Role::route : Role::slot);
   const auto slot_or_route = [&]() -> Twist {
-    if (index_ == anchor) return drive_route(me, p.speed_cap, p.route_shift);
+    if (index_ == anchor) {
+      if (formation_radius_ && mate_in_way(obs, me)) return {};
+      return drive_route(me, p.speed_cap, p.route_shift);
+    }
     on_route_ = false;
     const RobotState& ref = obs.troop[anchor];
-    // The followers that go first (every lower index) and face against this
-    // robot's way to `to`. Re-forming after a sharp turn, two followers whose
-    // ways to their slots cross would meet nose to nose and, unable to
-    // reverse or turn on the spot, stand so for good; the later one goes round
-    // the earlier (a strict order: no two wait on each other). A mate going
-    // the same way is followed, as before. Not the anchor: it drives its
-    // route on, and a follower going round it in front of it stays in its way.
+    std::optional<Vec2> lead;
+    if (formation_radius_ && !ref.lost) lead = ref.pose.position();
+    // The robots that go first: the followers of lower index that do not
+    // head along this robot's way to `to` (more than 60 degrees off it: they
+    // cross it or come against it), and the anchor (`lead`). Re-forming after
+    // a sharp turn, two robots whose ways cross, head-on or at right angles,
+    // would meet nose to nose and, unable to reverse or turn on the spot,
+    // stand so for good; the later one goes round the earlier (a strict
+    // order: no two wait on each other). A follower going the same way is
+    // followed, as before. The anchor goes first whatever its heading: a
+    // troop that turns back has its followers ahead of it, and it waits for
+    // them to come round it (mate_in_way) rather than drive into them.
     const auto first = [&](const Vec2& to) {
       std::vector<Vec2> out;
       const Vec2 way = to - me.pose.position();
       for (std::size_t i = 0; i < obs.troop.size(); ++i) {
         const Pose2& q = obs.troop[i].pose;
         if (i == index_ || i == anchor || i > index_ || obs.troop[i].lost) continue;
-        if (std::cos(q.theta) * way.x() + std::sin(q.theta) * way.y() < 0)
-          out.push_back(q.position());
+        const double along = std::cos(q.theta) * way.x() + std::sin(q.theta) * way.y();
+        if (along < kAlongMate * way.norm()) out.push_back(q.position());
       }
       return out;
     };
@@ -180,7 +204,7 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
       if (std::hypot(goal.x - me.pose.x, goal.y - me.pose.y) < kHomeRadius)
         return drive_home(me, std::min(troop_->cruise_speed, kParkSpeed));
       if (const auto round =
-              round_obstacles(me, goal.position(), wrecks, p, first(goal.position())))
+              round_obstacles(me, goal.position(), wrecks, p, first(goal.position()), lead))
         return *round;
       // A goal handed over from a lost troop-mate is no slot of its own: straight at it.
       const Pose2 own = goal_pose(scenario_, *troop_, index_);
@@ -190,7 +214,7 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
                          scenario_.sbc, scenario_.drive);
     }
     const Vec2 to = slot_point(ref.pose, slot);
-    if (const auto round = round_obstacles(me, to, wrecks, p, first(to))) return *round;
+    if (const auto round = round_obstacles(me, to, wrecks, p, first(to), lead)) return *round;
     return sbc_command(ref.pose, ref.applied, me.pose, slot, scenario_.sbc, scenario_.drive);
   };
   switch (role) {
@@ -362,13 +386,54 @@ Twist TroopMotion::drive_park(const RobotState& st, TroopId parked,
 // its leader to move the slot on.
 std::optional<Twist> TroopMotion::round_obstacles(
     const RobotState& st, const Vec2& slot, const std::vector<std::pair<RobotId, Vec2>>& wrecks,
-    const LocalInfo& plan, const std::vector<Vec2>& mates_first) const {
+    const LocalInfo& plan, const std::vector<Vec2>& mates_first,
+    const std::optional<Vec2>& lead) const {
   std::vector<Vec2> at;
   for (const auto& w : wrecks) at.push_back(w.second);
   if (auto round = go_round(st, slot, at, wreck_keep(scenario_))) return round;
   std::vector<Vec2> standing = plan.standing;
   standing.insert(standing.end(), mates_first.begin(), mates_first.end());
-  return go_round(st, slot, standing, standing_keep(scenario_));
+  if (auto round = go_round(st, slot, standing, standing_keep(scenario_))) return round;
+  if (!lead) return std::nullopt;
+  // The slot hangs off the anchor, as near it as the formation's spacing: gone
+  // round at standing_keep, a slot within that would have the follower wait
+  // for the anchor to move it on, while the anchor waits for the follower.
+  const double keep = std::min(standing_keep(scenario_), kLeadKeepShare * (slot - *lead).norm());
+  return go_round(st, slot, {*lead}, keep);
+}
+
+// A follower ahead of the leader, less than 2 r + 2 cm off the first
+// kMateWayReach metres of its way: a troop that turned back has it in front.
+// The leader waits for it to come round (the anchor goes first for every
+// follower); driving on, it would meet it nose to nose, and neither could
+// back off. One abeam or further off the way is passed: the leader drives
+// clear of it, and waiting for it would hold up a follower that waits for
+// the leader's slot to move on.
+bool TroopMotion::mate_in_way(const Observation& obs, const RobotState& me) const {
+  const std::vector<Vec2> way = way_ahead(me);
+  // Turned toward its way first: its followers' slots hang off its heading,
+  // and only once it heads its way are they where the troop goes on from.
+  if (way.size() < 2) return false;
+  const Vec2 first = way[1] - way[0];
+  const double err = wrap_pi(std::atan2(first.y(), first.x()) - me.pose.theta);
+  if (std::abs(err) > kMateWayTurned) return false;
+  const double keep = 2 * scenario_.drive.body_radius + 0.02;
+  for (std::size_t i = 0; i < obs.troop.size(); ++i) {
+    if (i == index_ || obs.troop[i].lost) continue;
+    const Vec2 q = obs.troop[i].pose.position();
+    double walked = 0;
+    for (std::size_t j = 0; j + 1 < way.size() && walked < kMateWayReach; ++j) {
+      const Vec2 seg = way[j + 1] - way[j];
+      const double len = std::min(seg.norm(), kMateWayReach - walked);
+      if (len < 1e-9) continue;
+      const Vec2 u = seg.normalized();
+      const Vec2 r = q - way[j];
+      const double t = r.dot(u);
+      if (t > 0 && t < len && std::abs(u.x() * r.y() - u.y() * r.x()) < keep) return true;
+      walked += len;
+    }
+  }
+  return false;
 }
 
 std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slot,
@@ -470,7 +535,6 @@ void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const 
   if (mode != TroopMode::maintenance && mode != TroopMode::reaching &&
       mode != TroopMode::unification)
     return;
-  const double r = scenario_.drive.body_radius;
   std::vector<const GroupInfo*> standing;
   if (troops) standing = standing_troops(obs, *own);
   // Along the way the leader drives: on a detour, a troop that has parked
@@ -478,7 +542,7 @@ void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const 
   const std::vector<Vec2> way = way_on(obs.troop[index_]);
   std::vector<TroopId> blocking;
   for (const GroupInfo* g : standing)
-    if (!way_past_parked_clear(*own, *g, r, way)) blocking.push_back(g->troop);
+    if (!way_past_parked_clear(*own, *g, pass_keep(scenario_), way)) blocking.push_back(g->troop);
   const std::vector<RobotId> wrecked = wrecks_on_way(*own);
   if (blocking.empty() && wrecked.empty()) return;
   if (blocking == detour_for_ && wrecked == wrecks_for_) return;
@@ -532,7 +596,7 @@ void TroopMotion::end_detour(const Observation& obs, TroopMode mode, const Group
   if (whole) {
     if (scenario_.troops.size() > 2)
       for (const GroupInfo* g : standing_troops(obs, *own))
-        if (!way_past_parked_clear(*own, *g, scenario_.drive.body_radius)) return;
+        if (!path_clear_of(*own, *g, pass_keep(scenario_))) return;
     if (!wrecks_on_way(*own).empty()) return;
   }
   detour_.reset();

@@ -32,6 +32,13 @@ std::vector<Pose2> goals_given_losses(const Scenario& s, const TroopSpec& t,
 /// and the own troop's lost robots in any case.
 std::vector<std::pair<RobotId, Vec2>> wrecks_in(const Observation& obs);
 
+/// m, centre to centre, a troop's hull carried rigidly along its way must keep
+/// from the robots of a troop that stands for the way to count as clear of it
+/// (no detour): the 0.02 m a run's success asks between troops, and the
+/// drift bound of a claim (ClaimParams::drift), by which followers stray from
+/// a rigid hull in the turns. With more than two troops only.
+inline constexpr double kPassMargin = 0.04;
+double pass_keep(const Scenario& s);
 /// m, centre to centre, a follower keeps from a robot of another troop that
 /// stands (LocalInfo::standing): 2 r and the detour's margin, what its
 /// leader's detour keeps its slot from them.
@@ -100,11 +107,15 @@ class TroopMotion {
   std::optional<Twist> go_round(const RobotState& st, const Vec2& slot,
                                 const std::vector<Vec2>& points, double keep) const;
   /// go_round the wrecks (wreck_keep), else the plan's standing robots and
-  /// the troop-mates that go first (standing_keep).
+  /// the troop-mates that go first (standing_keep), else the anchor at `lead`
+  /// (less, if the slot lies nearer it).
   std::optional<Twist> round_obstacles(const RobotState& st, const Vec2& slot,
                                        const std::vector<std::pair<RobotId, Vec2>>& wrecks,
-                                       const LocalInfo& plan,
-                                       const std::vector<Vec2>& mates_first) const;
+                                       const LocalInfo& plan, const std::vector<Vec2>& mates_first,
+                                       const std::optional<Vec2>& lead) const;
+  /// As the anchor, with more than two troops: whether one of its followers
+  /// stands in the first kMateWayReach m of its way ahead (it waits then).
+  bool mate_in_way(const Observation& obs, const RobotState& me) const;
   /// Straight at the robot's own goal on forward arcs, at most v; stops well
   /// inside the arrival radius, or inside it with the goal off its nose.
   Twist drive_home(const RobotState& st, double v) const;

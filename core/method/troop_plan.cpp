@@ -287,9 +287,9 @@ bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_r
   return path_clear_of(n, p, 2 * body_radius + 0.02);
 }
 
-bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_radius,
+bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double keep,
                            const std::vector<Vec2>& way) {
-  return hull_along_clear_of(n, way, hull_centres(p), 2 * body_radius + 0.02);
+  return hull_along_clear_of(n, way, hull_centres(p), keep);
 }
 
 bool way_past_wreck_clear(const GroupInfo& n, const Vec2& q, double keep) {

@@ -89,11 +89,12 @@ bool path_clear_of(const GroupInfo& n, const GroupInfo& p, double clearance);
 /// path_clear_of an arrived p at the distance kept past a parked troop: 2
 /// body radii + 0.02 m, centre to centre (closer than from a moving one).
 bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_radius);
-/// The same, n's hull carried rigidly along `way` (its leader's way ahead, the
-/// leader's position first: a detour's rest, or straight to its target), not
+/// Whether n's hull, carried rigidly along `way` (its leader's way ahead, the
+/// leader's position first: a detour's rest, or straight to its target),
+/// keeps `keep` (centre to centre) from p's hull robots. Along the way, not
 /// straight: a troop on a detour drives the detour, and a troop that parks
 /// beside it once it was planned may stand on it though not on the straight way.
-bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_radius,
+bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double keep,
                            const std::vector<Vec2>& way);
 /// path_clear_of a robot that stands where it was lost (a wreck) at `q`,
 /// keeping `keep` centre to centre.

@@ -3,6 +3,7 @@
 // TroopBrain, no World.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -215,6 +216,66 @@ TEST(BrainParts, AFollowerGoesRoundAnEarlierMateComingAcrossItsWay) {
   const Scenario s = head_on();
   const Reforming r = reform(s, s.troops.back());
   EXPECT_GT(r.closest, 2 * s.drive.body_radius);
+  EXPECT_LT(r.left, 0.05);
+}
+
+// A troop of the four-way scenario (more than two troops) that has turned
+// back: its leader heads for its goal, and its followers stand where their
+// slots were before the turn, now ahead of it (the formation mirrored through
+// the leader). The three step by their own TroopMotion for 40 s: the leader
+// waits for its followers to come round it, and the troop then goes on in
+// formation. Without the wait the leader drives into them and the three
+// stand nose to nose.
+struct TurnedBack {
+  double closest = 1e9;  ///< m, centre to centre, over every pair
+  double gone = 0;       ///< m the leader got nearer its goal
+  double left = 0;       ///< m, the farther follower from its slot at the end
+};
+TurnedBack turn_back(const Scenario& s, const TroopSpec& t) {
+  std::vector<RobotState> troop = at_start(s, t);
+  const Vec2 goal = goal_pose(s, t, 0).position();
+  const Vec2 at = troop[0].pose.position();
+  const double heading = std::atan2((goal - at).y(), (goal - at).x());
+  troop[0].pose.theta = heading;
+  for (std::size_t i = 1; i < troop.size(); ++i) {
+    const Vec2 slot = slot_point(troop[0].pose, slot_relative(t.formation, 0, i, s.sbc.d));
+    const Vec2 ahead = at - (slot - at);
+    troop[i].pose = {ahead.x(), ahead.y(), heading + M_PI};
+  }
+  Observation obs;
+  obs.troop = troop;
+  std::vector<TroopMotion> robots;
+  for (std::size_t i = 0; i < troop.size(); ++i) robots.emplace_back(s, t, i);
+  TurnedBack out;
+  const double from = (goal - at).norm();
+  for (int k = 0; k < 800; ++k) {
+    std::vector<Twist> u;
+    for (std::size_t i = 0; i < troop.size(); ++i)
+      u.push_back(saturate(robots[i].execute(obs, 0, LocalInfo{}), s.drive));
+    for (std::size_t i = 0; i < troop.size(); ++i)
+      obs.troop[i].pose = integrate_unicycle(obs.troop[i].pose, u[i], s.dt);
+    for (std::size_t i = 0; i < troop.size(); ++i)
+      for (std::size_t j = i + 1; j < troop.size(); ++j)
+        out.closest = std::min(
+            out.closest, (obs.troop[i].pose.position() - obs.troop[j].pose.position()).norm());
+  }
+  out.gone = from - (goal - obs.troop[0].pose.position()).norm();
+  for (std::size_t i = 1; i < troop.size(); ++i) {
+    const Vec2 slot = slot_point(obs.troop[0].pose, slot_relative(t.formation, 0, i, s.sbc.d));
+    out.left = std::max(out.left, (obs.troop[i].pose.position() - slot).norm());
+  }
+  return out;
+}
+
+TEST(BrainParts, ALeaderThatTurnedBackWaitsForItsFollowersToComeRound) {
+  Scenario s = load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
+  ASSERT_GT(s.troops.size(), 2u);
+  // A column: turned back, both followers stand on the leader's way.
+  TroopSpec& t = s.troops.front();
+  t.formation = make_formation("column", t.robots.size() - 1, 0.14, s.sbc.d);
+  const TurnedBack r = turn_back(s, t);
+  EXPECT_GT(r.closest, 2 * s.drive.body_radius);
+  EXPECT_GT(r.gone, 1.0);
   EXPECT_LT(r.left, 0.05);
 }
 
