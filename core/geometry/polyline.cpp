@@ -143,4 +143,11 @@ std::vector<Vec2> way_until(const std::vector<Vec2>& points, double s) {
   return out;
 }
 
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
 }  // namespace shoal

@@ -39,6 +39,9 @@ class Polyline {
 /// Precondition: points is not empty.
 std::size_t nearest_index(const std::vector<Vec2>& points, const Vec2& p);
 
+/// The distance from p to the segment from a to b (to a when a == b).
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
+
 /// The length of the way through `points` in order (0 for fewer than two).
 double way_length(const std::vector<Vec2>& points);
 /// The way through `points` cut at arc length s (the whole way when longer).

@@ -45,10 +45,11 @@ constexpr double kAlongMate = 0.5;
 // room for one to turn past it at the tightest arc, twice what a follower
 // keeps from a robot it goes round.
 constexpr double kMateWayReach = 0.23;
+// rad: heading further off its way, the leader turns toward it first.
 constexpr double kMateWayTurned = 1.0;
 // The share of its slot's distance from the anchor that a follower keeps from
 // the anchor when it goes round it: the slot stays outside the circle.
-constexpr double kLeadKeepShare = 0.9;  ///< rad: heading off its way, the leader turns first
+constexpr double kLeadKeepShare = 0.9;
 
 bool plan_has_roles(const LocalInfo& p) {
   return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
@@ -92,7 +93,7 @@ double pass_keep(const Scenario& s) {
 }
 
 double standing_keep(const Scenario& s) {
-  return 2 * s.drive.body_radius + kPassMargin;
+  return pass_keep(s);
 }
 
 std::vector<Vec2> standing_near(const std::vector<GroupInfo>& groups, const Vec2& at,
@@ -410,28 +411,23 @@ std::optional<Twist> TroopMotion::round_obstacles(
 // clear of it, and waiting for it would hold up a follower that waits for
 // the leader's slot to move on.
 bool TroopMotion::mate_in_way(const Observation& obs, const RobotState& me) const {
-  const std::vector<Vec2> way = way_ahead(me);
+  const std::vector<Vec2> way = way_until(way_ahead(me), kMateWayReach);
+  // Its heading on: the first step of its way that is not on the spot.
+  std::size_t first = 1;
+  while (first < way.size() && (way[first] - way[0]).norm() < 1e-3) ++first;
+  if (first >= way.size()) return false;
+  const Vec2 along = (way[first] - way[0]).normalized();
   // Turned toward its way first: its followers' slots hang off its heading,
   // and only once it heads its way are they where the troop goes on from.
-  if (way.size() < 2) return false;
-  const Vec2 first = way[1] - way[0];
-  const double err = wrap_pi(std::atan2(first.y(), first.x()) - me.pose.theta);
+  const double err = wrap_pi(std::atan2(along.y(), along.x()) - me.pose.theta);
   if (std::abs(err) > kMateWayTurned) return false;
-  const double keep = 2 * scenario_.drive.body_radius + 0.02;
+  const double keep = 2 * scenario_.drive.body_radius + kSuccessMargin;
   for (std::size_t i = 0; i < obs.troop.size(); ++i) {
     if (i == index_ || obs.troop[i].lost) continue;
     const Vec2 q = obs.troop[i].pose.position();
-    double walked = 0;
-    for (std::size_t j = 0; j + 1 < way.size() && walked < kMateWayReach; ++j) {
-      const Vec2 seg = way[j + 1] - way[j];
-      const double len = std::min(seg.norm(), kMateWayReach - walked);
-      if (len < 1e-9) continue;
-      const Vec2 u = seg.normalized();
-      const Vec2 r = q - way[j];
-      const double t = r.dot(u);
-      if (t > 0 && t < len && std::abs(u.x() * r.y() - u.y() * r.x()) < keep) return true;
-      walked += len;
-    }
+    if ((q - way[0]).dot(along) <= 0) continue;  // abeam or behind: passed
+    for (std::size_t j = 0; j + 1 < way.size(); ++j)
+      if (distance_to_segment(q, way[j], way[j + 1]) < keep) return true;
   }
   return false;
 }
@@ -446,8 +442,7 @@ std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slo
   for (const Vec2& q : points) {
     const Vec2 to_w = q - from;
     if (to_w.dot(way) <= 0) continue;  // behind: the robot moves away from it
-    const double t = std::clamp(to_w.dot(way) / len2, 0.0, 1.0);
-    if ((from + t * way - q).norm() >= keep) continue;
+    if (distance_to_segment(q, from, slot) >= keep) continue;
     if (!nearest || to_w.norm() < (*nearest - from).norm()) nearest = &q;
   }
   if (!nearest) return std::nullopt;
@@ -542,7 +537,7 @@ void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const 
   const std::vector<Vec2> way = way_on(obs.troop[index_]);
   std::vector<TroopId> blocking;
   for (const GroupInfo* g : standing)
-    if (!way_past_parked_clear(*own, *g, pass_keep(scenario_), way)) blocking.push_back(g->troop);
+    if (!way_along_clear_of(*own, *g, pass_keep(scenario_), way)) blocking.push_back(g->troop);
   const std::vector<RobotId> wrecked = wrecks_on_way(*own);
   if (blocking.empty() && wrecked.empty()) return;
   if (blocking == detour_for_ && wrecked == wrecks_for_) return;

@@ -37,11 +37,12 @@ std::vector<std::pair<RobotId, Vec2>> wrecks_in(const Observation& obs);
 /// (no detour): the 0.02 m a run's success asks between troops, and the
 /// drift bound of a claim (ClaimParams::drift), by which followers stray from
 /// a rigid hull in the turns. With more than two troops only.
-inline constexpr double kPassMargin = 0.04;
+inline constexpr double kSuccessMargin = 0.02;  ///< m past 2 r a run's success asks between troops
+inline constexpr double kPassMargin = kSuccessMargin + 0.02;  ///< and ClaimParams::drift
 double pass_keep(const Scenario& s);
 /// m, centre to centre, a follower keeps from a robot of another troop that
-/// stands (LocalInfo::standing): 2 r and the detour's margin, what its
-/// leader's detour keeps its slot from them.
+/// stands (LocalInfo::standing), and from an earlier troop-mate in its way:
+/// pass_keep, the margin a troop's way keeps past what stands.
 double standing_keep(const Scenario& s);
 /// The robots of `groups` that stand still (arrived, or a standing claim) as
 /// points to keep clear of, nearest `at` first, at most kMaxStanding within
@@ -113,8 +114,9 @@ class TroopMotion {
                                        const std::vector<std::pair<RobotId, Vec2>>& wrecks,
                                        const LocalInfo& plan, const std::vector<Vec2>& mates_first,
                                        const std::optional<Vec2>& lead) const;
-  /// As the anchor, with more than two troops: whether one of its followers
-  /// stands in the first kMateWayReach m of its way ahead (it waits then).
+  /// As the anchor, with more than two troops, heading its way: whether one
+  /// of its followers is ahead of it, within 2 r + kSuccessMargin of the
+  /// first kMateWayReach m of that way (it waits then).
   bool mate_in_way(const Observation& obs, const RobotState& me) const;
   /// Straight at the robot's own goal on forward arcs, at most v; stops well
   /// inside the arrival radius, or inside it with the goal off its nose.

@@ -287,8 +287,8 @@ bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_r
   return path_clear_of(n, p, 2 * body_radius + 0.02);
 }
 
-bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double keep,
-                           const std::vector<Vec2>& way) {
+bool way_along_clear_of(const GroupInfo& n, const GroupInfo& p, double keep,
+                        const std::vector<Vec2>& way) {
   return hull_along_clear_of(n, way, hull_centres(p), keep);
 }
 

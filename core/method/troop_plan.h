@@ -94,8 +94,8 @@ bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double body_r
 /// keeps `keep` (centre to centre) from p's hull robots. Along the way, not
 /// straight: a troop on a detour drives the detour, and a troop that parks
 /// beside it once it was planned may stand on it though not on the straight way.
-bool way_past_parked_clear(const GroupInfo& n, const GroupInfo& p, double keep,
-                           const std::vector<Vec2>& way);
+bool way_along_clear_of(const GroupInfo& n, const GroupInfo& p, double keep,
+                        const std::vector<Vec2>& way);
 /// path_clear_of a robot that stands where it was lost (a wreck) at `q`,
 /// keeping `keep` centre to centre.
 bool way_past_wreck_clear(const GroupInfo& n, const Vec2& q, double keep);

@@ -224,8 +224,9 @@ TEST(BrainParts, AFollowerGoesRoundAnEarlierMateComingAcrossItsWay) {
 // slots were before the turn, now ahead of it (the formation mirrored through
 // the leader). The three step by their own TroopMotion for 40 s: the leader
 // waits for its followers to come round it, and the troop then goes on in
-// formation. Without the wait the leader drives into them and the three
-// stand nose to nose.
+// formation. Without the wait the leader drives into them (1 cm apart,
+// centre to centre: this harness has no bodies; a run's would stand nose to
+// nose).
 struct TurnedBack {
   double closest = 1e9;  ///< m, centre to centre, over every pair
   double gone = 0;       ///< m the leader got nearer its goal

@@ -645,13 +645,22 @@ TEST(TroopPlan, TheWayPastAParkedTroopIsJudgedAlongTheWayTheLeaderDrives) {
   GroupInfo n = non_priority_at({0.0, 0.0}, 0.0, 0.08);
   n.target = {2.5, 0.0};
   const Vec2 from = n.leader_pose.position();
+  const double keep = 2 * r + 0.04;  // pass_keep
   EXPECT_TRUE(way_past_parked_clear(n, p, r));
-  EXPECT_TRUE(way_past_parked_clear(n, p, r, {from, n.target}));
+  EXPECT_TRUE(way_along_clear_of(n, p, keep, {from, n.target}));
   // On a detour (planned round another troop) that swings north through
   // where P has parked since: blocked, though the straight way is clear.
-  EXPECT_FALSE(way_past_parked_clear(n, p, r, {from, {1.0, 0.5}, n.target}));
+  EXPECT_FALSE(way_along_clear_of(n, p, keep, {from, {1.0, 0.5}, n.target}));
   // One that swings south, away from P: clear.
-  EXPECT_TRUE(way_past_parked_clear(n, p, r, {from, {1.0, -0.5}, n.target}));
+  EXPECT_TRUE(way_along_clear_of(n, p, keep, {from, {1.0, -0.5}, n.target}));
+  // Straight on past a P parked beside the way: N's northern robot drives
+  // along y = 0.07, P's southern one stands at y0 - 0.07. Clear from
+  // y0 - 0.14 = keep on, blocked just inside it.
+  for (const double y0 : {keep + 0.145, keep + 0.135}) {
+    GroupInfo beside = priority_troop_at({1.0, y0}, 0.0, 0.0);
+    beside.mode = TroopMode::arrived;
+    EXPECT_EQ(way_along_clear_of(n, beside, keep, {from, n.target}), y0 > keep + 0.14) << y0;
+  }
 }
 
 TEST(TroopPlan, GoingRoundAParkedTroopClearsPastItAndHeadingOn) {
