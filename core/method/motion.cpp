@@ -33,23 +33,10 @@ constexpr double kParkSpeed = 0.05;
 constexpr double kParkHome = 0.05;    ///< m of path left: steer at the goal itself
 constexpr double kParkStop = 0.015;   ///< m from the goal: stop (arrival is 0.03 m)
 constexpr double kHomeRadius = 0.15;  ///< m: a follower of an arrived leader drives home
-constexpr double kViaReached = 0.02;  ///< m from its corner: a reuniting robot has reached it
-/// rad ahead on the circle round what stands on a follower's way that it
-/// aims at (about 6 cm on: a point its tightest arc can reach).
-constexpr double kRoundStep = 0.6;
 // A troop-mate heading within acos(kAlongMate) of a follower's way moves on
 // along it, and is followed; one heading further off crosses it or comes
 // against it, and is gone round (see slot_or_route).
 constexpr double kAlongMate = 0.5;
-// m of the leader's way ahead kept clear of its followers (mate_in_way):
-// room for one to turn past it at the tightest arc, twice what a follower
-// keeps from a robot it goes round.
-constexpr double kMateWayReach = 0.23;
-// rad: heading further off its way, the leader turns toward it first.
-constexpr double kMateWayTurned = 1.0;
-// The share of its slot's distance from the anchor that a follower keeps from
-// the anchor when it goes round it: the slot stays outside the circle.
-constexpr double kLeadKeepShare = 0.9;
 
 bool plan_has_roles(const LocalInfo& p) {
   return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
@@ -376,103 +363,6 @@ Twist TroopMotion::drive_park(const RobotState& st, TroopId parked,
   Twist u = park_->step(st.pose, std::min(v, scenario_.method.final_gain * dist), scenario_.dt);
   if (u.v < 0) u = {};
   return u;
-}
-
-// The SBC law drives a follower straight for its slot; a wreck or a standing
-// robot of another troop on that way would stop it nose to a robot that does
-// not move (a follower off its slot, after a wait, takes a way its leader's
-// detour does not cover). It goes round first: for the point `keep` off the
-// nearest one on the side of the way away from it, until the way on is clear.
-// A slot on it cannot be reached: it waits `keep` off it, on its own side, for
-// its leader to move the slot on.
-std::optional<Twist> TroopMotion::round_obstacles(
-    const RobotState& st, const Vec2& slot, const std::vector<std::pair<RobotId, Vec2>>& wrecks,
-    const LocalInfo& plan, const std::vector<Vec2>& mates_first,
-    const std::optional<Vec2>& lead) const {
-  std::vector<Vec2> at;
-  for (const auto& w : wrecks) at.push_back(w.second);
-  if (auto round = go_round(st, slot, at, wreck_keep(scenario_))) return round;
-  std::vector<Vec2> standing = plan.standing;
-  standing.insert(standing.end(), mates_first.begin(), mates_first.end());
-  if (auto round = go_round(st, slot, standing, standing_keep(scenario_))) return round;
-  if (!lead) return std::nullopt;
-  // The slot hangs off the anchor, as near it as the formation's spacing: gone
-  // round at standing_keep, a slot within that would have the follower wait
-  // for the anchor to move it on, while the anchor waits for the follower.
-  const double keep = std::min(standing_keep(scenario_), kLeadKeepShare * (slot - *lead).norm());
-  return go_round(st, slot, {*lead}, keep);
-}
-
-// A follower ahead of the leader, less than 2 r + 2 cm off the first
-// kMateWayReach metres of its way: a troop that turned back has it in front.
-// The leader waits for it to come round (the anchor goes first for every
-// follower); driving on, it would meet it nose to nose, and neither could
-// back off. One abeam or further off the way is passed: the leader drives
-// clear of it, and waiting for it would hold up a follower that waits for
-// the leader's slot to move on.
-bool TroopMotion::mate_in_way(const Observation& obs, const RobotState& me) const {
-  const std::vector<Vec2> way = way_until(way_ahead(me), kMateWayReach);
-  // Its heading on: the first step of its way that is not on the spot.
-  std::size_t first = 1;
-  while (first < way.size() && (way[first] - way[0]).norm() < 1e-3) ++first;
-  if (first >= way.size()) return false;
-  const Vec2 along = (way[first] - way[0]).normalized();
-  // Turned toward its way first: its followers' slots hang off its heading,
-  // and only once it heads its way are they where the troop goes on from.
-  const double err = wrap_pi(std::atan2(along.y(), along.x()) - me.pose.theta);
-  if (std::abs(err) > kMateWayTurned) return false;
-  const double keep = 2 * scenario_.drive.body_radius + kSuccessMargin;
-  for (std::size_t i = 0; i < obs.troop.size(); ++i) {
-    if (i == index_ || obs.troop[i].lost) continue;
-    const Vec2 q = obs.troop[i].pose.position();
-    if ((q - way[0]).dot(along) <= 0) continue;  // abeam or behind: passed
-    for (std::size_t j = 0; j + 1 < way.size(); ++j)
-      if (distance_to_segment(q, way[j], way[j + 1]) < keep) return true;
-  }
-  return false;
-}
-
-std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slot,
-                                           const std::vector<Vec2>& points, double keep) const {
-  const Vec2 from = st.pose.position();
-  const Vec2 way = slot - from;
-  const double len2 = way.squaredNorm();
-  if (len2 < 1e-12) return std::nullopt;
-  const Vec2* nearest = nullptr;
-  for (const Vec2& q : points) {
-    const Vec2 to_w = q - from;
-    if (to_w.dot(way) <= 0) continue;  // behind: the robot moves away from it
-    if (distance_to_segment(q, from, slot) >= keep) continue;
-    if (!nearest || to_w.norm() < (*nearest - from).norm()) nearest = &q;
-  }
-  if (!nearest) return std::nullopt;
-  const Vec2 w = *nearest;
-  const Vec2 out = from - w;
-  if ((slot - w).norm() < keep) {
-    const Vec2 via =
-        w + keep * (out.norm() > 1e-9 ? Vec2(out.normalized()) : Vec2(-way.normalized()));
-    const double left_to_go = (via - from).norm();
-    if (left_to_go < kViaReached) return Twist{};
-    return drive_at(st, via,
-                    std::min(troop_->cruise_speed, scenario_.method.final_gain * left_to_go));
-  }
-  const Vec2 u = way.normalized();
-  const Vec2 left(-u.y(), u.x());
-  const double side = u.x() * (w - from).y() - u.y() * (w - from).x();  // > 0: w on the left
-  const double speed =
-      std::min(troop_->cruise_speed, scenario_.method.final_gain * std::sqrt(len2));
-  if (out.norm() < keep + kViaReached) {
-    // On the circle `keep` round it already: on along the circle, keeping it
-    // on the side it passes it, until the way to the slot clears it (at the
-    // abeam point the way on can still cut the circle: stopping there, it
-    // would stand for good).
-    const double turn = (side > 0 ? 1.0 : -1.0) * kRoundStep;
-    const Vec2 radial = out.norm() > 1e-9 ? Vec2(out.normalized()) : Vec2(-left);
-    const Vec2 ahead(std::cos(turn) * radial.x() - std::sin(turn) * radial.y(),
-                     std::sin(turn) * radial.x() + std::cos(turn) * radial.y());
-    return drive_at(st, w + keep * ahead, speed);
-  }
-  return drive_at(st, w + (side > 0 ? -keep : keep) * left, speed);
 }
 
 Twist TroopMotion::drive_home(const RobotState& st, double v) const {

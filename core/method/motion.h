@@ -37,6 +37,8 @@ std::vector<std::pair<RobotId, Vec2>> wrecks_in(const Observation& obs);
 /// (no detour): the 0.02 m a run's success asks between troops, and the
 /// drift bound of a claim (ClaimParams::drift), by which followers stray from
 /// a rigid hull in the turns. With more than two troops only.
+inline constexpr double kViaReached =
+    0.02;  ///< m from its corner: a reuniting robot has reached it
 inline constexpr double kSuccessMargin = 0.02;  ///< m past 2 r a run's success asks between troops
 inline constexpr double kPassMargin = kSuccessMargin + 0.02;  ///< and ClaimParams::drift
 double pass_keep(const Scenario& s);
