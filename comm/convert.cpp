@@ -104,6 +104,40 @@ Twist twist_core(const msg::Twist& m) {
   return {m.v(), m.w()};
 }
 
+void claim_to_msg(const Claim& claim, std::vector<msg::ClaimEntry>& out) {
+  for (const ClaimEntry& e : claim.entries) {
+    msg::ClaimEntry me;
+    me.from_tick(e.from);
+    me.to_tick(e.to);
+    for (const Vec2& v : e.region) {
+      msg::Point2 mp;
+      mp.x(v.x());
+      mp.y(v.y());
+      me.region().push_back(mp);
+    }
+    out.push_back(me);
+  }
+}
+
+// `field` names the claim in a rejection: "claim", "commit" or "intent".
+Claim claim_from_msg(const std::vector<msg::ClaimEntry>& in, Check& c, const std::string& field) {
+  Claim claim;
+  c.fail_if(in.size() > wire::kMaxClaimEntries, field + " longer than its bound");
+  if (in.size() > wire::kMaxClaimEntries) return claim;
+  for (const auto& me : in) {
+    c.fail_if(me.from_tick() >= me.to_tick(), field + " entry ends before it begins");
+    c.fail_if(me.region().size() > wire::kMaxClaimVertices,
+              field + " region longer than its bound");
+    ClaimEntry e{me.from_tick(), me.to_tick(), {}};
+    if (me.region().size() <= wire::kMaxClaimVertices)
+      for (const auto& v : me.region()) e.region.push_back({v.x(), v.y()});
+    c.fail_if(!is_convex_region(e.region),
+              field + " region not convex, counter-clockwise and finite");
+    claim.entries.push_back(std::move(e));
+  }
+  return claim;
+}
+
 }  // namespace
 
 msg::RobotState to_msg(const RobotState& s) {
@@ -223,6 +257,7 @@ msg::LocalInfo to_msg(const LocalInfo& l) {
     mp.y(v.y());
     m.standing().push_back(mp);
   }
+  m.stand_still(l.stand_still);
   return m;
 }
 
@@ -285,6 +320,7 @@ std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ct
       c.finite(v.y(), "standing y");
       l.standing.push_back({v.x(), v.y()});
     }
+  l.stand_still = m.stand_still();
   l.maneuver = static_cast<Maneuver>(m.maneuver() % kManeuverCount);
   l.peer = m.peer();
   l.epoch = m.epoch();
@@ -353,18 +389,9 @@ msg::GroupInfo to_msg(const GroupInfo& g) {
     m.orders().push_back(h);
     m.order_troops().insert(m.order_troops().end(), c.order.begin(), c.order.end());
   }
-  for (const ClaimEntry& e : g.claim.entries) {
-    msg::ClaimEntry me;
-    me.from_tick(e.from);
-    me.to_tick(e.to);
-    for (const Vec2& v : e.region) {
-      msg::Point2 mp;
-      mp.x(v.x());
-      mp.y(v.y());
-      me.region().push_back(mp);
-    }
-    m.claim().push_back(me);
-  }
+  claim_to_msg(g.claim, m.claim());
+  claim_to_msg(g.commit, m.commit());
+  claim_to_msg(g.intent, m.intent());
   return m;
 }
 
@@ -437,18 +464,9 @@ std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ct
   std::sort(seen.begin(), seen.end());
   c.fail_if(std::adjacent_find(seen.begin(), seen.end()) != seen.end(),
             "a troop in two cluster orders, or twice in one");
-  c.fail_if(m.claim().size() > wire::kMaxClaimEntries, "claim longer than its bound");
-  if (m.claim().size() <= wire::kMaxClaimEntries)
-    for (const auto& me : m.claim()) {
-      c.fail_if(me.from_tick() >= me.to_tick(), "claim entry ends before it begins");
-      c.fail_if(me.region().size() > wire::kMaxClaimVertices, "claim region longer than its bound");
-      ClaimEntry e{me.from_tick(), me.to_tick(), {}};
-      if (me.region().size() <= wire::kMaxClaimVertices)
-        for (const auto& v : me.region()) e.region.push_back({v.x(), v.y()});
-      c.fail_if(!is_convex_region(e.region),
-                "claim region not convex, counter-clockwise and finite");
-      g.claim.entries.push_back(std::move(e));
-    }
+  g.claim = claim_from_msg(m.claim(), c, "claim");
+  g.commit = claim_from_msg(m.commit(), c, "commit");
+  g.intent = claim_from_msg(m.intent(), c, "intent");
   return c.result(g);
 }
 

@@ -45,8 +45,14 @@ void print_summary(std::ostream& out, const nlohmann::json& r) {
       << ", ended: " << s.at("end").get<std::string>() << ")\n";
   if (s.contains("claims")) {  // schema 2 on
     const auto& c = s.at("claims");
-    out << "  claims              " << c.at("conflicts") << " troop-pair ticks in conflict, "
-        << c.at("outside") << " robot-ticks outside (docs/method.md)\n";
+    // Schema 3 judges the committed claims (and counts the ticks held); 2, the nominal ones.
+    const bool committed = s.contains("held_ticks");
+    out << (committed ? "  committed claims    " : "  claims              ") << c.at("conflicts")
+        << " troop-pair ticks in conflict, " << c.at("outside")
+        << " robot-ticks outside (docs/method.md)\n";
+    if (committed)
+      out << "  held                " << s.at("held_ticks")
+          << " troop-ticks (an intent not committed)\n";
   }
   if (r.contains("wall_clock")) {
     const auto& w = r.at("wall_clock");

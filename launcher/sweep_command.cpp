@@ -287,6 +287,7 @@ void print_cell(std::ostream& os, const Cell& c) {
        << (ratio ? fmt(*ratio, 3) : std::string("-"));
     if (sm.contains("claim_violations")) os << ", claim violations " << sm["claim_violations"];
   }
+  if (sm.contains("held_ticks")) os << ", held " << sm["held_ticks"];
   os << "\n";
 }
 

@@ -113,6 +113,9 @@ struct LocalInfo {
   /// followers do not get), nearest the leader first: a follower off its slot
   /// goes round them on its way back to it.
   std::vector<Vec2> standing;
+  /// The troop's intent was not committed: every robot stands still at the
+  /// next tick (method/commitment.h).
+  bool stand_still = false;
 };
 
 struct Posture {
@@ -154,6 +157,10 @@ struct GroupInfo {
   TroopMode mode = TroopMode::maintenance;
   /// Where the troop will be over the horizon (docs/method.md "Claims").
   Claim claim;
+  /// What the troop has promised to keep to, and the space it asks for to
+  /// move on (method/commitment.h).
+  Claim commit;
+  Claim intent;
   /// More than two troops: its rank in its cluster (0: in none), the option
   /// it plans by and the higher troop that holds it (0: none).
   std::uint32_t plan_rank = 0;

@@ -4,6 +4,7 @@
 
 #include "control/avoidance.h"
 #include "geometry/hull.h"
+#include "method/commitment.h"
 #include "method/troop_claim.h"
 #include "method/troop_plan.h"
 
@@ -64,28 +65,52 @@ Decision TroopBrain::step(const Observation& obs) {
     cluster_.take_over(*obs.own_prev, *rules_);
   }
   Decision d;
-  d.command = finish(motion_.execute(obs, leader, plan_), obs.troop[index_], obs.tick);
+  // The troop stands still when its last commitment refused its intent, and
+  // when a new leader takes over from a plan older than k - 1 (its
+  // predecessor fell silent): nothing committed this motion.
+  const bool new_leader = prev_leader_ && *prev_leader_ != leader;
+  const bool held = plan_.stand_still || (new_leader && plan_.tick + 1 < obs.tick);
+  d.command = finish(motion_.execute(obs, leader, plan_), obs.troop[index_], obs.tick, held);
   if (leads) {
     const Twist applied = from_wheels(d.command.wheels, scenario_.drive.half_axle);
     plan_ = coordinate(obs, applied);
+    Commitment c = commitment(obs, held);
+    plan_.stand_still = c.hold;
     d.local = plan_;
     d.group = group_info(obs, applied, plan_);
+    d.group->commit = std::move(c.commit);
+    d.group->intent = std::move(c.intent);
     own_group_ = d.group;
   }
   prev_leader_ = leader;
   return d;
 }
 
-WheelCommand TroopBrain::finish(const Twist& desired, const RobotState& me, Tick k) const {
+WheelCommand TroopBrain::finish(const Twist& desired, const RobotState& me, Tick k,
+                                bool hold) const {
   WheelCommand c;
   c.id = self_;
   c.tick = k;
   if (me.arrived || me.lost) return c;  // latched: an arrived robot stays put
+  if (hold) return c;                   // the troop's intent was not committed
   const Avoided a = avoid_collisions(desired, me.rays, scenario_.avoidance);
   c.wheels = to_wheels(saturate(a.u, scenario_.drive), scenario_.drive.half_axle);
   c.avoiding = a.active;
   return c;
 }
+Commitment TroopBrain::commitment(const Observation& obs, bool held) const {
+  CommitInput in;
+  in.k = obs.tick;
+  in.moving = !held;
+  for (const RobotState& r : obs.troop) {
+    if (r.lost) continue;
+    in.poses.push_back(r.pose);
+    in.arrived.push_back(r.arrived);
+  }
+  return commit_tick(in, own_group_ ? &*own_group_ : nullptr, obs.groups_prev,
+                     reach_params(scenario_));
+}
+
 LocalInfo TroopBrain::coordinate(const Observation& obs, const Twist& applied) {
   LocalInfo p = plan_;
   const RobotState& me = obs.troop[index_];

@@ -7,6 +7,7 @@
 
 #include "method/arbitration.h"
 #include "method/cluster_role.h"
+#include "method/commitment.h"
 #include "method/messages.h"
 #include "method/motion.h"
 #include "method/pair_decision.h"
@@ -86,7 +87,10 @@ class TroopBrain {
 
  private:
   std::size_t leader_index(const std::vector<RobotState>& troop) const;
-  WheelCommand finish(const Twist& desired, const RobotState& me, Tick k) const;
+  WheelCommand finish(const Twist& desired, const RobotState& me, Tick k, bool hold) const;
+  /// The troop's commitment at this tick (method/commitment.h); `held`: its
+  /// plan of k - 1 held it still at k.
+  Commitment commitment(const Observation& obs, bool held) const;
   LocalInfo coordinate(const Observation& obs, const Twist& applied);
   void decide(LocalInfo& p, const Observation& obs);
   GroupInfo group_info(const Observation& obs, const Twist& u, const LocalInfo& p) const;

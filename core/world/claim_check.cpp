@@ -42,7 +42,7 @@ void ClaimCheck::observe(const GroupInfo& g) {
     ++late_;  // its tick was judged without it
     return;
   }
-  waiting_[g.tick][g.troop] = g.claim;
+  waiting_[g.tick][g.troop] = {g.claim, g.commit};
 }
 
 bool ClaimCheck::holds(Tick k, TroopId t) const {
@@ -102,36 +102,45 @@ void ClaimCheck::judge(Tick k) {
   judged_any_ = true;
   // Followed over its horizon from here on; the centres already in first.
   if (k % kFollowEvery == 0) {
+    std::map<TroopId, Claim> nominal;
+    for (const auto& [troop, both] : claims) nominal[troop] = both.nominal;
     for (auto it = centres_.upper_bound(k); it != centres_.end() && it->first <= k + horizon_; ++it)
-      hold(claims, it->first, it->second);
-    following_[k] = claims;
+      hold(nominal, it->first, it->second);
+    following_[k] = std::move(nominal);
   }
   const auto pos = centres_.find(k + 1);
   if (pos == centres_.end()) return;  // the run ended at k: nothing to answer for
-  for (const auto& [troop, claim] : claims) {
+  for (const auto& [troop, both] : claims) {
     ++judged_;
-    if (keep_.erase({troop, k})) kept_.emplace_back(troop, k, claim);
+    if (keep_.erase({troop, k})) kept_.emplace_back(troop, k, both.nominal);
     if (const auto here = pos->second.find(troop); here != pos->second.end())
       for (const Vec2& where : here->second) {
-        const double out = claim_excursion(claim, k + 1, where);
+        const double out = claim_excursion(both.commit, k + 1, where);
         if (out > 0) {
           ++outside_;
           if (std::isfinite(out)) max_outside_ = std::max(max_outside_, out);
         }
       }
-    for (const ClaimEntry& e : claim.entries)
+    for (const ClaimEntry& e : both.commit.entries)
       if (e.from <= k + 1 && k + 1 < e.to) held_.push_back({k + 1, troop, e});
   }
-  std::vector<std::pair<TroopId, const Claim*>> list;
+  conflicts_ += pairs_in_conflict(claims, &Claims::commit);
+  nominal_conflicts_ += pairs_in_conflict(claims, &Claims::nominal);
+}
+
+std::uint64_t ClaimCheck::pairs_in_conflict(const std::map<TroopId, Claims>& claims,
+                                            Claim Claims::*which) {
+  std::vector<const Claim*> list;
   std::vector<Box> boxes;
-  for (const auto& [troop, claim] : claims) {
-    list.push_back({troop, &claim});
-    boxes.push_back(box_of(claim));
+  for (const auto& [troop, both] : claims) {
+    list.push_back(&(both.*which));
+    boxes.push_back(box_of(both.*which));
   }
+  std::uint64_t n = 0;
   for (std::size_t i = 0; i < list.size(); ++i)
     for (std::size_t j = i + 1; j < list.size(); ++j)
-      if (boxes[i].meets(boxes[j]) && claims_conflict(*list[i].second, *list[j].second))
-        ++conflicts_;
+      if (boxes[i].meets(boxes[j]) && claims_conflict(*list[i], *list[j])) ++n;
+  return n;
 }
 
 std::string ClaimCheck::text() const {
@@ -158,6 +167,7 @@ nlohmann::json ClaimCheck::summary() const {
           {"outside", outside_},
           {"max_outside", max_outside_},
           {"conflicts", conflicts_},
+          {"nominal_conflicts", nominal_conflicts_},
           {"late", late_}};
 }
 

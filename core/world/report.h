@@ -9,8 +9,11 @@
 namespace shoal {
 
 /// report.json's schema. Version 2 added summary.claims, summary.claim_violations,
-/// the `claims` file and the recording's schema line; `shoal report` reads both.
-inline constexpr const char* kReportSchema = "shoal.report/2";
+/// the `claims` file and the recording's schema line. Version 3 judges the
+/// committed claims (version 2: the nominal ones) and adds
+/// summary.claims.nominal_conflicts, summary.held_ticks and troops[].held_ticks.
+/// `shoal report` reads all three.
+inline constexpr const char* kReportSchema = "shoal.report/3";
 
 /// How a run ended.
 enum class EndReason { all_settled, time_limit, agents_gone, interrupted };

@@ -87,6 +87,7 @@ void RunRecorder::take(const LocalInfo& l) {
   // Samples of one writer arrive in order; an older one changes nothing.
   if (!timeline.empty() && l.tick <= newest) return;
   newest = l.tick;
+  if (l.stand_still) ++held_[l.troop];
   if (timeline.empty() || timeline.back().first != l.mode) timeline.emplace_back(l.mode, l.tick);
   auto& moves = maneuvers_[l.troop];
   if (moves.empty() || moves.back().first != l.maneuver) {
@@ -153,8 +154,12 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
   report["summary"]["claims"] = claims_.summary();
   report["summary"]["claim_violations"] = claims_.outside() + claims_.conflicts();
   report["claims"] = {{"file", "claims.csv"}, {"lines", claims_.lines()}};
+  std::uint64_t held_ticks = 0;
   for (auto& t : report["troops"]) {
     const TroopId id = t["id"].get<TroopId>();
+    const auto h = held_.find(id);
+    t["held_ticks"] = h == held_.end() ? 0 : h->second;
+    held_ticks += t["held_ticks"].get<std::uint64_t>();
     json timeline = json::array();
     if (auto it = phases_.find(id); it != phases_.end())
       for (const auto& [m, tick] : it->second)
@@ -196,6 +201,7 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
     const auto b = bypasses_.find(id);
     t["bypasses"] = b == bypasses_.end() ? json::array() : b->second;
   }
+  report["summary"]["held_ticks"] = held_ticks;
   if (s_.troops.size() > 2) {
     // In the order of the samples they answer, then of cluster and epoch.
     std::vector<std::pair<Tick, const nlohmann::json*>> order;

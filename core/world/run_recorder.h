@@ -86,6 +86,8 @@ class RunRecorder {
   std::optional<Tick> taken_through_;
   std::uint64_t late_ = 0;
   std::map<TroopId, std::vector<std::pair<TroopMode, Tick>>> phases_;
+  /// Ticks each troop was held still: its intent was not committed.
+  std::map<TroopId, std::uint64_t> held_;
   std::map<TroopId, Tick> newest_local_;
   std::map<TroopId, LocalInfo> last_local_;
   std::map<TroopId, std::vector<std::pair<Maneuver, Tick>>> maneuvers_;

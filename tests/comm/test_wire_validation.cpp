@@ -148,6 +148,18 @@ void expect_bits(const LocalInfo& a, const LocalInfo& b) {
   }
   ASSERT_EQ(a.standing.size(), b.standing.size());
   for (std::size_t i = 0; i < a.standing.size(); ++i) expect_bits(a.standing[i], b.standing[i]);
+  EXPECT_EQ(a.stand_still, b.stand_still);
+}
+void expect_bits(const Claim& a, const Claim& b) {
+  ASSERT_EQ(a.entries.size(), b.entries.size());
+  for (std::size_t i = 0; i < a.entries.size(); ++i) {
+    const ClaimEntry& x = a.entries[i];
+    const ClaimEntry& y = b.entries[i];
+    EXPECT_EQ(x.from, y.from) << "claim entry " << i;
+    EXPECT_EQ(x.to, y.to) << "claim entry " << i;
+    ASSERT_EQ(x.region.size(), y.region.size()) << "claim entry " << i;
+    for (std::size_t j = 0; j < x.region.size(); ++j) expect_bits(x.region[j], y.region[j]);
+  }
 }
 void expect_bits(const GroupInfo& a, const GroupInfo& b) {
   EXPECT_EQ(a.troop, b.troop);
@@ -169,15 +181,9 @@ void expect_bits(const GroupInfo& a, const GroupInfo& b) {
   expect_bits(a.centroid, b.centroid);
   EXPECT_BITS(a.hull_radius, b.hull_radius);
   EXPECT_EQ(a.decision_epoch, b.decision_epoch);
-  ASSERT_EQ(a.claim.entries.size(), b.claim.entries.size());
-  for (std::size_t i = 0; i < a.claim.entries.size(); ++i) {
-    const ClaimEntry& x = a.claim.entries[i];
-    const ClaimEntry& y = b.claim.entries[i];
-    EXPECT_EQ(x.from, y.from) << "claim entry " << i;
-    EXPECT_EQ(x.to, y.to) << "claim entry " << i;
-    ASSERT_EQ(x.region.size(), y.region.size()) << "claim entry " << i;
-    for (std::size_t j = 0; j < x.region.size(); ++j) expect_bits(x.region[j], y.region[j]);
-  }
+  expect_bits(a.claim, b.claim);
+  expect_bits(a.commit, b.commit);
+  expect_bits(a.intent, b.intent);
 }
 
 /// core -> to_msg -> CDR -> from_msg -> core, which must accept it.
@@ -460,6 +466,8 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
     for (std::size_t i = 0; i < kMaxStanding; ++i)
       l.standing.push_back({third * static_cast<double>(i), i % 2 ? -0.0 : tiny});
     expect_round_trip(l, ctx);
+    l.stand_still = true;
+    expect_round_trip(l, ctx);
   }
   {
     SCOPED_TRACE("GroupInfo");
@@ -484,6 +492,10 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
           {i, i + 1 + ~std::uint64_t{0} / 2,
            octagon_around({{third * static_cast<double>(i), -tiny}}, after_pi)});
     ASSERT_EQ(g.claim.entries.front().region.size(), kMaxClaimVertices);
+    g.commit = g.claim;
+    g.commit.entries.back().to = ~std::uint64_t{0};  // a committed entry holds for good
+    g.intent = g.commit;
+    g.intent.entries.front().region = octagon_around({{-tiny, third}}, 0.05);
     expect_round_trip(g, ctx);
   }
   EXPECT_EQ(rejects.total(), 0u);
@@ -556,7 +568,17 @@ TEST(WireValidation, ABadClaimIsRefused) {
   m = good;
   for (int i = 0; i < 24; ++i) m.claim().push_back(m.claim()[0]);
   refused(m, "25 entries");
-  EXPECT_EQ(rejects.total(), 7u);
+  // The committed claim and the intent are read by the same rules.
+  m = good;
+  m.commit() = m.claim();
+  m.intent() = m.claim();
+  ASSERT_TRUE(from_msg(through_cdr(m), ctx));
+  m.commit()[0].region().resize(2);
+  refused(m, "a committed region of two points");
+  m.commit() = m.claim();
+  m.intent()[0].from_tick(11);
+  refused(m, "an intent entry that ends before it begins");
+  EXPECT_EQ(rejects.total(), 9u);
 }
 
 TEST(WireValidation, ArbitrationRoundTripsAndBadOnesAreRejected) {

@@ -67,7 +67,7 @@ TEST(OneTroop, SevenProcessesArriveInFormationWithoutCollision) {
   EXPECT_EQ(static_cast<long>(std::count(rec.begin(), rec.end(), '\n')),
             2 + 7 * (s["ticks"].get<long>() + 1));
   EXPECT_EQ(rec.rfind("# shoal.recording/2\n", 0), 0u);
-  EXPECT_EQ(r.report["schema"], "shoal.report/2");
+  EXPECT_EQ(r.report["schema"], "shoal.report/3");
   // claims.csv: one line per entry holding a tick, for every troop and tick judged.
   const std::string claims = shoal::test::read_file(r.dir + "/claims.csv");
   // (The claims of the run's last 20 ticks are not judged: docs/report.md.)

@@ -21,15 +21,29 @@ void write(const std::string& path, const std::string& text) {
 TEST(Report, ReadsARunFolderOfThisSchemaAndOfTheOneBefore) {
   const auto run = shoal_run({"one-troop", "--in-process"});
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  ASSERT_EQ(run.report["schema"], "shoal.report/2");
+  ASSERT_EQ(run.report["schema"], "shoal.report/3");
   ASSERT_TRUE(run.report["summary"].contains("claims"));
+  ASSERT_TRUE(run.report["summary"].contains("held_ticks"));
   EXPECT_EQ(shoal_cmd({"report", run.dir}).exit_code, 0);
 
-  // The same folder as version 1 wrote it: no claims, no recording schema line.
   namespace fs = std::filesystem;
+  // The same folder as version 2 wrote it: no held ticks, no nominal conflicts.
+  const std::string v2dir = run.dir + "-v2";
+  fs::create_directories(v2dir);
+  auto report = run.report;
+  report["schema"] = "shoal.report/2";
+  report["summary"].erase("held_ticks");
+  report["summary"]["claims"].erase("nominal_conflicts");
+  for (auto& t : report["troops"]) t.erase("held_ticks");
+  write(v2dir + "/report.json", report.dump(2));
+  fs::copy_file(run.dir + "/recording.csv", v2dir + "/recording.csv");
+  const auto v2 = shoal_cmd({"report", v2dir});
+  EXPECT_EQ(v2.exit_code, 0) << v2.output;
+  fs::remove_all(v2dir);
+
+  // As version 1 wrote it: no claims, no recording schema line.
   const std::string old = run.dir + "-v1";
   fs::create_directories(old);
-  auto report = run.report;
   report["schema"] = "shoal.report/1";
   report["summary"].erase("claims");
   report["summary"].erase("claim_violations");

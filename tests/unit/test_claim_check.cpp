@@ -1,5 +1,6 @@
-// Unit tests of core/world/claim_check: the report's two claim promises,
-// judged tick by tick whatever order the samples come in.
+// Unit tests of core/world/claim_check: the two promises of the committed
+// claims, judged tick by tick whatever order the samples come in, and how
+// well the nominal claims foretold the troops.
 #include <gtest/gtest.h>
 
 #include "world/claim_check.h"
@@ -11,11 +12,13 @@ Region square(double x0, double y0, double side) {
   return {{x0, y0}, {x0 + side, y0}, {x0 + side, y0 + side}, {x0, y0 + side}};
 }
 
+// A troop whose nominal and committed claims are the same.
 GroupInfo claim_of(TroopId t, Tick k, Region r) {
   GroupInfo g;
   g.troop = t;
   g.tick = k;
   g.claim.entries.push_back({k, k + 100, std::move(r)});
+  g.commit = g.claim;
   return g;
 }
 
@@ -54,6 +57,33 @@ TEST(ClaimCheck, TwoTroopsWhoseClaimsOfOneTickIntersectAreAConflict) {
   const std::string text = c.text();
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2);
   EXPECT_EQ(c.lines(), 2u);
+}
+
+TEST(ClaimCheck, NominalClaimsThatMeetBreakNoPromise) {
+  ClaimCheck c(200, 0);
+  c.record(0, {robot(101, 1, 0.5, 0.5), robot(201, 2, 1.5, 0.5)});
+  GroupInfo a = claim_of(1, 0, square(0, 0, 1)), b = claim_of(2, 0, square(1.2, 0, 1));
+  a.claim.entries.front().region = square(0, 0, 1.5);  // where 1 means to go reaches 2
+  c.observe(a);
+  c.observe(b);
+  c.record(1, {robot(101, 1, 0.5, 0.5), robot(201, 2, 1.5, 0.5)});
+  c.finish();
+  EXPECT_EQ(c.nominal_conflicts(), 1u);
+  EXPECT_EQ(c.conflicts(), 0u);  // what they committed to is apart
+  EXPECT_EQ(c.outside(), 0u);
+  EXPECT_EQ(c.summary()["nominal_conflicts"], 1);
+}
+
+TEST(ClaimCheck, ACentreIsJudgedAgainstTheCommittedClaimNotTheNominalOne) {
+  ClaimCheck c(200, 0);
+  c.record(0, {robot(101, 1, 0.5, 0.5)});
+  GroupInfo a = claim_of(1, 0, square(0, 0, 1));
+  a.commit.entries.front().region = square(0, 0, 0.25);  // committed to less than it means
+  c.observe(a);
+  c.record(1, {robot(101, 1, 0.5, 0.5)});
+  c.finish();
+  EXPECT_EQ(c.outside(), 1u);
+  EXPECT_NEAR(c.max_outside(), 0.25, 1e-12);
 }
 
 TEST(ClaimCheck, ATickIsJudgedOnceItsPositionsAreInAndLateClaimsAreSetApart) {

@@ -1,0 +1,195 @@
+#include "method/commitment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <tuple>
+
+namespace shoal {
+namespace {
+
+// Boxes first: most pairs of troops are far apart, and a box test is four
+// comparisons where two claims' entries take a separating-axis test each.
+struct Box {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  explicit Box(const Claim& c) {
+    for (const ClaimEntry& e : c.entries)
+      for (const Vec2& v : e.region) {
+        x0 = std::min(x0, v.x()), y0 = std::min(y0, v.y());
+        x1 = std::max(x1, v.x()), y1 = std::max(y1, v.y());
+      }
+  }
+  bool meets(const Box& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
+};
+
+bool meet(const Claim& a, const Box& ba, const Claim& b, const Box& bb) {
+  return ba.meets(bb) && claims_conflict(a, b);
+}
+
+// Corners of the box a robot's centre stays in over a reach (reach_region).
+void reach_corners(const Pose2& pose, int ticks, const ReachParams& p, std::vector<Vec2>& out,
+                   double& grow) {
+  const Vec2 c = pose.position();
+  const double reach = std::max(ticks, 0) * p.step;
+  if (reach <= 0) {
+    out.push_back(c);
+    return;
+  }
+  if (p.half_axle <= 0 || reach / p.half_axle > std::numbers::pi / 2) {
+    out.push_back(c);  // the disc of radius `reach`
+    grow = std::max(grow, reach);
+    return;
+  }
+  const double side = p.half_axle * (1 - std::cos(reach / p.half_axle));
+  const Vec2 f = pose.heading();
+  const Vec2 n{-f.y(), f.x()};
+  const Vec2 front = c + reach * f;
+  out.push_back(c - side * n);
+  out.push_back(front - side * n);
+  out.push_back(front + side * n);
+  out.push_back(c + side * n);
+}
+
+std::tuple<std::uint32_t, TroopId> commit_key(const GroupInfo& g) {
+  std::uint32_t r = g.plan_rank;
+  if (r == 0 && g.decision_epoch != 0) r = g.decision_priority == g.troop ? 1 : 2;
+  if (r == 0) r = std::numeric_limits<std::uint32_t>::max();
+  return {r, g.troop};
+}
+
+}  // namespace
+
+ReachParams reach_params(const Scenario& s) {
+  ReachParams p;
+  p.step = std::min(s.drive.v_max, s.drive.wheel_speed_max) * s.dt;
+  p.half_axle = s.drive.half_axle;
+  p.inflate = s.drive.body_radius;
+  return p;
+}
+
+Region reach_region(const Pose2& pose, int ticks, const ReachParams& p) {
+  std::vector<Vec2> corners;
+  double grow = 0;
+  reach_corners(pose, ticks, p, corners, grow);
+  return octagon_around(corners, p.inflate + grow);
+}
+
+Claim reach_claim(const std::vector<Pose2>& poses, const std::vector<int>& ticks, Tick from,
+                  const ReachParams& p) {
+  if (ticks.size() != poses.size())
+    throw std::invalid_argument("reach_claim: one tick count per pose");
+  Claim c;
+  const std::size_t n = poses.size();
+  if (n == 0) return c;
+  // Neighbours in the list share an entry once there are more robots than
+  // entries: ceil(n / kMaxClaimEntries) to an entry.
+  const std::size_t per = (n + kMaxClaimEntries - 1) / kMaxClaimEntries;
+  for (std::size_t i = 0; i < n; i += per) {
+    std::vector<Vec2> corners;
+    double grow = 0;
+    for (std::size_t j = i; j < std::min(n, i + per); ++j)
+      reach_corners(poses[j], ticks[j], p, corners, grow);
+    c.entries.push_back({from, kForever, octagon_around(corners, p.inflate + grow)});
+  }
+  return c;
+}
+
+bool claim_within(const Claim& inner, const Claim& outer) {
+  return std::all_of(inner.entries.begin(), inner.entries.end(), [&](const ClaimEntry& e) {
+    return std::any_of(outer.entries.begin(), outer.entries.end(), [&](const ClaimEntry& o) {
+      return o.from <= e.from && e.to <= o.to &&
+             std::all_of(e.region.begin(), e.region.end(),
+                         [&](const Vec2& v) { return region_contains(o.region, v); });
+    });
+  });
+}
+
+bool commits_before(const GroupInfo& a, const GroupInfo& b) {
+  return commit_key(a) < commit_key(b);
+}
+
+namespace {
+
+// The rule for one sample, memoised: 0 not worked out, 1 committed, 2 not.
+class CommitRule {
+ public:
+  explicit CommitRule(const std::vector<const GroupInfo*>& samples) : s_(samples) {
+    for (const GroupInfo* g : s_) {
+      intent_box_.emplace_back(g->intent);
+      commit_box_.emplace_back(g->commit);
+    }
+    state_.assign(s_.size(), 0);
+  }
+  bool committed(std::size_t i) {
+    if (state_[i] == 0) state_[i] = work_out(i) ? 1 : 2;
+    return state_[i] == 1;
+  }
+
+ private:
+  bool work_out(std::size_t i) {
+    for (std::size_t j = 0; j < s_.size(); ++j)
+      if (j != i && meet(s_[i]->intent, intent_box_[i], s_[j]->commit, commit_box_[j]))
+        return false;
+    // Ahead of it in the order, only the troops whose intents meet its own
+    // matter; each of those is worked out from the troops ahead of it.
+    for (std::size_t j = 0; j < s_.size(); ++j)
+      if (j != i && commits_before(*s_[j], *s_[i]) &&
+          meet(s_[i]->intent, intent_box_[i], s_[j]->intent, intent_box_[j]) && committed(j))
+        return false;
+    return true;
+  }
+  const std::vector<const GroupInfo*>& s_;
+  std::vector<Box> intent_box_, commit_box_;
+  std::vector<std::uint8_t> state_;
+};
+
+}  // namespace
+
+bool intent_committed(const std::vector<const GroupInfo*>& samples, std::size_t which) {
+  return CommitRule(samples).committed(which);
+}
+
+std::vector<TroopId> committed_intents(const std::vector<const GroupInfo*>& samples) {
+  CommitRule rule(samples);
+  std::vector<TroopId> out;
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    if (rule.committed(i)) out.push_back(samples[i]->troop);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Commitment commit_tick(const CommitInput& in, const GroupInfo* own,
+                       const std::vector<GroupInfo>& others, const ReachParams& p) {
+  if (in.arrived.size() != in.poses.size())
+    throw std::invalid_argument("commit_tick: one arrived flag per pose");
+  // A robot moves at k as its plan of k - 1 says, at k + 1 as this tick's
+  // decision says, and at k + 2 if the intent published now is committed.
+  const auto claim_for = [&](int later_ticks) {
+    std::vector<int> ticks;
+    for (std::size_t i = 0; i < in.poses.size(); ++i)
+      ticks.push_back(in.arrived[i] ? 0 : (in.moving ? 1 : 0) + later_ticks);
+    return reach_claim(in.poses, ticks, in.k + 1, p);
+  };
+  Commitment c;
+  if (!own) {
+    c.commit = claim_for(1);
+    c.intent = claim_for(2);
+    return c;
+  }
+  std::vector<const GroupInfo*> samples{own};
+  for (const GroupInfo& g : others)
+    if (g.troop != own->troop) samples.push_back(&g);
+  if (own->tick + 1 == in.k && intent_committed(samples, 0)) {
+    c.commit = own->intent;
+    c.intent = claim_for(2);
+    return c;
+  }
+  c.hold = true;
+  Claim rest = claim_for(0);
+  c.commit = claim_within(rest, own->commit) ? std::move(rest) : own->commit;
+  c.intent = claim_for(1);
+  return c;
+}
+
+}  // namespace shoal
