@@ -258,6 +258,7 @@ msg::LocalInfo to_msg(const LocalInfo& l) {
     m.standing().push_back(mp);
   }
   m.stand_still(l.stand_still);
+  m.commit_speed(l.commit_speed);
   return m;
 }
 
@@ -321,6 +322,8 @@ std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ct
       l.standing.push_back({v.x(), v.y()});
     }
   l.stand_still = m.stand_still();
+  c.finite(m.commit_speed(), "commit_speed");
+  l.commit_speed = m.commit_speed();
   l.maneuver = static_cast<Maneuver>(m.maneuver() % kManeuverCount);
   l.peer = m.peer();
   l.epoch = m.epoch();
@@ -392,6 +395,7 @@ msg::GroupInfo to_msg(const GroupInfo& g) {
   claim_to_msg(g.claim, m.claim());
   claim_to_msg(g.commit, m.commit());
   claim_to_msg(g.intent, m.intent());
+  m.intent_speed(g.intent_speed);
   return m;
 }
 
@@ -467,6 +471,9 @@ std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ct
   g.claim = claim_from_msg(m.claim(), c, "claim");
   g.commit = claim_from_msg(m.commit(), c, "commit");
   g.intent = claim_from_msg(m.intent(), c, "intent");
+  c.finite(m.intent_speed(), "intent_speed");
+  c.fail_if(m.intent_speed() < 0, "intent_speed below 0");
+  g.intent_speed = m.intent_speed();
   return c.result(g);
 }
 

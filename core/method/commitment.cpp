@@ -28,10 +28,9 @@ bool meet(const Claim& a, const Box& ba, const Claim& b, const Box& bb) {
 }
 
 // Corners of the box a robot's centre stays in over a reach (reach_region).
-void reach_corners(const Pose2& pose, int ticks, const ReachParams& p, std::vector<Vec2>& out,
+void reach_corners(const Pose2& pose, double reach, const ReachParams& p, std::vector<Vec2>& out,
                    double& grow) {
   const Vec2 c = pose.position();
-  const double reach = std::max(ticks, 0) * p.step;
   if (reach <= 0) {
     out.push_back(c);
     return;
@@ -62,23 +61,23 @@ std::tuple<std::uint32_t, TroopId> commit_key(const GroupInfo& g) {
 
 ReachParams reach_params(const Scenario& s) {
   ReachParams p;
-  p.step = std::min(s.drive.v_max, s.drive.wheel_speed_max) * s.dt;
+  p.dt = s.dt;
+  p.v_max = std::min(s.drive.v_max, s.drive.wheel_speed_max);
   p.half_axle = s.drive.half_axle;
   p.inflate = s.drive.body_radius;
   return p;
 }
 
-Region reach_region(const Pose2& pose, int ticks, const ReachParams& p) {
+Region reach_region(const Pose2& pose, double reach, const ReachParams& p) {
   std::vector<Vec2> corners;
   double grow = 0;
-  reach_corners(pose, ticks, p, corners, grow);
+  reach_corners(pose, reach, p, corners, grow);
   return octagon_around(corners, p.inflate + grow);
 }
 
-Claim reach_claim(const std::vector<Pose2>& poses, const std::vector<int>& ticks, Tick from,
+Claim reach_claim(const std::vector<Pose2>& poses, const std::vector<double>& reach, Tick from,
                   const ReachParams& p) {
-  if (ticks.size() != poses.size())
-    throw std::invalid_argument("reach_claim: one tick count per pose");
+  if (reach.size() != poses.size()) throw std::invalid_argument("reach_claim: one reach per pose");
   Claim c;
   const std::size_t n = poses.size();
   if (n == 0) return c;
@@ -89,7 +88,7 @@ Claim reach_claim(const std::vector<Pose2>& poses, const std::vector<int>& ticks
     std::vector<Vec2> corners;
     double grow = 0;
     for (std::size_t j = i; j < std::min(n, i + per); ++j)
-      reach_corners(poses[j], ticks[j], p, corners, grow);
+      reach_corners(poses[j], reach[j], p, corners, grow);
     c.entries.push_back({from, kForever, octagon_around(corners, p.inflate + grow)});
   }
   return c;
@@ -163,32 +162,49 @@ Commitment commit_tick(const CommitInput& in, const GroupInfo* own,
                        const std::vector<GroupInfo>& others, const ReachParams& p) {
   if (in.arrived.size() != in.poses.size())
     throw std::invalid_argument("commit_tick: one arrived flag per pose");
-  // A robot moves at k as its plan of k - 1 says, at k + 1 as this tick's
-  // decision says, and at k + 2 if the intent published now is committed.
-  const auto claim_for = [&](int later_ticks) {
-    std::vector<int> ticks;
+  // How far each robot may get from where it is now at the speeds (m/s) of
+  // the ticks it may still move: an arrived robot never moves again.
+  const auto claim_for = [&](double speeds) {
+    std::vector<double> reach;
     for (std::size_t i = 0; i < in.poses.size(); ++i)
-      ticks.push_back(in.arrived[i] ? 0 : (in.moving ? 1 : 0) + later_ticks);
-    return reach_claim(in.poses, ticks, in.k + 1, p);
+      reach.push_back(in.arrived[i] ? 0.0 : speeds * p.dt);
+    return reach_claim(in.poses, reach, in.k + 1, p);
   };
-  Commitment c;
-  if (!own) {
-    c.commit = claim_for(1);
-    c.intent = claim_for(2);
-    return c;
-  }
-  std::vector<const GroupInfo*> samples{own};
+  std::vector<const GroupInfo*> samples;
+  if (own) samples.push_back(own);
   for (const GroupInfo& g : others)
-    if (g.troop != own->troop) samples.push_back(&g);
-  if (own->tick + 1 == in.k && intent_committed(samples, 0)) {
+    if (!own || g.troop != own->troop) samples.push_back(&g);
+  Commitment c;
+  // A robot moves at k at the speed its plan of k - 1 allows, at k + 1 at
+  // the speed decided now, and at k + 2 at the speed the intent asks for.
+  if (!own) {
+    c.speed = p.v_max;  // its first tick: taken on trust
+    c.commit = claim_for(in.speed + c.speed);
+  } else if (own->tick + 1 == in.k && intent_committed(samples, 0)) {
+    c.speed = own->intent_speed;
     c.commit = own->intent;
-    c.intent = claim_for(2);
-    return c;
+  } else {
+    c.hold = true;
+    Claim rest = claim_for(in.speed);
+    c.commit = claim_within(rest, own->commit) ? std::move(rest) : own->commit;
   }
-  c.hold = true;
-  Claim rest = claim_for(0);
-  c.commit = claim_within(rest, own->commit) ? std::move(rest) : own->commit;
-  c.intent = claim_for(1);
+  // The fastest speed (a ladder down from v_max, then standing) whose intent
+  // meets none of the other troops' committed claims as they stand: the
+  // troop slows down to squeeze past another rather than stop short of it.
+  std::vector<Box> theirs;
+  for (std::size_t i = own ? 1 : 0; i < samples.size(); ++i)
+    theirs.emplace_back(samples[i]->commit);
+  const double most = in.ask < 0 ? p.v_max : std::min(in.ask, p.v_max);
+  for (int rung = 0;; ++rung) {
+    const double ask = rung < kIntentRungs ? std::min(most, p.v_max / (1 << rung)) : 0.0;
+    c.intent = claim_for(in.speed + c.speed + ask);
+    c.intent_speed = ask;
+    const Box mine(c.intent);
+    bool clear = true;
+    for (std::size_t i = own ? 1 : 0; clear && i < samples.size(); ++i)
+      clear = !meet(c.intent, mine, samples[i]->commit, theirs[i - (own ? 1 : 0)]);
+    if (clear || ask == 0) break;
+  }
   return c;
 }
 

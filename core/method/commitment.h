@@ -26,24 +26,29 @@ inline constexpr Tick kForever = std::numeric_limits<Tick>::max();
 
 /// How far a robot can get, and the margin about it.
 struct ReachParams {
-  double step = 0.129 * 0.05;  ///< m: the farthest a centre moves in one tick
-  double half_axle = 0.0265;   ///< b: the tightest turn a moving robot makes has radius b
-  double inflate = 0.037;      ///< m: the body radius r about every centre
+  double dt = 0.05;           ///< s per tick
+  double v_max = 0.129;       ///< m/s: the fastest a centre moves
+  double half_axle = 0.0265;  ///< b: the tightest turn a moving robot makes has radius b
+  double inflate = 0.037;     ///< m: the body radius r about every centre
 };
 ReachParams reach_params(const Scenario& s);
 
-/// The region that holds a robot's centre over `ticks` ticks of motion from
-/// `pose`, inflated by p.inflate. A robot goes forward only and turns no
-/// tighter than radius b (control/drive.h saturate), so within a distance R
-/// (R / b <= pi / 2) it stays in the box [0, R] x [-b (1 - cos(R / b)), +...]
-/// of its own frame; farther reaches take the disc of radius R.
-Region reach_region(const Pose2& pose, int ticks, const ReachParams& p);
+/// The intents a troop tries, fastest first: v_max, v_max / 2, ...,
+/// v_max / 2^(kIntentRungs - 1), then standing (0).
+inline constexpr int kIntentRungs = 5;
 
-/// A troop's claim on its live robots at `poses`, each moving up to
-/// `ticks[i]` ticks, held from tick `from` on (kForever): one region per
+/// The region that holds a robot's centre once it has driven at most
+/// `reach` (m) from `pose`, inflated by p.inflate. A robot goes forward only
+/// and turns no tighter than radius b (control/drive.h saturate), so within
+/// R <= b pi / 2 it stays in the box [0, R] x [-b (1 - cos(R / b)), +...] of
+/// its own frame; farther reaches take the disc of radius R.
+Region reach_region(const Pose2& pose, double reach, const ReachParams& p);
+
+/// A troop's claim on its live robots at `poses`, robot i driving at most
+/// `reach[i]` (m), held from tick `from` on (kForever): one region per
 /// robot, or, past kMaxClaimEntries robots, one per run of neighbours in
 /// the list.
-Claim reach_claim(const std::vector<Pose2>& poses, const std::vector<int>& ticks, Tick from,
+Claim reach_claim(const std::vector<Pose2>& poses, const std::vector<double>& reach, Tick from,
                   const ReachParams& p);
 
 /// Whether every entry of `inner` lies in one entry of `outer`, in space
@@ -64,30 +69,39 @@ bool intent_committed(const std::vector<const GroupInfo*>& samples, std::size_t 
 /// The troop ids, sorted, of every sample whose intent is committed.
 std::vector<TroopId> committed_intents(const std::vector<const GroupInfo*>& samples);
 
-/// A troop at tick k, as its leader sees it: its live robots, whether its
-/// plan of k - 1 lets them move at k, and which have arrived (an arrived
-/// robot never moves again).
+/// A troop at tick k, as its leader sees it: its live robots, the speed its
+/// plan of k - 1 lets them drive at k (m/s; 0: they stand still), and which
+/// have arrived (an arrived robot never moves again).
 struct CommitInput {
   Tick k = 0;
   std::vector<Pose2> poses;
-  bool moving = true;
+  double speed = 0.129;
   std::vector<bool> arrived;  ///< one per pose
+  /// The fastest the intent asks for (m/s; < 0: v_max). A troop its plan
+  /// halts asks for 0: standing, it claims no more than where it stands.
+  double ask = -1;
 };
 
-/// The leader's commitment at tick k: the committed claim it publishes, its
-/// intent, and whether the troop holds still at k + 1.
+/// The leader's commitment at tick k: the committed claim it publishes, the
+/// speed every robot of the troop keeps to at k + 1 (0 and `hold`: it
+/// stands still), and its intent, which asks to drive at `intent_speed` at
+/// k + 2.
 struct Commitment {
   Claim commit;
-  Claim intent;
+  double speed = 0;
   bool hold = false;
+  Claim intent;
+  double intent_speed = 0;
 };
 
 /// One tick of the rule. `own`: the troop's GroupInfo of k - 1 (null when it
 /// has none: its first tick, whose starting claim is taken on trust);
 /// `others`: the other leaders' samples of k - 1. Committed: the intent of
-/// k - 1 becomes the claim and the troop may move at k + 1. Not: it holds,
-/// and claims where its robots come to rest when that lies within its claim
-/// of k - 1, else that claim again.
+/// k - 1 becomes the claim and the troop drives at k + 1 at the speed that
+/// intent asked for. Not: it holds, and claims where its robots come to rest
+/// when that lies within its claim of k - 1, else that claim again. Then the
+/// new intent: the fastest rung whose reach meets none of the other troops'
+/// committed claims of k - 1 (the rule at k + 1 decides).
 Commitment commit_tick(const CommitInput& in, const GroupInfo* own,
                        const std::vector<GroupInfo>& others, const ReachParams& p);
 

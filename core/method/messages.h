@@ -116,6 +116,9 @@ struct LocalInfo {
   /// The troop's intent was not committed: every robot stands still at the
   /// next tick (method/commitment.h).
   bool stand_still = false;
+  /// The fastest every robot's centre drives at the next tick (m/s), as the
+  /// troop's commitment allows; < 0: the drive's own limit.
+  double commit_speed = -1;
 };
 
 struct Posture {
@@ -161,6 +164,7 @@ struct GroupInfo {
   /// move on (method/commitment.h).
   Claim commit;
   Claim intent;
+  double intent_speed = 0;  ///< m/s: what the intent asks to drive at, two ticks on
   /// More than two troops: its rank in its cluster (0: in none), the option
   /// it plans by and the higher troop that holds it (0: none).
   std::uint32_t plan_rank = 0;

@@ -70,16 +70,19 @@ Decision TroopBrain::step(const Observation& obs) {
   // predecessor fell silent): nothing committed this motion.
   const bool new_leader = prev_leader_ && *prev_leader_ != leader;
   const bool held = plan_.stand_still || (new_leader && plan_.tick + 1 < obs.tick);
-  d.command = finish(motion_.execute(obs, leader, plan_), obs.troop[index_], obs.tick, held);
+  const double speed = held ? 0.0 : plan_.commit_speed;
+  d.command = finish(motion_.execute(obs, leader, plan_), obs.troop[index_], obs.tick, speed);
   if (leads) {
     const Twist applied = from_wheels(d.command.wheels, scenario_.drive.half_axle);
     plan_ = coordinate(obs, applied);
-    Commitment c = commitment(obs, held);
+    Commitment c = commitment(obs, speed);
     plan_.stand_still = c.hold;
+    plan_.commit_speed = c.speed;
     d.local = plan_;
     d.group = group_info(obs, applied, plan_);
     d.group->commit = std::move(c.commit);
     d.group->intent = std::move(c.intent);
+    d.group->intent_speed = c.intent_speed;
     own_group_ = d.group;
   }
   prev_leader_ = leader;
@@ -87,28 +90,34 @@ Decision TroopBrain::step(const Observation& obs) {
 }
 
 WheelCommand TroopBrain::finish(const Twist& desired, const RobotState& me, Tick k,
-                                bool hold) const {
+                                double speed) const {
   WheelCommand c;
   c.id = self_;
   c.tick = k;
   if (me.arrived || me.lost) return c;  // latched: an arrived robot stays put
-  if (hold) return c;                   // the troop's intent was not committed
+  if (speed == 0) return c;             // the troop's intent was not committed
+  DriveLimits limits = scenario_.drive;
+  if (speed > 0) limits.v_max = std::min(limits.v_max, speed);  // as committed
   const Avoided a = avoid_collisions(desired, me.rays, scenario_.avoidance);
-  c.wheels = to_wheels(saturate(a.u, scenario_.drive), scenario_.drive.half_axle);
+  c.wheels = to_wheels(saturate(a.u, limits), scenario_.drive.half_axle);
   c.avoiding = a.active;
   return c;
 }
-Commitment TroopBrain::commitment(const Observation& obs, bool held) const {
+Commitment TroopBrain::commitment(const Observation& obs, double speed) const {
+  const ReachParams p = reach_params(scenario_);
   CommitInput in;
   in.k = obs.tick;
-  in.moving = !held;
+  in.speed = speed < 0 ? p.v_max : std::min(speed, p.v_max);
+  // With more than two troops a troop its plan halts (waiting, or standing
+  // where it made way) asks for nothing: the others pass it by its robots,
+  // not by the reach of robots that will not move.
+  if (scenario_.troops.size() > 2 && plan_.speed_cap == 0) in.ask = 0;
   for (const RobotState& r : obs.troop) {
     if (r.lost) continue;
     in.poses.push_back(r.pose);
     in.arrived.push_back(r.arrived);
   }
-  return commit_tick(in, own_group_ ? &*own_group_ : nullptr, obs.groups_prev,
-                     reach_params(scenario_));
+  return commit_tick(in, own_group_ ? &*own_group_ : nullptr, obs.groups_prev, p);
 }
 
 LocalInfo TroopBrain::coordinate(const Observation& obs, const Twist& applied) {

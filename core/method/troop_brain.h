@@ -87,10 +87,12 @@ class TroopBrain {
 
  private:
   std::size_t leader_index(const std::vector<RobotState>& troop) const;
-  WheelCommand finish(const Twist& desired, const RobotState& me, Tick k, bool hold) const;
-  /// The troop's commitment at this tick (method/commitment.h); `held`: its
-  /// plan of k - 1 held it still at k.
-  Commitment commitment(const Observation& obs, bool held) const;
+  /// `speed`: the fastest the troop's commitment lets the robot drive at k
+  /// (m/s; 0: it stands still; < 0: no limit but the drive's).
+  WheelCommand finish(const Twist& desired, const RobotState& me, Tick k, double speed) const;
+  /// The troop's commitment at this tick (method/commitment.h), its robots
+  /// driving at k at up to `speed` (as for finish).
+  Commitment commitment(const Observation& obs, double speed) const;
   LocalInfo coordinate(const Observation& obs, const Twist& applied);
   void decide(LocalInfo& p, const Observation& obs);
   GroupInfo group_info(const Observation& obs, const Twist& u, const LocalInfo& p) const;

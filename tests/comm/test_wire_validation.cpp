@@ -149,6 +149,7 @@ void expect_bits(const LocalInfo& a, const LocalInfo& b) {
   ASSERT_EQ(a.standing.size(), b.standing.size());
   for (std::size_t i = 0; i < a.standing.size(); ++i) expect_bits(a.standing[i], b.standing[i]);
   EXPECT_EQ(a.stand_still, b.stand_still);
+  EXPECT_BITS(a.commit_speed, b.commit_speed);
 }
 void expect_bits(const Claim& a, const Claim& b) {
   ASSERT_EQ(a.entries.size(), b.entries.size());
@@ -184,6 +185,7 @@ void expect_bits(const GroupInfo& a, const GroupInfo& b) {
   expect_bits(a.claim, b.claim);
   expect_bits(a.commit, b.commit);
   expect_bits(a.intent, b.intent);
+  EXPECT_BITS(a.intent_speed, b.intent_speed);
 }
 
 /// core -> to_msg -> CDR -> from_msg -> core, which must accept it.
@@ -467,6 +469,7 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
       l.standing.push_back({third * static_cast<double>(i), i % 2 ? -0.0 : tiny});
     expect_round_trip(l, ctx);
     l.stand_still = true;
+    l.commit_speed = third;
     expect_round_trip(l, ctx);
   }
   {
@@ -496,6 +499,7 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
     g.commit.entries.back().to = ~std::uint64_t{0};  // a committed entry holds for good
     g.intent = g.commit;
     g.intent.entries.front().region = octagon_around({{-tiny, third}}, 0.05);
+    g.intent_speed = tiny;
     expect_round_trip(g, ctx);
   }
   EXPECT_EQ(rejects.total(), 0u);

@@ -21,9 +21,12 @@ void expect_all_arrived_safely(const RunResult& r) {
   EXPECT_EQ(sm["collisions"], 0) << sm;
   // Two body radii and 2 cm, centre to centre, between troops.
   EXPECT_GE(sm["min_distance_inter_troop"].get<double>(), 2 * 0.037 + 0.02) << sm;
-  // Every robot centre inside the claim its troop published the tick before.
+  // Both promises of the committed claims (docs/method.md "Commitment"):
+  // every robot centre inside its troop's claim of the tick before, and no
+  // two troops' claims of one tick meeting.
   EXPECT_GT(sm["claims"]["judged"].get<long>(), 100) << sm;
   EXPECT_EQ(sm["claims"]["outside"], 0) << sm;
+  EXPECT_EQ(sm["claims"]["conflicts"], 0) << sm;
 }
 
 }  // namespace shoal::test

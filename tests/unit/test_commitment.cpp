@@ -18,7 +18,8 @@ const double kDt = 0.05;
 
 ReachParams params() {
   ReachParams p;
-  p.step = kDrive.v_max * kDt;
+  p.dt = kDt;
+  p.v_max = kDrive.v_max;
   p.half_axle = kDrive.half_axle;
   p.inflate = kDrive.body_radius;
   return p;
@@ -30,8 +31,15 @@ Twist any_command(std::mt19937& rng) {
   return saturate({v(rng), w(rng)}, kDrive);
 }
 
-GroupInfo sample(TroopId t, Tick k, Claim commit, Claim intent, std::uint32_t rank = 0) {
+// How far a robot at full speed gets in n ticks.
+double ticks(int n) {
+  return n * kDrive.v_max * kDt;
+}
+
+GroupInfo sample(TroopId t, Tick k, Claim commit, Claim intent, std::uint32_t rank = 0,
+                 double intent_speed = kDrive.v_max) {
   GroupInfo g;
+  g.intent_speed = intent_speed;
   g.troop = t;
   g.tick = k;
   g.plan_rank = rank;
@@ -52,7 +60,7 @@ double depth(const Region& r, const Vec2& p) {
 }
 
 Claim at_rest(const Vec2& where, Tick from = 1) {
-  return reach_claim({Pose2{where.x(), where.y(), 0}}, {0}, from, params());
+  return reach_claim({Pose2{where.x(), where.y(), 0}}, {0.0}, from, params());
 }
 
 TEST(Commitment, TheReachRegionHoldsEveryPathARobotCanDriveWithItsMarginAround) {
@@ -60,11 +68,11 @@ TEST(Commitment, TheReachRegionHoldsEveryPathARobotCanDriveWithItsMarginAround) 
   const ReachParams p = params();
   for (int trial = 0; trial < 300; ++trial) {
     const Pose2 start{0.3, -0.2, std::uniform_real_distribution<double>(-M_PI, M_PI)(rng)};
-    const int ticks = 1 + trial % 3;
-    const Region r = reach_region(start, ticks, p);
+    const int n = 1 + trial % 3;
+    const Region r = reach_region(start, ticks(n), p);
     ASSERT_TRUE(is_convex_region(r));
     Pose2 at = start;
-    for (int i = 0; i < ticks; ++i) {
+    for (int i = 0; i < n; ++i) {
       at = integrate_unicycle(at, any_command(rng), kDt);
       // The centre, with a body radius round it, inside.
       EXPECT_GE(depth(r, at.position()), p.inflate - 1e-12) << trial << " " << i;
@@ -76,7 +84,7 @@ TEST(Commitment, TheTightestTurnsAndTheStraightLineEndInTheBox) {
   // Full speed at the tightest turn either way, and straight on: the paths
   // that reach the box's side and its front.
   const ReachParams p = params();
-  const double reach = 3 * p.step;
+  const double reach = ticks(3);
   const double side = p.half_axle * (1 - std::cos(reach / p.half_axle));
   for (const double w : {kDrive.v_max / kDrive.half_axle, -kDrive.v_max / kDrive.half_axle, 0.0}) {
     Pose2 at{0, 0, 0};
@@ -98,15 +106,16 @@ TEST(Commitment, TheStepIsTheSlowerOfTheSpeedAndWheelLimits) {
   s.drive.v_max = 0.2;
   s.drive.wheel_speed_max = 0.15;
   const ReachParams p = reach_params(s);
-  EXPECT_DOUBLE_EQ(p.step, 0.015);
+  EXPECT_DOUBLE_EQ(p.v_max, 0.15);
+  EXPECT_DOUBLE_EQ(p.dt, 0.1);
   EXPECT_DOUBLE_EQ(p.half_axle, s.drive.half_axle);
   EXPECT_DOUBLE_EQ(p.inflate, s.drive.body_radius);
 }
 
 TEST(Commitment, AReachIsNarrowerThanItIsLongAndNothingBehindTheRobot) {
   const ReachParams p = params();
-  const Region r = reach_region({0, 0, 0}, 3, p);
-  const double reach = 3 * p.step;
+  const Region r = reach_region({0, 0, 0}, ticks(3), p);
+  const double reach = ticks(3);
   // Ahead it holds the full reach; sideways the tightest turn's drift only.
   EXPECT_TRUE(region_contains(r, {reach + p.inflate - 1e-9, 0}));
   const double side = p.half_axle * (1 - std::cos(reach / p.half_axle));
@@ -116,23 +125,23 @@ TEST(Commitment, AReachIsNarrowerThanItIsLongAndNothingBehindTheRobot) {
   // A robot driving away from a standing one 2 r + 1 mm behind it asks for
   // nothing of that one's space; driving at it, it does.
   const Claim standing = at_rest({-2 * p.inflate - 0.001, 0});
-  EXPECT_FALSE(claims_conflict(reach_claim({Pose2{0, 0, 0}}, {3}, 1, p), standing));
-  EXPECT_TRUE(claims_conflict(reach_claim({Pose2{0, 0, M_PI}}, {3}, 1, p), standing));
+  EXPECT_FALSE(claims_conflict(reach_claim({Pose2{0, 0, 0}}, {ticks(3)}, 1, p), standing));
+  EXPECT_TRUE(claims_conflict(reach_claim({Pose2{0, 0, M_PI}}, {ticks(3)}, 1, p), standing));
 }
 
 TEST(Commitment, AClaimWithinAnotherIsInsideItInSpaceAndTime) {
   const ReachParams p = params();
-  const Claim wide = reach_claim({Pose2{0, 0, 0}}, {3}, 5, p);
-  EXPECT_TRUE(claim_within(reach_claim({Pose2{0.01, 0, 0}}, {0}, 6, p), wide));
-  EXPECT_FALSE(claim_within(reach_claim({Pose2{0.01, 0, 0}}, {0}, 4, p), wide));   // earlier
-  EXPECT_FALSE(claim_within(reach_claim({Pose2{-0.01, 0, 0}}, {0}, 6, p), wide));  // behind
+  const Claim wide = reach_claim({Pose2{0, 0, 0}}, {ticks(3)}, 5, p);
+  EXPECT_TRUE(claim_within(reach_claim({Pose2{0.01, 0, 0}}, {ticks(0)}, 6, p), wide));
+  EXPECT_FALSE(claim_within(reach_claim({Pose2{0.01, 0, 0}}, {ticks(0)}, 4, p), wide));   // earlier
+  EXPECT_FALSE(claim_within(reach_claim({Pose2{-0.01, 0, 0}}, {ticks(0)}, 6, p), wide));  // behind
 }
 
 TEST(Commitment, PastTwentyFourRobotsNeighboursShareAnEntry) {
   const ReachParams p = params();
   std::vector<Pose2> poses;
   for (int i = 0; i < 30; ++i) poses.push_back({0.2 * i, 0, 0});
-  const Claim c = reach_claim(poses, std::vector<int>(30, 2), 3, p);
+  const Claim c = reach_claim(poses, std::vector<double>(30, ticks(2)), 3, p);
   EXPECT_EQ(c.entries.size(), 15u);  // two to an entry
   for (const Pose2& q : poses) EXPECT_TRUE(claim_holds(c, 3, q.position()));
   EXPECT_EQ(c.entries.front().to, kForever);
@@ -142,7 +151,7 @@ TEST(Commitment, PastTwentyFourRobotsNeighboursShareAnEntry) {
 TEST(Commitment, IntentsAreCommittedInOrderAndNeverIntoAnotherTroopsClaim) {
   const ReachParams p = params();
   // Troops 1 and 2 both ask for the same space; 2 is ranked first.
-  const Claim ask = reach_claim({Pose2{0, 0, 0}}, {3}, 1, p);
+  const Claim ask = reach_claim({Pose2{0, 0, 0}}, {ticks(3)}, 1, p);
   const GroupInfo a = sample(1, 0, at_rest({-0.2, 0}), ask, 2);
   const GroupInfo b = sample(2, 0, at_rest({0.2, 0}), ask, 1);
   EXPECT_TRUE(commits_before(b, a));
@@ -151,15 +160,16 @@ TEST(Commitment, IntentsAreCommittedInOrderAndNeverIntoAnotherTroopsClaim) {
   const GroupInfo a_there = sample(1, 0, ask, at_rest({-0.2, 0}), 2);
   EXPECT_EQ(committed_intents({&a_there, &b}), std::vector<TroopId>{1});
   // Apart, both go; out of a cluster, by troop id after the ranked ones.
-  const GroupInfo c = sample(3, 0, at_rest({1, 1}), reach_claim({Pose2{1, 1, 0}}, {3}, 1, p));
+  const GroupInfo c =
+      sample(3, 0, at_rest({1, 1}), reach_claim({Pose2{1, 1, 0}}, {ticks(3)}, 1, p));
   EXPECT_TRUE(commits_before(a, c));
   EXPECT_EQ(committed_intents({&c, &b}), (std::vector<TroopId>{2, 3}));
   // Only an intent that is committed bars the ones after it. 2's intent
   // meets 1's and 4's, but 4 stands where 2 would go: 2 is refused, so 1 goes.
   const GroupInfo a2 =
-      sample(1, 0, at_rest({-0.2, 0}), reach_claim({Pose2{0, 0, 0}}, {3}, 1, p), 2);
+      sample(1, 0, at_rest({-0.2, 0}), reach_claim({Pose2{0, 0, 0}}, {ticks(3)}, 1, p), 2);
   const GroupInfo b2 =
-      sample(2, 0, at_rest({0.4, 0.3}), reach_claim({Pose2{0.03, 0, 0}}, {3}, 1, p), 1);
+      sample(2, 0, at_rest({0.4, 0.3}), reach_claim({Pose2{0.03, 0, 0}}, {ticks(3)}, 1, p), 1);
   const GroupInfo d = sample(4, 0, at_rest({0.12, 0}), at_rest({0.12, 0}), 3);
   ASSERT_TRUE(claims_conflict(a2.intent, b2.intent));
   ASSERT_TRUE(claims_conflict(b2.intent, d.commit));
@@ -171,38 +181,61 @@ TEST(Commitment, IntentsAreCommittedInOrderAndNeverIntoAnotherTroopsClaim) {
 
 TEST(Commitment, ATroopHeldKeepsWhereItComesToRestWithinItsClaim) {
   const ReachParams p = params();
-  CommitInput in{5, {Pose2{0, 0, 0}}, true, {false}};
-  const GroupInfo own = sample(1, 4, reach_claim({Pose2{-0.01, 0, 0}}, {3}, 4, p),
-                               reach_claim({Pose2{-0.01, 0, 0}}, {3}, 5, p));
+  CommitInput in{5, {Pose2{0, 0, 0}}, kDrive.v_max, {false}};
+  const GroupInfo own = sample(1, 4, reach_claim({Pose2{-0.01, 0, 0}}, {ticks(3)}, 4, p),
+                               reach_claim({Pose2{-0.01, 0, 0}}, {ticks(3)}, 5, p));
   // Another troop's committed claim in the way: held, at rest where it stops.
   const std::vector<GroupInfo> others{sample(2, 4, at_rest({0.08, 0}), Claim{})};
   const Commitment held = commit_tick(in, &own, others, p);
   EXPECT_TRUE(held.hold);
-  EXPECT_EQ(held.commit, reach_claim(in.poses, {1}, 6, p));
+  EXPECT_EQ(held.commit, reach_claim(in.poses, {ticks(1)}, 6, p));
   EXPECT_TRUE(claim_within(held.commit, own.commit));
-  EXPECT_EQ(held.intent, reach_claim(in.poses, {2}, 6, p));
+  // Its robots still move at 5; standing next, it asks for nothing more,
+  // as no slower rung clears the other troop.
+  EXPECT_EQ(held.intent, reach_claim(in.poses, {ticks(1)}, 6, p));
+  EXPECT_EQ(held.intent_speed, 0);
+  EXPECT_EQ(held.speed, 0);
   // Nothing in the way: its intent of tick 4 is its claim, and it moves on.
   const Commitment goes = commit_tick(in, &own, {}, p);
   EXPECT_FALSE(goes.hold);
   EXPECT_EQ(goes.commit, own.intent);
-  EXPECT_EQ(goes.intent, reach_claim(in.poses, {3}, 6, p));
+  EXPECT_EQ(goes.intent, reach_claim(in.poses, {ticks(3)}, 6, p));
+  EXPECT_EQ(goes.speed, own.intent_speed);
+  EXPECT_EQ(goes.intent_speed, kDrive.v_max);
   // A sample older than k - 1 commits nothing; a rest outside the old claim
   // (here: behind it) is not taken, the old claim is kept.
   GroupInfo stale = own;
   stale.tick = 3;
   EXPECT_TRUE(commit_tick(in, &stale, {}, p).hold);
-  CommitInput behind{5, {Pose2{-0.05, 0, 0}}, false, {false}};
+  CommitInput behind{5, {Pose2{-0.05, 0, 0}}, 0, {false}};
   EXPECT_EQ(commit_tick(behind, &stale, {}, p).commit, own.commit);
+}
+
+TEST(Commitment, ATroopNearAnotherAsksToDriveOnlyAsFastAsClearsIt) {
+  const ReachParams p = params();
+  const CommitInput in{5, {Pose2{0, 0, 0}}, kDrive.v_max, {false}};
+  const GroupInfo own = sample(1, 4, reach_claim({Pose2{-0.01, 0, 0}}, {ticks(3)}, 4, p),
+                               reach_claim({Pose2{0, 0, 0}}, {ticks(2)}, 5, p));
+  // A standing robot 2 mm past where two more ticks at full speed end: a
+  // third at v_max or v_max / 2 would meet it, at v_max / 4 it does not.
+  const double x = 2 * p.inflate + ticks(2) + 0.002;
+  const std::vector<GroupInfo> others{sample(2, 4, at_rest({x, 0}), Claim{})};
+  const Commitment c = commit_tick(in, &own, others, p);
+  EXPECT_FALSE(c.hold);
+  EXPECT_EQ(c.intent_speed, kDrive.v_max / 4);
+  EXPECT_EQ(c.intent, reach_claim(in.poses, {ticks(2) + kDrive.v_max / 4 * kDt}, 6, p));
+  EXPECT_FALSE(claims_conflict(c.intent, others[0].commit));
 }
 
 TEST(Commitment, AnArrivedRobotClaimsWhereItStandsAndAFirstTickIsTakenOnTrust) {
   const ReachParams p = params();
-  const CommitInput in{0, {Pose2{0, 0, 0}, Pose2{1, 0, 0}}, true, {false, true}};
+  const CommitInput in{0, {Pose2{0, 0, 0}, Pose2{1, 0, 0}}, kDrive.v_max, {false, true}};
   const Commitment first = commit_tick(in, nullptr, {}, p);
   EXPECT_FALSE(first.hold);
   // Ticks 0 and 1 go uncommitted: two ticks of reach, none for the arrived robot.
-  EXPECT_EQ(first.commit, reach_claim(in.poses, {2, 0}, 1, p));
-  EXPECT_EQ(first.intent, reach_claim(in.poses, {3, 0}, 1, p));
+  EXPECT_EQ(first.commit, reach_claim(in.poses, {ticks(2), 0}, 1, p));
+  EXPECT_EQ(first.intent, reach_claim(in.poses, {ticks(3), 0}, 1, p));
+  EXPECT_EQ(first.speed, kDrive.v_max);
 }
 
 // Robots of troops of one, driven at a common point with any commands their
@@ -219,31 +252,37 @@ TEST(Commitment, InAClosedLoopEveryCentreStaysInItsClaimAndNoTwoClaimsMeet) {
     pose.push_back({0.25 * std::cos(a), 0.25 * std::sin(a), a + M_PI});
   }
   std::vector<GroupInfo> prev(n);
-  std::vector<bool> held(n, false);
-  std::uint64_t holds = 0;
+  std::vector<double> speed(n, kDrive.v_max);  // as each troop's last decision allows
+  std::uint64_t holds = 0, slowed = 0;
   for (Tick k = 0; k < 400; ++k) {
     std::vector<GroupInfo> now(n);
     std::vector<Pose2> next(n);
     for (int i = 0; i < n; ++i) {
-      // Towards the middle, turning at random.
+      // Towards the middle, turning at random, no faster than committed.
       const Vec2 to_mid = -pose[i].position();
       const double bearing = std::atan2(to_mid.y(), to_mid.x()) - pose[i].theta;
+      DriveLimits limits = kDrive;
+      limits.v_max = speed[i];
       const Twist u =
-          saturate({0.12, 4 * std::sin(bearing) + std::normal_distribution<>(0, 3)(rng)}, kDrive);
-      next[i] = integrate_unicycle(pose[i], held[i] ? Twist{} : u, kDt);
+          speed[i] == 0
+              ? Twist{}
+              : saturate({0.12, 4 * std::sin(bearing) + std::normal_distribution<>(0, 3)(rng)},
+                         limits);
+      next[i] = integrate_unicycle(pose[i], u, kDt);
       std::vector<GroupInfo> others;
       for (int j = 0; j < n; ++j)
         if (j != i && k > 0) others.push_back(prev[j]);
       CommitInput in;
       in.k = k;
       in.poses = {pose[i]};
-      in.moving = !held[i];
+      in.speed = speed[i];
       in.arrived = {false};
       const Commitment c = commit_tick(in, k > 0 ? &prev[i] : nullptr, others, p);
       now[i] = sample(static_cast<TroopId>(i + 1), k, c.commit, c.intent,
-                      static_cast<std::uint32_t>(1 + (i * 5 + k / 50) % n));
-      held[i] = c.hold;
+                      static_cast<std::uint32_t>(1 + (i * 5 + k / 50) % n), c.intent_speed);
+      speed[i] = c.speed;
       holds += c.hold;
+      slowed += c.speed > 0 && c.speed < kDrive.v_max;
     }
     for (int i = 0; i < n; ++i) {
       ASSERT_TRUE(claim_holds(now[i].commit, k + 1, next[i].position())) << "tick " << k;
@@ -255,7 +294,8 @@ TEST(Commitment, InAClosedLoopEveryCentreStaysInItsClaimAndNoTwoClaimsMeet) {
     pose = next;
     prev = now;
   }
-  EXPECT_GT(holds, 100u);  // they met: the rule had work to do
+  EXPECT_GT(holds, 10u);             // they met: the rule had work to do
+  EXPECT_GT(slowed, 10u) << slowed;  // and some squeezed by slower
 }
 
 }  // namespace
