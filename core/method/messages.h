@@ -113,7 +113,8 @@ struct LocalInfo {
   /// followers do not get), nearest the leader first: a follower off its slot
   /// goes round them on its way back to it.
   std::vector<Vec2> standing;
-  /// The troop's intent was not committed: every robot stands still at the
+  /// The troop's commitment holds it: its intent was not committed, or no
+  /// speed above 0 cleared the other troops. Every robot stands still at the
   /// next tick (method/commitment.h).
   bool stand_still = false;
   /// The fastest every robot's centre drives at the next tick (m/s), as the

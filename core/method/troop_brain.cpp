@@ -76,7 +76,10 @@ Decision TroopBrain::step(const Observation& obs) {
     const Twist applied = from_wheels(d.command.wheels, scenario_.drive.half_axle);
     plan_ = coordinate(obs, applied);
     Commitment c = commitment(obs, speed);
-    plan_.stand_still = c.hold;
+    // Held: refused, or committed to standing when no speed above 0 cleared
+    // the others (a troop its plan halts asks for 0 and is not held).
+    const bool halted = scenario_.troops.size() > 2 && plan_.speed_cap == 0;
+    plan_.stand_still = c.hold || (c.speed == 0 && !halted);
     plan_.commit_speed = c.speed;
     d.local = plan_;
     d.group = group_info(obs, applied, plan_);
