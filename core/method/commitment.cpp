@@ -177,16 +177,19 @@ Commitment commit_tick(const CommitInput& in, const GroupInfo* own,
   Commitment c;
   // A robot moves at k at the speed its plan of k - 1 allows, at k + 1 at
   // the speed decided now, and at k + 2 at the speed the intent asks for.
-  if (!own) {
-    c.speed = p.v_max;  // its first tick: taken on trust
+  if (!own && in.k == 0) {
+    c.speed = p.v_max;  // the run's first tick: taken on trust
     c.commit = claim_for(in.speed + c.speed);
-  } else if (own->tick + 1 == in.k && intent_committed(samples, 0)) {
+  } else if (own && own->tick + 1 == in.k && intent_committed(samples, 0)) {
     c.speed = own->intent_speed;
     c.commit = own->intent;
   } else {
+    // Refused, or a new leader with no sample of its predecessor's to go on
+    // from (it fell silent): stand, where the robots come to rest.
     c.hold = true;
+    c.speed = 0;
     Claim rest = claim_for(in.speed);
-    c.commit = claim_within(rest, own->commit) ? std::move(rest) : own->commit;
+    c.commit = !own || claim_within(rest, own->commit) ? std::move(rest) : own->commit;
   }
   // The fastest speed (a ladder down from v_max, then standing) whose intent
   // meets none of the other troops' committed claims as they stand: the
@@ -196,7 +199,7 @@ Commitment commit_tick(const CommitInput& in, const GroupInfo* own,
     theirs.emplace_back(samples[i]->commit);
   const double most = in.ask < 0 ? p.v_max : std::min(in.ask, p.v_max);
   for (int rung = 0;; ++rung) {
-    const double ask = rung < kIntentRungs ? std::min(most, p.v_max / (1 << rung)) : 0.0;
+    const double ask = rung < kIntentRungs ? std::min(most, std::ldexp(p.v_max, -rung)) : 0.0;
     c.intent = claim_for(in.speed + c.speed + ask);
     c.intent_speed = ask;
     const Box mine(c.intent);

@@ -83,9 +83,9 @@ struct CommitInput {
 };
 
 /// The leader's commitment at tick k: the committed claim it publishes, the
-/// speed every robot of the troop keeps to at k + 1 (0 and `hold`: it
-/// stands still), and its intent, which asks to drive at `intent_speed` at
-/// k + 2.
+/// speed every robot of the troop keeps to at k + 1 (0: it stands still;
+/// `hold`: because its intent was refused), and its intent, which asks to
+/// drive at `intent_speed` at k + 2.
 struct Commitment {
   Claim commit;
   double speed = 0;
@@ -95,7 +95,8 @@ struct Commitment {
 };
 
 /// One tick of the rule. `own`: the troop's GroupInfo of k - 1 (null when it
-/// has none: its first tick, whose starting claim is taken on trust);
+/// has none: at tick 0 the starting claim is taken on trust; later, a new
+/// leader whose predecessor fell silent, which stands until it commits);
 /// `others`: the other leaders' samples of k - 1. Committed: the intent of
 /// k - 1 becomes the claim and the troop drives at k + 1 at the speed that
 /// intent asked for. Not: it holds, and claims where its robots come to rest

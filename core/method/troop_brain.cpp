@@ -98,7 +98,7 @@ WheelCommand TroopBrain::finish(const Twist& desired, const RobotState& me, Tick
   c.id = self_;
   c.tick = k;
   if (me.arrived || me.lost) return c;  // latched: an arrived robot stays put
-  if (speed == 0) return c;             // the troop's intent was not committed
+  if (speed == 0) return c;             // the troop's commitment holds it
   DriveLimits limits = scenario_.drive;
   if (speed > 0) limits.v_max = std::min(limits.v_max, speed);  // as committed
   const Avoided a = avoid_collisions(desired, me.rays, scenario_.avoidance);

@@ -209,6 +209,12 @@ TEST(Commitment, ATroopHeldKeepsWhereItComesToRestWithinItsClaim) {
   EXPECT_TRUE(commit_tick(in, &stale, {}, p).hold);
   CommitInput behind{5, {Pose2{-0.05, 0, 0}}, 0, {false}};
   EXPECT_EQ(commit_tick(behind, &stale, {}, p).commit, own.commit);
+  // A new leader with no sample to go on from (its predecessor fell
+  // silent) stands where its robots come to rest.
+  const Commitment orphan = commit_tick(in, nullptr, {}, p);
+  EXPECT_TRUE(orphan.hold);
+  EXPECT_EQ(orphan.speed, 0);
+  EXPECT_EQ(orphan.commit, reach_claim(in.poses, {ticks(1)}, 6, p));
 }
 
 TEST(Commitment, ATroopNearAnotherAsksToDriveOnlyAsFastAsClearsIt) {
