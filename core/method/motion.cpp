@@ -37,6 +37,8 @@ constexpr double kHomeRadius = 0.15;  ///< m: a follower of an arrived leader dr
 // along it, and is followed; one heading further off crosses it or comes
 // against it, and is gone round (see slot_or_route).
 constexpr double kAlongMate = 0.5;
+// m between the points of a detour checked for room (detour_clear_of).
+constexpr double kDetourCheckStep = 0.01;
 
 bool plan_has_roles(const LocalInfo& p) {
   return p.mode == TroopMode::bifurcation || p.mode == TroopMode::unification;
@@ -431,6 +433,12 @@ void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const 
   const std::vector<RobotId> wrecked = wrecks_on_way(*own);
   if (blocking.empty() && wrecked.empty()) return;
   if (blocking == detour_for_ && wrecked == wrecks_for_) return;
+  // A detour on which the leader drives already is kept while what stands now
+  // leaves it the room it was planned with: troops that wait stand, then go
+  // on, tick by tick, and a path planned anew each time from where the robot
+  // is turns it back and forth until it stands nose to a parked robot, with
+  // no way forward (it drives forward only).
+  if (route_is_detour_ && detour_clear_of(*own, standing, way)) return;
   if (plan_detour(*own, standing)) {
     // A detour round wrecks alone is round the troop's own: never a peer's.
     detour_around_ = blocking.empty() ? troop_->id : blocking.front();
@@ -438,6 +446,29 @@ void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const 
     wrecks_for_ = wrecked;
     route_is_detour_ = false;  // the route follows the new path
   }
+}
+
+// The room the detour was planned with (plan_detour's, less its margins): the
+// leader's formation and a body from every robot that stands, or, from one
+// nearer than that where the leader is now, no nearer (as plan_clear_path:
+// a robot may leave a tight spot, never go deeper).
+bool TroopMotion::detour_clear_of(const GroupInfo& own, const std::vector<const GroupInfo*>& parked,
+                                  const std::vector<Vec2>& way) const {
+  if (way.size() < 2) return false;
+  std::vector<Vec2> standing;
+  for (const GroupInfo* g : parked)
+    for (const auto& h : g->hull) standing.push_back(h.pose.position());
+  for (const auto& w : wrecks_) standing.push_back(w.second);
+  const Polyline path(way);
+  const double keep = detour_reach(own) + 2 * scenario_.drive.body_radius;
+  return std::all_of(standing.begin(), standing.end(), [&](const Vec2& q) {
+    const double room = std::min(keep, (way.front() - q).norm()) - kDetourCheckStep;
+    return path_clearance(path, {q}, kDetourCheckStep) >= room;
+  });
+}
+
+double TroopMotion::detour_reach(const GroupInfo& own) const {
+  return (formation_radius_ ? *formation_radius_ : own.hull_radius) + successor_reach_;
 }
 
 // The leader's path round standing troops' robots, keeping its formation's
@@ -449,8 +480,7 @@ bool TroopMotion::plan_detour(const GroupInfo& own, const std::vector<const Grou
     for (const auto& h : g->hull) standing.push_back(h.pose.position());
   for (const auto& w : wrecks_) standing.push_back(w.second);
   if (standing.empty()) return false;
-  const double reach =
-      (formation_radius_ ? *formation_radius_ : own.hull_radius) + successor_reach_;
+  const double reach = detour_reach(own);
   ClearPathParams cp;
   cp.hard = reach + 2 * scenario_.drive.body_radius + kDetourMargin;
   cp.soft = cp.hard + kDetourMargin;

@@ -100,6 +100,13 @@ class TroopMotion {
   std::vector<const GroupInfo*> standing_troops(const Observation& obs, const GroupInfo& own) const;
   /// The wrecks that the troop's hull, going straight on, would pass too close to.
   std::vector<RobotId> wrecks_on_way(const GroupInfo& own) const;
+  /// Whether `way` (the detour ahead) keeps the formation and a body
+  /// (detour_reach + 2 r) from every robot of `parked` and every wreck, or no
+  /// nearer than it is now from one nearer already.
+  bool detour_clear_of(const GroupInfo& own, const std::vector<const GroupInfo*>& parked,
+                       const std::vector<Vec2>& way) const;
+  /// m from the leader's centre its detours keep round its formation.
+  double detour_reach(const GroupInfo& own) const;
   /// Robot i's goal at this tick (goal_given_losses, set by execute).
   Pose2 goal_of(std::size_t i) const;
   Twist drive_route(const RobotState& st, double speed_cap, double shift);

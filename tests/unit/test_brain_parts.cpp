@@ -11,6 +11,7 @@
 #include "control/sbc.h"
 #include "control/unicycle.h"
 #include "formation/formation.h"
+#include "geometry/clear_path.h"
 #include "geometry/polyline.h"
 #include "method/motion.h"
 #include "method/pair_decision.h"
@@ -126,6 +127,77 @@ TEST(BrainParts, ASuccessorGoesRoundTheWreckOfItsPredecessor) {
   obs.troop[0].pose = {aside.x(), aside.y(), 0};
   beside.go_round_parked(obs, TroopMode::maintenance, &start, *rules);
   EXPECT_EQ(beside.detour_around(), 0u);
+}
+
+// A detour the successor drives on is kept while what newly stands leaves it
+// the room it was planned with, and planned anew once something stands in
+// that room: troops that wait stand and go on tick by tick, and a path planned
+// anew each time turns the leader back and forth until it stands nose to a
+// parked robot, with no way forward.
+TEST(BrainParts, ADetourIsKeptWhileWhatStandsLeavesItRoom) {
+  const Scenario s = head_on();
+  const TroopSpec& t = s.troops.front();
+  const auto rules = make_strategy_rules(s.strategy);
+  std::vector<RobotState> troop = at_start(s, t);
+  const Vec2 from = troop[1].pose.position();
+  const Vec2 to = goal_pose(s, t, 1).position();
+  const Vec2 u = (to - from).normalized();
+  const Vec2 n(-u.y(), u.x());
+  const Vec2 wreck = from + 0.15 * u;
+  troop[0].lost = true;
+  troop[0].pose = {wreck.x(), wreck.y(), troop[1].pose.theta};
+  GroupInfo own;
+  own.troop = t.id;
+  own.target = t.target;
+  own.leader = troop[1].id;
+  own.leader_pose = troop[1].pose;
+  for (std::size_t i = 1; i < troop.size(); ++i) own.hull.push_back({troop[i].id, troop[i].pose});
+  own.hull_radius = formation_radius(s, t);
+  Observation obs;
+  obs.troop = troop;
+  TroopMotion motion(s, t, 1);
+  motion.go_round_parked(obs, TroopMode::maintenance, &own, *rules);
+  motion.execute(obs, 1, LocalInfo{});
+  const std::vector<Vec2> first = motion.way_on(troop[1]);
+  ASSERT_GT(first.size(), 2u);
+  // The side the detour passes the wreck on, and how far out it goes.
+  double out = 0;
+  for (const Vec2& q : first)
+    if (std::abs((q - from).dot(n)) > std::abs(out)) out = (q - from).dot(n);
+  ASSERT_NE(out, 0);
+  const double keep = formation_radius(s, t) + 2 * s.drive.body_radius;
+
+  // The leader a little way along it (a path planned from here would be
+  // another): the way on is the rest of the detour.
+  const Vec2 along = first[3];
+  const Vec2 heading = first[4] - first[3];
+  obs.troop[1].pose = {along.x(), along.y(), std::atan2(heading.y(), heading.x())};
+  own.leader_pose = obs.troop[1].pose;
+  own.hull.front().pose = obs.troop[1].pose;
+  motion.execute(obs, 1, LocalInfo{});
+  const std::vector<Vec2> rest = motion.way_on(obs.troop[1]);
+
+  // A second wreck on the straight way, on the side the detour does not take:
+  // the detour keeps its room from it, and is kept as it is.
+  const Vec2 far_side = wreck - std::copysign(0.2, out) * n;
+  ASSERT_GE(path_clearance(Polyline(first), {far_side}),
+            std::min(keep, (far_side - from).norm()) - 0.01);
+  obs.wrecks.push_back({9001, far_side});
+  motion.go_round_parked(obs, TroopMode::maintenance, &own, *rules);
+  motion.execute(obs, 1, LocalInfo{});
+  EXPECT_EQ(motion.way_on(obs.troop[1]), rest);
+
+  // A third on the detour itself: planned anew, clear of all three.
+  std::size_t widest = 0;
+  for (std::size_t i = 0; i < first.size(); ++i)
+    if (std::abs((first[i] - from).dot(n)) > std::abs((first[widest] - from).dot(n))) widest = i;
+  const Vec2 on_it = first[widest];
+  obs.wrecks.push_back({9002, on_it});
+  motion.go_round_parked(obs, TroopMode::maintenance, &own, *rules);
+  motion.execute(obs, 1, LocalInfo{});
+  const std::vector<Vec2> second = motion.way_on(obs.troop[1]);
+  ASSERT_NE(second, rest);
+  EXPECT_GT(path_clearance(Polyline(second), {on_it}), 2 * s.drive.body_radius);
 }
 
 // Follower 1 starts 0.5 m behind its slot, its leader standing, and drives
