@@ -169,7 +169,8 @@ std::string many_troops_markdown(const std::vector<ManyTroopsResult>& results) {
         "4 m x 4 m arena, 5 m x 5 m for 12 troops, 240 s; in-process. `lorenz, coordinator`: "
         "the coordinator's Arbiter hosted in the run, its Arbitrations handed to the leaders "
         "one tick later, as the coordinator process does; `lorenz, no coordinator`: the leaders "
-        "arbitrating among themselves (its fallback, ALGORITHM.md section 5); `none`: formation "
+        "arbitrating among themselves (its fallback, docs/method.md \"Clusters and their order\"); "
+        "`none`: formation "
         "and local avoidance only. Success: every robot arrived, 0 collisions, robots of "
         "different troops never closer than 2 body radii + "
      << fixed(kManyInterTroopMargin, 2)

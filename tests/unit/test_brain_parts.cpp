@@ -40,6 +40,30 @@ std::vector<RobotState> at_start(const Scenario& s, const TroopSpec& t) {
   return troop;
 }
 
+/// The leader, troop[0], lost 15 cm ahead of robot 1 on its straight way to
+/// `to`, where it stays (a wreck); returns where.
+Vec2 lose_leader_ahead(std::vector<RobotState>& troop, const Vec2& to) {
+  const Vec2 from = troop[1].pose.position();
+  const Vec2 wreck = from + 0.15 * (to - from).normalized();
+  troop[0].lost = true;
+  troop[0].pose = {wreck.x(), wreck.y(), troop[1].pose.theta};
+  return wreck;
+}
+
+/// The successor's GroupInfo(k-1) once the leader, troop[0], is lost: the
+/// live robots only, robot 1 leading.
+GroupInfo successor_sample(const Scenario& s, const TroopSpec& t,
+                           const std::vector<RobotState>& troop) {
+  GroupInfo own;
+  own.troop = t.id;
+  own.target = t.target;
+  own.leader = troop[1].id;
+  own.leader_pose = troop[1].pose;
+  for (std::size_t i = 1; i < troop.size(); ++i) own.hull.push_back({troop[i].id, troop[i].pose});
+  own.hull_radius = formation_radius(s, t);
+  return own;
+}
+
 TEST(BrainParts, RobotIndexFollowsTheTroopOrder) {
   const Scenario s = head_on();
   const TroopSpec& t = s.troops.front();
@@ -71,16 +95,8 @@ TEST(BrainParts, ASuccessorGoesRoundTheWreckOfItsPredecessor) {
   std::vector<RobotState> troop = at_start(s, t);
   const Vec2 from = troop[1].pose.position();
   const Vec2 to = goal_pose(s, t, 1).position();
-  const Vec2 wreck = from + 0.15 * (to - from).normalized();
-  troop[0].lost = true;
-  troop[0].pose = {wreck.x(), wreck.y(), troop[1].pose.theta};
-  GroupInfo own;  // the successor's GroupInfo(k-1): the live robots only
-  own.troop = t.id;
-  own.target = t.target;
-  own.leader = troop[1].id;
-  own.leader_pose = troop[1].pose;
-  for (std::size_t i = 1; i < troop.size(); ++i) own.hull.push_back({troop[i].id, troop[i].pose});
-  own.hull_radius = formation_radius(s, t);
+  const Vec2 wreck = lose_leader_ahead(troop, to);
+  GroupInfo own = successor_sample(s, t, troop);
   Observation obs;
   obs.troop = troop;
 
@@ -141,18 +157,10 @@ TEST(BrainParts, ADetourIsKeptWhileWhatStandsLeavesItRoom) {
   std::vector<RobotState> troop = at_start(s, t);
   const Vec2 from = troop[1].pose.position();
   const Vec2 to = goal_pose(s, t, 1).position();
+  const Vec2 wreck = lose_leader_ahead(troop, to);
   const Vec2 u = (to - from).normalized();
   const Vec2 n(-u.y(), u.x());
-  const Vec2 wreck = from + 0.15 * u;
-  troop[0].lost = true;
-  troop[0].pose = {wreck.x(), wreck.y(), troop[1].pose.theta};
-  GroupInfo own;
-  own.troop = t.id;
-  own.target = t.target;
-  own.leader = troop[1].id;
-  own.leader_pose = troop[1].pose;
-  for (std::size_t i = 1; i < troop.size(); ++i) own.hull.push_back({troop[i].id, troop[i].pose});
-  own.hull_radius = formation_radius(s, t);
+  GroupInfo own = successor_sample(s, t, troop);
   Observation obs;
   obs.troop = troop;
   TroopMotion motion(s, t, 1);
