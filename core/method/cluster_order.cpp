@@ -50,13 +50,10 @@ Region standing_region(const GroupInfo& n, const ClaimParams& p) {
 
 }  // namespace
 
-bool stands_where_parks(const GroupInfo& b, const GroupInfo& a, const ClaimParams& p) {
-  if (b.hull.empty() || !moving(a) || a.hull.empty()) return false;
-  return regions_intersect(standing_region(b, p), remaining_way(a, p).back());
-}
-
 bool waits_where_parks(const GroupInfo& b, const GroupInfo& a, const ClaimParams& p) {
-  return b.plan_option == PlanOption::wait && stands_where_parks(b, a, p);
+  if (b.plan_option != PlanOption::wait || b.hull.empty() || !moving(a) || a.hull.empty())
+    return false;
+  return regions_intersect(standing_region(b, p), remaining_way(a, p).back());
 }
 
 void raise_blockers(std::vector<TroopId>& order, const std::map<TroopId, const GroupInfo*>& at,
@@ -67,11 +64,9 @@ void raise_blockers(std::vector<TroopId>& order, const std::map<TroopId, const G
     const GroupInfo& b = *at.at(order[i]);
     for (std::size_t j = 0; j < i; ++j) {
       const GroupInfo& a = *at.at(order[j]);
-      // Two that each stand where the other parks stay as they are: either
-      // order leaves one in the other's target area. (Whatever a's option: on
-      // top, a goes on, and b moved above it would have a wait where b parks,
-      // and move up again the tick after, for good.)
-      if (waits_where_parks(b, a, p) && !stands_where_parks(a, b, p)) {
+      // Two that wait where the other parks stay as they are: either order
+      // leaves one in the other's target area.
+      if (waits_where_parks(b, a, p) && !waits_where_parks(a, b, p)) {
         const TroopId t = order[i];
         order.erase(order.begin() + static_cast<std::ptrdiff_t>(i));
         order.insert(order.begin() + static_cast<std::ptrdiff_t>(j), t);

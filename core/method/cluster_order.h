@@ -22,16 +22,13 @@ std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<Gro
 bool cannot_wait_in(const GroupInfo& n, const std::vector<const GroupInfo*>& others,
                     const ClaimParams& p);
 
-/// Whether troop b stands where troop a (moving) parks: where b stands meets
-/// a's target area, which a cannot go round.
-bool stands_where_parks(const GroupInfo& b, const GroupInfo& a, const ClaimParams& p);
-
 /// Whether troop b waits (its plan's option: it found no spot to make way
-/// to) where troop a parks (stands_where_parks).
+/// to) where troop a parks: where b stands meets a's target area, which a
+/// cannot go round.
 bool waits_where_parks(const GroupInfo& b, const GroupInfo& a, const ClaimParams& p);
 
 /// Priority inheritance: a troop that waits where one above it parks moves
-/// up to just ahead of it (unless that one stands where it parks too), so it
+/// up to just ahead of it (unless that one waits where it parks too), so it
 /// goes on out of there and the other makes way for it. Without it the one
 /// above parks beside it and both stand for good.
 void raise_blockers(std::vector<TroopId>& order, const std::map<TroopId, const GroupInfo*>& at,
