@@ -438,7 +438,7 @@ void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const 
   // on, tick by tick, and a path planned anew each time from where the robot
   // is turns it back and forth until it stands nose to a parked robot, with
   // no way forward (it drives forward only).
-  if (route_is_detour_ && detour_clear_of(*own, standing, way)) return;
+  if (detour_ && route_is_detour_ && detour_clear_of(*own, standing, way)) return;
   if (plan_detour(*own, standing)) {
     // A detour round wrecks alone is round the troop's own: never a peer's.
     detour_around_ = blocking.empty() ? troop_->id : blocking.front();
