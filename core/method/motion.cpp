@@ -455,16 +455,21 @@ void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const 
 bool TroopMotion::detour_clear_of(const GroupInfo& own, const std::vector<const GroupInfo*>& parked,
                                   const std::vector<Vec2>& way) const {
   if (way.size() < 2) return false;
-  std::vector<Vec2> standing;
-  for (const GroupInfo* g : parked)
-    for (const auto& h : g->hull) standing.push_back(h.pose.position());
-  for (const auto& w : wrecks_) standing.push_back(w.second);
+  const std::vector<Vec2> standing = standing_points(parked);
   const Polyline path(way);
   const double keep = detour_reach(own) + 2 * scenario_.drive.body_radius;
   return std::all_of(standing.begin(), standing.end(), [&](const Vec2& q) {
     const double room = std::min(keep, (way.front() - q).norm()) - kDetourCheckStep;
     return path_clearance(path, {q}, kDetourCheckStep) >= room;
   });
+}
+
+std::vector<Vec2> TroopMotion::standing_points(const std::vector<const GroupInfo*>& parked) const {
+  std::vector<Vec2> out;
+  for (const GroupInfo* g : parked)
+    for (const auto& h : g->hull) out.push_back(h.pose.position());
+  for (const auto& w : wrecks_) out.push_back(w.second);
+  return out;
 }
 
 double TroopMotion::detour_reach(const GroupInfo& own) const {
@@ -475,10 +480,7 @@ double TroopMotion::detour_reach(const GroupInfo& own) const {
 // radius plus a body and a margin from each of them: the followers in their
 // slots then pass clear too.
 bool TroopMotion::plan_detour(const GroupInfo& own, const std::vector<const GroupInfo*>& parked) {
-  std::vector<Vec2> standing;
-  for (const GroupInfo* g : parked)
-    for (const auto& h : g->hull) standing.push_back(h.pose.position());
-  for (const auto& w : wrecks_) standing.push_back(w.second);
+  const std::vector<Vec2> standing = standing_points(parked);
   if (standing.empty()) return false;
   const double reach = detour_reach(own);
   ClearPathParams cp;

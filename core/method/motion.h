@@ -105,6 +105,8 @@ class TroopMotion {
   /// nearer than it is now from one nearer already.
   bool detour_clear_of(const GroupInfo& own, const std::vector<const GroupInfo*>& parked,
                        const std::vector<Vec2>& way) const;
+  /// The centres a detour keeps clear of: the robots of `parked`, and wrecks_.
+  std::vector<Vec2> standing_points(const std::vector<const GroupInfo*>& parked) const;
   /// m from the leader's centre its detours keep round its formation.
   double detour_reach(const GroupInfo& own) const;
   /// Robot i's goal at this tick (goal_given_losses, set by execute).
