@@ -40,7 +40,46 @@ struct Components {
   }
 };
 
+// The octagon where troop n stands now, at rest, as cannot_wait_in takes it.
+Region standing_region(const GroupInfo& n, const ClaimParams& p) {
+  std::vector<Vec2> here;
+  for (const Posture& q : n.hull) here.push_back(q.pose.position());
+  const double stopping = std::abs(n.leader_twist.v) * p.dt;
+  return octagon_around(here, p.body_radius + p.inflate() + stopping);
+}
+
 }  // namespace
+
+bool stands_where_parks(const GroupInfo& b, const GroupInfo& a, const ClaimParams& p) {
+  if (b.hull.empty() || !moving(a) || a.hull.empty()) return false;
+  return regions_intersect(standing_region(b, p), remaining_way(a, p).back());
+}
+
+bool waits_where_parks(const GroupInfo& b, const GroupInfo& a, const ClaimParams& p) {
+  return b.plan_option == PlanOption::wait && stands_where_parks(b, a, p);
+}
+
+void raise_blockers(std::vector<TroopId>& order, const std::map<TroopId, const GroupInfo*>& at,
+                    const ClaimParams& p) {
+  // One pass from the top: each troop is tested against those above it as
+  // they stand then, and moves up at most once a tick.
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    const GroupInfo& b = *at.at(order[i]);
+    for (std::size_t j = 0; j < i; ++j) {
+      const GroupInfo& a = *at.at(order[j]);
+      // Two that each stand where the other parks stay as they are: either
+      // order leaves one in the other's target area. (Whatever a's option: on
+      // top, a goes on, and b moved above it would have a wait where b parks,
+      // and move up again the tick after, for good.)
+      if (waits_where_parks(b, a, p) && !stands_where_parks(a, b, p)) {
+        const TroopId t = order[i];
+        order.erase(order.begin() + static_cast<std::ptrdiff_t>(i));
+        order.insert(order.begin() + static_cast<std::ptrdiff_t>(j), t);
+        break;
+      }
+    }
+  }
+}
 
 std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<GroupInfo>& groups,
                                                            const ClaimParams& p) {
@@ -65,12 +104,8 @@ std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<Gro
 
 bool cannot_wait_in(const GroupInfo& n, const std::vector<const GroupInfo*>& others,
                     const ClaimParams& p) {
-  std::vector<Vec2> here;
-  for (const Posture& q : n.hull) here.push_back(q.pose.position());
-  if (here.empty()) return false;
-  const double stopping = std::abs(n.leader_twist.v) * p.dt;
-  const Claim standing{{{n.tick, n.tick + p.horizon + 1,
-                         octagon_around(here, p.body_radius + p.inflate() + stopping)}}};
+  if (n.hull.empty()) return false;
+  const Claim standing{{{n.tick, n.tick + p.horizon + 1, standing_region(n, p)}}};
   for (const GroupInfo* o : others) {
     if (o->troop == n.troop || !moving(*o)) continue;
     if (claims_conflict(standing, nominal_claim(*o, p))) return true;
@@ -137,6 +172,7 @@ void ClusterOrders::update(Tick stamp, const std::vector<GroupInfo>& groups) {
       r.cluster = troops.front();
       r.formed = stamp;
       r.order = rank_cluster(all, cp_, ap_);
+      raise_blockers(r.order, at, cp_);
       next.push_back(std::move(r));
       continue;
     }
@@ -165,6 +201,7 @@ void ClusterOrders::update(Tick stamp, const std::vector<GroupInfo>& groups) {
       r.order.insert(pos, ins.begin(), ins.end());
     }
     for (const GroupInfo* g : patient) r.order.push_back(g->troop);
+    raise_blockers(r.order, at, cp_);
     next.push_back(std::move(r));
   }
   std::sort(next.begin(), next.end(),

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "method/arbitration.h"
@@ -21,6 +22,21 @@ std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<Gro
 bool cannot_wait_in(const GroupInfo& n, const std::vector<const GroupInfo*>& others,
                     const ClaimParams& p);
 
+/// Whether troop b stands where troop a (moving) parks: where b stands meets
+/// a's target area, which a cannot go round.
+bool stands_where_parks(const GroupInfo& b, const GroupInfo& a, const ClaimParams& p);
+
+/// Whether troop b waits (its plan's option: it found no spot to make way
+/// to) where troop a parks (stands_where_parks).
+bool waits_where_parks(const GroupInfo& b, const GroupInfo& a, const ClaimParams& p);
+
+/// Priority inheritance: a troop that waits where one above it parks moves
+/// up to just ahead of it (unless that one stands where it parks too), so it
+/// goes on out of there and the other makes way for it. Without it the one
+/// above parks beside it and both stand for good.
+void raise_blockers(std::vector<TroopId>& order, const std::map<TroopId, const GroupInfo*>& at,
+                    const ClaimParams& p);
+
 /// The order of a cluster as it forms: first the troops that cannot wait, by
 /// f descending, ties to the lower id; then the others the same way.
 std::vector<TroopId> rank_cluster(const std::vector<const GroupInfo*>& members,
@@ -32,7 +48,9 @@ std::vector<TroopId> rank_cluster(const std::vector<const GroupInfo*>& members,
 /// forms (rank_cluster); a troop that joins ranks below every member (they are
 /// moving on their options already) unless it cannot wait, when it ranks
 /// after the members that cannot wait either; two clusters that merge keep
-/// their orders, the older first. Arrived and lost troops leave the order.
+/// their orders, the older first; a troop that waits where one above it
+/// parks moves up ahead of it (raise_blockers). Arrived and lost troops leave
+/// the order.
 /// A cluster lasts until no nominal conflict has remained among its members
 /// for the horizon.
 class ClusterOrders {

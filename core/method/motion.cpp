@@ -151,7 +151,8 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
   const Role role = mine ? mine->role : (index_ == anchor ? Role::route : Role::slot);
   const auto slot_or_route = [&]() -> Twist {
     if (index_ == anchor) {
-      if (formation_radius_ && mate_in_way(obs, me)) return {};
+      if (formation_radius_)
+        if (const auto wait = wait_for_mate(obs, me)) return *wait;
       return drive_route(me, p.speed_cap, p.route_shift);
     }
     on_route_ = false;
@@ -167,7 +168,7 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
     // order: no two wait on each other). A follower going the same way is
     // followed, as before. The anchor goes first whatever its heading: a
     // troop that turns back has its followers ahead of it, and it waits for
-    // them to come round it (mate_in_way) rather than drive into them.
+    // them to come round it (wait_for_mate) rather than drive into them.
     const auto first = [&](const Vec2& to) {
       std::vector<Vec2> out;
       const Vec2 way = to - me.pose.position();

@@ -125,10 +125,11 @@ class TroopMotion {
                                        const std::vector<std::pair<RobotId, Vec2>>& wrecks,
                                        const LocalInfo& plan, const std::vector<Vec2>& mates_first,
                                        const std::optional<Vec2>& lead) const;
-  /// As the anchor, with more than two troops, heading its way: whether one
-  /// of its followers is ahead of it, within 2 r + kSuccessMargin of the
-  /// first kMateWayReach m of that way (it waits then).
-  bool mate_in_way(const Observation& obs, const RobotState& me) const;
+  /// As the anchor, heading within kMateWayTurned of its way: when one of its
+  /// followers is ahead of it, within 2 r + kSuccessMargin of the first
+  /// kMateWayReach m of that way, the twist it waits with: a turn about its
+  /// inner wheel toward the way, then standing. nullopt: no mate in the way.
+  std::optional<Twist> wait_for_mate(const Observation& obs, const RobotState& me) const;
   /// Straight at the robot's own goal on forward arcs, at most v; stops well
   /// inside the arrival radius, or inside it with the goal off its nose.
   Twist drive_home(const RobotState& st, double v) const;

@@ -15,12 +15,15 @@ namespace {
 /// rad ahead on the circle round what stands on a follower's way that it
 /// aims at (about 6 cm on: a point its tightest arc can reach).
 constexpr double kRoundStep = 0.6;
-// m of the leader's way ahead kept clear of its followers (mate_in_way):
+// m of the leader's way ahead kept clear of its followers (wait_for_mate):
 // room for one to turn past it at the tightest arc, twice what a follower
 // keeps from a robot it goes round.
 constexpr double kMateWayReach = 0.23;
 // rad: heading further off its way, the leader turns toward it first.
 constexpr double kMateWayTurned = 1.0;
+// rad: a leader that waits for a follower on its way heads along it within
+// this (it turns toward it on the spot first).
+constexpr double kMateWayAligned = 0.1;
 // The share of its slot's distance from the anchor that a follower keeps from
 // the anchor when it goes round it: the slot stays outside the circle.
 constexpr double kLeadKeepShare = 0.9;
@@ -59,26 +62,40 @@ std::optional<Twist> TroopMotion::round_obstacles(
 // back off. One abeam or further off the way is passed: the leader drives
 // clear of it, and waiting for it would hold up a follower that waits for
 // the leader's slot to move on.
-bool TroopMotion::mate_in_way(const Observation& obs, const RobotState& me) const {
+// It waits headed along its way: turned off it, its followers' slots hang off
+// its heading, and one in its slot stays on the way for as long as the leader
+// waits for it (four-way, troop 1's leader lost at 350: 102 waited 0.98 rad
+// off its way for 103, which stood in its slot on that way, to the time
+// limit). It turns first, on its tightest arc (about the inner wheel: the
+// centre moves a few millimetres), so that the slots swing off the way.
+std::optional<Twist> TroopMotion::wait_for_mate(const Observation& obs,
+                                                const RobotState& me) const {
   const std::vector<Vec2> way = way_until(way_ahead(me), kMateWayReach);
   // Its heading on: the first step of its way that is not on the spot.
   std::size_t first = 1;
   while (first < way.size() && (way[first] - way[0]).norm() < 1e-3) ++first;
-  if (first >= way.size()) return false;
+  if (first >= way.size()) return std::nullopt;
   const Vec2 along = (way[first] - way[0]).normalized();
-  // Turned toward its way first: its followers' slots hang off its heading,
-  // and only once it heads its way are they where the troop goes on from.
+  // Turned further off its way, it drives its route, which turns it toward
+  // the way before anything else.
   const double err = wrap_pi(std::atan2(along.y(), along.x()) - me.pose.theta);
-  if (std::abs(err) > kMateWayTurned) return false;
+  if (std::abs(err) > kMateWayTurned) return std::nullopt;
   const double keep = 2 * scenario_.drive.body_radius + kSuccessMargin;
-  for (std::size_t i = 0; i < obs.troop.size(); ++i) {
+  bool in_way = false;
+  for (std::size_t i = 0; i < obs.troop.size() && !in_way; ++i) {
     if (i == index_ || obs.troop[i].lost) continue;
     const Vec2 q = obs.troop[i].pose.position();
     if ((q - way[0]).dot(along) <= 0) continue;  // abeam or behind: passed
     for (std::size_t j = 0; j + 1 < way.size(); ++j)
-      if (distance_to_segment(q, way[j], way[j + 1]) < keep) return true;
+      if (distance_to_segment(q, way[j], way[j + 1]) < keep) in_way = true;
   }
-  return false;
+  if (!in_way) return std::nullopt;
+  if (std::abs(err) <= kMateWayAligned) return Twist{};
+  // About the inner wheel (v = b |w|), the outer at the cruise speed at most,
+  // and no further than the way's heading in one tick.
+  const double b = scenario_.drive.half_axle;
+  const double w = std::min(std::abs(err) / scenario_.dt, troop_->cruise_speed / (2 * b));
+  return Twist{b * w, std::copysign(w, err)};
 }
 
 std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slot,

@@ -90,34 +90,41 @@ TEST(Loss, LosingALeaderAtATickIsTheSameOverDdsAsInProcess) {
   for (const auto* r : {&p.dds, &p.in}) expect_survivors_arrive(*r);
 }
 
-// Troop 3's leader while troop 3 makes way for troop 1 (four-way's cluster
-// of four, from tick 235): its successor 302, right behind the wreck,
-// drove into it and stood there for good, and troop 4, ranked below troop
-// 3, waited for it to the time limit (6 of 11 arrived). Now the successor's
-// way, its make-way spot and its followers' ways go round the wreck.
-// The successor takes troop 3's rank and every cluster's order over from
-// its predecessor's last GroupInfo: it published rank 0 at the loss, and
-// without a coordinator its fallback, which had not seen the cluster form,
-// ranked apart from the other leaders' (4 of 11 arrived, at the time limit).
+// Troop 1's leader while troop 1 makes way for troop 3 (four-way's cluster
+// of four; troop 1 ranks 2, and makes way from tick 306). Its successor 102
+// takes the troop's rank and every cluster's order over from its
+// predecessor's last GroupInfo: it published rank 0 at the loss, and without
+// a coordinator its fallback, which had not seen the cluster form, ranked
+// apart from the other leaders' (troop 3's leader lost at 300, when troop 3
+// made way in an older order: 4 of 11 arrived, at the time limit). The
+// successor's way, its make-way spot and its followers' ways go round the
+// wreck (302, right behind its predecessor, once drove into it and stood).
 TEST(Loss, ALeaderLostWhileItsTroopMakesWayIsGoneRoundByItsSuccessor) {
-  const auto p = run_both("301@300", {"--agent-per-troop"});
-  expect_identical_with_loss_at(p, 301, 300);
-  bool making_way = false;  // the loss came mid-manoeuvre
+  const long loss = 310;
+  const auto p = run_both("101@310", {"--agent-per-troop"});
+  expect_identical_with_loss_at(p, 101, loss);
+  // The rank and option troop 1 held when its leader was lost, and the rank
+  // its successor held at the loss (plans are reported as they change).
+  std::string option_before;
+  long rank_before = -1, rank_at = -1;
   for (const auto& t : p.in.report["troops"]) {
-    if (t["id"] != 3) continue;
+    if (t["id"] != 1) continue;
     for (const auto& plan : t["plans"]) {
       const long tick = plan["tick"].get<long>();
-      if (tick < 300) making_way = plan["option"] == "make_way";
-      if (tick == 300) {
-        EXPECT_EQ(plan["rank"], 3) << "the successor's rank at the loss";
+      if (tick < loss) {
+        rank_before = plan["rank"].get<long>();
+        option_before = plan["option"].get<std::string>();
       }
+      if (tick <= loss) rank_at = plan["rank"].get<long>();
     }
   }
-  EXPECT_TRUE(making_way) << p.in.report["troops"];
+  EXPECT_EQ(option_before, "make_way") << p.in.report["troops"];  // mid-manoeuvre
+  EXPECT_GT(rank_before, 1);
+  EXPECT_EQ(rank_at, rank_before) << "the successor's rank at the loss";
   for (const auto* r : {&p.dds, &p.in}) expect_survivors_arrive(*r);
   const auto fallback =
       shoal::test::shoal_run({shoal::test::source_path("scenarios/four-way.yaml"), "--lose",
-                              "301@300", "--in-process", "--no-coordinator"});
+                              "101@310", "--in-process", "--no-coordinator"});
   ASSERT_FALSE(fallback.report.is_null()) << fallback.output;
   EXPECT_EQ(shoal::test::recording_difference(fallback.dir, p.in.dir), "");
 }
@@ -134,24 +141,25 @@ TEST(Loss, ASuccessorGoesRoundItsPredecessorsWreckFromWhereItStands) {
   expect_survivors_arrive(r);
 }
 
-// Troop 1's leader on the troop's target area, as it parks: the wreck stands
-// 4 cm from follower 103's goal, which 103 could never reach (16 of 17
-// arrived, at the time limit). 103 takes the lost leader's goal over, and
-// the World judges its arrival there.
+// Troop 5's leader on the troop's target area, as it parks: the wreck stands
+// 9 cm from follower 503's goal, less than a robot's width, and 503 could
+// never reach it (at 101@650 before the cluster order raised troops that
+// wait where another parks: 16 of 17 arrived, at the time limit). 503 takes
+// the lost leader's goal over, and the World judges its arrival there.
 TEST(Loss, AMateWhoseGoalAWreckBlocksArrivesAtTheLostRobotsGoal) {
   const auto r = shoal::test::shoal_run(
-      {shoal::test::source_path("scenarios/six-ring.yaml"), "--lose", "101@650", "--in-process"});
+      {shoal::test::source_path("scenarios/six-ring.yaml"), "--lose", "501@1550", "--in-process"});
   ASSERT_FALSE(r.report.is_null()) << r.output;
   expect_survivors_arrive(r);
   for (const auto& b : r.report["robots"])
-    if (b["id"] == 103) {
-      EXPECT_DOUBLE_EQ(b["goal"]["x"].get<double>(), -1.6) << b.dump();  // 101's goal
-      EXPECT_DOUBLE_EQ(b["goal"]["y"].get<double>(), 0.0) << b.dump();
+    if (b["id"] == 503) {
+      EXPECT_DOUBLE_EQ(b["goal"]["x"].get<double>(), 0.8) << b.dump();  // 501's goal
+      EXPECT_DOUBLE_EQ(b["goal"]["y"].get<double>(), 1.3856) << b.dump();
     }
 }
 
 // A real kill -9 of troop 3's leader's agent (one process per robot) while
-// troop 3 makes way. The simulator declares it lost for silence at the tick
+// troop 3, ranked first, crosses. The simulator declares it lost for silence at the tick
 // it stopped answering, when RobotState had already said it was live: nobody
 // led troop 3 at that tick. Every leader and the coordinator waited for troop
 // 3's GroupInfo of that tick, which nobody published, and each was lost in
@@ -175,8 +183,8 @@ TEST(Loss, KillNineOfALeaderMidManoeuvreLosesOnlyThatRobot) {
   expect_survivors_arrive(in);
 }
 
-// A follower of troop 3 while its troop is going round troop 1: the others
-// all arrive, without a collision.
+// A follower of troop 3 while its troop crosses first: the others all
+// arrive, without a collision.
 TEST(Loss, LosingAFollowerAtATickIsTheSameOverDdsAsInProcessAndTheOthersArrive) {
   const auto p = run_both("302@300", {"--agent-per-troop"});
   expect_identical_with_loss_at(p, 302, 300);

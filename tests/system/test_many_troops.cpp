@@ -1,7 +1,7 @@
 // six-ring (six troops crossing the centre of a ring) and eight-random (eight
 // troops of three, seeded random starts and targets) over DDS with the
-// coordinator, on eight-random seeds 2 and 3 (seed 1 deadlocks in-process
-// too; the sweep runs 1-100 in-process and counts how often they fail). Their own executable, run
+// coordinator, on eight-random's first three seeds (the sweep runs 1-100
+// in-process and counts how often they fail). Their own executable, run
 // serially: two of these at once (20 processes in lockstep on 2 cores) took 590 s each instead
 // of 40.
 #include <gtest/gtest.h>
@@ -68,6 +68,7 @@ TEST_P(ManyTroops, EndWithEveryRobotHomeAndNoContact) {
 
 INSTANTIATE_TEST_SUITE_P(Swarm, ManyTroops,
                          ::testing::Values(ManyTroopCase{"six-ring", std::nullopt},
+                                           ManyTroopCase{"eight-random", 1},
                                            ManyTroopCase{"eight-random", 2},
                                            ManyTroopCase{"eight-random", 3}),
                          [](const auto& p) { return case_name(p.param); });

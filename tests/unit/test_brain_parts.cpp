@@ -360,6 +360,58 @@ TEST(BrainParts, ALeaderThatTurnedBackWaitsForItsFollowersToComeRound) {
   EXPECT_LT(r.left, 0.05);
 }
 
+// A successor of the four-way scenario (its leader lost far behind) turned
+// 0.95 rad left off its way, its follower standing in its slot, abeam on the
+// right 0.24 m off (the lost leader's place is empty), turned against the
+// leader's heading, so that its centre, sbc.d behind its control point on the
+// slot, lies on the first metres of the leader's way (as 103 stood). The two
+// step by their own TroopMotion for 40 s: the leader turns toward its way on
+// the spot, the slot swings off the way, and the troop goes on. Waiting as it
+// stood, the leader waited for a follower that stood in its slot: neither
+// moved (four-way, 101 lost at 350).
+TurnedBack turned_off_its_way(const Scenario& s, const TroopSpec& t) {
+  std::vector<RobotState> troop = at_start(s, t);
+  const Vec2 goal = goal_pose(s, t, 1).position();
+  const Vec2 at = troop[1].pose.position();
+  troop[0].lost = true;
+  troop[0].pose = {at.x() - 1.0, at.y() - 1.0, 0};
+  troop[1].pose.theta = std::atan2((goal - at).y(), (goal - at).x()) + 0.95;
+  const Vec2 slot = slot_point(troop[1].pose, slot_relative(t.formation, 1, 2, s.sbc.d));
+  const double facing = troop[1].pose.theta - 2.66;
+  troop[2].pose = {slot.x() - s.sbc.d * std::cos(facing), slot.y() - s.sbc.d * std::sin(facing),
+                   facing};
+  Observation obs;
+  obs.troop = troop;
+  std::vector<TroopMotion> robots;
+  for (std::size_t i = 0; i < troop.size(); ++i) robots.emplace_back(s, t, i);
+  TurnedBack out;
+  const double from = (goal - at).norm();
+  for (int k = 0; k < 800; ++k) {
+    std::vector<Twist> u(troop.size());
+    for (std::size_t i = 1; i < troop.size(); ++i)
+      u[i] = saturate(robots[i].execute(obs, 1, LocalInfo{}), s.drive);
+    for (std::size_t i = 1; i < troop.size(); ++i)
+      obs.troop[i].pose = integrate_unicycle(obs.troop[i].pose, u[i], s.dt);
+    out.closest =
+        std::min(out.closest, (obs.troop[1].pose.position() - obs.troop[2].pose.position()).norm());
+  }
+  out.gone = from - (goal - obs.troop[1].pose.position()).norm();
+  const Vec2 end_slot = slot_point(obs.troop[1].pose, slot_relative(t.formation, 1, 2, s.sbc.d));
+  out.left = (obs.troop[2].pose.position() - end_slot).norm();
+  return out;
+}
+
+TEST(BrainParts, ALeaderTurnedOffItsWayTurnsToItBeforeItWaitsForAFollower) {
+  const Scenario s = load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
+  ASSERT_GT(s.troops.size(), 2u);
+  const TroopSpec& t = s.troops.front();
+  ASSERT_EQ(t.robots.size(), 3u);
+  const TurnedBack r = turned_off_its_way(s, t);
+  EXPECT_GT(r.closest, 2 * s.drive.body_radius);
+  EXPECT_GT(r.gone, 1.0);
+  EXPECT_LT(r.left, 0.05);
+}
+
 TEST(BrainParts, ClearingARiskSendsABypassToItsReunion) {
   LocalInfo p;
   p.risk = p.priority = true;

@@ -122,6 +122,54 @@ TEST(ClusterOrder, AMemberThatArrivesLeavesTheOrder) {
   EXPECT_EQ(o.current()[0].order, (std::vector<TroopId>{1, 3}));
 }
 
+TEST(ClusterOrder, ATroopThatWaitsWhereOneAboveParksMovesUpAheadOfIt) {
+  std::vector<GroupInfo> g{troop(1, {-0.8, 0}, {2, 0}, 2.0), troop(2, {0.8, 0}, {-2, 0}, 3.0),
+                           troop(3, {0, -0.9}, {0, 2}, 2.0)};
+  ClusterOrders o(cp(), ap());
+  o.update(10, g);
+  ASSERT_EQ(o.current()[0].order, (std::vector<TroopId>{2, 1, 3}));
+  // Troop 3 has made way to 1's target and found nowhere else to go: while it
+  // only drives there, nothing changes.
+  g[2] = troop(3, {1.9, 0.1}, {0, 2}, 2.0, 11);
+  g[2].plan_option = PlanOption::make_way;
+  for (GroupInfo& x : g) x.tick = 11;
+  o.update(11, g);
+  EXPECT_EQ(o.current()[0].order, (std::vector<TroopId>{2, 1, 3}));
+  // Waiting there, it would wait for good: 1 cannot park round it.
+  EXPECT_FALSE(waits_where_parks(g[2], g[0], cp()));
+  g[2].plan_option = PlanOption::wait;
+  EXPECT_TRUE(waits_where_parks(g[2], g[0], cp()));
+  EXPECT_FALSE(waits_where_parks(g[2], g[1], cp()));
+  for (GroupInfo& x : g) x.tick = 12;
+  o.update(12, g);
+  EXPECT_EQ(o.current()[0].order, (std::vector<TroopId>{2, 3, 1}));
+  // Gone on out of there, it keeps its new rank (the order is latched).
+  g[2] = troop(3, {1.0, 1.0}, {0, 2}, 1.2, 13);
+  for (GroupInfo& x : g) x.tick = 13;
+  o.update(13, g);
+  EXPECT_EQ(o.current()[0].order, (std::vector<TroopId>{2, 3, 1}));
+}
+
+// Each stands where the other parks: either order leaves one in the other's
+// target area, so the order stays, whatever their options. Deciding on the
+// top troop's option (it goes on, so the one below would move up, wait, and
+// the first move up again) swapped the two every other tick, for good.
+TEST(ClusterOrder, TwoThatStandWhereTheOtherParksKeepTheirOrder) {
+  std::vector<GroupInfo> g{troop(1, {-1.9, 0.1}, {2, 0}, 4.0), troop(2, {1.9, 0.1}, {-2, 0}, 4.0)};
+  ASSERT_TRUE(stands_where_parks(g[0], g[1], cp()));
+  ASSERT_TRUE(stands_where_parks(g[1], g[0], cp()));
+  std::map<TroopId, const GroupInfo*> at{{1, &g[0]}, {2, &g[1]}};
+  std::vector<TroopId> order{1, 2};
+  for (int tick = 0; tick < 4; ++tick) {
+    // The top one goes on, the other waits, as their ranks have them.
+    for (GroupInfo& x : g)
+      x.plan_option = x.troop == order[0] ? PlanOption::go_on : PlanOption::wait;
+    ASSERT_TRUE(waits_where_parks(*at.at(order[1]), *at.at(order[0]), cp()));
+    raise_blockers(order, at, cp());
+    EXPECT_EQ(order, (std::vector<TroopId>{1, 2})) << tick;
+  }
+}
+
 TEST(ClusterOrder, TheArbiterPublishesEachOrderAsAnArbitrationInRankOrder) {
   std::vector<GroupInfo> g{troop(1, {-0.8, 0}, {2, 0}, 2.0), troop(2, {0.8, 0}, {-2, 0}, 3.0),
                            troop(3, {0, -0.9}, {0, 2}, 2.5)};
