@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/sbc.h"
 #include "geometry/angle.h"
 #include "geometry/polyline.h"
 #include "method/motion.h"
@@ -21,9 +22,11 @@ constexpr double kRoundStep = 0.6;
 constexpr double kMateWayReach = 0.23;
 // rad: heading further off its way, the leader turns toward it first.
 constexpr double kMateWayTurned = 1.0;
-// rad: a leader that waits for a follower on its way heads along it within
-// this (it turns toward it on the spot first).
+// rad: a leader that waits for a follower standing in its slot on its way
+// turns toward the way until it heads along it within this.
 constexpr double kMateWayAligned = 0.1;
+// m between a follower's control point and its slot: it stands in its slot.
+constexpr double kInSlot = 0.03;
 // The share of its slot's distance from the anchor that a follower keeps from
 // the anchor when it goes round it: the slot stays outside the circle.
 constexpr double kLeadKeepShare = 0.9;
@@ -62,12 +65,15 @@ std::optional<Twist> TroopMotion::round_obstacles(
 // back off. One abeam or further off the way is passed: the leader drives
 // clear of it, and waiting for it would hold up a follower that waits for
 // the leader's slot to move on.
-// It waits headed along its way: turned off it, its followers' slots hang off
-// its heading, and one in its slot stays on the way for as long as the leader
-// waits for it (four-way, troop 1's leader lost at 350: 102 waited 0.98 rad
-// off its way for 103, which stood in its slot on that way, to the time
-// limit). It turns first, on its tightest arc (about the inner wheel: the
-// centre moves a few millimetres), so that the slots swing off the way.
+// A follower that stands in its slot on that way is another matter: its slot
+// hangs off the leader's heading, and it stays there for as long as the
+// leader waits for it (four-way, troop 1's leader lost at 350: 102 waited
+// 0.98 rad off its way for 103, in its slot on that way, to the time limit).
+// For it the leader turns toward its way on its tightest arc (about the inner
+// wheel: the centre moves a few millimetres), so that the slot swings off the
+// way. It does not turn for a follower on its way to its slot: turning moves
+// it toward that follower's way round it (eight-random seed 12 at 8 troops:
+// 7 mm inside 2 r).
 std::optional<Twist> TroopMotion::wait_for_mate(const Observation& obs,
                                                 const RobotState& me) const {
   const std::vector<Vec2> way = way_until(way_ahead(me), kMateWayReach);
@@ -81,16 +87,25 @@ std::optional<Twist> TroopMotion::wait_for_mate(const Observation& obs,
   const double err = wrap_pi(std::atan2(along.y(), along.x()) - me.pose.theta);
   if (std::abs(err) > kMateWayTurned) return std::nullopt;
   const double keep = 2 * scenario_.drive.body_radius + kSuccessMargin;
-  bool in_way = false;
-  for (std::size_t i = 0; i < obs.troop.size() && !in_way; ++i) {
+  bool in_way = false, coming = false;
+  for (std::size_t i = 0; i < obs.troop.size(); ++i) {
     if (i == index_ || obs.troop[i].lost) continue;
     const Vec2 q = obs.troop[i].pose.position();
     if ((q - way[0]).dot(along) <= 0) continue;  // abeam or behind: passed
+    bool on_way = false;
     for (std::size_t j = 0; j + 1 < way.size(); ++j)
-      if (distance_to_segment(q, way[j], way[j + 1]) < keep) in_way = true;
+      if (distance_to_segment(q, way[j], way[j + 1]) < keep) on_way = true;
+    if (!on_way) continue;
+    in_way = true;
+    const Pose2& f = obs.troop[i].pose;
+    const Vec2 control(f.x + scenario_.sbc.d * std::cos(f.theta),
+                       f.y + scenario_.sbc.d * std::sin(f.theta));
+    const Vec2 slot =
+        slot_point(me.pose, slot_relative(troop_->formation, index_, i, scenario_.sbc.d));
+    if ((control - slot).norm() > kInSlot) coming = true;
   }
   if (!in_way) return std::nullopt;
-  if (std::abs(err) <= kMateWayAligned) return Twist{};
+  if (coming || std::abs(err) <= kMateWayAligned) return Twist{};
   // About the inner wheel (v = b |w|), the outer at the cruise speed at most,
   // and no further than the way's heading in one tick.
   const double b = scenario_.drive.half_axle;
