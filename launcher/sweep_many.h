@@ -19,6 +19,11 @@ inline constexpr int kManyTroops[] = {3, 4, 6, 8, 12};
 inline constexpr unsigned kManySeeds = 100;
 /// The arena's side (m) for n troops.
 double many_troops_arena(int troops);
+/// The time limit (s) for n troops: 30 s a troop, 240 s at least. The troops
+/// of one cluster take turns where their ways cross; at 12 troops in
+/// 5 m x 5 m one in five of the runs that brought every robot home took more
+/// than 200 s, and 5 in 100 were still driving home at 240 s.
+double many_troops_time_limit(int troops);
 /// Success in a many-troop cell also asks the troops to keep this much more
 /// than 2 body radii between any two robots of different troops (m).
 inline constexpr double kManyInterTroopMargin = 0.02;
