@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,21 @@ GroupInfo successor_sample(const Scenario& s, const TroopSpec& t,
   return own;
 }
 
+/// Troop 1 of the head-on scenario at its start with its leader lost 15 cm
+/// ahead of its successor (robot 1), which is to go round the wreck: what
+/// the successor's TroopMotion needs.
+class SuccessorBehindWreck : public ::testing::Test {
+ protected:
+  Scenario s = head_on();
+  const TroopSpec& t = s.troops.front();
+  std::shared_ptr<const StrategyRules> rules = make_strategy_rules(s.strategy);
+  std::vector<RobotState> troop = at_start(s, t);
+  Vec2 from = troop[1].pose.position();
+  Vec2 to = goal_pose(s, t, 1).position();
+  Vec2 wreck = lose_leader_ahead(troop, to);
+  GroupInfo own = successor_sample(s, t, troop);
+};
+
 TEST(BrainParts, RobotIndexFollowsTheTroopOrder) {
   const Scenario s = head_on();
   const TroopSpec& t = s.troops.front();
@@ -88,15 +104,7 @@ TEST(BrainParts, WayAheadWithoutDetourIsStraightToTheOwnGoal) {
 // successor's way goes round it, far enough for the formation behind it, and
 // is straight again once nothing stands on it. Without the wreck on its way:
 // straight.
-TEST(BrainParts, ASuccessorGoesRoundTheWreckOfItsPredecessor) {
-  const Scenario s = head_on();
-  const TroopSpec& t = s.troops.front();
-  const auto rules = make_strategy_rules(s.strategy);
-  std::vector<RobotState> troop = at_start(s, t);
-  const Vec2 from = troop[1].pose.position();
-  const Vec2 to = goal_pose(s, t, 1).position();
-  const Vec2 wreck = lose_leader_ahead(troop, to);
-  GroupInfo own = successor_sample(s, t, troop);
+TEST_F(SuccessorBehindWreck, ASuccessorGoesRoundTheWreckOfItsPredecessor) {
   Observation obs;
   obs.troop = troop;
 
@@ -150,17 +158,9 @@ TEST(BrainParts, ASuccessorGoesRoundTheWreckOfItsPredecessor) {
 // that room: troops that wait stand and go on tick by tick, and a path planned
 // anew each time turns the leader back and forth until it stands nose to a
 // parked robot, with no way forward.
-TEST(BrainParts, ADetourIsKeptWhileWhatStandsLeavesItRoom) {
-  const Scenario s = head_on();
-  const TroopSpec& t = s.troops.front();
-  const auto rules = make_strategy_rules(s.strategy);
-  std::vector<RobotState> troop = at_start(s, t);
-  const Vec2 from = troop[1].pose.position();
-  const Vec2 to = goal_pose(s, t, 1).position();
-  const Vec2 wreck = lose_leader_ahead(troop, to);
+TEST_F(SuccessorBehindWreck, ADetourIsKeptWhileWhatStandsLeavesItRoom) {
   const Vec2 u = (to - from).normalized();
   const Vec2 n(-u.y(), u.x());
-  GroupInfo own = successor_sample(s, t, troop);
   Observation obs;
   obs.troop = troop;
   TroopMotion motion(s, t, 1);
@@ -312,6 +312,38 @@ struct TurnedBack {
   double gone = 0;       ///< m the leader got nearer its goal
   double left = 0;       ///< m, the farther follower from its slot at the end
 };
+// The troop's live robots step by their own TroopMotion for 40 s, `leader`
+// leading for `goal`: how close two came, how far the leader got, how far
+// the farther follower ends from its slot.
+TurnedBack step_troop(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
+                      std::size_t leader, const Vec2& goal) {
+  Observation obs;
+  obs.troop = troop;
+  std::vector<TroopMotion> robots;
+  for (std::size_t i = 0; i < troop.size(); ++i) robots.emplace_back(s, t, i);
+  TurnedBack out;
+  const double from = (goal - troop[leader].pose.position()).norm();
+  for (int k = 0; k < 800; ++k) {
+    std::vector<Twist> u(troop.size());
+    for (std::size_t i = 0; i < troop.size(); ++i)
+      if (!troop[i].lost) u[i] = saturate(robots[i].execute(obs, leader, LocalInfo{}), s.drive);
+    for (std::size_t i = 0; i < troop.size(); ++i)
+      obs.troop[i].pose = integrate_unicycle(obs.troop[i].pose, u[i], s.dt);
+    for (std::size_t i = 0; i < troop.size(); ++i)
+      for (std::size_t j = i + 1; j < troop.size(); ++j)
+        if (!troop[i].lost && !troop[j].lost)
+          out.closest = std::min(
+              out.closest, (obs.troop[i].pose.position() - obs.troop[j].pose.position()).norm());
+  }
+  out.gone = from - (goal - obs.troop[leader].pose.position()).norm();
+  for (std::size_t i = leader + 1; i < troop.size(); ++i) {
+    const Vec2 slot =
+        slot_point(obs.troop[leader].pose, slot_relative(t.formation, leader, i, s.sbc.d));
+    out.left = std::max(out.left, (obs.troop[i].pose.position() - slot).norm());
+  }
+  return out;
+}
+
 TurnedBack turn_back(const Scenario& s, const TroopSpec& t) {
   std::vector<RobotState> troop = at_start(s, t);
   const Vec2 goal = goal_pose(s, t, 0).position();
@@ -323,29 +355,7 @@ TurnedBack turn_back(const Scenario& s, const TroopSpec& t) {
     const Vec2 ahead = at - (slot - at);
     troop[i].pose = {ahead.x(), ahead.y(), heading + M_PI};
   }
-  Observation obs;
-  obs.troop = troop;
-  std::vector<TroopMotion> robots;
-  for (std::size_t i = 0; i < troop.size(); ++i) robots.emplace_back(s, t, i);
-  TurnedBack out;
-  const double from = (goal - at).norm();
-  for (int k = 0; k < 800; ++k) {
-    std::vector<Twist> u;
-    for (std::size_t i = 0; i < troop.size(); ++i)
-      u.push_back(saturate(robots[i].execute(obs, 0, LocalInfo{}), s.drive));
-    for (std::size_t i = 0; i < troop.size(); ++i)
-      obs.troop[i].pose = integrate_unicycle(obs.troop[i].pose, u[i], s.dt);
-    for (std::size_t i = 0; i < troop.size(); ++i)
-      for (std::size_t j = i + 1; j < troop.size(); ++j)
-        out.closest = std::min(
-            out.closest, (obs.troop[i].pose.position() - obs.troop[j].pose.position()).norm());
-  }
-  out.gone = from - (goal - obs.troop[0].pose.position()).norm();
-  for (std::size_t i = 1; i < troop.size(); ++i) {
-    const Vec2 slot = slot_point(obs.troop[0].pose, slot_relative(t.formation, 0, i, s.sbc.d));
-    out.left = std::max(out.left, (obs.troop[i].pose.position() - slot).norm());
-  }
-  return out;
+  return step_troop(s, t, troop, 0, goal);
 }
 
 TEST(BrainParts, ALeaderThatTurnedBackWaitsForItsFollowersToComeRound) {
@@ -380,25 +390,7 @@ TurnedBack turned_off_its_way(const Scenario& s, const TroopSpec& t) {
   const double facing = troop[1].pose.theta - 2.66;
   troop[2].pose = {slot.x() - s.sbc.d * std::cos(facing), slot.y() - s.sbc.d * std::sin(facing),
                    facing};
-  Observation obs;
-  obs.troop = troop;
-  std::vector<TroopMotion> robots;
-  for (std::size_t i = 0; i < troop.size(); ++i) robots.emplace_back(s, t, i);
-  TurnedBack out;
-  const double from = (goal - at).norm();
-  for (int k = 0; k < 800; ++k) {
-    std::vector<Twist> u(troop.size());
-    for (std::size_t i = 1; i < troop.size(); ++i)
-      u[i] = saturate(robots[i].execute(obs, 1, LocalInfo{}), s.drive);
-    for (std::size_t i = 1; i < troop.size(); ++i)
-      obs.troop[i].pose = integrate_unicycle(obs.troop[i].pose, u[i], s.dt);
-    out.closest =
-        std::min(out.closest, (obs.troop[1].pose.position() - obs.troop[2].pose.position()).norm());
-  }
-  out.gone = from - (goal - obs.troop[1].pose.position()).norm();
-  const Vec2 end_slot = slot_point(obs.troop[1].pose, slot_relative(t.formation, 1, 2, s.sbc.d));
-  out.left = (obs.troop[2].pose.position() - end_slot).norm();
-  return out;
+  return step_troop(s, t, troop, 1, goal);
 }
 
 TEST(BrainParts, ALeaderTurnedOffItsWayTurnsToItBeforeItWaitsForAFollower) {
