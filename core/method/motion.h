@@ -127,8 +127,9 @@ class TroopMotion {
                                        const std::optional<Vec2>& lead) const;
   /// As the anchor, heading within kMateWayTurned of its way: when one of its
   /// followers is ahead of it, within 2 r + kSuccessMargin of the first
-  /// kMateWayReach m of that way, the twist it waits with: a turn about its
-  /// inner wheel toward the way, then standing. nullopt: no mate in the way.
+  /// kMateWayReach m of that way, the twist it waits with: standing, or, when
+  /// every such follower stands in its slot, first a turn about its inner
+  /// wheel toward the way. nullopt: no mate in the way.
   std::optional<Twist> wait_for_mate(const Observation& obs, const RobotState& me) const;
   /// Straight at the robot's own goal on forward arcs, at most v; stops well
   /// inside the arrival radius, or inside it with the goal off its nose.
