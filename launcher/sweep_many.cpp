@@ -171,8 +171,9 @@ std::string many_troops_markdown(const std::vector<ManyTroopsResult>& results) {
         "the seed (1 to "
      << kManySeeds
      << ") by the generator of scenarios/eight-random.yaml (docs/scenario.md) across a "
-        "4 m x 4 m arena, 5 m x 5 m for 12 troops, 30 s a troop and 240 s at least (360 s for "
-        "12); in-process. `lorenz, coordinator`: "
+        "4 m x 4 m arena, 5 m x 5 m for 12 troops, 30 s a troop and 240 s at least ("
+     << many_troops_time_limit(12)
+     << " s for 12); in-process. `lorenz, coordinator`: "
         "the coordinator's Arbiter hosted in the run, its Arbitrations handed to the leaders "
         "one tick later, as the coordinator process does; `lorenz, no coordinator`: the leaders "
         "arbitrating among themselves (its fallback, docs/method.md \"Clusters and their order\"); "

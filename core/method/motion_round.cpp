@@ -97,12 +97,9 @@ std::optional<Twist> TroopMotion::wait_for_mate(const Observation& obs,
       if (distance_to_segment(q, way[j], way[j + 1]) < keep) on_way = true;
     if (!on_way) continue;
     in_way = true;
-    const Pose2& f = obs.troop[i].pose;
-    const Vec2 control(f.x + scenario_.sbc.d * std::cos(f.theta),
-                       f.y + scenario_.sbc.d * std::sin(f.theta));
     const Vec2 slot =
         slot_point(me.pose, slot_relative(troop_->formation, index_, i, scenario_.sbc.d));
-    if ((control - slot).norm() > kInSlot) coming = true;
+    if ((control_point(obs.troop[i].pose, scenario_.sbc.d) - slot).norm() > kInSlot) coming = true;
   }
   if (!in_way) return std::nullopt;
   if (coming || std::abs(err) <= kMateWayAligned) return Twist{};
