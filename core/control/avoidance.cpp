@@ -11,6 +11,9 @@ namespace {
 constexpr double kFrontHalfAngle = 1.0;
 // The share of d_avoid left free where the robot stops for what it sees ahead.
 constexpr double kStopGap = 0.3;
+// Rays up to this bearing see what lies ahead of or abeam the robot (the
+// +-1.57 rad sensors, with a margin for rounding).
+constexpr double kAbeam = 1.6;
 
 // Proximity of one ray in [0, 1]: 0 at d_avoid and beyond, 1 at kStopGap
 // of d_avoid (or closer). Non-finite readings (a broken sensor) count as
@@ -32,6 +35,11 @@ double proximity(double free_distance, double d_avoid) {
 //   does). The robot adds a turn of gain_turn times the larger rating, away
 //   from that side; on a tie it turns right, so two robots meeting head-on
 //   both swerve right and pass, rather than freezing nose to nose.
+// - The desired turn toward that side is dropped when what the robot sees
+//   there lies ahead of or abeam it: added to the turn away, a formation or
+//   route pulling hard toward it outweighed the turn away, and the robot slid
+//   past a troop-mate 70-80 degrees off its nose, where the front rays barely
+//   see it, closing to contact (eight-random seeds 46 and 81 at 12 troops).
 // - Speed: scaled by (1 - front proximity), the largest proximity among the
 //   front rays, so the robot reaches v = 0 with kStopGap of d_avoid still
 //   free of what it sees ahead: stopping at contact, a robot pushed on by its
@@ -44,23 +52,28 @@ double proximity(double free_distance, double d_avoid) {
 Avoided avoid_collisions(const Twist& desired, const RayReadings& rays, const AvoidanceParams& p) {
   Avoided out{desired, false};
   double left = 0, right = 0, front = 0;
+  bool left_ahead = false, right_ahead = false;  // seen on a ray not behind abeam
   for (std::size_t k = 0; k < rays.size(); ++k) {
     if (!(rays[k] < p.d_avoid)) continue;  // also skips NaN
     const double prox = proximity(rays[k], p.d_avoid);
     out.active = true;
     const double bearing = kRayBearings[k];
     const double weighted = prox * 0.5 * (1.0 + std::cos(bearing));
+    const bool ahead = std::abs(bearing) <= kAbeam;
     if (bearing > 0) {
       left = std::max(left, weighted);
+      left_ahead = left_ahead || ahead;
     } else {
       right = std::max(right, weighted);
+      right_ahead = right_ahead || ahead;
     }
     if (std::abs(bearing) < kFrontHalfAngle) front = std::max(front, prox);
   }
   if (!out.active) return out;
   const double turn_sign = right > left ? 1.0 : -1.0;  // away from the worse side
   const double v = std::isfinite(desired.v) ? std::max(0.0, desired.v) : 0.0;
-  const double w = std::isfinite(desired.w) ? desired.w : 0.0;
+  double w = std::isfinite(desired.w) ? desired.w : 0.0;
+  if (turn_sign * w < 0 && (turn_sign > 0 ? right_ahead : left_ahead)) w = 0.0;
   out.u.v = v * (1.0 - front);
   out.u.w = w + turn_sign * p.gain_turn * std::max(left, right);
   return out;

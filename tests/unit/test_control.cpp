@@ -519,6 +519,30 @@ TEST(Avoidance, TurnsAwayFromTheNearerSide) {
   EXPECT_DOUBLE_EQ(a.u.v, 0.05);
 }
 
+// However hard its route or formation pulls toward something seen ahead or
+// abeam, the robot turns away from it: added to the turn away, a strong pull
+// outweighed it and the robot slid along a troop-mate into contact. Toward
+// something behind it, the desired turn is kept (driving on moves it away).
+TEST(Avoidance, NeverTurnsTowardWhatItSeesAheadOrAbeam) {
+  const AvoidanceParams p;
+  RayReadings right = clear_rays();
+  right[5] = 0.0;  // abeam right (-1.57), touching
+  const Avoided a = avoid_collisions({0.05, -3.0}, right, p);
+  EXPECT_TRUE(a.active);
+  EXPECT_GT(a.u.w, 0.0);
+  RayReadings front_left = clear_rays();
+  front_left[1] = 0.005;  // +0.80
+  EXPECT_LT(avoid_collisions({0.05, 3.0}, front_left, p).u.w, 0.0);
+  // A turn away already is kept, and the turn away added to it.
+  EXPECT_GT(avoid_collisions({0.05, 0.5}, right, p).u.w, 0.5);
+  RayReadings behind = clear_rays();
+  behind[4] = 0.0;  // -2.64: behind on the right
+  const Avoided b = avoid_collisions({0.05, -1.0}, behind, p);
+  EXPECT_TRUE(b.active);
+  EXPECT_LT(b.u.w, 0.0);
+  EXPECT_GT(b.u.w, -1.0);
+}
+
 TEST(Avoidance, ContactAheadStopsAndNeverReverses) {
   const AvoidanceParams p;
   RayReadings rays = clear_rays();
