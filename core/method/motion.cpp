@@ -385,6 +385,20 @@ Twist TroopMotion::drive_at(const RobotState& st, const Vec2& point, double v) c
   return {std::max(scenario_.drive.v_min, v * std::cos(err)), 4.0 * err};
 }
 
+// A robot that turns round drives an arc of the tightest radius forward:
+// turned toward the obstacle it goes round, that arc takes it into it
+// (eight-random seed 32 at 12 troops: a follower 0.103 m off a parked robot
+// on its right turned right for an aim behind it, to 0.081 m).
+Twist TroopMotion::drive_round(const RobotState& st, const Vec2& point, double v,
+                               const Vec2& obstacle) const {
+  double err = wrap_pi(std::atan2(point.y() - st.pose.y, point.x() - st.pose.x) - st.pose.theta);
+  const Vec2 h = st.pose.heading();
+  const Vec2 to = obstacle - st.pose.position();
+  const double obstacle_side = h.x() * to.y() - h.y() * to.x();  // > 0: on the left
+  if (std::abs(err) > M_PI / 2 && err * obstacle_side > 0) err -= std::copysign(2 * M_PI, err);
+  return {std::max(scenario_.drive.v_min, v * std::cos(err)), 4.0 * err};
+}
+
 // More than two troops: the troops that stand still, as obstacles to go
 // round: those arrived (unless this one is to park among them) and those
 // whose claim is a standing troop's (waiting, for this one or another).

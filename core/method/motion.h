@@ -136,6 +136,9 @@ class TroopMotion {
   Twist drive_home(const RobotState& st, double v) const;
   /// Straight at `point` on forward arcs, at most v.
   Twist drive_at(const RobotState& st, const Vec2& point, double v) const;
+  /// drive_at, for a robot going round `obstacle`: turned more than a right
+  /// angle off `point`, it turns about the side away from the obstacle.
+  Twist drive_round(const RobotState& st, const Vec2& point, double v, const Vec2& obstacle) const;
   Twist drive_bypass(const RobotState& st, const SubLeaderPlan& sp, const LocalInfo& plan);
 
   const Scenario& scenario_;

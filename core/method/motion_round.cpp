@@ -31,6 +31,21 @@ constexpr double kInSlot = 0.03;
 // the anchor when it goes round it: the slot stays outside the circle.
 constexpr double kLeadKeepShare = 0.9;
 
+// `aim` pushed out of every disc of radius `keep` about `points`: a point
+// on the edge of their union. Standing troops are points along their hulls'
+// edges, a robot's width apart: aiming round the nearest alone, past abeam of
+// it the aim curves back in toward the next, and the robot scallops along
+// the edge 2 cm inside `keep` (eight-random seed 32 at 12 troops: 0.0934 m).
+Vec2 clear_of(const std::vector<Vec2>& points, Vec2 aim, double keep) {
+  for (int pass = 0; pass < 3; ++pass)
+    for (const Vec2& q : points) {
+      const Vec2 d = aim - q;
+      const double n = d.norm();
+      if (n < keep && n > 1e-9) aim = q + keep * d / n;
+    }
+  return aim;
+}
+
 }  // namespace
 
 // The SBC law drives a follower straight for its slot; a wreck or a standing
@@ -119,7 +134,10 @@ std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slo
   const Vec2* nearest = nullptr;
   for (const Vec2& q : points) {
     const Vec2 to_w = q - from;
-    if (to_w.dot(way) <= 0) continue;  // behind: the robot moves away from it
+    // Passed once behind both its way and its heading: it drives its heading
+    // first, turning toward the way, and until then can close on a point
+    // behind the way (eight-random seed 14 at 12 troops: 0.0935 m).
+    if (to_w.dot(way) <= 0 && to_w.dot(st.pose.heading()) <= 0) continue;
     if (distance_to_segment(q, from, slot) >= keep) continue;
     if (!nearest || to_w.norm() < (*nearest - from).norm()) nearest = &q;
   }
@@ -131,8 +149,8 @@ std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slo
         w + keep * (out.norm() > 1e-9 ? Vec2(out.normalized()) : Vec2(-way.normalized()));
     const double left_to_go = (via - from).norm();
     if (left_to_go < kViaReached) return Twist{};
-    return drive_at(st, via,
-                    std::min(troop_->cruise_speed, scenario_.method.final_gain * left_to_go));
+    return drive_round(st, via,
+                       std::min(troop_->cruise_speed, scenario_.method.final_gain * left_to_go), w);
   }
   const Vec2 u = way.normalized();
   const Vec2 left(-u.y(), u.x());
@@ -148,7 +166,7 @@ std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slo
     const Vec2 radial = out.norm() > 1e-9 ? Vec2(out.normalized()) : Vec2(-left);
     const Vec2 ahead(std::cos(turn) * radial.x() - std::sin(turn) * radial.y(),
                      std::sin(turn) * radial.x() + std::cos(turn) * radial.y());
-    return drive_at(st, w + keep * ahead, speed);
+    return drive_round(st, clear_of(points, w + keep * ahead, keep), speed, w);
   }
   return drive_at(st, w + (side > 0 ? -keep : keep) * left, speed);
 }

@@ -252,6 +252,38 @@ TEST(BrainParts, AFollowerOffItsSlotGoesRoundAStandingRobotOnItsWay) {
   EXPECT_LT(blind.closest, 2 * s.drive.body_radius + 0.01);
 }
 
+// A follower already within standing_keep of a robot that stands on its
+// right, its slot behind it on the far side of its way: it turns round on
+// its tightest forward arc, and turning right (the shorter way round to its
+// aim) that arc would take it into the standing robot (eight-random seed 32
+// at 12 troops: from 0.103 m to 0.081 m). It turns left, away from it, and
+// keeps at least the 2 r + 2 cm robots of two troops keep.
+TEST(BrainParts, AFollowerTurningRoundBesideAStandingRobotTurnsAwayFromIt) {
+  const Scenario s = head_on();
+  const TroopSpec& t = s.troops.front();
+  std::vector<RobotState> troop = at_start(s, t);
+  const Vec2 slot = troop[1].pose.position();
+  const double th = 0.5;
+  const auto dir = [](double a) { return Vec2(std::cos(a), std::sin(a)); };
+  const double deg = M_PI / 180;
+  const Vec2 from = slot - 0.3 * dir(th - 169 * deg);
+  const Vec2 standing = from + 0.103 * dir(th - 85 * deg);
+  troop[1].pose = {from.x(), from.y(), th};
+  Observation obs;
+  obs.troop = troop;
+  LocalInfo plan;
+  plan.standing = {standing};
+  TroopMotion motion(s, t, 1);
+  double closest = 1e9;
+  for (int k = 0; k < 1200; ++k) {
+    const Twist u = saturate(motion.execute(obs, 0, plan), s.drive);
+    obs.troop[1].pose = integrate_unicycle(obs.troop[1].pose, u, s.dt);
+    closest = std::min(closest, (obs.troop[1].pose.position() - standing).norm());
+  }
+  EXPECT_GE(closest, 2 * s.drive.body_radius + 0.02);
+  EXPECT_LT((obs.troop[1].pose.position() - slot).norm(), 0.05);
+}
+
 // Troop 2 of the head-on scenario (a wedge of three) re-forming after its
 // leader, standing, turned a quarter turn (as seed 2027 of eight-random had
 // it): follower 1 must go north past follower 2's way west to its slot, and
