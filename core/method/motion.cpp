@@ -447,7 +447,13 @@ void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const 
     if (!way_along_clear_of(*own, *g, pass_keep(scenario_), way)) blocking.push_back(g->troop);
   const std::vector<RobotId> wrecked = wrecks_on_way(*own);
   if (blocking.empty() && wrecked.empty()) return;
-  if (blocking == detour_for_ && wrecked == wrecks_for_) return;
+  // The same troops block it as when the detour was planned: kept, unless
+  // one of them stands elsewhere now, across it (a troop that waited, went
+  // on and waits again; eight-random seed 55 at 12 troops drove its old
+  // detour into a leader that had stopped on it since).
+  if (blocking == detour_for_ && wrecked == wrecks_for_ &&
+      (!detour_ || detour_clear_of(*own, standing, way)))
+    return;
   // A detour on which the leader drives already is kept while what stands now
   // leaves it the room it was planned with: troops that wait stand, then go
   // on, tick by tick, and a path planned anew each time from where the robot

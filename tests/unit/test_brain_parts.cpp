@@ -19,7 +19,9 @@
 #include "method/reunion.h"
 #include "method/strategy.h"
 #include "method/troop_brain.h"
+#include "method/troop_claim.h"
 #include "scenario/scenario_loader.h"
+#include "troop_samples.h"
 
 namespace shoal {
 namespace {
@@ -206,6 +208,59 @@ TEST_F(SuccessorBehindWreck, ADetourIsKeptWhileWhatStandsLeavesItRoom) {
   const std::vector<Vec2> second = motion.way_on(obs.troop[1]);
   ASSERT_NE(second, rest);
   EXPECT_GT(path_clearance(Polyline(second), {on_it}), 2 * s.drive.body_radius);
+}
+
+// With more than two troops a leader goes round a troop that stands on its
+// way. That troop may go on and stand again elsewhere: on the detour itself,
+// the same troop blocking it as before, the detour is planned anew, clear of
+// where it stands now (eight-random seed 55 at 12 troops: the leader kept
+// its old detour and drove into a leader that had stopped on it since).
+TEST(BrainParts, ADetourIsPlannedAnewWhenTheTroopItGoesRoundStandsOnIt) {
+  const Scenario s = load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
+  const TroopSpec& t = s.troops.front();
+  const std::shared_ptr<const StrategyRules> rules = make_strategy_rules(s.strategy);
+  const std::vector<RobotState> troop = at_start(s, t);
+  GroupInfo own;
+  own.troop = t.id;
+  own.target = t.target;
+  own.leader = troop[0].id;
+  own.leader_pose = troop[0].pose;
+  for (const RobotState& st : troop) own.hull.push_back({st.id, st.pose});
+  own.hull_radius = formation_radius(s, t);
+  const Vec2 from = troop[0].pose.position();
+  const Vec2 to = goal_pose(s, t, 0).position();
+  const ClaimParams cp = claim_params(s);
+  const TroopId other = s.troops[1].id;
+  const auto standing_at = [&](const Vec2& centre) {
+    GroupInfo g = test::wedge_troop(other, centre, centre + Vec2(0, 1), 1, 0);
+    std::vector<Vec2> at;
+    for (const auto& h : g.hull) at.push_back(h.pose.position());
+    g.claim = stopped_claim(at, 0, cp);
+    return g;
+  };
+  Observation obs;
+  obs.troop = troop;
+  obs.groups_prev = {standing_at(from + 0.5 * (to - from))};
+  TroopMotion motion(s, t, 0);
+  motion.go_round_parked(obs, TroopMode::maintenance, &own, *rules);
+  ASSERT_EQ(motion.detour_around(), other);
+  motion.execute(obs, 0, LocalInfo{});
+  const std::vector<Vec2> first = motion.way_on(troop[0]);
+  ASSERT_GT(first.size(), 2u);
+  // It stands again, on the detour's point farthest off the straight way.
+  const Vec2 n = Vec2(-(to - from).y(), (to - from).x()).normalized();
+  std::size_t widest = 0;
+  for (std::size_t i = 0; i < first.size(); ++i)
+    if (std::abs((first[i] - from).dot(n)) > std::abs((first[widest] - from).dot(n))) widest = i;
+  const GroupInfo moved = standing_at(first[widest]);
+  obs.groups_prev = {moved};
+  motion.go_round_parked(obs, TroopMode::maintenance, &own, *rules);
+  motion.execute(obs, 0, LocalInfo{});
+  const std::vector<Vec2> second = motion.way_on(troop[0]);
+  ASSERT_NE(second, first);
+  std::vector<Vec2> robots;
+  for (const auto& h : moved.hull) robots.push_back(h.pose.position());
+  EXPECT_GT(path_clearance(Polyline(second), robots), 2 * s.drive.body_radius + 0.02);
 }
 
 // Follower 1 starts 0.5 m behind its slot, its leader standing, and drives
