@@ -35,11 +35,16 @@ double proximity(double free_distance, double d_avoid) {
 //   does). The robot adds a turn of gain_turn times the larger rating, away
 //   from that side; on a tie it turns right, so two robots meeting head-on
 //   both swerve right and pass, rather than freezing nose to nose.
-// - The desired turn toward that side is dropped when what the robot sees
-//   there lies ahead of or abeam it: added to the turn away, a formation or
-//   route pulling hard toward it outweighed the turn away, and the robot slid
-//   past a troop-mate 70-80 degrees off its nose, where the front rays barely
-//   see it, closing to contact (eight-random seeds 46 and 81 at 12 troops).
+// - The desired turn toward that side is scaled by (1 - the proximity of
+//   what the robot sees there ahead of or abeam it): none of it is kept at
+//   kStopGap, all of it at d_avoid. Added whole to the turn away, a formation
+//   or route pulling hard toward it outweighed the turn away, and the robot
+//   slid past a troop-mate 70-80 degrees off its nose, where the front rays
+//   barely see it, into contact (eight-random seeds 46 and 81 at 12 troops);
+//   dropped whole whatever the proximity, a robot that barely saw a mate on
+//   one side stopped turning away from a robot ahead on the other (two-troop
+//   sweep a15-r0.5-6x6: 0.102 -> 0.079 m). Toward something behind it, the
+//   turn is kept: driving on moves the robot away from it.
 // - Speed: scaled by (1 - front proximity), the largest proximity among the
 //   front rays, so the robot reaches v = 0 with kStopGap of d_avoid still
 //   free of what it sees ahead: stopping at contact, a robot pushed on by its
@@ -52,7 +57,7 @@ double proximity(double free_distance, double d_avoid) {
 Avoided avoid_collisions(const Twist& desired, const RayReadings& rays, const AvoidanceParams& p) {
   Avoided out{desired, false};
   double left = 0, right = 0, front = 0;
-  bool left_ahead = false, right_ahead = false;  // seen on a ray not behind abeam
+  double left_near = 0, right_near = 0;  // proximity on the rays not behind abeam
   for (std::size_t k = 0; k < rays.size(); ++k) {
     if (!(rays[k] < p.d_avoid)) continue;  // also skips NaN
     const double prox = proximity(rays[k], p.d_avoid);
@@ -62,10 +67,10 @@ Avoided avoid_collisions(const Twist& desired, const RayReadings& rays, const Av
     const bool ahead = std::abs(bearing) <= kAbeam;
     if (bearing > 0) {
       left = std::max(left, weighted);
-      left_ahead = left_ahead || ahead;
+      if (ahead) left_near = std::max(left_near, prox);
     } else {
       right = std::max(right, weighted);
-      right_ahead = right_ahead || ahead;
+      if (ahead) right_near = std::max(right_near, prox);
     }
     if (std::abs(bearing) < kFrontHalfAngle) front = std::max(front, prox);
   }
@@ -73,7 +78,7 @@ Avoided avoid_collisions(const Twist& desired, const RayReadings& rays, const Av
   const double turn_sign = right > left ? 1.0 : -1.0;  // away from the worse side
   const double v = std::isfinite(desired.v) ? std::max(0.0, desired.v) : 0.0;
   double w = std::isfinite(desired.w) ? desired.w : 0.0;
-  if (turn_sign * w < 0 && (turn_sign > 0 ? right_ahead : left_ahead)) w = 0.0;
+  if (turn_sign * w < 0) w *= 1.0 - (turn_sign > 0 ? right_near : left_near);
   out.u.v = v * (1.0 - front);
   out.u.w = w + turn_sign * p.gain_turn * std::max(left, right);
   return out;

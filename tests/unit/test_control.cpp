@@ -520,8 +520,10 @@ TEST(Avoidance, TurnsAwayFromTheNearerSide) {
 }
 
 // However hard its route or formation pulls toward something seen ahead or
-// abeam, the robot turns away from it: added to the turn away, a strong pull
-// outweighed it and the robot slid along a troop-mate into contact. Toward
+// abeam and near, the robot turns away from it: added to the turn away, a
+// strong pull outweighed it and the robot slid along a troop-mate into
+// contact. What it barely sees leaves the pull almost whole (dropped whole, a
+// robot stopped turning away from one ahead on its other side). Toward
 // something behind it, the desired turn is kept (driving on moves it away).
 TEST(Avoidance, NeverTurnsTowardWhatItSeesAheadOrAbeam) {
   const AvoidanceParams p;
@@ -533,6 +535,10 @@ TEST(Avoidance, NeverTurnsTowardWhatItSeesAheadOrAbeam) {
   RayReadings front_left = clear_rays();
   front_left[1] = 0.005;  // +0.80
   EXPECT_LT(avoid_collisions({0.05, 3.0}, front_left, p).u.w, 0.0);
+  // Barely seen (just inside d_avoid), most of the desired turn is kept.
+  RayReadings barely = clear_rays();
+  barely[5] = 0.9 * p.d_avoid;
+  EXPECT_LT(avoid_collisions({0.05, -3.0}, barely, p).u.w, -2.0);
   // A turn away already is kept, and the turn away added to it.
   EXPECT_GT(avoid_collisions({0.05, 0.5}, right, p).u.w, 0.5);
   RayReadings behind = clear_rays();
