@@ -514,7 +514,17 @@ bool TroopMotion::plan_detour(const GroupInfo& own, const std::vector<const Grou
   const Vec2 from = own.leader_pose.position();
   const Vec2 goal = goal_of(index_).position();  // the leader's own
   if ((goal - from).norm() < 0.1) return false;
-  const auto path = plan_clear_path(from, goal, standing, cp);
+  auto path = plan_clear_path(from, goal, standing, cp);
+  // No way with room for the formation: one with room for the leader, the
+  // followers going round what stands on their own (go_round). Without it the
+  // leader drove on along its old detour, or straight, into a troop parked
+  // across it since (fresh 12-troop seed 4058: held there for good).
+  if (!path) {
+    ClearPathParams narrow = cp;
+    narrow.hard = 2 * scenario_.drive.body_radius + kDetourMargin;
+    narrow.soft = cp.hard;
+    path = plan_clear_path(from, goal, standing, narrow);
+  }
   if (!path) return false;
   detour_ = *path;
   detour_around_ = parked.empty() ? troop_->id : parked.front()->troop;

@@ -263,6 +263,54 @@ TEST(BrainParts, ADetourIsPlannedAnewWhenTheTroopItGoesRoundStandsOnIt) {
   EXPECT_GT(path_clearance(Polyline(second), robots), 2 * s.drive.body_radius + 0.02);
 }
 
+// A parked troop stands across the whole way but for a gap too narrow for
+// the formation and wide enough for one robot: the leader's detour goes
+// through the gap, its followers going round what stands on their own. With
+// no detour the leader drove straight on into the parked troop (fresh
+// 12-troop seed 4058).
+TEST(BrainParts, WithNoRoomForItsFormationALeaderDetoursWithRoomForItself) {
+  const Scenario s = load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
+  const TroopSpec& t = s.troops.front();
+  const std::shared_ptr<const StrategyRules> rules = make_strategy_rules(s.strategy);
+  const std::vector<RobotState> troop = at_start(s, t);
+  GroupInfo own;
+  own.troop = t.id;
+  own.target = t.target;
+  own.leader = troop[0].id;
+  own.leader_pose = troop[0].pose;
+  for (const RobotState& st : troop) own.hull.push_back({st.id, st.pose});
+  own.hull_radius = formation_radius(s, t);
+  const Vec2 from = troop[0].pose.position();
+  const Vec2 to = goal_pose(s, t, 0).position();
+  const Vec2 u = (to - from).normalized();
+  const Vec2 n(-u.y(), u.x());
+  const Vec2 mid = from + 0.5 * (to - from);
+  // A wall of parked robots 4 cm apart, 3 m each side of the way, with a
+  // gap of 0.30 m (centre to centre) where the way crosses it.
+  GroupInfo wall;
+  wall.troop = s.troops[1].id;
+  wall.mode = TroopMode::arrived;
+  wall.target = mid + 3.0 * n;
+  wall.centroid = wall.target;
+  std::vector<Vec2> robots;
+  for (double a = 0.15; a <= 3.0; a += 0.04)
+    for (double side : {-1.0, 1.0}) robots.push_back(mid + side * a * n);
+  for (const Vec2& q : robots)
+    wall.hull.push_back({static_cast<RobotId>(9000 + wall.hull.size()), {q.x(), q.y(), 0}});
+  wall.leader_pose = wall.hull.front().pose;
+  Observation obs;
+  obs.troop = troop;
+  obs.groups_prev = {wall};
+  TroopMotion motion(s, t, 0);
+  motion.go_round_parked(obs, TroopMode::maintenance, &own, *rules);
+  ASSERT_EQ(motion.detour_around(), wall.troop);
+  motion.execute(obs, 0, LocalInfo{});
+  const std::vector<Vec2> way = motion.way_on(troop[0]);
+  ASSERT_GT(way.size(), 2u);
+  EXPECT_LT((way.back() - to).norm(), 1e-9);
+  EXPECT_GE(path_clearance(Polyline(way), robots), 2 * s.drive.body_radius + 0.02);
+}
+
 // Follower 1 starts 0.5 m behind its slot, its leader standing, and drives
 // for the slot by the plan; how close it comes to `standing` on the way, and
 // where it ends (after 60 s).
