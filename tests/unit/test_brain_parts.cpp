@@ -53,16 +53,17 @@ Vec2 lose_leader_ahead(std::vector<RobotState>& troop, const Vec2& to) {
   return wreck;
 }
 
-/// The successor's GroupInfo(k-1) once the leader, troop[0], is lost: the
-/// live robots only, robot 1 leading.
-GroupInfo successor_sample(const Scenario& s, const TroopSpec& t,
-                           const std::vector<RobotState>& troop) {
+/// The troop's GroupInfo(k-1) led by troop[first], its robots from `first`
+/// on: 0 with every robot live, 1 once the leader, troop[0], is lost.
+GroupInfo sample_led_by(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
+                        std::size_t first) {
   GroupInfo own;
   own.troop = t.id;
   own.target = t.target;
-  own.leader = troop[1].id;
-  own.leader_pose = troop[1].pose;
-  for (std::size_t i = 1; i < troop.size(); ++i) own.hull.push_back({troop[i].id, troop[i].pose});
+  own.leader = troop[first].id;
+  own.leader_pose = troop[first].pose;
+  for (std::size_t i = first; i < troop.size(); ++i)
+    own.hull.push_back({troop[i].id, troop[i].pose});
   own.hull_radius = formation_radius(s, t);
   return own;
 }
@@ -79,7 +80,7 @@ class SuccessorBehindWreck : public ::testing::Test {
   Vec2 from = troop[1].pose.position();
   Vec2 to = goal_pose(s, t, 1).position();
   Vec2 wreck = lose_leader_ahead(troop, to);
-  GroupInfo own = successor_sample(s, t, troop);
+  GroupInfo own = sample_led_by(s, t, troop, 1);
 };
 
 TEST(BrainParts, RobotIndexFollowsTheTroopOrder) {
@@ -220,13 +221,7 @@ TEST(BrainParts, ADetourIsPlannedAnewWhenTheTroopItGoesRoundStandsOnIt) {
   const TroopSpec& t = s.troops.front();
   const std::shared_ptr<const StrategyRules> rules = make_strategy_rules(s.strategy);
   const std::vector<RobotState> troop = at_start(s, t);
-  GroupInfo own;
-  own.troop = t.id;
-  own.target = t.target;
-  own.leader = troop[0].id;
-  own.leader_pose = troop[0].pose;
-  for (const RobotState& st : troop) own.hull.push_back({st.id, st.pose});
-  own.hull_radius = formation_radius(s, t);
+  const GroupInfo own = sample_led_by(s, t, troop, 0);
   const Vec2 from = troop[0].pose.position();
   const Vec2 to = goal_pose(s, t, 0).position();
   const ClaimParams cp = claim_params(s);
@@ -273,13 +268,7 @@ TEST(BrainParts, WithNoRoomForItsFormationALeaderDetoursWithRoomForItself) {
   const TroopSpec& t = s.troops.front();
   const std::shared_ptr<const StrategyRules> rules = make_strategy_rules(s.strategy);
   const std::vector<RobotState> troop = at_start(s, t);
-  GroupInfo own;
-  own.troop = t.id;
-  own.target = t.target;
-  own.leader = troop[0].id;
-  own.leader_pose = troop[0].pose;
-  for (const RobotState& st : troop) own.hull.push_back({st.id, st.pose});
-  own.hull_radius = formation_radius(s, t);
+  const GroupInfo own = sample_led_by(s, t, troop, 0);
   const Vec2 from = troop[0].pose.position();
   const Vec2 to = goal_pose(s, t, 0).position();
   const Vec2 u = (to - from).normalized();
