@@ -6,8 +6,10 @@
 // either way round). Arcs keep the swarm where it started, so the density, the ray
 // hits and the contacts stay the same however many steps Google Benchmark runs; the
 // swarm is stepped 100 times (5 s) before timing, so every size starts mixed.
-// Counters: ray_hit_fraction (rays that see a body, at the end of the run) and
-// contacts_per_1k_steps (new body overlaps), to show rays and collisions are exercised.
+// Counters: us_per_robot_step (CPU time of one step divided by N: flat in N when
+// step is linear), ray_hit_fraction (rays that see a body, at the end of the run)
+// and contacts_per_1k_steps (new body overlaps), to show rays and collisions are
+// exercised. On a shared machine, run with --benchmark_repetitions=3 and read medians.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -91,13 +93,17 @@ void BM_WorldStep(benchmark::State& state) {
     }
   state.SetItemsProcessed(static_cast<std::int64_t>(steps * n));  // robot-steps
   state.counters["robots"] = static_cast<double>(n);
+  // Inverted rate: CPU seconds per (iteration x 1e-6 N), i.e. microseconds per robot-step.
+  state.counters["us_per_robot_step"] = benchmark::Counter(
+      1e-6 * static_cast<double>(n),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["ray_hit_fraction"] = static_cast<double>(hits) / static_cast<double>(rays);
   state.counters["contacts_per_1k_steps"] =
       1000.0 * static_cast<double>(world.metrics().collisions - contacts0) /
       static_cast<double>(std::max<std::uint64_t>(steps, 1));
 }
 
-BENCHMARK(BM_WorldStep)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldStep)->Arg(100)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

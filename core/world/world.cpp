@@ -1,12 +1,15 @@
 #include "world/world.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <numbers>
 #include <stdexcept>
 
 #include "control/energy.h"
 #include "control/unicycle.h"
 #include "world/goal_handover.h"
-#include "world/spatial_grid.h"
 
 namespace shoal {
 namespace {
@@ -27,6 +30,81 @@ double ray_hit(const Vec2& from, const Vec2& u, const Vec2& other, double r, dou
   return std::clamp(t - r, 0.0, range);
 }
 
+// Slack, relative to the squared reach, by which a cheap ray direction must
+// miss a body for the exact one to miss it too: the two differ by a few ulps.
+constexpr double kMissTolerance = 1e-9;
+
+// Share of the rays' reach within which sense()'s neighbour lists surely hold
+// every pair, whatever the rounding of floor(x / cell).
+constexpr double kCoveredShare = 0.99;
+
+// (cos a, sin a) to within 1e-13 (a quadrant's reduction and Taylor
+// polynomials): not the libm bits, only close enough to rule rays out.
+Vec2 rough_direction(double a) {
+  if (!(std::abs(a) <= 4)) return {std::cos(a), std::sin(a)};
+  const double q = std::nearbyint(a * (2 / std::numbers::pi));
+  const double x = a - q * (std::numbers::pi / 2);
+  const double x2 = x * x;
+  // Taylor series to x^13 and x^14 (|x| <= pi/4), Horner's scheme in x^2 by
+  // constant inverses: a division would cost as much as libm's sincos.
+  static constexpr double kSin[] = {1. / 156, 1. / 110, 1. / 72, 1. / 42, 1. / 20, 1. / 6};
+  static constexpr double kCos[] = {1. / 182, 1. / 132, 1. / 90, 1. / 56, 1. / 30, 1. / 12, 1. / 2};
+  double s = 1, c = 1;
+  for (double k : kSin) s = 1 - x2 * k * s;
+  for (double k : kCos) c = 1 - x2 * k * c;
+  s *= x;
+  // Turned by q quarter turns (exact: the turn's components are 0 and +-1).
+  static constexpr double kTurnCos[4] = {1, 0, -1, 0}, kTurnSin[4] = {0, 1, 0, -1};
+  const auto t = static_cast<std::size_t>(static_cast<std::int64_t>(q) & 3);
+  return {c * kTurnCos[t] - s * kTurnSin[t], s * kTurnCos[t] + c * kTurnSin[t]};
+}
+
+// The ray bearings' cos and sin, to turn a robot's frame by.
+struct BearingTurns {
+  std::array<double, kRayBearings.size()> c, s;
+};
+BearingTurns bearing_turns() {
+  BearingTurns out;
+  for (std::size_t k = 0; k < kRayBearings.size(); ++k) {
+    out.c[k] = std::cos(kRayBearings[k]);
+    out.s[k] = std::sin(kRayBearings[k]);
+  }
+  return out;
+}
+const BearingTurns kBearingTurns = bearing_turns();
+
+// Bit k is clear only when ray k, from `from` along heading + bearing k,
+// misses the body at `other` by a margin of tol: `heading` may be a few ulps
+// off, and the exact ray then misses it too (ray_hit gives the range).
+// Branch-free: which rays hit is the kind of thing a predictor cannot guess.
+unsigned rays_that_may_hit(const Vec2& heading, const Vec2& from, const Vec2& other, double r,
+                           double tol) {
+  const Vec2 rel = other - from;
+  const double s = rel.squaredNorm();
+  // rel in the robot's frame (x ahead, y to its left)
+  const double lx = heading.x() * rel.x() + heading.y() * rel.y();
+  const double ly = heading.x() * rel.y() - heading.y() * rel.x();
+  unsigned mask = 0;
+  for (std::size_t k = 0; k < kRayBearings.size(); ++k) {
+    const double along = lx * kBearingTurns.c[k] + ly * kBearingTurns.s[k];
+    const bool hit = (along > -tol) & (s - along * along < r * r + tol);
+    mask |= static_cast<unsigned>(hit) << k;
+  }
+  return mask;
+}
+
+// Pairs of `now` absent from `before`, both sorted.
+std::uint64_t count_new(const std::vector<std::pair<std::size_t, std::size_t>>& now,
+                        const std::vector<std::pair<std::size_t, std::size_t>>& before) {
+  std::uint64_t fresh = 0;
+  auto b = before.begin();
+  for (const auto& p : now) {
+    while (b != before.end() && *b < p) ++b;
+    if (b == before.end() || *b != p) ++fresh;
+  }
+  return fresh;
+}
+
 }  // namespace
 
 World::World(WorldConfig config, std::vector<RobotSetup> robots)
@@ -40,6 +118,8 @@ World::World(WorldConfig config, std::vector<RobotSetup> robots)
     states_[i].troop = setups_[i].troop;
     states_[i].pose = setups_[i].start;
     commands_[i].id = setups_[i].id;
+    states_[i].rays.fill(cfg_.sensing.ray_range);
+    pts_.push_back(setups_[i].start.position());
   }
   sense();
   account_pairs();
@@ -84,97 +164,159 @@ void World::mark_lost(std::size_t i) {
 }
 
 void World::step() {
-  const double vw = cfg_.drive.wheel_speed_max;
-  for (std::size_t i = 0; i < states_.size(); ++i) {
-    RobotState& st = states_[i];
-    Twist u{};
-    if (!st.lost) {
-      // The body cannot exceed its wheels' physical limit, whatever it is told.
-      WheelSpeeds w = commands_[i].wheels;
-      w.left = std::clamp(w.left, -vw, vw);
-      w.right = std::clamp(w.right, -vw, vw);
-      u = from_wheels(w, cfg_.drive.half_axle);
-      if (commands_[i].avoiding) ++tallies_[i].avoidance_ticks;
-    }
-    const Pose2 next = integrate_unicycle(st.pose, u, cfg_.dt);
-    tallies_[i].path_length += std::hypot(next.x - st.pose.x, next.y - st.pose.y);
-    if (!st.arrived && !st.lost) st.energy += power(u, cfg_.drive.half_axle, cfg_.energy) * cfg_.dt;
-    st.pose = next;
-    st.applied = u;
-  }
   ++tick_;
+  // One pass over the robots for everything that is each robot's own business.
   for (std::size_t i = 0; i < states_.size(); ++i) {
-    RobotState& st = states_[i];
-    st.tick = tick_;
-    if (st.arrived || st.lost) continue;
-    const double dist = std::hypot(st.pose.x - setups_[i].goal.x, st.pose.y - setups_[i].goal.y);
-    if (dist < cfg_.method.arrive_radius && std::abs(st.applied.v) < cfg_.method.arrive_speed) {
-      st.arrived = true;
-      tallies_[i].arrival_tick = tick_;
-    }
+    move(i);
+    check_arrival(i);
+    states_[i].rays.fill(cfg_.sensing.ray_range);
+    pts_[i] = states_[i].pose.position();
   }
   sense();
   account_pairs();
 }
 
+void World::move(std::size_t i) {
+  const double vw = cfg_.drive.wheel_speed_max;
+  RobotState& st = states_[i];
+  Twist u{};
+  if (!st.lost) {
+    // The body cannot exceed its wheels' physical limit, whatever it is told.
+    WheelSpeeds w = commands_[i].wheels;
+    w.left = std::clamp(w.left, -vw, vw);
+    w.right = std::clamp(w.right, -vw, vw);
+    u = from_wheels(w, cfg_.drive.half_axle);
+    if (commands_[i].avoiding) ++tallies_[i].avoidance_ticks;
+  }
+  const Pose2 next = integrate_unicycle(st.pose, u, cfg_.dt);
+  tallies_[i].path_length += std::hypot(next.x - st.pose.x, next.y - st.pose.y);
+  if (!st.arrived && !st.lost) st.energy += power(u, cfg_.drive.half_axle, cfg_.energy) * cfg_.dt;
+  st.pose = next;
+  st.applied = u;
+}
+
+void World::check_arrival(std::size_t i) {
+  RobotState& st = states_[i];
+  st.tick = tick_;
+  if (st.arrived || st.lost) return;
+  // The speed test first: it is the cheap one, and a driving robot fails it.
+  if (!(std::abs(st.applied.v) < cfg_.method.arrive_speed)) return;
+  const double dist = std::hypot(st.pose.x - setups_[i].goal.x, st.pose.y - setups_[i].goal.y);
+  if (dist < cfg_.method.arrive_radius) {
+    st.arrived = true;
+    tallies_[i].arrival_tick = tick_;
+  }
+}
+
+double World::reach() const {
+  return cfg_.sensing.ray_range + 2 * cfg_.drive.body_radius;
+}
+
 template <class F>
-void World::for_each_near_pair(double radius, F&& f) const {
-  const std::size_t n = states_.size();
+void World::for_each_near_pair(double radius, double limit, F&& f) {
+  const std::size_t n = pts_.size();
+  // The slack covers the rounding of a distance from its square.
+  const double limit2 = limit * limit * (1 + 1e-10);
   if (n <= kExactPairsUpTo) {
     for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j) f(i, j);
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const double s = (pts_[j] - pts_[i]).squaredNorm();
+        if (s < limit2) f(i, j, s);
+      }
     return;
   }
-  std::vector<Vec2> pts(n);
-  for (std::size_t i = 0; i < n; ++i) pts[i] = states_[i].pose.position();
-  SpatialGrid grid(pts, radius);
+  const double bound2 = std::min(radius * radius, limit2);
+  const auto within = [&](std::size_t i, std::size_t j) {
+    const double s = (pts_[j] - pts_[i]).squaredNorm();
+    if (j > i && s < bound2) f(i, j, s);
+  };
+  // Pairs closer than `limit`, well inside the rays' reach, are all in sense()'s
+  // neighbour lists (the 3x3 cells of reach hold them with room to spare for
+  // the rounding of the cell keys): no second grid needed.
+  if (limit < kCoveredShare * reach()) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = near_start_[i]; k < near_start_[i + 1]; ++k) within(i, near_[k]);
+    return;
+  }
+  pair_grid_.rebuild(pts_, radius);
   for (std::size_t i = 0; i < n; ++i)
-    grid.near(pts[i], [&](std::size_t j) {
-      if (j > i && (pts[j] - pts[i]).squaredNorm() < radius * radius) f(i, j);
+    pair_grid_.near_runs_of(i, [&](const std::uint32_t* j, const std::uint32_t* last) {
+      for (; j != last; ++j) within(i, *j);
     });
 }
 
+// Uses the positions in pts_, the rays reading their range.
 void World::sense() {
   const double r = cfg_.drive.body_radius;
   const double range = cfg_.sensing.ray_range;
-  std::vector<Vec2> pts(states_.size());
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    pts[i] = states_[i].pose.position();
-    states_[i].rays.fill(range);
-  }
-  const double reach = range + 2 * r;
-  const SpatialGrid grid(pts, reach);
-  std::vector<std::size_t> near;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    // One grid look-up per robot, then every ray against the few bodies in reach.
-    near.clear();
-    grid.near(pts[i], [&](std::size_t j) {
-      if (j != i && (pts[j] - pts[i]).squaredNorm() < reach * reach) near.push_back(j);
+  file_neighbours();
+  for (std::size_t i = 0; i < pts_.size(); ++i)
+    if (near_start_[i] < near_start_[i + 1]) cast_rays(i, r, range);
+}
+
+// One grid look-up per robot: its neighbour list holds every body in reach.
+// Branch-free filing (each candidate is written, and kept when in reach): a
+// third of the candidates are, in no order a predictor could learn.
+void World::file_neighbours() {
+  const double reach2 = reach() * reach();
+  ray_grid_.rebuild(pts_, reach());
+  near_start_.resize(pts_.size() + 1);
+  std::size_t filed = 0;
+  for (std::size_t i = 0; i < pts_.size(); ++i) {
+    near_start_[i] = static_cast<std::uint32_t>(filed);
+    ray_grid_.near_runs_of(i, [&](const std::uint32_t* first, const std::uint32_t* last) {
+      if (near_.size() < filed + static_cast<std::size_t>(last - first))
+        near_.resize(2 * (filed + static_cast<std::size_t>(last - first)));
+      for (; first != last; ++first) {
+        near_[filed] = *first;
+        filed += (*first != i) & ((pts_[*first] - pts_[i]).squaredNorm() < reach2);
+      }
     });
-    if (near.empty()) continue;
-    RobotState& st = states_[i];
-    for (std::size_t k = 0; k < kRayBearings.size(); ++k) {
-      const double a = st.pose.theta + kRayBearings[k];
-      const Vec2 u(std::cos(a), std::sin(a));
-      for (std::size_t j : near)
-        st.rays[k] = std::min(st.rays[k], ray_hit(pts[i], u, pts[j], r, range));
+  }
+  near_start_.back() = static_cast<std::uint32_t>(filed);
+}
+
+void World::cast_rays(std::size_t i, double r, double range) {
+  RobotState& st = states_[i];
+  // The exact direction of a ray costs a cos and a sin, and most rays miss
+  // every body in reach: a cheap direction (the heading turned by the bearing)
+  // tells which ray may hit which body, and only those are cast exactly.
+  const Vec2 heading = rough_direction(st.pose.theta);
+  const double tol = kMissTolerance * (1 + reach()) * (1 + reach());
+  std::array<Vec2, kRayBearings.size()> dirs;
+  unsigned known = 0;  // bit k: dirs[k] is computed
+  for (std::uint32_t n = near_start_[i]; n < near_start_[i + 1]; ++n) {
+    const Vec2& other = pts_[near_[n]];
+    for (unsigned may = rays_that_may_hit(heading, pts_[i], other, r, tol); may != 0;
+         may &= may - 1) {
+      const auto k = static_cast<std::size_t>(std::countr_zero(may));
+      if (!(known >> k & 1u)) {
+        const double a = st.pose.theta + kRayBearings[k];
+        dirs[k] = Vec2(std::cos(a), std::sin(a));
+        known |= 1u << k;
+      }
+      st.rays[k] = std::min(st.rays[k], ray_hit(pts_[i], dirs[k], other, r, range));
     }
   }
 }
 
+// Uses the positions and neighbour lists sense() left.
 void World::account_pairs() {
   const double touch = 2 * cfg_.drive.body_radius;
-  std::set<std::pair<std::size_t, std::size_t>> touching;
-  for_each_near_pair(kMetricRange, [&](std::size_t i, std::size_t j) {
-    const double d = (states_[i].pose.position() - states_[j].pose.position()).norm();
+  // A pair at least this far apart lowers neither minimum and does not touch:
+  // neither its distance (a sqrt) nor its troops are needed.
+  const double bound = std::max({touch, metrics_.min_distance_intra, metrics_.min_distance_inter});
+  touching_.clear();
+  for_each_near_pair(kMetricRange, bound, [&](std::size_t i, std::size_t j, double s) {
+    const double d = std::sqrt(s);
     double& m = states_[i].troop == states_[j].troop ? metrics_.min_distance_intra
                                                      : metrics_.min_distance_inter;
     m = std::min(m, d);
-    if (d < touch) touching.insert({i, j});
+    if (d < touch) touching_.emplace_back(i, j);
   });
-  for (const auto& p : touching)
-    if (!contacts_.count(p)) ++metrics_.collisions;
-  contacts_ = std::move(touching);
+  std::sort(touching_.begin(), touching_.end());
+  metrics_.collisions += count_new(touching_, contacts_);
+  contacts_.swap(touching_);
 }
 
 bool World::all_settled() const {

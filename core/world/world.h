@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "world/robot_state.h"
+#include "world/spatial_grid.h"
 
 namespace shoal {
 
@@ -74,10 +75,18 @@ class World {
   std::size_t arrived_count() const;
 
  private:
+  void move(std::size_t i);
+  void check_arrival(std::size_t i);
   void sense();
+  void file_neighbours();
+  void cast_rays(std::size_t i, double r, double range);
   void account_pairs();
+  /// Calls f(i, j, squared distance) for i < j, at least for every pair closer
+  /// than `limit` (others are not needed): among every pair when there are few
+  /// robots, else among those closer than `radius`.
   template <class F>
-  void for_each_near_pair(double radius, F&& f) const;
+  void for_each_near_pair(double radius, double limit, F&& f);
+  double reach() const;  ///< centre to centre distance at which a ray can see a body
 
   WorldConfig cfg_;
   std::vector<RobotSetup> setups_;
@@ -86,8 +95,19 @@ class World {
   std::vector<WheelCommand> commands_;
   std::vector<RobotTally> tallies_;
   WorldMetrics metrics_;
-  std::set<std::pair<std::size_t, std::size_t>> contacts_;
+  std::vector<std::pair<std::size_t, std::size_t>> contacts_;  ///< touching pairs, sorted
   Tick tick_ = 0;
+
+  // Per-step scratch, kept so that a step reuses its buffers instead of
+  // allocating: positions, the two grids, each robot's neighbours within
+  // reach (near_[near_start_[i], near_start_[i + 1]), near_ having room to
+  // spare), this step's touching pairs.
+  std::vector<Vec2> pts_;
+  SpatialGrid ray_grid_;
+  SpatialGrid pair_grid_;
+  std::vector<std::uint32_t> near_start_;
+  std::vector<std::uint32_t> near_;
+  std::vector<std::pair<std::size_t, std::size_t>> touching_;
 };
 
 }  // namespace shoal
