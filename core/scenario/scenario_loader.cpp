@@ -28,6 +28,8 @@
 
 #include "geometry/angle.h"
 #include "scenario/random_troops.h"
+#include "scenario/scenario_generator.h"
+#include "scenario/yaml_checks.h"
 
 namespace shoal {
 
@@ -59,291 +61,9 @@ ScenarioInvalid::ScenarioInvalid(std::vector<ScenarioError> errors)
 
 namespace {
 
-constexpr double kMinRouteLength = 1e-3;   // m: target must be this far from start
-constexpr std::size_t kMaxShownText = 40;  // characters of a bad value quoted back
+constexpr double kMinRouteLength = 1e-3;  // m: target must be this far from start
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-std::string join(const std::vector<std::string>& items, const char* sep) {
-  std::string out;
-  for (const auto& s : items) {
-    if (!out.empty()) out += sep;
-    out += s;
-  }
-  return out;
-}
-
-std::string child_path(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
-}
-
-std::string index_path(const std::string& parent, std::size_t i) {
-  return parent + "[" + std::to_string(i) + "]";
-}
-
-/// A value to check: the node, where to point at it, and its dotted path.
-struct Value {
-  YAML::Node node;
-  YAML::Mark mark;
-  std::string path;
-};
-
-class Checker {
- public:
-  explicit Checker(std::string file) : file_(std::move(file)) {}
-
-  void error(const YAML::Mark& m, const std::string& key, const std::string& message) {
-    ScenarioError e;
-    e.file = file_;
-    if (m.line >= 0 && m.column >= 0) {
-      e.line = m.line + 1;
-      e.column = m.column + 1;
-    }
-    e.key = key;
-    e.message = message;
-    errors_.push_back(std::move(e));
-  }
-  void error(const Value& v, const std::string& message) { error(v.mark, v.path, message); }
-
-  bool empty() const { return errors_.empty(); }
-  std::size_t count() const { return errors_.size(); }
-
-  /// The errors in file order (stable: same-place errors keep their order).
-  std::vector<ScenarioError> take() {
-    std::stable_sort(errors_.begin(), errors_.end(),
-                     [](const ScenarioError& a, const ScenarioError& b) {
-                       return std::pair(a.line, a.column) < std::pair(b.line, b.column);
-                     });
-    return std::move(errors_);
-  }
-
- private:
-  std::string file_;
-  std::vector<ScenarioError> errors_;
-};
-
-bool is_quoted(const YAML::Node& n) {
-  return n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str";
-}
-
-std::string shown(const std::string& text) {
-  if (text.size() <= kMaxShownText) return text;
-  return text.substr(0, kMaxShownText) + "...";
-}
-
-enum class Parse { ok, not_number, not_finite };
-
-/// A YAML float (decimal or exponent form, optional sign) as a double.
-Parse parse_double(const std::string& text, double* out) {
-  std::string_view s = text;
-  std::string_view body = s;
-  if (!body.empty() && (body.front() == '+' || body.front() == '-')) body.remove_prefix(1);
-  static constexpr std::string_view kSpecial[] = {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN"};
-  for (auto sp : kSpecial)
-    if (body == sp) return Parse::not_finite;
-  if (body.empty() || body.front() == '+' || body.front() == '-') return Parse::not_number;
-  if (s.front() == '+') s.remove_prefix(1);
-  double v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec == std::errc::result_out_of_range && end == s.data() + s.size()) return Parse::not_finite;
-  if (ec != std::errc() || end != s.data() + s.size()) return Parse::not_number;
-  if (!std::isfinite(v)) return Parse::not_finite;
-  *out = v;
-  return Parse::ok;
-}
-
-/// A decimal integer with optional sign: magnitude and sign, so that the whole
-/// uint64 range is representable.
-struct Integer {
-  bool negative = false;
-  std::uint64_t magnitude = 0;
-};
-
-enum class IntParse { ok, not_integer, too_large };
-
-IntParse parse_integer(const std::string& text, Integer* out) {
-  std::string_view s = text;
-  Integer v;
-  if (!s.empty() && (s.front() == '+' || s.front() == '-')) {
-    v.negative = s.front() == '-';
-    s.remove_prefix(1);
-  }
-  if (s.empty() || s.front() < '0' || s.front() > '9') return IntParse::not_integer;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v.magnitude);
-  if (end != s.data() + s.size()) return IntParse::not_integer;
-  if (ec == std::errc::result_out_of_range) return IntParse::too_large;
-  if (ec != std::errc()) return IntParse::not_integer;
-  if (v.magnitude == 0) v.negative = false;
-  *out = v;
-  return IntParse::ok;
-}
-
-/// What a node is, for "got ..." in messages.
-std::string describe(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined:
-      return "nothing";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Scalar:
-      break;
-  }
-  const std::string& text = n.Scalar();
-  if (is_quoted(n)) return "the string \"" + shown(text) + "\"";
-  double d = 0;
-  if (parse_double(text, &d) == Parse::ok) return shown(text);
-  return "'" + shown(text) + "'";
-}
-
-/// Reads a finite number (a plain YAML scalar); reports and returns nullopt
-/// otherwise. `expect` says what was expected, e.g. "a number > 0 (m)".
-std::optional<double> as_number(Checker& c, const Value& v, const std::string& expect) {
-  if (v.node.IsScalar() && !is_quoted(v.node)) {
-    double d = 0;
-    switch (parse_double(v.node.Scalar(), &d)) {
-      case Parse::ok:
-        return d;
-      case Parse::not_finite:
-        c.error(v,
-                "expected " + expect + ", got " + describe(v.node) + " (numbers must be finite)");
-        return std::nullopt;
-      case Parse::not_number:
-        break;
-    }
-  }
-  c.error(v, "expected " + expect + ", got " + describe(v.node));
-  return std::nullopt;
-}
-
-/// A number that must satisfy ok(); `expect` describes the rule.
-template <class Pred>
-std::optional<double> number(Checker& c, const Value& v, const std::string& expect, Pred ok) {
-  const auto d = as_number(c, v, expect);
-  if (!d) return std::nullopt;
-  if (!ok(*d)) {
-    c.error(v, "expected " + expect + ", got " + describe(v.node));
-    return std::nullopt;
-  }
-  return d;
-}
-
-/// An integer in [lo, hi].
-std::optional<std::uint64_t> integer(Checker& c, const Value& v, const std::string& expect,
-                                     std::uint64_t lo, std::uint64_t hi) {
-  Integer i;
-  if (!v.node.IsScalar() || is_quoted(v.node)) {
-    c.error(v, "expected " + expect + ", got " + describe(v.node));
-    return std::nullopt;
-  }
-  switch (parse_integer(v.node.Scalar(), &i)) {
-    case IntParse::ok:
-      if (!i.negative && i.magnitude >= lo && i.magnitude <= hi) return i.magnitude;
-      [[fallthrough]];
-    case IntParse::too_large:
-      c.error(v, "expected " + expect + ", got " + describe(v.node) + " (out of range)");
-      return std::nullopt;
-    case IntParse::not_integer:
-      break;
-  }
-  c.error(v, "expected " + expect + ", got " + describe(v.node));
-  return std::nullopt;
-}
-
-/// The keys of one YAML map, checked against the allowed ones (unknown,
-/// duplicate and non-string keys are reported on construction).
-class MapReader {
- public:
-  MapReader(Checker& c, const Value& v, std::initializer_list<const char*> allowed,
-            const std::string& what)
-      : c_(c), self_(v) {
-    for (const char* k : allowed) allowed_.emplace_back(k);
-    if (!v.node.IsMap()) {
-      c.error(
-          v, "expected " + what + " (keys: " + join(allowed_, ", ") + "), got " + describe(v.node));
-      return;
-    }
-    is_map_ = true;
-    for (auto it = v.node.begin(); it != v.node.end(); ++it) {
-      const YAML::Node k = it->first;  // copies: it-> yields a temporary
-      if (!k.IsScalar()) {
-        c.error(k.Mark(), v.path, "expected a key name, got " + describe(k));
-        continue;
-      }
-      const std::string name = k.Scalar();
-      const std::string path = child_path(v.path, name);
-      if (std::find(allowed_.begin(), allowed_.end(), name) == allowed_.end()) {
-        c.error(k.Mark(), path, "unknown key; expected one of: " + join(allowed_, ", "));
-        continue;
-      }
-      const auto dup = std::find_if(entries_.begin(), entries_.end(),
-                                    [&](const Value& e) { return e.path == path; });
-      if (dup != entries_.end()) {
-        c.error(k.Mark(), path,
-                "duplicate key (first given at line " + std::to_string(first_line(*dup)) + ")");
-        continue;
-      }
-      // An empty value has no useful mark of its own (yaml-cpp puts it on the
-      // next token): point at its key instead.
-      const YAML::Node val = it->second;
-      entries_.push_back({val, val.IsNull() ? k.Mark() : val.Mark(), path});
-      key_lines_.push_back(k.Mark().line + 1);
-    }
-  }
-
-  bool ok() const { return is_map_; }
-
-  std::optional<Value> get(const std::string& key) const {
-    const std::string path = child_path(self_.path, key);
-    for (const auto& e : entries_)
-      if (e.path == path) return e;
-    return std::nullopt;
-  }
-
-  /// The value of a required key; a missing one is reported at the map.
-  std::optional<Value> require(const std::string& key, const std::string& expect) const {
-    auto v = get(key);
-    if (!v && is_map_)
-      c_.error(self_.mark, child_path(self_.path, key), "missing required key: expected " + expect);
-    return v;
-  }
-
- private:
-  int first_line(const Value& e) const {
-    return key_lines_[static_cast<std::size_t>(&e - entries_.data())];
-  }
-
-  Checker& c_;
-  Value self_;
-  bool is_map_ = false;
-  std::vector<std::string> allowed_;
-  std::vector<Value> entries_;
-  std::vector<int> key_lines_;
-};
-
-const std::string kPositive = "a number > 0";
-const auto kIsPositive = [](double x) { return x > 0; };
-const auto kNonNegative = [](double x) { return x >= 0; };
-const auto kAny = [](double) { return true; };
-
-/// Optional key: number satisfying ok into *out (left unchanged otherwise).
-/// Returns true when the value is usable (absent or valid).
-template <class Pred>
-bool opt_number(Checker& c, const MapReader& m, const std::string& key, const std::string& expect,
-                Pred ok, double* out, bool* given = nullptr) {
-  const auto v = m.get(key);
-  if (given) *given = v.has_value();
-  if (!v) return true;
-  const auto d = number(c, *v, expect, ok);
-  if (d) *out = *d;
-  return d.has_value();
-}
+using namespace scenario_yaml;
 
 // ---------------------------------------------------------------- sections ---
 
@@ -746,7 +466,7 @@ void read_troops(Checker& c, TroopContext& ctx, const Value& v, std::vector<Troo
 constexpr std::uint64_t kMaxRandomCount = 100;
 // The wire bound of a troop's assignments (shoal.idl), which also keeps the
 // ids troop*100+k of two troops apart.
-constexpr std::uint64_t kMaxRandomRobots = 64;
+constexpr std::uint64_t kMaxRandomRobots = kMaxTroopRobots;
 
 /// A number > 0 and <= v_max, like a troop's cruise_speed.
 std::optional<double> speed(Checker& c, const TroopContext& ctx, const Value& v) {
@@ -867,12 +587,44 @@ void read_random_troops(Checker& c, TroopContext& ctx, const Value& v, bool troo
   s->random_rejected = drawn->rejected;
 }
 
+// --------------------------------------------------------------- generate ---
+
+/// One more than the largest id taken, 1 when none is.
+std::uint64_t next_id(const std::map<std::uint64_t, FirstSeen>& taken) {
+  return taken.empty() ? 1 : taken.rbegin()->first + 1;
+}
+
+/// The generated troops (scenario_generator.h), read like written ones. Once
+/// a troop of a block has errors the block's other troops are not read: they
+/// share its keys and would repeat them.
+void read_generate(Checker& c, TroopContext& ctx, const Value& v, bool random_given,
+                   std::vector<TroopSpec>* troops) {
+  if (random_given)
+    c.error(v,
+            "not allowed together with random_troops: generate troops next to written-out "
+            "ones (troops), not next to drawn ones");
+  const GeneratedIds first{next_id(ctx.troop_ids), next_id(ctx.robot_ids)};
+  for (const GeneratedBlock& b : expand_generate(c, v, first)) {
+    for (std::size_t k = 0; k < b.troops.size(); ++k) {
+      const std::size_t before = c.count();
+      TroopSpec t;
+      read_troop(c, ctx, {b.troops[k], b.at.mark, b.at.path}, &t);
+      c.place_unplaced(before, b.at.mark);
+      const bool clean = c.count() == before;
+      if (clean && k == 0 && ctx.ok.geometry) check_lane_room(c, *ctx.s, t, b);
+      troops->push_back(std::move(t));
+      if (!clean) break;
+    }
+  }
+}
+
 void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
   const Value top{root, root.Mark(), ""};
-  const MapReader m(c, top,
-                    {"name", "dt", "time_limit", "domain", "seed", "strategy", "coordinator",
-                     "robot", "control", "sensing", "energy", "method", "troops", "random_troops"},
-                    "a scenario map");
+  const MapReader m(
+      c, top,
+      {"name", "dt", "time_limit", "domain", "seed", "strategy", "coordinator", "robot", "control",
+       "sensing", "energy", "method", "troops", "random_troops", "generate"},
+      "a scenario map");
   if (!m.ok()) return;
 
   if (const auto vn = m.require("name", "a non-empty string")) {
@@ -916,11 +668,15 @@ void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
   if (const auto v = m.get("energy")) read_energy(c, *v, &s->energy);
   if (const auto v = m.get("method")) read_method(c, *v, &s->method, &ctx.ok);
   const auto vt = m.get("troops");
+  const auto vg = m.get("generate");
   const auto vr = m.get("random_troops");
   if (vt) read_troops(c, ctx, *vt, &s->troops);
+  if (vg) read_generate(c, ctx, *vg, vr.has_value(), &s->troops);
   if (vr) read_random_troops(c, ctx, *vr, vt.has_value(), s);
-  if (!vt && !vr)
-    m.require("troops", "a non-empty list of troops, or random_troops to draw them from the seed");
+  if (!vt && !vg && !vr)
+    m.require("troops",
+              "a non-empty list of troops, generate to lay them out, or random_troops to draw "
+              "them from the seed");
 }
 
 }  // namespace
