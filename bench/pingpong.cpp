@@ -13,6 +13,11 @@
 // which is how the simulator times RobotState(k) -> WheelCommand(k). It is measured
 // paced (one ping per 1/rate s, the realtime loop's pacing) and back to back.
 // Prints one JSON object on stdout. Never asserts on time.
+//
+// --fanout N (default 1) starts N pong processes, each answering with its own
+// robot_id (its own instance, so that no reader history depth drops an answer);
+// a round trip then ends when all N answers are in, the shape of a troop's
+// states going out and every robot's command coming back.
 #include <signal.h>
 #include <spdlog/spdlog.h>
 #include <sys/prctl.h>
@@ -66,6 +71,8 @@ struct Options {
   double idle_timeout_s = 120;
   std::string profile;
   std::string log_level;
+  std::size_t fanout = 1;
+  std::uint32_t pong_id = kRobot;  // pong: the robot_id it answers with
 };
 
 shoal::DdsOptions dds_options(const Options& o, const std::string& name) {
@@ -118,7 +125,7 @@ int run_pong(const Options& o) {
         return;
       }
       shoal::msg::WheelCommand c;
-      c.robot_id(s.robot_id());
+      c.robot_id(o.pong_id);
       c.tick(s.tick());
       c.v_left(0.07);
       c.v_right(0.09);
@@ -139,14 +146,16 @@ int run_pong(const Options& o) {
 }
 
 // Re-executes this binary as the pong role; it dies with its parent.
-pid_t spawn_pong(const Options& o) {
+pid_t spawn_pong(const Options& o, std::uint32_t pong_id) {
   std::vector<std::string> args = {"shoal-bench-pingpong",
                                    "--role",
                                    "pong",
                                    "--domain",
                                    std::to_string(o.domain),
                                    "--idle-timeout",
-                                   std::to_string(o.idle_timeout_s)};
+                                   std::to_string(o.idle_timeout_s),
+                                   "--pong-id",
+                                   std::to_string(pong_id)};
   if (!o.profile.empty()) args.insert(args.end(), {"--profile", o.profile});
   if (!o.log_level.empty()) args.insert(args.end(), {"--log-level", o.log_level});
   std::vector<char*> argv;
@@ -197,16 +206,21 @@ class Ping {
         in_(part_.reader<shoal::msg::WheelCommand>(kPongTopic, shoal::topics::kActuationPartition,
                                                    "command_reader", &wake_)) {}
 
-  /// One round trip in µs, or nothing when no reply came within the timeout.
+  /// One round trip in µs (until every pong's reply is in), or nothing when
+  /// not all replies came within the timeout.
   std::optional<double> round_trip(Clock::duration timeout) {
     const std::uint64_t seq = next_++;
     out_->write(make_ping(seq));
     const auto t0 = Clock::now();
     const auto deadline = t0 + timeout;
+    std::vector<bool> answered(opt_.fanout + kRobot, false);
+    std::size_t answers = 0;
     for (;;) {
       std::optional<Clock::time_point> got;
       in_->take([&](const shoal::msg::WheelCommand& c) {
-        if (c.tick() == seq && !got) got = Clock::now();
+        if (c.tick() != seq || c.robot_id() >= answered.size() || answered[c.robot_id()]) return;
+        answered[c.robot_id()] = true;
+        if (++answers == opt_.fanout) got = Clock::now();
       });
       if (got) return std::chrono::duration<double, std::micro>(*got - t0).count();
       if (Clock::now() >= deadline || g_stop) return std::nullopt;
@@ -274,15 +288,21 @@ int reap(pid_t pid, std::chrono::seconds within) {
 }
 
 int run_ping(const Options& o) {
-  const pid_t pong = spawn_pong(o);  // before any DDS thread exists
+  // Before any DDS thread exists. Pong i answers as robot kRobot + i.
+  std::vector<pid_t> pongs;
+  for (std::size_t i = 0; i < o.fanout; ++i)
+    pongs.push_back(spawn_pong(o, kRobot + static_cast<std::uint32_t>(i)));
+  // Every pong has to discover ping and be discovered: more pongs, longer.
+  const auto connect_within = 30s + std::chrono::seconds(o.fanout);
   json out;
   int rc = 0;
   {
     Ping ping(o);
-    if (!ping.connect(30s)) {
-      spdlog::error("ping: no reply from pong on domain {} within 30 s", o.domain);
-      kill(pong, SIGTERM);
-      reap(pong, 5s);
+    if (!ping.connect(connect_within)) {
+      spdlog::error("ping: no reply from all {} pong(s) on domain {} within {} s", o.fanout,
+                    o.domain, std::chrono::duration<double>(connect_within).count());
+      for (pid_t p : pongs) kill(p, SIGTERM);
+      for (pid_t p : pongs) reap(p, 5s);
       return 1;
     }
     out["tool"] = "shoal-bench-pingpong";
@@ -296,17 +316,23 @@ int run_ping(const Options& o) {
                    {"partition", shoal::topics::kActuationPartition},
                    {"profiles", "command_writer / command_reader"}};
     out["profile_file"] = o.profile.empty() ? shoal::default_profile_file() : o.profile;
+    if (o.fanout > 1) {
+      out["fanout"] = o.fanout;
+      out["round_trip"] = "ends when all fanout replies are in";
+    }
     out["warmup_per_pacing"] = o.warmup;
     out["timing"] = "write() returned -> reply taken, steady_clock; nearest-rank quantiles";
     out["paced"] = ping.measure(o.samples, o.rate_hz);
     out["back_to_back"] = ping.measure(o.samples, 0);
     ping.finish();
   }
-  const int pong_rc = reap(pong, 10s);
-  if (pong_rc != 0) {
-    spdlog::warn("pong exited with {}", pong_rc);
-    rc = 1;
-  }
+  int pong_rc = 0;  // the first failure, if any
+  for (pid_t p : pongs)
+    if (const int r = reap(p, 10s); r != 0) {
+      spdlog::warn("pong {} exited with {}", p, r);
+      if (pong_rc == 0) pong_rc = r;
+      rc = 1;
+    }
   out["pong_exit"] = pong_rc;
   std::cout << out.dump(2) << std::endl;
   return g_stop ? 130 : rc;
@@ -335,6 +361,9 @@ int main(int argc, char** argv) {
   app.add_option("--profile", o.profile, "Fast DDS XML profiles file (default: Shoal's)")
       ->check(CLI::ExistingFile);
   app.add_option("--log-level", o.log_level, "trace|debug|info|warn|error");
+  app.add_option("--fanout", o.fanout, "pong processes; a round trip waits for all (default 1)")
+      ->check(CLI::Range(1, 256));
+  app.add_option("--pong-id", o.pong_id, "pong: robot_id it answers with (set by ping)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
