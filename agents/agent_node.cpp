@@ -22,15 +22,18 @@ namespace tp = topics;
 struct AgentNode::Robot {
   Robot(const Scenario& s, RobotId id) : brain(s, id), book(s) {}
   TroopBrain brain;
-  InputBook book;  ///< samples filed by tick: a peer may publish k before we used k-1
-  std::shared_ptr<Reader<msg::RobotState>> states_in;
-  std::shared_ptr<Reader<msg::LocalInfo>> local_in;
-  std::shared_ptr<Reader<msg::GroupInfo>> groups_in;
-  std::unique_ptr<Writer<msg::WheelCommand>> command_out;
-  std::unique_ptr<Writer<msg::LocalInfo>> local_out;
-  std::unique_ptr<Writer<msg::GroupInfo>> group_out;
+  InputBook book;            ///< samples filed by tick: a peer may publish k before we used k-1
   std::optional<Tick> next;  ///< the tick this robot computes next
   bool retired = false;      ///< lost: it computes nothing more
+};
+
+// A troop's partition as this process sees it: its readers and writer, and
+// the hosted robots the troop's samples are filed for.
+struct AgentNode::TroopLink {
+  std::shared_ptr<Reader<msg::RobotState>> states_in;
+  std::shared_ptr<Reader<msg::LocalInfo>> local_in;
+  std::unique_ptr<Writer<msg::LocalInfo>> local_out;
+  std::vector<Robot*> robots;
 };
 
 AgentNode::AgentNode(AgentOptions o) : opt_(std::move(o)) {
@@ -47,7 +50,10 @@ AgentNode::AgentNode(AgentOptions o) : opt_(std::move(o)) {
 }
 
 AgentNode::~AgentNode() {
+  troops_.clear();
   robots_.clear();
+  group_out_.reset();
+  command_out_.reset();
   arbitration_out_.reset();
   ready_out_.reset();
   part_.reset();
@@ -73,20 +79,28 @@ void AgentNode::build_robots() {
   for (RobotId id : opt_.robots) {
     if (!s.troop_of(id))
       throw AgentUsageError("robot " + std::to_string(id) + " is not in scenario " + s.name);
-    auto r = std::make_unique<Robot>(s, id);
-    const std::string troop = tp::troop_partition(r->brain.troop());
-    r->states_in = part_->reader<msg::RobotState>(tp::kRobotState, troop, "state_reader", &wake_);
-    r->local_in = part_->reader<msg::LocalInfo>(tp::kLocalInfo, troop, "info_reader", &wake_);
-    if (s.troops.size() > 1)
-      r->groups_in = part_->reader<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition,
-                                                   "info_reader", &wake_);
-    r->command_out = part_->writer<msg::WheelCommand>(tp::kWheelCommand, tp::kActuationPartition,
-                                                      "command_writer");
-    r->local_out = part_->writer<msg::LocalInfo>(tp::kLocalInfo, troop, "info_writer");
-    r->group_out =
-        part_->writer<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_writer");
-    robots_.push_back(std::move(r));
+    robots_.push_back(std::make_unique<Robot>(s, id));
+    const TroopId t = robots_.back()->brain.troop();
+    auto& link = troops_[t];
+    if (!link) {
+      link = std::make_unique<TroopLink>();
+      const std::string troop = tp::troop_partition(t);
+      link->states_in =
+          part_->reader<msg::RobotState>(tp::kRobotState, troop, "state_reader", &wake_);
+      link->local_in = part_->reader<msg::LocalInfo>(tp::kLocalInfo, troop, "info_reader", &wake_);
+      link->local_out = part_->writer<msg::LocalInfo>(tp::kLocalInfo, troop, "info_writer");
+    }
+    link->robots.push_back(robots_.back().get());
   }
+  if (s.troops.size() > 1)
+    groups_in_ =
+        part_->reader<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_reader", &wake_);
+  command_out_ = part_->writer<msg::WheelCommand>(tp::kWheelCommand, tp::kActuationPartition,
+                                                  "command_writer");
+  // Made now though only leaders write them: a writer made mid-run must be
+  // discovered by every process before its first sample counts, which a
+  // hundred processes take seconds to do.
+  group_out_ = part_->writer<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_writer");
   if (s.troops.size() > 2) {
     arbitration_in_ = part_->reader<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition,
                                                       "info_reader", &wake_);
@@ -97,7 +111,47 @@ void AgentNode::build_robots() {
   }
 }
 
+// What this process must be matched with before it says Ready (wiring.h):
+// the simulator's endpoints always; with the run's layout known, every peer
+// whose samples a tick waits for and every reader of what it writes.
+std::vector<MatchCheck> AgentNode::wiring() const {
+  const Scenario& s = scenario_->scenario;
+  const Peers& p = opt_.peers;
+  auto at_least = [](std::string what, auto* endpoint, std::size_t n) {
+    return MatchCheck{std::move(what) + " (" + std::to_string(n) + ")",
+                      [endpoint, n] { return endpoint->matched() >= static_cast<int>(n); }};
+  };
+  const std::size_t c = p.coordinator ? 1 : 0;
+  std::vector<MatchCheck> checks = {at_least("command writer", command_out_.get(), 1),
+                                    at_least("run status reader", status_in_.get(), 1)};
+  for (const auto& [t, link] : troops_) {
+    checks.push_back(
+        at_least("troop " + std::to_string(t) + " state reader", link->states_in.get(), 1));
+    if (p.agents == 0) continue;
+    checks.push_back(at_least("troop " + std::to_string(t) + " local info reader",
+                              link->local_in.get(), p.troop_hosts));
+    checks.push_back(at_least("troop " + std::to_string(t) + " local info writer",
+                              link->local_out.get(), p.troop_hosts + 1));
+  }
+  if (p.agents == 0) return checks;
+  if (groups_in_) checks.push_back(at_least("group info reader", groups_in_.get(), p.agents));
+  checks.push_back(
+      at_least("group info writer", group_out_.get(), p.agents * (s.troops.size() > 1) + 1 + c));
+  if (arbitration_in_) {
+    checks.push_back(at_least("arbitration reader", arbitration_in_.get(), p.agents + c));
+    checks.push_back(at_least("arbitration writer", arbitration_out_.get(), p.agents + 1 + c));
+    if (c) checks.push_back(at_least("coordinator tick reader", coordinator_tick_in_.get(), 1));
+  }
+  return checks;
+}
+
 void AgentNode::publish_ready() {
+  const auto failing = wait_matched(wiring(), wake_, opt_.scenario_wait_s, stop_);
+  if (!failing.empty()) {
+    std::string list;
+    for (const auto& f : failing) list += (list.empty() ? "" : ", ") + f;
+    spdlog::warn("not matched after {} s: {}; Ready anyway", opt_.scenario_wait_s, list);
+  }
   msg::Ready m;
   m.participant(part_->guid());
   m.pid(static_cast<std::uint32_t>(getpid()));
@@ -149,17 +203,24 @@ void AgentNode::drain() {
     r->book.set_coordinator(state, coordinator_lost_);
     for (const auto& a : answers) r->book.add_arbitration(a.stamp, a.arbitration);
     for (const auto& [t, n] : answered) r->book.add_coordinator_tick(t, n);
-    r->states_in->take([&](const msg::RobotState& m) {
-      if (auto st = from_msg(m, ctx_); st && (!r->next || st->tick >= *r->next)) r->book.add(*st);
-    });
-    r->local_in->take([&](const msg::LocalInfo& m) {
-      if (auto l = from_msg(m, ctx_)) r->book.add(*l);
-    });
-    if (r->groups_in)
-      r->groups_in->take([&](const msg::GroupInfo& m) {
-        if (auto g = from_msg(m, ctx_)) r->book.add(*g);
-      });
   }
+  for (auto& [t, link] : troops_) {
+    link->states_in->take([&](const msg::RobotState& m) {
+      const auto st = from_msg(m, ctx_);
+      if (!st) return;
+      for (Robot* r : link->robots)
+        if (!r->next || st->tick >= *r->next) r->book.add(*st);
+    });
+    link->local_in->take([&](const msg::LocalInfo& m) {
+      if (const auto l = from_msg(m, ctx_))
+        for (Robot* r : link->robots) r->book.add(*l);
+    });
+  }
+  if (groups_in_)
+    groups_in_->take([&](const msg::GroupInfo& m) {
+      if (const auto g = from_msg(m, ctx_))
+        for (auto& r : robots_) r->book.add(*g);
+    });
 }
 
 bool AgentNode::try_step(Robot& r) {
@@ -188,9 +249,9 @@ bool AgentNode::try_step(Robot& r) {
     for (const Arbitration& a : *r.brain.arbitrations())
       if (a.members().front() == r.brain.troop())
         arbitration_out_->write(to_msg(a, *k - 1, r.brain.troop()));
-  if (d.local) r.local_out->write(to_msg(*d.local));
-  if (d.group) r.group_out->write(to_msg(*d.group));
-  r.command_out->write(to_msg(d.command));
+  if (d.local) troops_.at(r.brain.troop())->local_out->write(to_msg(*d.local));
+  if (d.group) group_out_->write(to_msg(*d.group));
+  command_out_->write(to_msg(d.command));
   r.next = *k + 1;
   r.book.forget_through(*k);
   return true;

@@ -11,6 +11,7 @@
 #include "method/troop_brain.h"
 #include "participant.h"
 #include "run_protocol.h"
+#include "wiring.h"
 
 namespace shoal {
 
@@ -20,6 +21,7 @@ struct AgentOptions {
   std::string scenario_file;    ///< optional: checked against the published hash
   double scenario_wait_s = 60;  ///< how long to wait for the simulator's Scenario
   double idle_timeout_s = 30;   ///< no data this long: the simulator is gone
+  Peers peers;                  ///< the run's processes, when the launcher says
 };
 
 /// Thrown for a problem the user caused (wrong robot id, scenario mismatch).
@@ -28,8 +30,11 @@ class AgentUsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// One agent process: hosts one or more robots, each with its own TroopBrain,
-/// readers and writers, on one DomainParticipant, and runs the tick protocol.
+/// One agent process: hosts one or more robots, each with its own TroopBrain
+/// and InputBook, on one DomainParticipant, and runs the tick protocol. The
+/// robots share the process's readers and writers: one per topic and
+/// partition, so a sample of a troop arrives once and is filed in the book of
+/// every robot of that troop that the process hosts.
 class AgentNode {
  public:
   explicit AgentNode(AgentOptions o);
@@ -43,8 +48,10 @@ class AgentNode {
 
  private:
   struct Robot;
+  struct TroopLink;
   void receive_scenario();
   void build_robots();
+  std::vector<MatchCheck> wiring() const;
   void publish_ready();
   void drain();
   bool try_step(Robot& r);
@@ -60,6 +67,10 @@ class AgentNode {
   RejectCounter rejects_;
   WireContext ctx_;
   std::vector<std::unique_ptr<Robot>> robots_;
+  std::map<TroopId, std::unique_ptr<TroopLink>> troops_;  ///< the troops hosted here
+  std::shared_ptr<Reader<msg::GroupInfo>> groups_in_;
+  std::unique_ptr<Writer<msg::GroupInfo>> group_out_;
+  std::unique_ptr<Writer<msg::WheelCommand>> command_out_;
   std::map<RobotId, Tick> lost_at_;
   std::map<RobotId, Vec2> wrecks_;  ///< where each lost robot stands
   std::set<RobotId> silent_;        ///< those lost for silence

@@ -25,6 +25,13 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--profile", o.dds.profile_file, "Fast DDS XML profiles file")
       ->check(CLI::ExistingFile);
+  app.add_option("--run-agents", o.peers.agents,
+                 "agent processes in the run (shoal run sets it): Ready waits until wired to all");
+  app.add_option("--troop-agents", o.peers.troop_hosts,
+                 "agent processes hosting this agent's troop (shoal run sets it)");
+  app.add_flag("--run-coordinator", o.peers.coordinator,
+               "a shoal-coordinator takes part (shoal run sets it)");
+  shoal::add_discovery_options(app, o.dds);
   app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
       ->check(CLI::PositiveNumber);
   app.add_option("--idle-timeout", o.idle_timeout_s, "seconds without progress before giving up")

@@ -1,5 +1,7 @@
 #include "participant.h"
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
@@ -46,7 +48,40 @@ void register_types_once() {
   std::call_once(once, [] { registershoalTypes(); });
 }
 
+Discovery parse_discovery(const std::string& s) {
+  if (s == "simple") return Discovery::simple;
+  if (s == "server") return Discovery::server;
+  throw DdsError("--discovery " + s + ": expected simple or server");
+}
+
+std::string default_discovery_address(std::uint32_t domain) {
+  return "127.0.0.1:" + std::to_string(11811 + domain);
+}
+
 namespace {
+
+// Makes the participant a client of the Discovery Server at "IPv4:PORT" (the
+// server started with id 0, whose GUID prefix is Fast DDS's default for it).
+void use_discovery_server(DomainParticipantQos& qos, const std::string& address) {
+  namespace rtps = eprosima::fastrtps::rtps;
+  const auto colon = address.rfind(':');
+  rtps::Locator_t at;
+  int port = 0;
+  try {
+    port = colon == std::string::npos ? 0 : std::stoi(address.substr(colon + 1));
+  } catch (const std::logic_error&) {
+  }
+  if (colon == std::string::npos || port <= 0 || port > 65535 ||
+      !rtps::IPLocator::setIPv4(at, address.substr(0, colon)))
+    throw DdsError("discovery server address '" + address + "': expected IPv4:PORT");
+  at.port = static_cast<std::uint32_t>(port);
+  rtps::RemoteServerAttributes server;
+  rtps::get_server_client_default_guidPrefix(0, server.guidPrefix);
+  server.metatrafficUnicastLocatorList.push_back(at);
+  auto& d = qos.wire_protocol().builtin.discovery_config;
+  d.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
+  d.m_DiscoveryServers.push_back(server);
+}
 
 void load_profiles(const std::string& file) {
   static std::mutex m;
@@ -74,6 +109,9 @@ Participant::Participant(const DdsOptions& o) {
   if (f->get_participant_qos_from_profile(o.participant_profile, qos) != ReturnCode_t::RETCODE_OK)
     throw DdsError("no participant profile '" + o.participant_profile + "' in the profile file");
   if (!o.name.empty()) qos.name(o.name);
+  if (o.discovery == Discovery::server)
+    use_discovery_server(qos, o.discovery_address.empty() ? default_discovery_address(o.domain)
+                                                          : o.discovery_address);
   p_ = f->create_participant(o.domain, qos);
   if (!p_) throw DdsError("cannot create a participant on domain " + std::to_string(o.domain));
 }

@@ -18,13 +18,27 @@
 
 namespace shoal {
 
+/// How participants find each other. simple: multicast announcements, every
+/// participant to every other (SPDP/SEDP). server: each participant is a
+/// client of a Fast DDS Discovery Server at `discovery_address`, which hands
+/// it only the endpoints it has a topic in common with.
+enum class Discovery { simple, server };
+
 /// Which XML profiles a process uses: the file, and the participant profile in it.
 struct DdsOptions {
   std::uint32_t domain = 0;
   std::string profile_file;  ///< empty: $SHOAL_PROFILE, else the default profile shipped
   std::string participant_profile = "shoal_participant";
   std::string name;  ///< participant name, for monitoring tools
+  Discovery discovery = Discovery::simple;
+  std::string discovery_address;  ///< server mode: IPv4:PORT; empty: the domain's default
 };
+
+/// "simple" or "server"; throws DdsError naming the value and what is expected.
+Discovery parse_discovery(const std::string& s);
+/// The Discovery Server address a run on `domain` uses unless told otherwise:
+/// 127.0.0.1, port 11811 + domain, so that runs on different domains never share one.
+std::string default_discovery_address(std::uint32_t domain);
 
 /// The default profiles file: $SHOAL_PROFILE when set, else deploy/profiles/default.xml.
 std::string default_profile_file();
@@ -61,6 +75,12 @@ class Writer {
  public:
   explicit Writer(eprosima::fastdds::dds::DataWriter* w) : w_(w) {}
   bool write(const M& m) { return w_->write(const_cast<M*>(&m)); }
+  /// How many readers this writer is matched with now.
+  int matched() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus st;
+    w_->get_publication_matched_status(st);
+    return st.current_count;
+  }
   eprosima::fastdds::dds::DataWriter* raw() const { return w_; }
 
  private:
@@ -88,6 +108,12 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
       ++n;
     }
     return n;
+  }
+  /// How many writers this reader is matched with now.
+  int matched() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus st;
+    r_->get_subscription_matched_status(st);
+    return st.current_count;
   }
   eprosima::fastdds::dds::DataReader* raw() const { return r_; }
 
@@ -145,6 +171,8 @@ class Participant {
     if (it != topics_.end()) return it->second;
     using TT = TopicType<M>;
     eprosima::fastdds::dds::TypeSupport ts(new typename TT::Support());
+    ts->auto_fill_type_information(false);
+    ts->auto_fill_type_object(false);
     if (ts.register_type(p_, TT::name) != ReturnCode_t::RETCODE_OK)
       throw DdsError(std::string("cannot register type ") + TT::name);
     auto* t = p_->create_topic(name, TT::name, eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);

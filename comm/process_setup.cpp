@@ -1,5 +1,11 @@
 #include "process_setup.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <stdexcept>
+
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -37,29 +43,50 @@ int usage_exit(const CLI::App& app, const CLI::ParseError& e) {
 }
 
 namespace {
-volatile std::sig_atomic_t g_stop_signal = 0;
+// The handler writes a byte into a pipe (write is async-signal-safe); the
+// watcher thread blocks reading it, so an idle process spends no wake-ups on
+// waiting for a signal (a hundred agents polling add up on two cores).
+int g_stop_pipe[2] = {-1, -1};
 extern "C" void on_stop_signal(int) {
-  g_stop_signal = 1;
+  const char b = 's';
+  [[maybe_unused]] const auto n = ::write(g_stop_pipe[1], &b, 1);
 }
 }  // namespace
 
 StopOnSignal::StopOnSignal(std::function<void()> stop) {
+  if (g_stop_pipe[0] < 0 && ::pipe2(g_stop_pipe, O_CLOEXEC) != 0)
+    throw std::runtime_error("cannot create the signal pipe");
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   watcher_ = std::thread([this, stop = std::move(stop)] {
+    char b = 0;
     while (!done_) {
-      if (g_stop_signal) {
+      if (::read(g_stop_pipe[0], &b, 1) != 1) {
+        if (errno == EINTR) continue;
+        return;
+      }
+      if (b == 's') {
         stop();
         return;
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   });
 }
 
 StopOnSignal::~StopOnSignal() {
   done_ = true;
+  const char b = 'q';  // wakes the watcher if no signal came
+  [[maybe_unused]] const auto n = ::write(g_stop_pipe[1], &b, 1);
   watcher_.join();
+}
+
+void add_discovery_options(CLI::App& app, DdsOptions& dds) {
+  app.add_option_function<std::string>(
+         "--discovery", [&dds](const std::string& s) { dds.discovery = parse_discovery(s); },
+         "simple (default): multicast announcements; server: a Fast DDS Discovery Server")
+      ->check(CLI::IsMember({"simple", "server"}));
+  app.add_option("--discovery-address", dds.discovery_address,
+                 "the Discovery Server's IPv4:PORT (default 127.0.0.1:11811+domain)");
 }
 
 }  // namespace shoal

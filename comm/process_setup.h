@@ -5,6 +5,8 @@
 #include <string>
 #include <thread>
 
+#include "participant.h"
+
 namespace shoal {
 
 /// One logger per process, named for it, to stderr; level from the flag, else
@@ -14,6 +16,10 @@ void setup_logging(const std::string& process, const std::string& level_flag);
 /// Handles a CLI11 parse error as Shoal's executables do: --help prints usage
 /// and returns 0; anything else prints the error and the usage and returns 2.
 int usage_exit(const CLI::App& app, const CLI::ParseError& e);
+
+/// --discovery simple|server and --discovery-address IPv4:PORT, the same in
+/// every Shoal process (and in `shoal run`, which passes them on).
+void add_discovery_options(CLI::App& app, DdsOptions& dds);
 
 /// Calls `stop` once SIGINT or SIGTERM arrives. The handler only sets a flag
 /// (the one thing a signal handler may safely do); a watcher thread calls stop,

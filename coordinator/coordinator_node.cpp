@@ -53,6 +53,24 @@ void CoordinatorNode::receive_scenario() {
 }
 
 void CoordinatorNode::publish_ready() {
+  // Wired to every leader's GroupInfo and to every reader of its answers
+  // before Ready (wiring.h): the simulator and the agents count on it from tick 0.
+  if (const std::size_t n = opt_.agents) {
+    auto at_least = [](std::string what, auto* endpoint, std::size_t k) {
+      return MatchCheck{std::move(what) + " (" + std::to_string(k) + ")",
+                        [endpoint, k] { return endpoint->matched() >= static_cast<int>(k); }};
+    };
+    // With two troops (coordinator: on) neither the agents nor the simulator read
+    // Arbitration, and only the simulator reads the ticks.
+    const std::size_t readers = scenario_->scenario.troops.size() > 2 ? n + 1 : 0;
+    const auto failing =
+        wait_matched({at_least("group info reader", groups_in_.get(), n),
+                      at_least("arbitration writer", arbitration_out_.get(), readers + 1),
+                      at_least("tick writer", tick_out_.get(), std::max<std::size_t>(readers, 1))},
+                     wake_, opt_.scenario_wait_s, stop_);
+    for (const auto& f : failing)
+      spdlog::warn("not matched after {} s: {}; Ready anyway", opt_.scenario_wait_s, f);
+  }
   msg::Ready m;
   m.participant(part_->guid());
   m.pid(static_cast<std::uint32_t>(getpid()));

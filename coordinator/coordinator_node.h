@@ -11,6 +11,7 @@
 #include "method/cluster_order.h"
 #include "participant.h"
 #include "run_protocol.h"
+#include "wiring.h"
 
 namespace shoal {
 
@@ -18,6 +19,7 @@ struct CoordinatorOptions {
   DdsOptions dds;
   double scenario_wait_s = 60;  ///< how long to wait for the simulator's Scenario
   double idle_timeout_s = 30;   ///< no new tick this long: the run is gone
+  std::size_t agents = 0;       ///< agent processes in the run (0: unknown); see wiring.h
 };
 
 /// shoal-coordinator (ARCHITECTURE.md "Processes"): reads every leader's

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 232));
   app.add_option("--profile", o.dds.profile_file, "Fast DDS XML profiles file")
       ->check(CLI::ExistingFile);
+  app.add_option("--run-agents", o.agents,
+                 "agent processes in the run (shoal run sets it): Ready waits until wired to all");
+  shoal::add_discovery_options(app, o.dds);
   app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
       ->check(CLI::PositiveNumber);
   app.add_option("--idle-timeout", o.idle_timeout_s, "seconds without a new tick before giving up")

@@ -68,6 +68,15 @@ int main(int argc, char** argv) {
   run->add_option("--robots-per-agent", ro.robots_per_agent, "robots hosted per agent process")
       ->check(CLI::PositiveNumber);
   run->add_flag("--agent-per-troop", ro.agent_per_troop, "one agent process per troop");
+  run->add_option("--ready-timeout", ro.ready_timeout_s,
+                  "seconds to wait for every process to start (default 60, more from 60 "
+                  "agent processes on)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--discovery", ro.discovery,
+                  "simple, server (a Fast DDS Discovery Server for the run) or auto (default: "
+                  "server from " +
+                      std::to_string(shoal::kServerFromProcesses) + " agent processes on)")
+      ->check(CLI::IsMember({"simple", "server", "auto"}));
   auto* kill =
       run->add_option("--kill", ro.kills,
                       "ROBOT@SECONDS or coordinator@SECONDS: kill -9 that robot's agent (or the "

@@ -32,6 +32,10 @@ namespace fs = std::filesystem;
 namespace shoal {
 namespace {
 
+// Debian's `fastdds discovery` wrapper looks for the tool in the wrong place
+// ("fast-discovery-server tool not found!"): the server itself is called.
+constexpr const char* kDiscoveryServerExe = "/usr/bin/fast-discovery-server";
+
 volatile std::sig_atomic_t g_interrupted = 0;
 void on_signal(int) {
   g_interrupted = 1;
@@ -184,6 +188,16 @@ int run_scenario(const RunOptions& o) {
   const std::string bin = executable_dir();
   const std::string run_id = std::to_string(getpid()) + "-" + std::to_string(std::time(nullptr));
   std::vector<std::string> common = {"--domain", std::to_string(domain)};
+  const auto groups = agent_groups(s, o);
+  const bool server =
+      o.discovery == "server" || (o.discovery == "auto" && groups.size() >= kServerFromProcesses);
+  const std::string server_address = default_discovery_address(domain);
+  if (server)
+    common.insert(common.end(), {"--discovery", "server", "--discovery-address", server_address});
+  const double ready_timeout =
+      o.ready_timeout_s > 0
+          ? o.ready_timeout_s
+          : 60.0 + 0.5 * static_cast<double>(std::max<std::size_t>(groups.size(), 60) - 60);
   if (!o.profile.empty()) common.insert(common.end(), {"--profile", o.profile});
   if (!o.log_level.empty()) common.insert(common.end(), {"--log-level", o.log_level});
 
@@ -199,7 +213,9 @@ int run_scenario(const RunOptions& o) {
                                        "--run-id",
                                        run_id,
                                        "--loss-timeout",
-                                       std::to_string(o.loss_timeout_s)};
+                                       std::to_string(o.loss_timeout_s),
+                                       "--ready-timeout",
+                                       number(ready_timeout, "%.17g")};
   sim_args.insert(sim_args.end(), common.begin(), common.end());
   for (const auto& d : o.tracking_delays) sim_args.insert(sim_args.end(), {"--tracking-delay", d});
   if (with_coordinator) sim_args.push_back("--coordinator");
@@ -218,22 +234,41 @@ int run_scenario(const RunOptions& o) {
               << (with_coordinator ? ", with shoal-coordinator" : "") << "\n"
               << "  run folder " << dir << "\n";
   std::ofstream sim_log(dir + "/sim.log", std::ios::app);
+  // The server first: clients retry until it answers, but each retry is a wait.
+  std::unique_ptr<ChildProcess> discovery_server;
+  if (server) {
+    if (!o.quiet) std::cout << "  discovery server on " << server_address << "\n";
+    discovery_server = std::make_unique<ChildProcess>(
+        "fast-discovery-server",
+        std::vector<std::string>{kDiscoveryServerExe, "-i", "0", "-l", "127.0.0.1", "-p",
+                                 server_address.substr(server_address.rfind(':') + 1)},
+        dir + "/discovery-server.log");
+  }
   auto sim = std::make_unique<ChildProcess>("shoal-sim", sim_args, dir + "/sim.log", true);
   std::unique_ptr<ChildProcess> coordinator;
   if (with_coordinator) {
     std::vector<std::string> c = {bin + "/shoal-coordinator"};
     c.insert(c.end(), common.begin(), common.end());
+    c.insert(c.end(), {"--run-agents", std::to_string(groups.size())});
     coordinator = std::make_unique<ChildProcess>("shoal-coordinator", c, dir + "/coordinator.log");
   }
   std::vector<std::unique_ptr<ChildProcess>> agents;
   std::map<RobotId, ChildProcess*> host_of;
-  for (const auto& g : agent_groups(s, o)) {
+  for (const auto& g : groups) {
     std::vector<std::string> a = {bin + "/shoal-agent"};
     if (g.size() == 1)
       a.insert(a.end(), {"--robot", std::to_string(g.front())});
     else
       a.insert(a.end(), {"--robots", join_ids(g)});
-    a.insert(a.end(), {"--scenario", path});
+    a.insert(a.end(), {"--scenario", path, "--scenario-wait", number(ready_timeout, "%.17g")});
+    // Every agent hosts one troop (agent_groups): the processes it must be wired to.
+    const TroopId troop = s.troop_of(g.front())->id;
+    const auto troop_hosts = std::count_if(groups.begin(), groups.end(), [&](const auto& h) {
+      return s.troop_of(h.front())->id == troop;
+    });
+    a.insert(a.end(), {"--run-agents", std::to_string(groups.size()), "--troop-agents",
+                       std::to_string(troop_hosts)});
+    if (with_coordinator) a.push_back("--run-coordinator");
     a.insert(a.end(), common.begin(), common.end());
     agents.push_back(std::make_unique<ChildProcess>(
         "shoal-agent " + join_ids(g), a, dir + "/agent-" + std::to_string(g.front()) + ".log"));
@@ -345,6 +380,7 @@ int run_scenario(const RunOptions& o) {
       crashed = true;
     }
   }
+  if (discovery_server) discovery_server->terminate(2.0);
   // kill -9 leaves Fast DDS shared-memory files behind; remove those of dead
   // processes, then the closed ports of this run's domain (shm_ports.h).
   if (std::system("fastdds shm clean >/dev/null 2>&1") != 0)

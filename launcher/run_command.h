@@ -26,7 +26,20 @@ struct RunOptions {
   std::string strategy;               ///< overrides the scenario's strategy when set
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed (re-draws random_troops)
   bool no_coordinator = false;        ///< never start shoal-coordinator (the leaders' fallback)
+  /// simple, server (a Fast DDS Discovery Server started for the run), or
+  /// auto: server from kServerFromProcesses agent processes on.
+  std::string discovery = "auto";
+  /// Seconds the simulator waits for every process to be Ready and matched,
+  /// and the agents for the Scenario; 0: 60, plus half a second per agent
+  /// process beyond 60 (discovery grows with the square of the processes).
+  double ready_timeout_s = 0;
 };
+
+/// From this many agent processes on, `--discovery auto` starts a Discovery
+/// Server: with simple discovery every participant announces itself and its
+/// endpoints to every other one, which a hundred processes on two cores do
+/// not get through in time.
+inline constexpr std::size_t kServerFromProcesses = 48;
 
 /// `shoal run`: validates, starts the simulator and the agents, shows progress,
 /// collects logs into the run folder and prints the summary. Returns the exit

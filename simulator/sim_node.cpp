@@ -51,6 +51,7 @@ SimNode::SimNode(SimOptions o, Scenario s, std::string scenario_text)
       world_(World::from_scenario(scenario_)),
       recorder_(scenario_) {
   ctx_ = WireContext{&scenario_, &rejects_};
+  created_ = Clock::now();
   DdsOptions d = opt_.dds;
   if (d.name.empty()) d.name = "shoal-sim";
   part_ = std::make_unique<Participant>(d);
@@ -115,7 +116,44 @@ bool SimNode::wait_for_ready() {
     }
     wake_.wait_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(200)));
   }
-  return !stop_;
+  return !stop_ && matched_with_agents(deadline);
+}
+
+// An agent is Ready once it hears this simulator; the other way round is
+// checked here: every agent process's command writer is matched by our
+// reader, and each troop's state writer by every process hosting that troop.
+// A reliable reader drops what comes from a writer it has not matched yet.
+bool SimNode::matched_with_agents(Clock::time_point deadline) {
+  std::map<TroopId, std::set<std::string>> hosts;  // troop -> participants hosting it
+  std::set<std::string> agents;
+  for (const auto& p : processes_) {
+    if (p["role"] != "agent") continue;
+    agents.insert(p["participant"].get<std::string>());
+    for (const auto& id : p["robots"])
+      if (const TroopSpec* t = scenario_.troop_of(id.get<RobotId>()))
+        hosts[t->id].insert(p["participant"].get<std::string>());
+  }
+  const int n = static_cast<int>(agents.size());
+  const int c = opt_.coordinator ? 1 : 0;
+  auto matched = [&] {
+    if (commands_in_->matched() < n || local_in_->matched() < n || group_in_->matched() < n)
+      return false;
+    if (arbitration_in_ && arbitration_in_->matched() < n + c) return false;
+    if (coordinator_tick_in_ && coordinator_tick_in_->matched() < c) return false;
+    for (const auto& [t, h] : hosts)
+      if (state_out_.at(t)->matched() < static_cast<int>(h.size())) return false;
+    return true;
+  };
+  while (!matched()) {
+    if (stop_) return false;
+    if (Clock::now() > deadline) {
+      spdlog::error("every agent is Ready, but not all are matched with the simulator within {} s",
+                    opt_.ready_timeout_s);
+      return false;
+    }
+    wake_.wait_until(Clock::now() + std::chrono::milliseconds(100));
+  }
+  return true;
 }
 
 RobotState SimNode::tracked(std::size_t i) const {
@@ -194,21 +232,25 @@ void SimNode::publish_tick() {
   }
 }
 
-void SimNode::take_commands(std::map<std::size_t, WheelCommand>& into) {
+std::size_t SimNode::take_commands(std::map<std::size_t, WheelCommand>& into) {
+  const Tick k = world_.tick();
+  std::size_t fresh = 0;
   commands_in_->take([&](const msg::WheelCommand& m) {
     const auto c = from_msg(m, ctx_);
     if (!c) return;
     const std::size_t i = world_.index_of(c->id);
     if (world_.states()[i].lost) return;  // a lost robot is no longer heard
     last_heard_[i] = Clock::now();
-    if (c->tick < world_.tick()) ++late_;  // its step is past: it can only be held over
+    if (c->tick < k) ++late_;  // its step is past: it can only be held over
     // Every command counts, late ones too, so a slow tail is not dropped from p99.
     if (auto at = published_at_.find(c->tick); at != published_at_.end())
       latency_us_.push_back(
           std::chrono::duration<double, std::micro>(last_heard_[i] - at->second).count());
     auto it = into.find(i);
+    if (c->tick == k && (it == into.end() || it->second.tick != k)) ++fresh;
     if (it == into.end() || it->second.tick <= c->tick) into[i] = *c;
   });
+  return fresh;
 }
 
 void SimNode::drain_side_channels() {
@@ -251,25 +293,29 @@ void SimNode::lockstep_tick() {
   publish_tick();
   const auto deadline = Clock::now() + seconds(opt_.loss_timeout_s);
   const Tick lag = RunRecorder::kLag;
+  // Robots still to answer k: counted down as their commands come in, so that
+  // a wake-up per command costs what the command brings, not a pass over all.
+  std::size_t due = 0;
+  for (std::size_t i = 0; i < world_.states().size(); ++i) {
+    if (world_.states()[i].lost) continue;
+    auto it = pending_.find(i);
+    if (it == pending_.end() || it->second.tick != k) ++due;
+  }
   for (;;) {
-    take_commands(pending_);
+    due -= std::min(due, take_commands(pending_));
     drain_side_channels();
     check_coordinator();
-    std::vector<std::size_t> missing;
-    for (std::size_t i = 0; i < world_.states().size(); ++i) {
-      if (world_.states()[i].lost) continue;
-      auto it = pending_.find(i);
-      if (it == pending_.end() || it->second.tick != k) missing.push_back(i);
-    }
-    if (stop_ || (missing.empty() && (k < lag || samples_in(k - lag, k - lag)))) break;
+    if (stop_ || (due == 0 && (k < lag || samples_in(k - lag, k - lag)))) break;
     if (Clock::now() > deadline) {
       check_coordinator();
-      if (missing.empty())
+      if (due == 0)
         spdlog::warn(
             "the leaders' samples of tick {} are not all in after {} s: the report goes "
             "on without them",
             k - lag, opt_.loss_timeout_s);
-      for (std::size_t i : missing) {
+      for (std::size_t i = 0; i < world_.states().size(); ++i) {
+        if (world_.states()[i].lost) continue;
+        if (auto it = pending_.find(i); it != pending_.end() && it->second.tick == k) continue;
         spdlog::warn("robot {} lost at tick {}: no command within {} s", world_.states()[i].id, k,
                      opt_.loss_timeout_s);
         world_.mark_lost(i);
@@ -441,6 +487,7 @@ void SimNode::finish(EndReason why) {
   const double ticks = static_cast<double>(world_.tick());
   report["wall_clock"] = {
       {"seconds", wall},
+      {"startup_seconds", std::chrono::duration<double>(started_ - created_).count()},
       {"ticks_per_second", wall > 0 ? ticks / wall : 0.0},
       {"target_rate_hz", opt_.mode == run::Mode::realtime ? json(opt_.rate_hz) : json(nullptr)},
       {"held_commands", held_},

@@ -55,6 +55,7 @@ class SimNode {
 
  private:
   bool wait_for_ready();
+  bool matched_with_agents(std::chrono::steady_clock::time_point deadline);
   void publish_tick();
   msg::RunStatus status_of_tick() const;
   void check_coordinator();
@@ -65,7 +66,9 @@ class SimNode {
   bool samples_in(Tick from, Tick to) const;
   void lockstep_tick();
   void realtime_tick(std::chrono::steady_clock::time_point deadline);
-  void take_commands(std::map<std::size_t, WheelCommand>& into);
+  /// Files the commands waiting; returns how many robots it brought their first command of this
+  /// tick.
+  std::size_t take_commands(std::map<std::size_t, WheelCommand>& into);
   void print_marks();
   void declare_losses();
   void finish(EndReason why);
@@ -108,7 +111,8 @@ class SimNode {
   std::map<Tick, std::chrono::steady_clock::time_point> published_at_;  ///< recent ticks
   std::set<std::size_t> silent_;  ///< robots lost for silence (not --lose'd)
   std::vector<double> latency_us_;
-  std::chrono::steady_clock::time_point started_, last_progress_;
+  /// created_: the simulator's participant exists; started_: every process is Ready.
+  std::chrono::steady_clock::time_point created_, started_, last_progress_;
 };
 
 }  // namespace shoal
