@@ -383,6 +383,11 @@ step "lost leaders: bench/loss.sh $BIN $OUT/loss.md"
 RC[loss]=0
 "$ROOT/bench/loss.sh" "$BIN" "$OUT/loss.md" >"$WORK/loss.log" 2>&1 || RC[loss]=$?
 
+# (f) Scale: robots per machine, each figure beside its baselines (bench/scale.sh, scale.md).
+step "scale: bench/scale.sh $BUILD $OUT"
+RC[scale]=0
+"$ROOT/bench/scale.sh" "$BUILD" "$OUT" >"$WORK/scale.log" 2>&1 || RC[scale]=$?
+
 failed=0
 for k in "${!RC[@]}"; do
   if [[ "${RC[$k]}" != 0 ]]; then
