@@ -380,6 +380,14 @@ int run_scenario(const RunOptions& o) {
       crashed = true;
     }
   }
+  // The server must outlive the run: one that died under Shoal's announcements
+  // (as Debian's 2.9 server did on XTypes TypeInformation) is a crash of the run.
+  if (discovery_server && discovery_server->poll()) {
+    std::cerr << "shoal run: fast-discovery-server exited with code "
+              << discovery_server->exit_code() << " during the run (see " << dir
+              << "/discovery-server.log)\n";
+    crashed = true;
+  }
   if (discovery_server) discovery_server->terminate(2.0);
   // kill -9 leaves Fast DDS shared-memory files behind; remove those of dead
   // processes, then the closed ports of this run's domain (shm_ports.h).
