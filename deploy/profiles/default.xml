@@ -3,7 +3,11 @@
      Endpoint profiles: state (RobotState), command (WheelCommand), info (LocalInfo,
      GroupInfo, Arbitration), run (RunStatus, Scenario, Ready). Resource limits are
      sized for 4096 instances: the 2.9 default of 10 instances silently drops robots.
-     Liveliness periods are set because their defaults are unbounded. -->
+     No liveliness QoS (AUTOMATIC, infinite lease: nothing periodic) and a 1 s heartbeat
+     period: Shoal detects a lost robot by its silence, not by DDS liveliness, and every
+     DATA carries a piggybacked heartbeat, so gaps are still repaired at once. With 4 s
+     leases, 1 s assertions and a 100 ms heartbeat, 99 processes on two cores spent their
+     CPU on that chatter: lockstep lanes-98 reached tick 46 in 130 s; without it, tick 448. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -44,17 +48,12 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>1</sec><nanosec>0</nanosec></heartbeatPeriod>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -71,11 +70,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -95,17 +89,12 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>1</sec><nanosec>0</nanosec></heartbeatPeriod>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -122,11 +111,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -146,17 +130,12 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>1</sec><nanosec>0</nanosec></heartbeatPeriod>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -173,11 +152,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -197,17 +171,12 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>1</sec><nanosec>0</nanosec></heartbeatPeriod>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -224,11 +193,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>

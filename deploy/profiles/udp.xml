@@ -3,7 +3,11 @@
      Endpoint profiles: state (RobotState), command (WheelCommand), info (LocalInfo,
      GroupInfo, Arbitration), run (RunStatus, Scenario, Ready). Resource limits are
      sized for 4096 instances: the 2.9 default of 10 instances silently drops robots.
-     Liveliness periods are set because their defaults are unbounded. -->
+     No liveliness QoS (AUTOMATIC, infinite lease: nothing periodic) and a 1 s heartbeat
+     period: Shoal detects a lost robot by its silence, not by DDS liveliness, and every
+     DATA carries a piggybacked heartbeat, so gaps are still repaired at once. With 4 s
+     leases, 1 s assertions and a 100 ms heartbeat, 99 processes on two cores spent their
+     CPU on that chatter: lockstep lanes-98 reached tick 46 in 130 s; without it, tick 448. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -39,17 +43,12 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>1</sec><nanosec>0</nanosec></heartbeatPeriod>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -66,11 +65,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -90,17 +84,12 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>1</sec><nanosec>0</nanosec></heartbeatPeriod>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -117,11 +106,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -141,17 +125,12 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>1</sec><nanosec>0</nanosec></heartbeatPeriod>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -168,11 +147,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -192,17 +166,12 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>1</sec><nanosec>0</nanosec></heartbeatPeriod>
       </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
@@ -219,11 +188,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>4</sec></lease_duration>
-          <announcement_period><sec>1</sec></announcement_period>
-        </liveliness>
         <!-- Off: data-sharing segments survive a kill -9 and are not what the
              transports above promise; the SHM transport carries local traffic. -->
         <data_sharing><kind>OFF</kind></data_sharing>
