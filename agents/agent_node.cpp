@@ -117,10 +117,6 @@ void AgentNode::build_robots() {
 std::vector<MatchCheck> AgentNode::wiring() const {
   const Scenario& s = scenario_->scenario;
   const Peers& p = opt_.peers;
-  auto at_least = [](std::string what, auto* endpoint, std::size_t n) {
-    return MatchCheck{std::move(what) + " (" + std::to_string(n) + ")",
-                      [endpoint, n] { return endpoint->matched() >= static_cast<int>(n); }};
-  };
   const std::size_t c = p.coordinator ? 1 : 0;
   std::vector<MatchCheck> checks = {at_least("command writer", command_out_.get(), 1),
                                     at_least("run status reader", status_in_.get(), 1)};

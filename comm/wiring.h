@@ -25,6 +25,14 @@ struct MatchCheck {
   std::function<bool()> holds;
 };
 
+/// The check that `endpoint` (a Reader or Writer of participant.h) is matched
+/// with at least n remote endpoints, named "what (n)".
+template <class Endpoint>
+MatchCheck at_least(std::string what, const Endpoint* endpoint, std::size_t n) {
+  return MatchCheck{std::move(what) + " (" + std::to_string(n) + ")",
+                    [endpoint, n] { return endpoint->matched() >= static_cast<int>(n); }};
+}
+
 /// Waits, waking on `wake` and every 100 ms, until every check holds, the
 /// deadline passes or `stop` is set. Returns the checks that still fail.
 ///

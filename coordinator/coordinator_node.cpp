@@ -56,10 +56,6 @@ void CoordinatorNode::publish_ready() {
   // Wired to every leader's GroupInfo and to every reader of its answers
   // before Ready (wiring.h): the simulator and the agents count on it from tick 0.
   if (const std::size_t n = opt_.agents) {
-    auto at_least = [](std::string what, auto* endpoint, std::size_t k) {
-      return MatchCheck{std::move(what) + " (" + std::to_string(k) + ")",
-                        [endpoint, k] { return endpoint->matched() >= static_cast<int>(k); }};
-    };
     // With two troops (coordinator: on) neither the agents nor the simulator read
     // Arbitration, and only the simulator reads the ticks.
     const std::size_t readers = scenario_->scenario.troops.size() > 2 ? n + 1 : 0;

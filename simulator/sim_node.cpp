@@ -133,27 +133,27 @@ bool SimNode::matched_with_agents(Clock::time_point deadline) {
       if (const TroopSpec* t = scenario_.troop_of(id.get<RobotId>()))
         hosts[t->id].insert(p["participant"].get<std::string>());
   }
-  const int n = static_cast<int>(agents.size());
-  const int c = opt_.coordinator ? 1 : 0;
-  auto matched = [&] {
-    if (commands_in_->matched() < n || local_in_->matched() < n || group_in_->matched() < n)
-      return false;
-    if (arbitration_in_ && arbitration_in_->matched() < n + c) return false;
-    if (coordinator_tick_in_ && coordinator_tick_in_->matched() < c) return false;
-    for (const auto& [t, h] : hosts)
-      if (state_out_.at(t)->matched() < static_cast<int>(h.size())) return false;
-    return true;
-  };
-  while (!matched()) {
-    if (stop_) return false;
-    if (Clock::now() > deadline) {
-      spdlog::error("every agent is Ready, but not all are matched with the simulator within {} s",
-                    opt_.ready_timeout_s);
-      return false;
-    }
-    wake_.wait_until(Clock::now() + std::chrono::milliseconds(100));
-  }
-  return true;
+  const std::size_t n = agents.size();
+  const std::size_t c = opt_.coordinator ? 1 : 0;
+  std::vector<MatchCheck> checks = {at_least("command reader", commands_in_.get(), n),
+                                    at_least("local info reader", local_in_.get(), n),
+                                    at_least("group info reader", group_in_.get(), n)};
+  if (arbitration_in_)
+    checks.push_back(at_least("arbitration reader", arbitration_in_.get(), n + c));
+  if (coordinator_tick_in_)
+    checks.push_back(at_least("coordinator tick reader", coordinator_tick_in_.get(), c));
+  for (const auto& [t, h] : hosts)
+    checks.push_back(
+        at_least("troop " + std::to_string(t) + " state writer", state_out_.at(t).get(), h.size()));
+  const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+  const auto failing = wait_matched(checks, wake_, std::max(0.0, left), stop_);
+  if (stop_) return false;
+  if (failing.empty()) return true;
+  std::string list;
+  for (const auto& f : failing) list += (list.empty() ? "" : ", ") + f;
+  spdlog::error("every agent is Ready, but not all are matched with the simulator within {} s: {}",
+                opt_.ready_timeout_s, list);
+  return false;
 }
 
 RobotState SimNode::tracked(std::size_t i) const {

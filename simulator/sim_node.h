@@ -13,6 +13,7 @@
 #include "convert.h"
 #include "participant.h"
 #include "run_protocol.h"
+#include "wiring.h"
 #include "world/run_recorder.h"
 #include "world/world.h"
 

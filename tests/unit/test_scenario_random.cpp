@@ -10,6 +10,7 @@
 #include "scenario/random_troops.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_loader.h"
+#include "scenario_compare.h"
 #include "scenario_errors.h"
 
 namespace shoal {
@@ -17,6 +18,7 @@ namespace {
 
 using test::contains;
 using test::errors_of;
+using test::expect_same_troops;
 using test::joined;
 using test::only_error;
 
@@ -47,24 +49,6 @@ std::string random_yaml(std::uint64_t seed, int count = 8, int robots = 3, doubl
                 "height: %g}, cruise_speed: {min: 0.07, max: 0.10}, spacing: 0.12}\n",
                 static_cast<unsigned long long>(seed), count, robots, side, side);
   return buf;
-}
-
-void expect_same_troops(const Scenario& a, const Scenario& b) {
-  ASSERT_EQ(a.troops.size(), b.troops.size());
-  for (std::size_t k = 0; k < a.troops.size(); ++k) {
-    const TroopSpec &x = a.troops[k], &y = b.troops[k];
-    EXPECT_EQ(x.id, y.id);
-    EXPECT_EQ(x.robots, y.robots);
-    EXPECT_EQ(x.start, y.start) << "troop " << x.id;  // exact, not near
-    EXPECT_EQ(x.target, y.target) << "troop " << x.id;
-    EXPECT_EQ(x.cruise_speed, y.cruise_speed) << "troop " << x.id;
-    EXPECT_EQ(x.formation.shape, y.formation.shape);
-    ASSERT_EQ(x.formation.slots.size(), y.formation.slots.size());
-    for (std::size_t i = 0; i < x.formation.slots.size(); ++i) {
-      EXPECT_EQ(x.formation.slots[i].l, y.formation.slots[i].l);
-      EXPECT_EQ(x.formation.slots[i].psi, y.formation.slots[i].psi);
-    }
-  }
 }
 
 TEST(RandomTroops, SameSeedSameTroops) {
