@@ -97,18 +97,23 @@ void AgentNode::build_robots() {
         part_->reader<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_reader", &wake_);
   command_out_ = part_->writer<msg::WheelCommand>(tp::kWheelCommand, tp::kActuationPartition,
                                                   "command_writer");
-  // Made now though only leaders write them: a writer made mid-run must be
-  // discovered by every process before its first sample counts, which a
-  // hundred processes take seconds to do.
-  group_out_ = part_->writer<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_writer");
   if (s.troops.size() > 2) {
     arbitration_in_ = part_->reader<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition,
                                                       "info_reader", &wake_);
     coordinator_tick_in_ = part_->reader<msg::CoordinatorTick>(
         tp::kCoordinatorTick, tp::kGlobalPartition, "info_reader", &wake_);
+  }
+  // Before Ready for a leader and its successor (wiring.h, kStandingLeaders):
+  // a writer made mid-run is matched by every process only seconds later.
+  if (writes_global_from_start(s, opt_.robots)) make_global_writers();
+}
+
+void AgentNode::make_global_writers() {
+  if (group_out_) return;
+  group_out_ = part_->writer<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_writer");
+  if (scenario_->scenario.troops.size() > 2)
     arbitration_out_ =
         part_->writer<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition, "info_writer");
-  }
 }
 
 // What this process must be matched with before it says Ready (wiring.h):
@@ -130,14 +135,17 @@ std::vector<MatchCheck> AgentNode::wiring() const {
                               link->local_out.get(), p.troop_hosts + 1));
   }
   if (p.agents == 0) return checks;
-  if (groups_in_) checks.push_back(at_least("group info reader", groups_in_.get(), p.agents));
-  checks.push_back(
-      at_least("group info writer", group_out_.get(), p.agents * (s.troops.size() > 1) + 1 + c));
+  if (groups_in_)
+    checks.push_back(at_least("group info reader", groups_in_.get(), p.global_writers));
+  if (group_out_)
+    checks.push_back(
+        at_least("group info writer", group_out_.get(), p.agents * (s.troops.size() > 1) + 1 + c));
   if (arbitration_in_) {
-    checks.push_back(at_least("arbitration reader", arbitration_in_.get(), p.agents + c));
-    checks.push_back(at_least("arbitration writer", arbitration_out_.get(), p.agents + 1 + c));
+    checks.push_back(at_least("arbitration reader", arbitration_in_.get(), p.global_writers + c));
     if (c) checks.push_back(at_least("coordinator tick reader", coordinator_tick_in_.get(), 1));
   }
+  if (arbitration_out_)
+    checks.push_back(at_least("arbitration writer", arbitration_out_.get(), p.agents + 1 + c));
   return checks;
 }
 
@@ -237,6 +245,11 @@ bool AgentNode::try_step(Robot& r) {
     return false;
   }
   const Decision d = r.brain.step(*obs);
+  if (d.group && !group_out_) {
+    spdlog::info("robot {} leads troop {} from tick {}: its GroupInfo writer is made now",
+                 r.brain.self(), r.brain.troop(), *k);
+    make_global_writers();
+  }
   // With no coordinator live, the leader of the smallest troop of each cluster
   // publishes the decision its fallback obeys, for the record (and for a
   // coordinator that starts later to inherit).

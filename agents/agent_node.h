@@ -51,6 +51,7 @@ class AgentNode {
   struct TroopLink;
   void receive_scenario();
   void build_robots();
+  void make_global_writers();
   std::vector<MatchCheck> wiring() const;
   void publish_ready();
   void drain();

@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
                  "agent processes in the run (shoal run sets it): Ready waits until wired to all");
   app.add_option("--troop-agents", o.peers.troop_hosts,
                  "agent processes hosting this agent's troop (shoal run sets it)");
+  app.add_option("--run-global-writers", o.peers.global_writers,
+                 "agent processes with GroupInfo writers before Ready (shoal run sets it)");
   app.add_flag("--run-coordinator", o.peers.coordinator,
                "a shoal-coordinator takes part (shoal run sets it)");
   shoal::add_discovery_options(app, o.dds);

@@ -11,4 +11,5 @@ target_link_libraries(shoal-bench-world PRIVATE shoal::core benchmark::benchmark
 # (null simulator + null agents), the baseline Shoal's loop rate is a ratio to.
 add_executable(shoal-bench-bare bare_loop_main.cpp bare_loop_sim.cpp bare_loop_agent.cpp
                bare_loop_dds.cpp bare_loop_payload.cpp bare_loop_proc.cpp)
-target_link_libraries(shoal-bench-bare PRIVATE shoal::comm CLI11::CLI11 shoal::warnings)
+target_link_libraries(shoal-bench-bare PRIVATE shoal::comm shoal::child_process CLI11::CLI11
+                      shoal::warnings)

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "participant.h"
 #include "shoal.h"
+#include "wiring.h"
 
 namespace bare {
 
@@ -21,6 +23,9 @@ struct Options {
   std::uint64_t ticks = 1000;
   double rate_hz = 20;
   std::string profile;
+  /// simple, server, or auto (the simulator resolves it as `shoal run` does:
+  /// server from shoal::kServerFromProcesses agent processes on).
+  std::string discovery = "auto";
   double startup_timeout_s = 120;
   double tick_timeout_s = 10;
   std::string log_level;
@@ -33,6 +38,9 @@ struct Options {
   // once on 2 cores hit Fast DDS's 1 s interprocess mutex timeout (an abort).
   std::uint32_t spawn_batch = 8;
 };
+
+/// The participant options of either role: domain, profile file, discovery.
+shoal::DdsOptions dds_options(const Options& o, const std::string& name);
 
 /// Who is where: robots 1..N, troop t holds robots (t-1)S+1..tS and its first
 /// robot leads; process p hosts robots pK+1..(p+1)K. Both roles derive the
@@ -50,8 +58,11 @@ struct Layout {
   std::uint32_t process_of(std::uint32_t robot) const { return (robot - 1) / k; }
   std::vector<std::uint32_t> robots_of_process(std::uint32_t p) const;
   std::set<std::uint32_t> processes_of_troop(std::uint32_t troop) const;
-  /// Processes hosting at least one leader: each has one GroupInfo writer.
-  std::uint32_t leader_processes() const;
+  /// The leader and its successor (shoal::kStandingLeaders): as in Shoal,
+  /// their processes make a GroupInfo writer before the run, only leaders write.
+  bool is_standing(std::uint32_t robot) const { return (robot - 1) % s < shoal::kStandingLeaders; }
+  /// Processes hosting at least one standing robot: each has one GroupInfo writer.
+  std::uint32_t standing_processes() const;
 };
 
 // Payloads as Shoal fills them (comm/convert.cpp to_msg), same sizes.

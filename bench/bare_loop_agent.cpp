@@ -42,11 +42,7 @@ struct Endpoint {
 int run_agent(const Options& o) {
   const Layout l{o.robots, o.troop_size, o.per_process};
   const std::uint32_t proc = l.process_of(o.first);
-  shoal::DdsOptions d;
-  d.domain = static_cast<std::uint32_t>(o.domain);
-  d.profile_file = o.profile;
-  d.name = "shoal-bench-bare-agent-" + std::to_string(o.first);
-  Node node(d);
+  Node node(dds_options(o, "shoal-bench-bare-agent-" + std::to_string(o.first)));
   const bool many_troops = l.troops() > 1;
 
   // One reader per topic and partition, shared by the robots hosted here.
@@ -60,24 +56,24 @@ int run_agent(const Options& o) {
     groups_in = node.reader<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_reader");
   dds::DataWriter* group_out = nullptr;
   std::map<std::uint32_t, TroopBook> books;
+  bool standing = false;
   for (std::uint32_t r : l.robots_of_process(proc)) {
     TroopBook& b = books[l.troop_of(r)];
     b.troop = l.troop_of(r);
     b.size = l.troop_size(b.troop);
     b.hosted.push_back(r);
     b.leader_hosted = b.leader_hosted || l.is_leader(r);
+    standing = standing || l.is_standing(r);
   }
   for (auto& [t, b] : books) {
     const std::string part = tp::troop_partition(t);
     b.states = node.reader<msg::RobotState>(tp::kRobotState, part, "state_reader");
     b.local_in = node.reader<msg::LocalInfo>(tp::kLocalInfo, part, "info_reader");
-    if (b.leader_hosted) {
+    if (b.leader_hosted)
       b.local_out = node.writer<msg::LocalInfo>(tp::kLocalInfo, part, "info_writer");
-      if (!group_out)
-        group_out =
-            node.writer<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_writer");
-    }
   }
+  if (standing)
+    group_out = node.writer<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_writer");
 
   if (o.notify_fd >= 0) {
     // Lets the simulator start the next batch of agents.
@@ -92,7 +88,7 @@ int run_agent(const Options& o) {
                                {"wheel_command writer", matched(command_out), 1}};
     if (groups_in)
       e.push_back(
-          {"group_info reader", matched(groups_in), static_cast<int>(l.leader_processes())});
+          {"group_info reader", matched(groups_in), static_cast<int>(l.standing_processes())});
     if (group_out)
       e.push_back({"group_info writer", matched(group_out),
                    static_cast<int>((many_troops ? l.processes() : 0) + 1)});

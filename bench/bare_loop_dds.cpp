@@ -1,9 +1,20 @@
 #include "bare_loop_dds.h"
 
+#include "bare_loop.h"
+
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 
 namespace bare {
+
+shoal::DdsOptions dds_options(const Options& o, const std::string& name) {
+  shoal::DdsOptions d;
+  d.domain = static_cast<std::uint32_t>(o.domain);
+  d.profile_file = o.profile;
+  d.name = name;
+  d.discovery = shoal::parse_discovery(o.discovery);  // resolved by the simulator
+  return d;
+}
 
 Node::~Node() {
   // Detached before the participant deletes the entities the conditions belong to.

@@ -60,7 +60,7 @@ class Node {
   dds::Topic* topic(const std::string& name) {
     if (auto it = topics_.find(name); it != topics_.end()) return it->second;
     using TT = shoal::TopicType<M>;
-    dds::TypeSupport ts(new typename TT::Support());
+    auto ts = shoal::type_support<M>();  // as Shoal announces its types
     if (ts.register_type(part_.raw(), TT::name) != ReturnCode_t::RETCODE_OK)
       throw shoal::DdsError(std::string("cannot register type ") + TT::name);
     auto* t = part_.raw()->create_topic(name, TT::name, dds::TOPIC_QOS_DEFAULT);

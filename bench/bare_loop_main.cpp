@@ -53,6 +53,12 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--profile", o.profile, "Fast DDS XML profiles file (default: Shoal's)")
       ->check(CLI::ExistingFile);
+  app.add_option("--discovery", o.discovery,
+                 "simple, server (a Fast DDS Discovery Server started by the simulator) or "
+                 "auto (default: server from " +
+                     std::to_string(shoal::kServerFromProcesses) +
+                     " agent processes on, as shoal run)")
+      ->check(CLI::IsMember({"simple", "server", "auto"}));
   app.add_option("--startup-timeout", o.startup_timeout_s,
                  "seconds for every agent to match and be Ready (default 120)")
       ->check(CLI::PositiveNumber);

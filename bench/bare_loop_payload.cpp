@@ -22,9 +22,10 @@ std::set<std::uint32_t> Layout::processes_of_troop(std::uint32_t troop) const {
   return ps;
 }
 
-std::uint32_t Layout::leader_processes() const {
+std::uint32_t Layout::standing_processes() const {
   std::set<std::uint32_t> ps;
-  for (std::uint32_t t = 1; t <= troops(); ++t) ps.insert(process_of(leader_of(t)));
+  for (std::uint32_t r = 1; r <= n; ++r)
+    if (is_standing(r)) ps.insert(process_of(r));
   return static_cast<std::uint32_t>(ps.size());
 }
 

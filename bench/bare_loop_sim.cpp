@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "bare_loop.h"
 #include "bare_loop_dds.h"
 #include "bare_loop_proc.h"
+#include "child_process.h"
 #include "topics.h"
 
 namespace bare {
@@ -59,6 +61,7 @@ std::vector<std::string> agent_args(const Options& o, std::uint32_t first) {
                                 std::to_string(o.startup_timeout_s),
                                 "--notify-fd",
                                 "-1"};
+  a.insert(a.end(), {"--discovery", o.discovery});
   if (!o.profile.empty()) a.insert(a.end(), {"--profile", o.profile});
   if (!o.log_level.empty()) a.insert(a.end(), {"--log-level", o.log_level});
   return a;
@@ -67,7 +70,7 @@ std::vector<std::string> agent_args(const Options& o, std::uint32_t first) {
 class Sim {
  public:
   Sim(const Options& o, const Layout& l, Children& kids)
-      : o_(o), l_(l), kids_(kids), node_(dds_options(o)) {
+      : o_(o), l_(l), kids_(kids), node_(dds_options(o, "shoal-bench-bare-sim")) {
     status_out_ = node_.writer<msg::RunStatus>(tp::kRunStatus, tp::kRunPartition, "run_writer");
     for (std::uint32_t t = 1; t <= l.troops(); ++t)
       state_out_.push_back(
@@ -94,7 +97,7 @@ class Sim {
           {"wheel_command reader", {matched(commands_in_), p}},
           {"ready reader", {matched(ready_in_), p}},
           {"local_info reader", {matched(local_in_), static_cast<int>(l_.troops())}},
-          {"group_info reader", {matched(group_in_), static_cast<int>(l_.leader_processes())}},
+          {"group_info reader", {matched(group_in_), static_cast<int>(l_.standing_processes())}},
           {"Ready samples", {static_cast<int>(ready.size()), p}}};
       for (std::uint32_t t = 1; t <= l_.troops(); ++t)
         e.push_back(
@@ -190,14 +193,6 @@ class Sim {
   std::optional<Clock::time_point> end() const { return end_; }
 
  private:
-  static shoal::DdsOptions dds_options(const Options& o) {
-    shoal::DdsOptions d;
-    d.domain = static_cast<std::uint32_t>(o.domain);
-    d.profile_file = o.profile;
-    d.name = "shoal-bench-bare-sim";
-    return d;
-  }
-
   // RunStatus(k) first, then every robot's state, as SimNode::publish_tick.
   // The loop's clock starts before the first write, as there.
   void publish(std::uint64_t k) {
@@ -240,10 +235,20 @@ class Sim {
 
 }  // namespace
 
-int run_sim(const Options& o) {
+int run_sim(const Options& given) {
+  Options o = given;
   const Layout l{o.robots, o.troop_size, o.per_process};
+  if (o.discovery == "auto")
+    o.discovery = l.processes() >= shoal::kServerFromProcesses ? "server" : "simple";
   const bool realtime = o.mode == "realtime";
   const auto t0 = Clock::now();
+  // The server first, as shoal run starts it: clients retry until it answers.
+  std::unique_ptr<shoal::ChildProcess> server;
+  if (o.discovery == "server") {
+    const std::string a = shoal::default_discovery_address(static_cast<std::uint32_t>(o.domain));
+    server = std::make_unique<shoal::ChildProcess>("fast-discovery-server",
+                                                   shoal::discovery_server_command(a), "/dev/null");
+  }
   Children kids;
   // Before any DDS thread exists: fork copies only the calling thread.
   for (std::uint32_t p = 0; p < l.processes(); p += o.spawn_batch) {
@@ -289,6 +294,7 @@ int run_sim(const Options& o) {
     }
   }
   const int failed = kids.reap(10);
+  if (server) server->terminate(2.0);  // reaped: its CPU counts below
   if (!ok) {
     spdlog::error("the run failed (see above)");
     return 1;
@@ -308,6 +314,7 @@ int run_sim(const Options& o) {
   // Without start-up (discovery) and exit: what the loop itself costs.
   out["cpu_s_per_tick_loop"] = (cpu - cpu_at_start) / ticks;
   out["domain"] = o.domain;
+  out["discovery"] = o.discovery;
   out["profile_file"] = o.profile.empty() ? shoal::default_profile_file() : o.profile;
   msg::GroupInfo g = make_group(l, 1, 0);
   msg::GroupInfoPubSubType g_type;

@@ -26,6 +26,19 @@ std::string default_profile_file() {
   return std::string(SHOAL_PROFILES_DIR) + "/default.xml";
 }
 
+std::vector<std::string> discovery_server_command(const std::string& address) {
+  const auto colon = address.rfind(':');
+  return {"/usr/bin/fast-discovery-server",
+          "-i",
+          "0",
+          "-l",
+          address.substr(0, colon),
+          "-p",
+          address.substr(colon + 1),
+          "-x",
+          std::string(SHOAL_PROFILES_DIR) + "/discovery-server.xml"};
+}
+
 std::uint32_t resolve_domain(int flag_value, std::uint32_t scenario_domain) {
   if (flag_value >= 0) return static_cast<std::uint32_t>(flag_value);
   if (const char* env = std::getenv("SHOAL_DOMAIN"); env && *env) {

@@ -40,6 +40,17 @@ Discovery parse_discovery(const std::string& s);
 /// 127.0.0.1, port 11811 + domain, so that runs on different domains never share one.
 std::string default_discovery_address(std::uint32_t domain);
 
+/// From this many agent processes on, `--discovery auto` (shoal run, the bare
+/// loop) uses a Discovery Server: with simple discovery every participant
+/// announces itself and its endpoints to every other one, which a hundred
+/// processes on two cores do not get through in time.
+inline constexpr std::size_t kServerFromProcesses = 48;
+/// The command that starts the Discovery Server for `address` ("IPv4:PORT"):
+/// fast-discovery-server with id 0 and deploy/profiles/discovery-server.xml.
+/// Debian's `fastdds discovery` wrapper looks for the tool in the wrong place
+/// ("fast-discovery-server tool not found!"), so the server itself is called.
+std::vector<std::string> discovery_server_command(const std::string& address);
+
 /// The default profiles file: $SHOAL_PROFILE when set, else deploy/profiles/default.xml.
 std::string default_profile_file();
 /// Domain from --domain, else $SHOAL_DOMAIN, else the scenario's.
@@ -122,6 +133,18 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* r_ = nullptr;
 };
 
+/// The TypeSupport of M as Shoal registers it: the types are generated with
+/// TypeObjects, but a participant does not announce them (TypeInformation in
+/// its endpoint discovery data), because Fast DDS 2.9's Discovery Server
+/// segfaults on those announcements and other vendors reject them.
+template <class M>
+eprosima::fastdds::dds::TypeSupport type_support() {
+  eprosima::fastdds::dds::TypeSupport ts(new typename TopicType<M>::Support());
+  ts->auto_fill_type_information(false);
+  ts->auto_fill_type_object(false);
+  return ts;
+}
+
 /// Registers Shoal's IDL TypeObjects with Fast DDS, once per process. Call it
 /// before any participant exists and before threads build messages.
 void register_types_once();
@@ -170,9 +193,7 @@ class Participant {
     auto it = topics_.find(name);
     if (it != topics_.end()) return it->second;
     using TT = TopicType<M>;
-    eprosima::fastdds::dds::TypeSupport ts(new typename TT::Support());
-    ts->auto_fill_type_information(false);
-    ts->auto_fill_type_object(false);
+    auto ts = type_support<M>();
     if (ts.register_type(p_, TT::name) != ReturnCode_t::RETCODE_OK)
       throw DdsError(std::string("cannot register type ") + TT::name);
     auto* t = p_->create_topic(name, TT::name, eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);

@@ -4,6 +4,21 @@
 
 namespace shoal {
 
+bool writes_global_from_start(const Scenario& s, const std::vector<RobotId>& robots) {
+  for (RobotId id : robots) {
+    std::size_t index = 0;
+    if (s.troop_of(id, &index) && index < kStandingLeaders) return true;
+  }
+  return false;
+}
+
+std::size_t global_writers_from_start(const Scenario& s,
+                                      const std::vector<std::vector<RobotId>>& groups) {
+  std::size_t n = 0;
+  for (const auto& g : groups) n += writes_global_from_start(s, g) ? 1 : 0;
+  return n;
+}
+
 std::vector<std::string> wait_matched(const std::vector<MatchCheck>& checks, Wakeup& wake,
                                       double timeout_s, const std::atomic<bool>& stop) {
   using Clock = std::chrono::steady_clock;

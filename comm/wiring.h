@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario/scenario.h"
 #include "wakeup.h"
 
 namespace shoal {
@@ -14,10 +15,26 @@ namespace shoal {
 /// one troop. Zero agents: unknown (a process started by hand), and only the
 /// simulator's endpoints are waited for.
 struct Peers {
-  std::size_t agents = 0;       ///< agent processes in the run
-  std::size_t troop_hosts = 0;  ///< agent processes hosting this agent's troop
-  bool coordinator = false;     ///< a shoal-coordinator takes part
+  std::size_t agents = 0;          ///< agent processes in the run
+  std::size_t troop_hosts = 0;     ///< agent processes hosting this agent's troop
+  std::size_t global_writers = 0;  ///< agent processes with GroupInfo writers from the start
+  bool coordinator = false;        ///< a shoal-coordinator takes part
 };
+
+/// Robots at the head of each troop whose processes make their GroupInfo and
+/// Arbitration writers before Ready: the leader (the first robot not lost) and
+/// the robot that succeeds it. Only leaders write there, and every writer is
+/// matched by every agent process: with a writer in each of a hundred
+/// processes, start-up went into that all-to-all matching. A later successor
+/// makes its writers when it first leads; they are TRANSIENT_LOCAL, so its
+/// first samples reach the readers once they match.
+inline constexpr std::size_t kStandingLeaders = 2;
+
+/// Whether a process hosting `robots` makes its global writers before Ready.
+bool writes_global_from_start(const Scenario& s, const std::vector<RobotId>& robots);
+/// How many of the processes hosting `groups` (one robot list each) do.
+std::size_t global_writers_from_start(const Scenario& s,
+                                      const std::vector<std::vector<RobotId>>& groups);
 
 /// One endpoint's expectation: its name, for the message, and whether it holds.
 struct MatchCheck {

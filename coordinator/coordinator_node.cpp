@@ -60,7 +60,7 @@ void CoordinatorNode::publish_ready() {
     // Arbitration, and only the simulator reads the ticks.
     const std::size_t readers = scenario_->scenario.troops.size() > 2 ? n + 1 : 0;
     const auto failing =
-        wait_matched({at_least("group info reader", groups_in_.get(), n),
+        wait_matched({at_least("group info reader", groups_in_.get(), opt_.global_writers),
                       at_least("arbitration writer", arbitration_out_.get(), readers + 1),
                       at_least("tick writer", tick_out_.get(), std::max<std::size_t>(readers, 1))},
                      wake_, opt_.scenario_wait_s, stop_);

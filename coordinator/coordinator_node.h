@@ -17,9 +17,10 @@ namespace shoal {
 
 struct CoordinatorOptions {
   DdsOptions dds;
-  double scenario_wait_s = 60;  ///< how long to wait for the simulator's Scenario
-  double idle_timeout_s = 30;   ///< no new tick this long: the run is gone
-  std::size_t agents = 0;       ///< agent processes in the run (0: unknown); see wiring.h
+  double scenario_wait_s = 60;     ///< how long to wait for the simulator's Scenario
+  double idle_timeout_s = 30;      ///< no new tick this long: the run is gone
+  std::size_t agents = 0;          ///< agent processes in the run (0: unknown); see wiring.h
+  std::size_t global_writers = 0;  ///< of them, those with GroupInfo writers before Ready
 };
 
 /// shoal-coordinator (ARCHITECTURE.md "Processes"): reads every leader's

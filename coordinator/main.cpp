@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--run-agents", o.agents,
                  "agent processes in the run (shoal run sets it): Ready waits until wired to all");
+  app.add_option("--run-global-writers", o.global_writers,
+                 "agent processes with GroupInfo writers before Ready (shoal run sets it)");
   shoal::add_discovery_options(app, o.dds);
   app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
       ->check(CLI::PositiveNumber);

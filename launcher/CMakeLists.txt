@@ -1,4 +1,12 @@
-add_executable(shoal main.cpp run_command.cpp faults.cpp child_process.cpp paths.cpp summary.cpp
+# Child processes with their output in a log file: the launcher's, and the bare
+# loop's Discovery Server (bench/).
+add_library(shoal_child_process STATIC child_process.cpp)
+target_include_directories(shoal_child_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shoal_child_process PRIVATE shoal::warnings)
+add_library(shoal::child_process ALIAS shoal_child_process)
+
+add_executable(shoal main.cpp run_command.cpp faults.cpp paths.cpp summary.cpp
                priority_check.cpp sweep_command.cpp sweep_many.cpp)
-target_link_libraries(shoal PRIVATE shoal::comm CLI11::CLI11 nlohmann_json::nlohmann_json shoal::warnings)
+target_link_libraries(shoal PRIVATE shoal::comm shoal::child_process CLI11::CLI11
+                      nlohmann_json::nlohmann_json shoal::warnings)
 target_compile_definitions(shoal PRIVATE SHOAL_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -87,4 +87,34 @@ bool ChildProcess::killed_by_signal() const {
   return status_ && WIFSIGNALED(*status_);
 }
 
+namespace {
+
+// Polls until every child has exited or the deadline passes.
+void wait_all(const std::vector<ChildProcess*>& children, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  for (;;) {
+    bool all = true;
+    for (ChildProcess* c : children) all = c->poll() && all;
+    if (all || std::chrono::steady_clock::now() > deadline) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+}  // namespace
+
+std::vector<ChildProcess*> stop_all(const std::vector<ChildProcess*>& children, double wait_s,
+                                    double grace_s) {
+  wait_all(children, wait_s);
+  std::vector<ChildProcess*> stopped;
+  for (ChildProcess* c : children)
+    if (!c->poll()) {
+      c->signal(SIGTERM);
+      stopped.push_back(c);
+    }
+  wait_all(stopped, grace_s);
+  for (ChildProcess* c : stopped) c->signal(SIGKILL);
+  wait_all(stopped, 5.0);
+  return stopped;
+}
+
 }  // namespace shoal

@@ -40,4 +40,11 @@ class ChildProcess {
   std::optional<int> status_;
 };
 
+/// Waits up to wait_s in all for every one of `children` to exit, then sends
+/// SIGTERM to those still running, SIGKILL after grace_s; returns those that
+/// had to be stopped. One deadline for all: a hundred agents left hanging by
+/// a run that failed to start were reaped one after another, 12 s each.
+std::vector<ChildProcess*> stop_all(const std::vector<ChildProcess*>& children, double wait_s,
+                                    double grace_s);
+
 }  // namespace shoal

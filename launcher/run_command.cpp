@@ -25,16 +25,13 @@
 #include "shm_ports.h"
 #include "summary.h"
 #include "wire_limits.h"
+#include "wiring.h"
 #include "world/recording.h"
 
 namespace fs = std::filesystem;
 
 namespace shoal {
 namespace {
-
-// Debian's `fastdds discovery` wrapper looks for the tool in the wrong place
-// ("fast-discovery-server tool not found!"): the server itself is called.
-constexpr const char* kDiscoveryServerExe = "/usr/bin/fast-discovery-server";
 
 volatile std::sig_atomic_t g_interrupted = 0;
 void on_signal(int) {
@@ -238,18 +235,18 @@ int run_scenario(const RunOptions& o) {
   std::unique_ptr<ChildProcess> discovery_server;
   if (server) {
     if (!o.quiet) std::cout << "  discovery server on " << server_address << "\n";
-    discovery_server = std::make_unique<ChildProcess>(
-        "fast-discovery-server",
-        std::vector<std::string>{kDiscoveryServerExe, "-i", "0", "-l", "127.0.0.1", "-p",
-                                 server_address.substr(server_address.rfind(':') + 1)},
-        dir + "/discovery-server.log");
+    discovery_server = std::make_unique<ChildProcess>("fast-discovery-server",
+                                                      discovery_server_command(server_address),
+                                                      dir + "/discovery-server.log");
   }
   auto sim = std::make_unique<ChildProcess>("shoal-sim", sim_args, dir + "/sim.log", true);
+  const std::size_t global_writers = global_writers_from_start(s, groups);
   std::unique_ptr<ChildProcess> coordinator;
   if (with_coordinator) {
     std::vector<std::string> c = {bin + "/shoal-coordinator"};
     c.insert(c.end(), common.begin(), common.end());
-    c.insert(c.end(), {"--run-agents", std::to_string(groups.size())});
+    c.insert(c.end(), {"--run-agents", std::to_string(groups.size()), "--run-global-writers",
+                       std::to_string(global_writers)});
     coordinator = std::make_unique<ChildProcess>("shoal-coordinator", c, dir + "/coordinator.log");
   }
   std::vector<std::unique_ptr<ChildProcess>> agents;
@@ -266,8 +263,9 @@ int run_scenario(const RunOptions& o) {
     const auto troop_hosts = std::count_if(groups.begin(), groups.end(), [&](const auto& h) {
       return s.troop_of(h.front())->id == troop;
     });
-    a.insert(a.end(), {"--run-agents", std::to_string(groups.size()), "--troop-agents",
-                       std::to_string(troop_hosts)});
+    a.insert(a.end(),
+             {"--run-agents", std::to_string(groups.size()), "--troop-agents",
+              std::to_string(troop_hosts), "--run-global-writers", std::to_string(global_writers)});
     if (with_coordinator) a.push_back("--run-coordinator");
     a.insert(a.end(), common.begin(), common.end());
     agents.push_back(std::make_unique<ChildProcess>(
@@ -343,11 +341,13 @@ int run_scenario(const RunOptions& o) {
   pump_sim_output(0);
 
   bool crashed = false;
+  {
+    std::vector<ChildProcess*> all;
+    for (auto& a : agents) all.push_back(a.get());
+    for (ChildProcess* a : stop_all(all, 10.0, 2.0))
+      std::cerr << "shoal run: " << a->label() << " did not exit after the run; terminated\n";
+  }
   for (auto& a : agents) {
-    if (!a->wait_for(10.0)) {
-      std::cerr << "shoal run: " << a->label() << " did not exit after the run; terminating it\n";
-      a->terminate(2.0);
-    }
     const bool was_killed = std::any_of(faults.begin(), faults.end(), [&](const Fault& f) {
       return f.for_s == 0 && f.robot != 0 && host_of.at(f.robot) == a.get();
     });

@@ -35,12 +35,6 @@ struct RunOptions {
   double ready_timeout_s = 0;
 };
 
-/// From this many agent processes on, `--discovery auto` starts a Discovery
-/// Server: with simple discovery every participant announces itself and its
-/// endpoints to every other one, which a hundred processes on two cores do
-/// not get through in time.
-inline constexpr std::size_t kServerFromProcesses = 48;
-
 /// `shoal run`: validates, starts the simulator and the agents, shows progress,
 /// collects logs into the run folder and prints the summary. Returns the exit
 /// code: 0 success, 1 a robot collided / did not arrive / a process crashed,

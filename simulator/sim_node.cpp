@@ -121,25 +121,28 @@ bool SimNode::wait_for_ready() {
 
 // An agent is Ready once it hears this simulator; the other way round is
 // checked here: every agent process's command writer is matched by our
-// reader, and each troop's state writer by every process hosting that troop.
+// reader, and each troop's state writer by every process hosting that troop;
+// the GroupInfo and Arbitration writers that exist before Ready (wiring.h).
 // A reliable reader drops what comes from a writer it has not matched yet.
 bool SimNode::matched_with_agents(Clock::time_point deadline) {
   std::map<TroopId, std::set<std::string>> hosts;  // troop -> participants hosting it
-  std::set<std::string> agents;
+  std::set<std::string> agents, global_writers;
   for (const auto& p : processes_) {
     if (p["role"] != "agent") continue;
-    agents.insert(p["participant"].get<std::string>());
-    for (const auto& id : p["robots"])
-      if (const TroopSpec* t = scenario_.troop_of(id.get<RobotId>()))
-        hosts[t->id].insert(p["participant"].get<std::string>());
+    const auto participant = p["participant"].get<std::string>();
+    agents.insert(participant);
+    const auto robots = p["robots"].get<std::vector<RobotId>>();
+    if (writes_global_from_start(scenario_, robots)) global_writers.insert(participant);
+    for (RobotId id : robots)
+      if (const TroopSpec* t = scenario_.troop_of(id)) hosts[t->id].insert(participant);
   }
-  const std::size_t n = agents.size();
+  const std::size_t n = agents.size(), g = global_writers.size();
   const std::size_t c = opt_.coordinator ? 1 : 0;
   std::vector<MatchCheck> checks = {at_least("command reader", commands_in_.get(), n),
                                     at_least("local info reader", local_in_.get(), n),
-                                    at_least("group info reader", group_in_.get(), n)};
+                                    at_least("group info reader", group_in_.get(), g)};
   if (arbitration_in_)
-    checks.push_back(at_least("arbitration reader", arbitration_in_.get(), n + c));
+    checks.push_back(at_least("arbitration reader", arbitration_in_.get(), g + c));
   if (coordinator_tick_in_)
     checks.push_back(at_least("coordinator tick reader", coordinator_tick_in_.get(), c));
   for (const auto& [t, h] : hosts)

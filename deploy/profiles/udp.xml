@@ -14,6 +14,11 @@
       <transport_descriptor>
         <transport_id>udp</transport_id>
         <type>UDPv4</type>
+        <!-- 4 MiB (the kernel caps it at net.core.rmem_max): with the 208 KiB
+             default, a hundred participants starting at once overflowed the
+             sockets, and every dropped discovery message waited for a resend. -->
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
 
@@ -23,8 +28,12 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
-            <leaseDuration><sec>10</sec></leaseDuration>
-            <leaseAnnouncement><sec>2</sec></leaseAnnouncement>
+            <!-- 120 s: Shoal detects a lost robot by its silence, not by this lease.
+                 With 10 s, a Discovery Server starved of CPU by a hundred starting
+                 processes dropped clients whose pings came late, then skipped their
+                 endpoints ("has no associated participant"), which never matched. -->
+            <leaseDuration><sec>120</sec></leaseDuration>
+            <leaseAnnouncement><sec>5</sec></leaseAnnouncement>
           </discovery_config>
         </builtin>
       </rtps>

@@ -195,3 +195,26 @@ TEST(Loss, LosingAFollowerAtATickIsTheSameOverDdsAsInProcessAndTheOthersArrive) 
     EXPECT_EQ(s["end"], "all_settled");
   }
 }
+
+// Troop 1 loses its leader (101 at tick 200) and then the successor (102 at
+// tick 260): 103 is not one of the two robots whose processes have GroupInfo
+// and Arbitration writers before Ready (wiring.h), so it makes them when it
+// first leads, and every reader matches them mid-run. Over DDS the run is
+// still the in-process run: its first samples wait in the writer's
+// TRANSIENT_LOCAL history until the readers match, and lockstep waits for them.
+TEST(Loss, AThirdLeaderMakesItsWritersMidRunAndTheRunIsTheSame) {
+  const std::string file = shoal::test::source_path("scenarios/four-way.yaml");
+  const std::vector<std::string> losses = {"--lose", "101@200", "--lose", "102@260"};
+  auto dds_args = losses, in_args = losses;
+  dds_args.insert(dds_args.begin(), file);
+  in_args.insert(in_args.begin(), file);
+  in_args.push_back("--in-process");
+  const auto dds = shoal::test::shoal_run(dds_args);
+  const auto in = shoal::test::shoal_run(in_args);
+  ASSERT_FALSE(dds.report.is_null()) << dds.output;
+  ASSERT_FALSE(in.report.is_null()) << in.output;
+  EXPECT_EQ(shoal::test::recording_difference(in.dir, dds.dir), "");
+  EXPECT_EQ(shoal::test::report_difference(in.report, dds.report), "");
+  EXPECT_EQ(dds.report["summary"]["lost"].size(), 2u);
+  expect_survivors_arrive(dds);
+}
