@@ -13,7 +13,8 @@ add_dependencies(shoal_system_support shoal shoal-sim shoal-agent shoal-coordina
 # so a lockstep test hogging both cores cannot slow it.
 file(GLOB system_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(REMOVE_ITEM system_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/test_many_troops.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_many_troops.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_hundred_processes.cpp)
 add_executable(shoal_system_tests ${system_sources})
 target_link_libraries(shoal_system_tests PRIVATE shoal_system_support GTest::gtest_main shoal::warnings)
 gtest_discover_tests(shoal_system_tests PROPERTIES LABELS system TIMEOUT 600 DISCOVERY_TIMEOUT 60)
@@ -23,9 +24,10 @@ target_link_libraries(shoal_realtime_tests PRIVATE shoal_system_support GTest::g
 gtest_discover_tests(shoal_realtime_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
                      DISCOVERY_TIMEOUT 60)
 
-# Six and eight troops over DDS (8 and 10 processes a run): one at a time,
-# nothing beside it; two at once on 2 cores took 15 times as long.
-add_executable(shoal_swarm_tests test_many_troops.cpp)
+# Six and eight troops over DDS (8 and 10 processes a run), and 98 robot
+# processes: one at a time, nothing beside it; two at once on 2 cores took 15
+# times as long.
+add_executable(shoal_swarm_tests test_many_troops.cpp test_hundred_processes.cpp)
 target_link_libraries(shoal_swarm_tests PRIVATE shoal_system_support GTest::gtest_main shoal::warnings)
 gtest_discover_tests(shoal_swarm_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
                      DISCOVERY_TIMEOUT 60)
