@@ -69,8 +69,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   run->add_flag("--agent-per-troop", ro.agent_per_troop, "one agent process per troop");
   run->add_option("--ready-timeout", ro.ready_timeout_s,
-                  "seconds to wait for every process to start (default 60, more from 60 "
-                  "agent processes on)")
+                  "seconds to wait for every process to start (default 60, plus 1 per agent "
+                  "process beyond 20)")
       ->check(CLI::PositiveNumber);
   run->add_option("--discovery", ro.discovery,
                   "simple, server (a Fast DDS Discovery Server for the run) or auto (default: "

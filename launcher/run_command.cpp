@@ -194,7 +194,7 @@ int run_scenario(const RunOptions& o) {
   const double ready_timeout =
       o.ready_timeout_s > 0
           ? o.ready_timeout_s
-          : 60.0 + 0.5 * static_cast<double>(std::max<std::size_t>(groups.size(), 60) - 60);
+          : 60.0 + 1.0 * static_cast<double>(std::max<std::size_t>(groups.size(), 20) - 20);
   if (!o.profile.empty()) common.insert(common.end(), {"--profile", o.profile});
   if (!o.log_level.empty()) common.insert(common.end(), {"--log-level", o.log_level});
 

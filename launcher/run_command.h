@@ -30,8 +30,9 @@ struct RunOptions {
   /// auto: server from kServerFromProcesses agent processes on.
   std::string discovery = "auto";
   /// Seconds the simulator waits for every process to be Ready and matched,
-  /// and the agents for the Scenario; 0: 60, plus half a second per agent
-  /// process beyond 60 (discovery grows with the square of the processes).
+  /// and the agents for the Scenario; 0: 60, plus a second per agent process
+  /// beyond 20 (discovery grows with the square of the processes: 98 robot
+  /// processes took 51 s on a quiet 2-core machine, 114 s beside two CPU hogs).
   double ready_timeout_s = 0;
 };
 
