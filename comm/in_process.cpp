@@ -21,10 +21,15 @@ T through_wire(const T& value, const WireContext& ctx) {
   return *back;
 }
 
+// Every robot of a troop hears exactly the same samples (its troop's states
+// and LocalInfo, every GroupInfo, RunStatus, the coordinator's answers), so
+// one book per troop files them once instead of once per robot: with 2000
+// robots, filing every state and GroupInfo for every robot cost more than
+// all the brains.
 struct Agent {
-  Agent(const Scenario& s, RobotId id) : brain(s, id), book(s) {}
+  Agent(const Scenario& s, RobotId id, InputBook& troop_book) : brain(s, id), book(troop_book) {}
   TroopBrain brain;
-  InputBook book;
+  InputBook& book;
 };
 
 }  // namespace
@@ -42,12 +47,15 @@ InProcessRun::InProcessRun(const Scenario& s, std::string scenario_hash, bool co
 
 void InProcessRun::run() {
   const auto t0 = std::chrono::steady_clock::now();
+  std::map<TroopId, InputBook> books;
+  for (const TroopSpec& t : s_.troops) books.try_emplace(t.id, s_);
   std::vector<std::unique_ptr<Agent>> agents;
-  for (const auto& setup : world_.setups()) agents.push_back(std::make_unique<Agent>(s_, setup.id));
+  for (const auto& setup : world_.setups())
+    agents.push_back(std::make_unique<Agent>(s_, setup.id, books.at(setup.troop)));
   std::optional<Arbiter> arbiter;
   if (coordinator_) {
     arbiter.emplace(claim_params(s_), arbiter_params(s_));
-    for (auto& a : agents) a->book.set_coordinator(InputBook::Coordinator::live);
+    for (auto& [t, book] : books) book.set_coordinator(InputBook::Coordinator::live);
   }
   const bool many_troops = s_.troops.size() > 1;
   const Tick limit = static_cast<Tick>(s_.time_limit / s_.dt);
@@ -76,11 +84,8 @@ void InProcessRun::run() {
       }
     std::vector<RobotState> sent;
     for (const auto& st : world_.states()) sent.push_back(through_wire(st, ctx_));
-    for (auto& a : agents) {
-      a->book.set_status(k, lost_at, wrecks);
-      for (const auto& st : sent)
-        if (st.troop == a->brain.troop()) a->book.add(st);
-    }
+    for (auto& [t, book] : books) book.set_status(k, lost_at, wrecks);
+    for (const auto& st : sent) books.at(st.troop).add(st);
     // Every live robot computes tick k from exactly the inputs it would wait for.
     std::vector<LocalInfo> locals;
     std::vector<GroupInfo> groups;
@@ -100,13 +105,11 @@ void InProcessRun::run() {
       if (d.group) groups.push_back(through_wire(*d.group, ctx_));
       world_.set_command(i, through_wire(d.command, ctx_));
     }
-    for (auto& a : agents) {
-      a->book.forget_through(k);
-      for (const auto& l : locals)
-        if (l.troop == a->brain.troop()) a->book.add(l);
-      if (many_troops)
-        for (const auto& g : groups) a->book.add(g);
-    }
+    for (auto& [t, book] : books) book.forget_through(k);
+    for (const auto& l : locals) books.at(l.troop).add(l);
+    if (many_troops)
+      for (auto& [t, book] : books)
+        for (const auto& g : groups) book.add(g);
     // The coordinator answers tick k's samples; the leaders use its answers at k + 1.
     if (arbiter) {
       if (!arbiter->update(k, groups, live_troops(s_, lost_at, k)))
@@ -116,9 +119,9 @@ void InProcessRun::run() {
         const auto back = from_msg(to_msg(arb, k), ctx_);
         if (!back) throw std::logic_error("an Arbitration was rejected at the wire boundary");
         recorder_.observe(back->arbitration, k, "coordinator");
-        for (auto& a : agents) a->book.add_arbitration(k, back->arbitration);
+        for (auto& [t, book] : books) book.add_arbitration(k, back->arbitration);
       }
-      for (auto& a : agents) a->book.add_coordinator_tick(k, arbiter->current().size());
+      for (auto& [t, book] : books) book.add_coordinator_tick(k, arbiter->current().size());
     }
     for (const auto& l : locals) recorder_.observe(l);
     for (const auto& g : groups) recorder_.observe(g);
