@@ -44,7 +44,11 @@ std::vector<Vec2> formation_axles(const Formation& f, double d) {
 }
 
 Slot slot_relative(const Formation& f, std::size_t leader, std::size_t follower, double d) {
-  const std::vector<Vec2> axles = formation_axles(f, d);
+  return slot_relative(formation_axles(f, d), leader, follower, d);
+}
+
+Slot slot_relative(const std::vector<Vec2>& axles, std::size_t leader, std::size_t follower,
+                   double d) {
   if (leader >= axles.size() || follower >= axles.size())
     throw std::out_of_range("slot_relative: robot index outside the formation");
   return polar(axles[follower] - axles[leader] + Vec2(d, 0.0));

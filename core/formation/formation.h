@@ -29,5 +29,9 @@ std::vector<Vec2> formation_axles(const Formation& f, double d);
 /// The slot of `follower` (index into formation_axles) relative to robot `leader`
 /// standing in as the troop's leader (used for succession).
 Slot slot_relative(const Formation& f, std::size_t leader, std::size_t follower, double d);
+/// The same from the formation's axles (formation_axles(f, d)), for callers
+/// that ask every tick: the axles cost a sine and cosine per robot.
+Slot slot_relative(const std::vector<Vec2>& axles, std::size_t leader, std::size_t follower,
+                   double d);
 
 }  // namespace shoal

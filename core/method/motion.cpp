@@ -52,12 +52,13 @@ std::size_t robot_index(const TroopSpec& t, RobotId id) {
 }
 
 double formation_radius(const Scenario& s, const TroopSpec& t) {
+  const std::vector<Pose2> goals = goal_poses(s, t);
   Vec2 c = Vec2::Zero();
-  for (std::size_t i = 0; i < t.robots.size(); ++i) c += goal_pose(s, t, i).position();
+  for (std::size_t i = 0; i < t.robots.size(); ++i) c += goals[i].position();
   c /= static_cast<double>(std::max<std::size_t>(t.robots.size(), 1));
   double r = 0;
   for (std::size_t i = 0; i < t.robots.size(); ++i)
-    r = std::max(r, (goal_pose(s, t, i).position() - c).norm());
+    r = std::max(r, (goals[i].position() - c).norm());
   return r;
 }
 
@@ -67,9 +68,15 @@ double wreck_keep(const Scenario& s) {
 
 std::vector<Pose2> goals_given_losses(const Scenario& s, const TroopSpec& t,
                                       const std::vector<RobotState>& troop) {
-  std::vector<Pose2> own;
-  for (std::size_t j = 0; j < t.robots.size(); ++j) own.push_back(goal_pose(s, t, j));
-  if (troop.size() != t.robots.size()) return own;
+  return goals_given_losses(s, goal_poses(s, t), troop);
+}
+
+std::vector<Pose2> goals_given_losses(const Scenario& s, const std::vector<Pose2>& own,
+                                      const std::vector<RobotState>& troop) {
+  // Nothing lost, nothing handed over (handed_goals keeps every goal).
+  if (troop.size() != own.size() ||
+      std::none_of(troop.begin(), troop.end(), [](const RobotState& r) { return r.lost; }))
+    return own;
   std::vector<Vec2> goals;
   for (const Pose2& g : own) goals.push_back(g.position());
   std::vector<Pose2> out;
@@ -112,13 +119,17 @@ std::vector<std::pair<RobotId, Vec2>> wrecks_in(const Observation& obs) {
 }
 
 TroopMotion::TroopMotion(const Scenario& s, const TroopSpec& t, std::size_t index)
-    : scenario_(s), troop_(&t), index_(index) {
+    : scenario_(s),
+      troop_(&t),
+      index_(index),
+      axles_(formation_axles(t.formation, s.sbc.d)),
+      own_goals_(goal_poses(s, t)) {
   if (s.troops.size() > 2) formation_radius_ = formation_radius(s, t);
   // The farthest slot from robot i, as the troop's leader. A successor
   // leads a formation it is not at the head of: its followers' slots reach
   // farther from it than from the first leader (in a wedge of three, 0.24 m
   // sideways rather than 0.12 m), and its detours keep that much more.
-  const std::vector<Vec2> axles = formation_axles(t.formation, s.sbc.d);
+  const std::vector<Vec2>& axles = axles_;
   const auto slot_reach = [&](std::size_t i) {
     double r = 0;
     for (const Vec2& a : axles) r = std::max(r, (a - axles[i]).norm());
@@ -128,11 +139,12 @@ TroopMotion::TroopMotion(const Scenario& s, const TroopSpec& t, std::size_t inde
 }
 
 Pose2 TroopMotion::goal_of(std::size_t i) const {
-  return i < goals_.size() ? goals_[i] : goal_pose(scenario_, *troop_, i);
+  if (i < goals_.size()) return goals_[i];
+  return i < own_goals_.size() ? own_goals_[i] : goal_pose(scenario_, *troop_, i);
 }
 
 Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const LocalInfo& plan) {
-  goals_ = goals_given_losses(scenario_, *troop_, obs.troop);
+  goals_ = goals_given_losses(scenario_, own_goals_, obs.troop);
   const RobotState& me = obs.troop[index_];
   const LocalInfo& p = plan;
   const RobotId self = troop_->robots[index_];
@@ -185,7 +197,7 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
     // leader's slots lie elsewhere) would walk into a way it keeps out of.
     if (formation_radius_ && p.maneuver == Maneuver::yield && p.speed_cap == 0 && !ref.arrived)
       return {};
-    const Slot slot = slot_relative(troop_->formation, anchor, index_, scenario_.sbc.d);
+    const Slot slot = slot_relative(axles_, anchor, index_, scenario_.sbc.d);
     // An arrived leader may stand turned (it stops short rather than circle its
     // goal): the slots that are the followers' goals hang off its goal pose.
     if (ref.arrived) {
@@ -198,11 +210,11 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
               round_obstacles(me, goal.position(), wrecks, p, first(goal.position()), lead))
         return *round;
       // A goal handed over from a lost troop-mate is no slot of its own: straight at it.
-      const Pose2 own = goal_pose(scenario_, *troop_, index_);
+      const Pose2 own = own_goals_.at(index_);
       if (goal.x != own.x || goal.y != own.y)
         return drive_at(me, goal.position(), std::min(troop_->cruise_speed, kParkSpeed));
-      return sbc_command(goal_pose(scenario_, *troop_, anchor), Twist{}, me.pose, slot,
-                         scenario_.sbc, scenario_.drive);
+      return sbc_command(own_goals_.at(anchor), Twist{}, me.pose, slot, scenario_.sbc,
+                         scenario_.drive);
     }
     const Vec2 to = slot_point(ref.pose, slot);
     if (const auto round = round_obstacles(me, to, wrecks, p, first(to), lead)) return *round;
@@ -346,10 +358,11 @@ Twist TroopMotion::drive_park(const RobotState& st, TroopId parked,
     std::vector<Vec2> standing;
     for (const TroopSpec& t : scenario_.troops) {
       if (t.id != parked && t.id != troop_->id) continue;
+      const std::vector<Pose2> parked_goals =
+          t.id == parked ? goal_poses(scenario_, t) : std::vector<Pose2>{};
       for (std::size_t i = 0; i < t.robots.size(); ++i)
         if (t.id == parked || i != index_)
-          standing.push_back(t.id == parked ? goal_pose(scenario_, t, i).position()
-                                            : goal_of(i).position());
+          standing.push_back(t.id == parked ? parked_goals[i].position() : goal_of(i).position());
     }
     for (const auto& w : wrecks) standing.push_back(w.second);
     ClearPathParams cp;

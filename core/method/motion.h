@@ -28,6 +28,9 @@ double wreck_keep(const Scenario& s);
 /// judges arrival).
 std::vector<Pose2> goals_given_losses(const Scenario& s, const TroopSpec& t,
                                       const std::vector<RobotState>& troop);
+/// The same from the troop's own goals (goal_poses), which do not change.
+std::vector<Pose2> goals_given_losses(const Scenario& s, const std::vector<Pose2>& own,
+                                      const std::vector<RobotState>& troop);
 /// The robots lost by the observation's tick, where they stand: RunStatus's,
 /// and the own troop's lost robots in any case.
 std::vector<std::pair<RobotId, Vec2>> wrecks_in(const Observation& obs);
@@ -143,7 +146,11 @@ class TroopMotion {
 
   const Scenario& scenario_;
   const TroopSpec* troop_;
-  std::size_t index_;                       ///< own index in the troop
+  std::size_t index_;  ///< own index in the troop
+  // The formation's axles and the troop's own goals never change: computed
+  // once, not for every robot at every tick (a sine and cosine per robot).
+  std::vector<Vec2> axles_;
+  std::vector<Pose2> own_goals_;
   std::vector<Pose2> goals_;                ///< the troop's goals at this tick, by index
   std::optional<double> formation_radius_;  ///< more than two troops: the own formation's
   double successor_reach_ = 0;  ///< m its slots reach farther from it, leading, than from the first

@@ -112,8 +112,7 @@ std::optional<Twist> TroopMotion::wait_for_mate(const Observation& obs,
       if (distance_to_segment(q, way[j], way[j + 1]) < keep) on_way = true;
     if (!on_way) continue;
     in_way = true;
-    const Vec2 slot =
-        slot_point(me.pose, slot_relative(troop_->formation, index_, i, scenario_.sbc.d));
+    const Vec2 slot = slot_point(me.pose, slot_relative(axles_, index_, i, scenario_.sbc.d));
     if ((control_point(obs.troop[i].pose, scenario_.sbc.d) - slot).norm() > kInSlot) coming = true;
   }
   if (!in_way) return std::nullopt;

@@ -18,7 +18,8 @@ constexpr double kReplanMove = 0.001;  ///< m a reuniting robot or its slot move
 
 }  // namespace
 
-Reunion::Reunion(const Scenario& s, const TroopSpec& t) : scenario_(s), troop_(&t) {}
+Reunion::Reunion(const Scenario& s, const TroopSpec& t)
+    : scenario_(s), troop_(&t), axles_(formation_axles(t.formation, s.sbc.d)) {}
 
 void Reunion::unify(LocalInfo& p, const Observation& obs, std::size_t l0,
                     const StrategyRules& rules) {
@@ -68,7 +69,7 @@ void Reunion::unify(LocalInfo& p, const Observation& obs, std::size_t l0,
         // that leader, measured against the original leader's heading.
         a.role = Role::flock;
         a.ref = troop[*lead].id;
-        const Slot rel = slot_relative(troop_->formation, *lead, i, scenario_.sbc.d);
+        const Slot rel = slot_relative(axles_, *lead, i, scenario_.sbc.d);
         a.l_d = rel.l;
         a.psi_d = rel.psi;
       }
@@ -92,7 +93,7 @@ std::size_t Reunion::steers_alone(const Assignment& a, const std::vector<RobotSt
 
 // Where robot i's control point belongs, its slot behind the leader l0.
 Vec2 Reunion::slot_of(const std::vector<RobotState>& troop, std::size_t l0, std::size_t i) const {
-  return slot_point(troop[l0].pose, slot_relative(troop_->formation, l0, i, scenario_.sbc.d));
+  return slot_point(troop[l0].pose, slot_relative(axles_, l0, i, scenario_.sbc.d));
 }
 
 // More than two troops: a troop still reuniting when it has to avoid a new

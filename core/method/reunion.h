@@ -33,6 +33,7 @@ class Reunion {
 
   const Scenario& scenario_;
   const TroopSpec* troop_;
+  std::vector<Vec2> axles_;  ///< formation_axles, once: slot_of is asked per robot per tick
   // Reuniting round a parked troop: each robot's last plan, by robot.
   struct Memo {
     bool valid = false;

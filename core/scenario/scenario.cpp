@@ -37,13 +37,17 @@ std::vector<RobotId> Scenario::all_robots() const {
 
 namespace {
 
-/// Robot `index` of troop t placed in formation around a leader standing at
-/// `leader` (followers head like the leader).
+/// Robot `index` of a troop whose formation has `axles` placed in formation
+/// around a leader standing at `leader` (followers head like the leader).
+Pose2 in_formation(const std::vector<Vec2>& axles, std::size_t index, const Pose2& leader) {
+  if (index == 0) return leader;
+  const Vec2 axle = leader.position() + rotate(axles.at(index), leader.theta);
+  return {axle.x(), axle.y(), leader.theta};
+}
+
 Pose2 in_formation(const Scenario& s, const TroopSpec& t, std::size_t index, const Pose2& leader) {
   if (index == 0) return leader;
-  const Vec2 axle =
-      leader.position() + rotate(formation_axles(t.formation, s.sbc.d).at(index), leader.theta);
-  return {axle.x(), axle.y(), leader.theta};
+  return in_formation(formation_axles(t.formation, s.sbc.d), index, leader);
 }
 
 }  // namespace
@@ -54,6 +58,15 @@ Pose2 start_pose(const Scenario& s, const TroopSpec& t, std::size_t index) {
 
 Pose2 goal_pose(const Scenario& s, const TroopSpec& t, std::size_t index) {
   return in_formation(s, t, index, {t.target.x(), t.target.y(), route_heading(t)});
+}
+
+std::vector<Pose2> goal_poses(const Scenario& s, const TroopSpec& t) {
+  const std::vector<Vec2> axles = formation_axles(t.formation, s.sbc.d);
+  const Pose2 leader{t.target.x(), t.target.y(), route_heading(t)};
+  std::vector<Pose2> out;
+  out.reserve(t.robots.size());
+  for (std::size_t i = 0; i < t.robots.size(); ++i) out.push_back(in_formation(axles, i, leader));
+  return out;
 }
 
 double route_heading(const TroopSpec& t) {

@@ -90,6 +90,8 @@ bool wants_coordinator(const Scenario& s);
 Pose2 start_pose(const Scenario& s, const TroopSpec& t, std::size_t index);
 /// Where a robot must end (its slot at the target, heading along the route).
 Pose2 goal_pose(const Scenario& s, const TroopSpec& t, std::size_t index);
+/// Every robot's goal_pose, by index, from one formation_axles.
+std::vector<Pose2> goal_poses(const Scenario& s, const TroopSpec& t);
 /// Heading of the troop's straight route, start to target.
 double route_heading(const TroopSpec& t);
 

@@ -5,11 +5,14 @@
 
 namespace shoal {
 
-FormationTracker::FormationTracker(const Scenario& s) : s_(s) {}
+FormationTracker::FormationTracker(const Scenario& s) : s_(s) {
+  for (const auto& t : s.troops) axles_[t.id] = formation_axles(t.formation, s.sbc.d);
+}
 
 void FormationTracker::record(const World& w) {
   const auto& states = w.states();
   for (const auto& t : s_.troops) {
+    const std::vector<Vec2>& axles = axles_.at(t.id);
     std::vector<const RobotState*> troop;
     for (RobotId id : t.robots) troop.push_back(&states[w.index_of(id)]);
     std::size_t leader = 0;
@@ -18,7 +21,7 @@ void FormationTracker::record(const World& w) {
     Sample smp{w.tick(), troop[leader]->applied.v, 0.0, 0};
     for (std::size_t j = 0; j < troop.size(); ++j) {
       if (j == leader || troop[j]->lost) continue;
-      const Slot slot = slot_relative(t.formation, leader, j, s_.sbc.d);
+      const Slot slot = slot_relative(axles, leader, j, s_.sbc.d);
       const Vec2 err =
           control_point(troop[j]->pose, s_.sbc.d) - slot_point(troop[leader]->pose, slot);
       smp.sum_sq += err.squaredNorm();

@@ -40,6 +40,7 @@ class FormationTracker {
     std::size_t n;
   };
   const Scenario& s_;
+  std::map<TroopId, std::vector<Vec2>> axles_;  ///< each troop's formation_axles, once
   std::map<TroopId, std::vector<Sample>> samples_;
 };
 
