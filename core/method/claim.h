@@ -1,6 +1,7 @@
 #pragma once
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
@@ -92,6 +93,33 @@ double distance_outside(const Region& r, const Vec2& p);
 bool entries_intersect(const ClaimEntry& a, const ClaimEntry& b);
 /// Whether two claims conflict: some entry of one intersects some entry of the other.
 bool claims_conflict(const Claim& a, const Claim& b);
+
+/// The axis-aligned box round every region of a claim: most pairs of troops
+/// are far apart, and a box test is four comparisons where two claims'
+/// entries take a separating-axis test each.
+struct ClaimBox {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  ClaimBox() = default;
+  explicit ClaimBox(const Claim& c) {
+    for (const ClaimEntry& e : c.entries)
+      for (const Vec2& v : e.region) add(v);
+  }
+  void add(const Vec2& v) {
+    x0 = std::min(x0, v.x()), y0 = std::min(y0, v.y());
+    x1 = std::max(x1, v.x()), y1 = std::max(y1, v.y());
+  }
+  /// Whether the boxes come within `slack` (m) of each other.
+  bool meets(const ClaimBox& o, double slack = 0) const {
+    return x0 <= o.x1 + slack && o.x0 <= x1 + slack && y0 <= o.y1 + slack && o.y0 <= y1 + slack;
+  }
+};
+/// m: boxes farther apart than this hold claims that claims_conflict never
+/// finds in conflict, even in floating point. Regions a gap g apart are
+/// separated along one of their edge normals by at least g cos(3 pi / 8)
+/// (octagons: no corner turns more than 3 pi / 4), while the test's rounding
+/// is about 1e-13 m at a few hundred metres from the origin; touching boxes
+/// (slack 0) could hold regions that test finds to touch.
+inline constexpr double kClaimBoxSlack = 1e-9;
 /// Whether p lies in some entry of c that holds tick k.
 bool claim_holds(const Claim& c, Tick k, const Vec2& p);
 /// How far p lies outside every entry of c that holds tick k (0 when inside

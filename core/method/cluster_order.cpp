@@ -90,15 +90,31 @@ std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<Gro
             [](const GroupInfo* a, const GroupInfo* b) { return a->troop < b->troop; });
   std::vector<Claim> claims;
   for (const GroupInfo* g : live) claims.push_back(nominal_claim(*g, p));
+  // Boxes first: with 40 troops, 780 pairs of four claim tests each, and
+  // every leader's fallback runs them too.
+  std::vector<ClaimBox> nominal_box, published_box;
+  for (std::size_t i = 0; i < live.size(); ++i) {
+    nominal_box.emplace_back(claims[i]);
+    published_box.emplace_back(live[i]->claim);
+  }
+  const auto conflict = [](const Claim& a, const ClaimBox& ba, const Claim& b, const ClaimBox& bb) {
+    return ba.meets(bb, kClaimBoxSlack) && claims_conflict(a, b);
+  };
   std::vector<std::pair<TroopId, TroopId>> out;
   // The claims they publish count too: a troop that goes round another, or
   // slows, moves elsewhere than its nominal claim says.
   for (std::size_t i = 0; i < live.size(); ++i)
-    for (std::size_t j = i + 1; j < live.size(); ++j)
-      if (claims_conflict(claims[i], claims[j]) ||
-          claims_conflict(live[i]->claim, live[j]->claim) ||
-          claims_conflict(claims[i], live[j]->claim) || claims_conflict(live[i]->claim, claims[j]))
+    for (std::size_t j = i + 1; j < live.size(); ++j) {
+      const Claim& ni = claims[i];
+      const Claim& nj = claims[j];
+      const Claim& pi = live[i]->claim;
+      const Claim& pj = live[j]->claim;
+      if (conflict(ni, nominal_box[i], nj, nominal_box[j]) ||
+          conflict(pi, published_box[i], pj, published_box[j]) ||
+          conflict(ni, nominal_box[i], pj, published_box[j]) ||
+          conflict(pi, published_box[i], nj, nominal_box[j]))
         out.push_back({live[i]->troop, live[j]->troop});
+    }
   return out;
 }
 

@@ -9,19 +9,8 @@
 namespace shoal {
 namespace {
 
-// Boxes first: most pairs of troops are far apart, and a box test is four
-// comparisons where two claims' entries take a separating-axis test each.
-struct Box {
-  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  explicit Box(const Claim& c) {
-    for (const ClaimEntry& e : c.entries)
-      for (const Vec2& v : e.region) {
-        x0 = std::min(x0, v.x()), y0 = std::min(y0, v.y());
-        x1 = std::max(x1, v.x()), y1 = std::max(y1, v.y());
-      }
-  }
-  bool meets(const Box& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
-};
+// Boxes first (ClaimBox).
+using Box = ClaimBox;
 
 bool meet(const Claim& a, const Box& ba, const Claim& b, const Box& bb) {
   return ba.meets(bb) && claims_conflict(a, b);

@@ -15,22 +15,6 @@ namespace {
 // times the cost of the run itself).
 constexpr Tick kFollowEvery = 10;
 
-struct Box {
-  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  void add(const Vec2& v) {
-    x0 = std::min(x0, v.x()), y0 = std::min(y0, v.y());
-    x1 = std::max(x1, v.x()), y1 = std::max(y1, v.y());
-  }
-  bool meets(const Box& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
-};
-
-Box box_of(const Claim& c) {
-  Box b;
-  for (const ClaimEntry& e : c.entries)
-    for (const Vec2& v : e.region) b.add(v);
-  return b;
-}
-
 }  // namespace
 
 const char* ClaimCheck::header() {
@@ -131,10 +115,10 @@ void ClaimCheck::judge(Tick k) {
 std::uint64_t ClaimCheck::pairs_in_conflict(const std::map<TroopId, Claims>& claims,
                                             Claim Claims::*which) {
   std::vector<const Claim*> list;
-  std::vector<Box> boxes;
+  std::vector<ClaimBox> boxes;
   for (const auto& [troop, both] : claims) {
     list.push_back(&(both.*which));
-    boxes.push_back(box_of(both.*which));
+    boxes.emplace_back(both.*which);
   }
   std::uint64_t n = 0;
   for (std::size_t i = 0; i < list.size(); ++i)
