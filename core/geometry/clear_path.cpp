@@ -48,6 +48,39 @@ struct Field {
   }
 };
 
+// m of rounding a centre's distance to the grid is allowed before it may
+// count: far more than a distance's rounding error, far less than a cell.
+constexpr double kNearTolerance = 1e-6;
+
+// The part of a Field that can reach into the grid's box [lo, hi]: the
+// centres that may block a cell (closer than their hard distance to the box)
+// and those that may crowd one (closer than soft). The others leave every
+// cell free and uncrowded, so A* gets the same answers from these alone; a
+// grid across one troop among many standing troops asks a few of them for
+// every cell it opens instead of all.
+struct GridField {
+  Field blocking, crowding;
+  GridField(const Field& f, const Vec2& lo, const Vec2& hi) {
+    blocking.soft = crowding.soft = f.soft;
+    for (std::size_t i = 0; i < f.centres.size(); ++i) {
+      const Vec2& c = f.centres[i];
+      const Vec2 out(std::max({0.0, lo.x() - c.x(), c.x() - hi.x()}),
+                     std::max({0.0, lo.y() - c.y(), c.y() - hi.y()}));
+      const double d = out.norm() - kNearTolerance;
+      if (d < f.hard[i]) {
+        blocking.centres.push_back(c);
+        blocking.hard.push_back(f.hard[i]);
+      }
+      if (d < f.soft && f.soft - f.hard[i] > 0) {
+        crowding.centres.push_back(c);
+        crowding.hard.push_back(f.hard[i]);
+      }
+    }
+  }
+  bool free(const Vec2& q) const { return blocking.excess(q) >= 0; }
+  double crowding_at(const Vec2& q) const { return crowding.crowding(q); }
+};
+
 std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
                         const ClearPathParams& p) {
   Vec2 lo = start.cwiseMin(goal), hi = start.cwiseMax(goal);
@@ -66,12 +99,19 @@ std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
   const std::size_t n = static_cast<std::size_t>(nx) * ny;
   std::vector<double> cost(n, kInf);
   std::vector<std::int64_t> from(n, -1);
+  const GridField near(f, centre(0, 0), centre(nx - 1, ny - 1));
   std::vector<signed char> state(n, 0);  // 0 unknown, 1 free, -1 blocked
   const auto free_cell = [&](int i, int j) {
     signed char& s = state[index(i, j)];
     if (s == 0)
-      s = (i == si && j == sj) || (i == gi && j == gj) || f.excess(centre(i, j)) >= 0 ? 1 : -1;
+      s = (i == si && j == sj) || (i == gi && j == gj) || near.free(centre(i, j)) ? 1 : -1;
     return s == 1;
+  };
+  // A cell's crowding, once: up to eight neighbours relax into it.
+  std::vector<double> crowding(n, -1);
+  const auto crowding_of = [&](std::size_t m, const Vec2& q) {
+    if (crowding[m] < 0) crowding[m] = near.crowding_at(q);
+    return crowding[m];
   };
   using Item = std::pair<double, std::size_t>;  // (cost + heuristic, cell): ties by cell index
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
@@ -91,8 +131,8 @@ std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
         if (ni < 0 || nj < 0 || ni >= nx || nj >= ny || !free_cell(ni, nj)) continue;
         const Vec2 q = centre(ni, nj);
         const double step = p.cell * std::hypot(di, dj);
-        const double g = cost[c] + step * (1 + p.soft_weight * f.crowding(q));
         const std::size_t m = index(ni, nj);
+        const double g = cost[c] + step * (1 + p.soft_weight * crowding_of(m, q));
         if (g + 1e-12 >= cost[m]) continue;
         cost[m] = g;
         from[m] = static_cast<std::int64_t>(c);
