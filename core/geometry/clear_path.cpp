@@ -10,23 +10,62 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The standing robots with the distance each one must be kept at.
+// m of rounding a centre's distance to the plan's box is allowed: far more
+// than a distance's rounding error, far less than a cell.
+constexpr double kBoxTolerance = 1e-6;
+
+// The standing robots with the distance each one must be kept at, nearest
+// the plan's box first. Every point the plan asks about lies in that box (the
+// grid's cells and what lies between them), so a centre's distance to the box
+// bounds its distance to any of them: the scans below stop at the first
+// centre from which on none can change the answer. A plan across one troop
+// among many standing troops asks a few centres for every cell it opens
+// instead of all. Minimum and maximum do not depend on the order of their
+// terms, so the answers are those of a scan over every centre.
 struct Field {
   std::vector<Vec2> centres;
   std::vector<double> hard;
   double soft = 0;
+  std::vector<double> reach;  ///< each centre's distance to the box, less the tolerance
+  std::vector<double> floor;  ///< no centre from i on has an excess below floor[i] in the box
+
+  Field(const std::vector<Vec2>& standing, std::vector<double> hard_of, double soft_distance,
+        const Vec2& lo, const Vec2& hi)
+      : soft(soft_distance) {
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t i = 0; i < standing.size(); ++i) {
+      const Vec2& c = standing[i];
+      const Vec2 out(std::max({0.0, lo.x() - c.x(), c.x() - hi.x()}),
+                     std::max({0.0, lo.y() - c.y(), c.y() - hi.y()}));
+      order.push_back({out.norm() - kBoxTolerance, i});
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& [d, i] : order) {
+      centres.push_back(standing[i]);
+      hard.push_back(hard_of[i]);
+      reach.push_back(d);
+      floor.push_back(d - hard_of[i]);
+    }
+    for (std::size_t i = floor.size(); i-- > 1;) floor[i - 1] = std::min(floor[i - 1], floor[i]);
+  }
 
   // How much farther than its own hard distance the nearest centre is.
   double excess(const Vec2& q) const {
     double e = kInf;
-    for (std::size_t i = 0; i < centres.size(); ++i)
+    for (std::size_t i = 0; i < centres.size() && floor[i] < e; ++i)
       e = std::min(e, (q - centres[i]).norm() - hard[i]);
     return e;
+  }
+  // excess(q) >= 0.
+  bool clear(const Vec2& q) const {
+    for (std::size_t i = 0; i < centres.size() && floor[i] < 0; ++i)
+      if ((q - centres[i]).norm() - hard[i] < 0) return false;
+    return true;
   }
   // 0 beyond the soft distance of every centre, 1 at a hard distance.
   double crowding(const Vec2& q) const {
     double c = 0;
-    for (std::size_t i = 0; i < centres.size(); ++i) {
+    for (std::size_t i = 0; i < centres.size() && reach[i] < soft; ++i) {
       const double span = soft - hard[i];
       if (span <= 0) continue;
       c = std::max(c, std::clamp((soft - (q - centres[i]).norm()) / span, 0.0, 1.0));
@@ -48,37 +87,23 @@ struct Field {
   }
 };
 
-// m of rounding a centre's distance to the grid is allowed before it may
-// count: far more than a distance's rounding error, far less than a cell.
-constexpr double kNearTolerance = 1e-6;
+// The box every point a plan asks about lies in: the grid's (astar), one
+// cell wider for its last row and column.
+std::pair<Vec2, Vec2> plan_box(const Vec2& start, const Vec2& goal, const ClearPathParams& p) {
+  const Vec2 lo = start.cwiseMin(goal) - Vec2::Constant(p.margin + p.cell);
+  const Vec2 hi = start.cwiseMax(goal) + Vec2::Constant(p.margin + 2 * p.cell);
+  return {lo, hi};
+}
 
-// The part of a Field that can reach into the grid's box [lo, hi]: the
-// centres that may block a cell (closer than their hard distance to the box)
-// and those that may crowd one (closer than soft). The others leave every
-// cell free and uncrowded, so A* gets the same answers from these alone; a
-// grid across one troop among many standing troops asks a few of them for
-// every cell it opens instead of all.
-struct GridField {
-  Field blocking, crowding;
-  GridField(const Field& f, const Vec2& lo, const Vec2& hi) {
-    blocking.soft = crowding.soft = f.soft;
-    for (std::size_t i = 0; i < f.centres.size(); ++i) {
-      const Vec2& c = f.centres[i];
-      const Vec2 out(std::max({0.0, lo.x() - c.x(), c.x() - hi.x()}),
-                     std::max({0.0, lo.y() - c.y(), c.y() - hi.y()}));
-      const double d = out.norm() - kNearTolerance;
-      if (d < f.hard[i]) {
-        blocking.centres.push_back(c);
-        blocking.hard.push_back(f.hard[i]);
-      }
-      if (d < f.soft && f.soft - f.hard[i] > 0) {
-        crowding.centres.push_back(c);
-        crowding.hard.push_back(f.hard[i]);
-      }
-    }
+// A* pops the cheapest entry first, ties to the lower cell index.
+struct Open {
+  double key;
+  std::size_t cell;
+};
+struct Later {
+  bool operator()(const Open& a, const Open& b) const {
+    return b.key < a.key || (!(a.key < b.key) && b.cell < a.cell);
   }
-  bool free(const Vec2& q) const { return blocking.excess(q) >= 0; }
-  double crowding_at(const Vec2& q) const { return crowding.crowding(q); }
 };
 
 std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
@@ -99,22 +124,22 @@ std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
   const std::size_t n = static_cast<std::size_t>(nx) * ny;
   std::vector<double> cost(n, kInf);
   std::vector<std::int64_t> from(n, -1);
-  const GridField near(f, centre(0, 0), centre(nx - 1, ny - 1));
   std::vector<signed char> state(n, 0);  // 0 unknown, 1 free, -1 blocked
   const auto free_cell = [&](int i, int j) {
     signed char& s = state[index(i, j)];
-    if (s == 0)
-      s = (i == si && j == sj) || (i == gi && j == gj) || near.free(centre(i, j)) ? 1 : -1;
+    if (s == 0) s = (i == si && j == sj) || (i == gi && j == gj) || f.clear(centre(i, j)) ? 1 : -1;
     return s == 1;
   };
   // A cell's crowding, once: up to eight neighbours relax into it.
   std::vector<double> crowding(n, -1);
   const auto crowding_of = [&](std::size_t m, const Vec2& q) {
-    if (crowding[m] < 0) crowding[m] = near.crowding_at(q);
+    if (crowding[m] < 0) crowding[m] = f.crowding(q);
     return crowding[m];
   };
-  using Item = std::pair<double, std::size_t>;  // (cost + heuristic, cell): ties by cell index
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  double steps[3][3];
+  for (int di = -1; di <= 1; ++di)
+    for (int dj = -1; dj <= 1; ++dj) steps[di + 1][dj + 1] = p.cell * std::hypot(di, dj);
+  std::priority_queue<Open, std::vector<Open>, Later> open;
   cost[index(si, sj)] = 0;
   open.push({(goal - centre(si, sj)).norm(), index(si, sj)});
   const std::size_t target = index(gi, gj);
@@ -130,7 +155,7 @@ std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
         const int ni = ci + di, nj = cj + dj;
         if (ni < 0 || nj < 0 || ni >= nx || nj >= ny || !free_cell(ni, nj)) continue;
         const Vec2 q = centre(ni, nj);
-        const double step = p.cell * std::hypot(di, dj);
+        const double step = steps[di + 1][dj + 1];
         const std::size_t m = index(ni, nj);
         const double g = cost[c] + step * (1 + p.soft_weight * crowding_of(m, q));
         if (g + 1e-12 >= cost[m]) continue;
@@ -198,13 +223,13 @@ std::optional<Polyline> plan_clear_path(const Vec2& start, const Vec2& goal,
                                         const std::vector<Vec2>& standing,
                                         const ClearPathParams& p) {
   if ((goal - start).norm() < 1e-9) return std::nullopt;
-  Field f;
-  f.soft = p.soft;
+  std::vector<double> hard;
   for (const Vec2& c : standing) {
     const double d = std::min((start - c).norm(), (goal - c).norm());
-    f.centres.push_back(c);
-    f.hard.push_back(std::min(p.hard, d - p.cell));
+    hard.push_back(std::min(p.hard, d - p.cell));
   }
+  const auto [lo, hi] = plan_box(start, goal, p);
+  const Field f(standing, std::move(hard), p.soft, lo, hi);
   const std::vector<Vec2> cells = astar(start, goal, f, p);
   if (cells.size() < 2) return std::nullopt;
   std::vector<Vec2> pts = smooth(shortcut(cells, f, p), f, p);
