@@ -75,7 +75,7 @@ void AgentNode::receive_scenario() {
 
 void AgentNode::build_robots() {
   const Scenario& s = scenario_->scenario;
-  ctx_ = WireContext{&s, &rejects_};
+  ctx_ = wire_context(s, &rejects_);
   for (RobotId id : opt_.robots) {
     if (!s.troop_of(id))
       throw AgentUsageError("robot " + std::to_string(id) + " is not in scenario " + s.name);

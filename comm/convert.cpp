@@ -40,6 +40,13 @@ std::map<std::string, std::uint64_t> RejectCounter::by_cause() const {
   return counts_;
 }
 
+WireContext wire_context(const Scenario& s, RejectCounter* rejects) {
+  auto index = std::make_shared<std::unordered_map<RobotId, std::size_t>>();
+  for (std::size_t t = 0; t < s.troops.size(); ++t)
+    for (RobotId id : s.troops[t].robots) index->emplace(id, t);  // the first troop, as troop_of
+  return WireContext{&s, rejects, std::move(index)};
+}
+
 namespace {
 
 // Collects the first reason a sample is unacceptable.
@@ -64,8 +71,13 @@ class Check {
   }
   const TroopSpec* robot(std::uint32_t id, const char* field) {
     if (!ctx_.scenario) return nullptr;
-    const TroopSpec* t = ctx_.scenario->troop_of(id);
-    fail_if(!t, std::string("unknown robot id in ") + field);
+    const TroopSpec* t = nullptr;
+    if (!ctx_.troop_index) {
+      t = ctx_.scenario->troop_of(id);
+    } else if (const auto it = ctx_.troop_index->find(id); it != ctx_.troop_index->end()) {
+      t = &ctx_.scenario->troops[it->second];
+    }
+    if (!t) fail_if(true, std::string("unknown robot id in ") + field);
     return t;
   }
   void troop(std::uint32_t id) {

@@ -1,8 +1,10 @@
 #pragma once
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "method/arbitration.h"
@@ -29,7 +31,14 @@ class RejectCounter {
 struct WireContext {
   const Scenario* scenario = nullptr;
   RejectCounter* rejects = nullptr;
+  /// Robot id -> index of its troop in scenario->troops (Scenario::troop_of's
+  /// answer, looked up rather than searched: every sample names robots, and
+  /// 2000 robots' states and commands each tick made that search quadratic).
+  /// Null: troop_of.
+  std::shared_ptr<const std::unordered_map<RobotId, std::size_t>> troop_index;
 };
+/// The context for scenario s, with its troop_index.
+WireContext wire_context(const Scenario& s, RejectCounter* rejects);
 
 /// core -> IDL. Values are copied as they are; core guarantees they are valid.
 msg::RobotState to_msg(const RobotState& s);

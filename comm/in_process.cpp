@@ -42,7 +42,7 @@ InProcessRun::InProcessRun(const Scenario& s, std::string scenario_hash, bool co
       recorder_(s),
       coordinator_(coordinator),
       losses_(std::move(losses)) {
-  ctx_ = WireContext{&s_, &rejects_};
+  ctx_ = wire_context(s_, &rejects_);
 }
 
 void InProcessRun::run() {

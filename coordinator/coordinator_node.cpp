@@ -47,7 +47,7 @@ void CoordinatorNode::receive_scenario() {
   scenario_ = wait_for_scenario(*scenario_in_, wake_, opt_.scenario_wait_s, opt_.dds.domain, stop_);
   if (!scenario_) return;
   const Scenario& s = scenario_->scenario;
-  ctx_ = WireContext{&s, &rejects_};
+  ctx_ = wire_context(s, &rejects_);
   arbiter_.emplace(claim_params(s), arbiter_params(s));
   spdlog::info("scenario {} ({}): {} troops", s.name, scenario_->hash, s.troops.size());
 }

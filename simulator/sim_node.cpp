@@ -50,7 +50,7 @@ SimNode::SimNode(SimOptions o, Scenario s, std::string scenario_text)
       hash_(fnv1a64_hex(text_)),
       world_(World::from_scenario(scenario_)),
       recorder_(scenario_) {
-  ctx_ = WireContext{&scenario_, &rejects_};
+  ctx_ = wire_context(scenario_, &rejects_);
   created_ = Clock::now();
   DdsOptions d = opt_.dds;
   if (d.name.empty()) d.name = "shoal-sim";

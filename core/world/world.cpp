@@ -113,6 +113,7 @@ World::World(WorldConfig config, std::vector<RobotSetup> robots)
   commands_.resize(setups_.size());
   tallies_.resize(setups_.size());
   for (std::size_t i = 0; i < setups_.size(); ++i) {
+    index_.emplace(setups_[i].id, i);
     own_goals_.push_back(setups_[i].goal);
     states_[i].id = setups_[i].id;
     states_[i].troop = setups_[i].troop;
@@ -135,8 +136,7 @@ World World::from_scenario(const Scenario& s) {
 }
 
 std::size_t World::index_of(RobotId id) const {
-  for (std::size_t i = 0; i < setups_.size(); ++i)
-    if (setups_[i].id == id) return i;
+  if (const auto it = index_.find(id); it != index_.end()) return it->second;
   throw std::out_of_range("unknown robot id " + std::to_string(id));
 }
 

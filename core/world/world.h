@@ -2,6 +2,7 @@
 #include <limits>
 #include <optional>
 #include <set>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -90,6 +91,9 @@ class World {
 
   WorldConfig cfg_;
   std::vector<RobotSetup> setups_;
+  /// Robot id -> index, the first robot with that id: the recorder and the
+  /// runners ask it for every robot every tick.
+  std::unordered_map<RobotId, std::size_t> index_;
   std::vector<Pose2> own_goals_;  ///< each robot's goal before any was handed over
   std::vector<RobotState> states_;
   std::vector<WheelCommand> commands_;
