@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "world/robot_state.h"
@@ -10,7 +11,7 @@ namespace shoal {
 /// FNV-1a 64-bit, incremental: the recording digest and the scenario hash.
 class Fnv1a64 {
  public:
-  void update(const std::string& bytes);
+  void update(std::string_view bytes);
   std::uint64_t value() const { return h_; }
   std::string hex() const;
 
