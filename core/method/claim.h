@@ -100,6 +100,12 @@ bool claims_conflict(const Claim& a, const Claim& b);
 struct ClaimBox {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   ClaimBox() = default;
+  static ClaimBox everywhere() {
+    ClaimBox b;
+    b.x0 = b.y0 = -INFINITY;
+    b.x1 = b.y1 = INFINITY;
+    return b;
+  }
   explicit ClaimBox(const Claim& c) {
     for (const ClaimEntry& e : c.entries)
       for (const Vec2& v : e.region) add(v);

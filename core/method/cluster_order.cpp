@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace shoal {
@@ -88,31 +89,42 @@ std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<Gro
     if (moving(g)) live.push_back(&g);
   std::sort(live.begin(), live.end(),
             [](const GroupInfo* a, const GroupInfo* b) { return a->troop < b->troop; });
-  std::vector<Claim> claims;
-  for (const GroupInfo* g : live) claims.push_back(nominal_claim(*g, p));
   // Boxes first: with 40 troops, 780 pairs of four claim tests each, and
-  // every leader's fallback runs them too.
-  std::vector<ClaimBox> nominal_box, published_box;
-  for (std::size_t i = 0; i < live.size(); ++i) {
-    nominal_box.emplace_back(claims[i]);
-    published_box.emplace_back(live[i]->claim);
-  }
-  const auto conflict = [](const Claim& a, const ClaimBox& ba, const Claim& b, const ClaimBox& bb) {
-    return ba.meets(bb, kClaimBoxSlack) && claims_conflict(a, b);
+  // every leader's fallback runs them too. A nominal claim is drawn only
+  // once its reach (nominal_claim_reach) meets another claim's box.
+  struct Side {
+    const Claim* claim;
+    ClaimBox box;
   };
+  std::vector<Side> published;
+  std::vector<ClaimBox> reach;
+  for (const GroupInfo* g : live) {
+    published.push_back({&g->claim, ClaimBox(g->claim)});
+    reach.push_back(nominal_claim_reach(*g, p));
+  }
+  std::vector<std::optional<Claim>> drawn(live.size());
+  std::vector<ClaimBox> drawn_box(live.size());
+  const auto nominal = [&](std::size_t i) {
+    if (!drawn[i]) {
+      drawn[i] = nominal_claim(*live[i], p);
+      drawn_box[i] = ClaimBox(*drawn[i]);
+    }
+    return Side{&*drawn[i], drawn_box[i]};
+  };
+  const auto conflict = [](const Side& a, const Side& b) {
+    return a.box.meets(b.box, kClaimBoxSlack) && claims_conflict(*a.claim, *b.claim);
+  };
+  const auto near = [](const ClaimBox& a, const ClaimBox& b) { return a.meets(b, kClaimBoxSlack); };
   std::vector<std::pair<TroopId, TroopId>> out;
   // The claims they publish count too: a troop that goes round another, or
   // slows, moves elsewhere than its nominal claim says.
   for (std::size_t i = 0; i < live.size(); ++i)
     for (std::size_t j = i + 1; j < live.size(); ++j) {
-      const Claim& ni = claims[i];
-      const Claim& nj = claims[j];
-      const Claim& pi = live[i]->claim;
-      const Claim& pj = live[j]->claim;
-      if (conflict(ni, nominal_box[i], nj, nominal_box[j]) ||
-          conflict(pi, published_box[i], pj, published_box[j]) ||
-          conflict(ni, nominal_box[i], pj, published_box[j]) ||
-          conflict(pi, published_box[i], nj, nominal_box[j]))
+      const Side& pi = published[i];
+      const Side& pj = published[j];
+      if ((near(reach[i], reach[j]) && conflict(nominal(i), nominal(j))) || conflict(pi, pj) ||
+          (near(reach[i], pj.box) && conflict(nominal(i), pj)) ||
+          (near(pi.box, reach[j]) && conflict(pi, nominal(j))))
         out.push_back({live[i]->troop, live[j]->troop});
     }
   return out;

@@ -121,6 +121,30 @@ Claim nominal_claim(const GroupInfo& g, const ClaimParams& p) {
   return moving_claim({m}, g.tick, p);
 }
 
+// Every centre of a nominal claim is a hull centre carried along the straight
+// way (c - lead + l, l on the segment from the leader to its target), and an
+// octagon's vertices lie within its inflation of its points' box on either
+// axis; the millimetre covers rounding.
+ClaimBox nominal_claim_reach(const GroupInfo& g, const ClaimParams& p) {
+  ClaimBox b;
+  for (const Posture& q : g.hull) b.add(q.pose.position());
+  if (b.x0 > b.x1) return b;  // no hull: an empty claim
+  constexpr double kSpare = 1e-3;
+  double grow = kSpare;
+  if (g.mode == TroopMode::arrived) {
+    grow += p.body_radius + p.inflate();
+  } else {
+    if (!(g.cruise_speed >= 0)) return ClaimBox::everywhere();
+    const Vec2 along = g.target - g.leader_pose.position();
+    b.x0 += std::min(0.0, along.x()), b.x1 += std::max(0.0, along.x());
+    b.y0 += std::min(0.0, along.y()), b.y1 += std::max(0.0, along.y());
+    grow += p.inflate();
+  }
+  if (!(grow < INFINITY)) return ClaimBox::everywhere();
+  b.x0 -= grow, b.y0 -= grow, b.x1 += grow, b.y1 += grow;
+  return b;
+}
+
 Claim troop_claim(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
                   const LocalInfo& plan, const std::vector<Vec2>& route_ahead, Tick k) {
   const ClaimParams p = claim_params(s);

@@ -57,6 +57,11 @@ bool is_standing_claim(const Claim& c, const ClaimParams& p);
 /// alone (the hull holds every centre), so that every leader and the
 /// coordinator compute it alike. An arrived troop's is its hull at rest.
 Claim nominal_claim(const GroupInfo& g, const ClaimParams& p);
+/// A box that holds every region of nominal_claim(g, p) with a millimetre
+/// to spare, from the hull and the straight way alone: the claim's 21
+/// octagons need not be drawn for a troop far from every other. Unbounded
+/// when the claim could leave the way (a negative or non-finite speed).
+ClaimBox nominal_claim_reach(const GroupInfo& g, const ClaimParams& p);
 
 /// The claim a leader publishes at tick k for its troop as it moves now:
 /// at rest (stopped_claim) when it has arrived or is halted (a speed cap of
