@@ -214,8 +214,10 @@ void AgentNode::drain() {
   }
   if (groups_in_)
     groups_in_->take([&](const msg::GroupInfo& m) {
-      if (const auto g = from_msg(m, ctx_))
-        for (auto& r : robots_) r->book.add(*g);
+      if (auto g = from_msg(m, ctx_)) {
+        const auto shared = std::make_shared<const GroupInfo>(std::move(*g));
+        for (auto& r : robots_) r->book.add(shared);
+      }
     });
 }
 

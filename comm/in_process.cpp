@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -89,10 +90,24 @@ void InProcessRun::run() {
     // Every live robot computes tick k from exactly the inputs it would wait for.
     std::vector<LocalInfo> locals;
     std::vector<GroupInfo> groups;
+    // A troop's robots with the same needs get the same Observation from its
+    // book (InputBook::needs): the followers of a troop share one, assembled
+    // once, rather than each copying the whole troop's states.
+    std::map<TroopId, std::deque<std::pair<Needs, Observation>>> assembled;
+    const auto observation = [&](const Agent& a) -> const Observation* {
+      const auto needs = a.book.needs(a.brain, k);
+      if (!needs) return nullptr;
+      auto& troop = assembled[a.brain.troop()];
+      for (const auto& [n, obs] : troop)
+        if (n == *needs) return &obs;
+      auto obs = a.book.assemble(a.brain, k, true);
+      if (!obs) return nullptr;
+      return &troop.emplace_back(*needs, std::move(*obs)).second;
+    };
     for (std::size_t i = 0; i < agents.size(); ++i) {
       if (world_.states()[i].lost) continue;
       Agent& a = *agents[i];
-      const auto obs = a.book.assemble(a.brain, k, true);
+      const Observation* obs = observation(a);
       if (!obs)
         throw std::logic_error("robot " + std::to_string(a.brain.self()) +
                                " lacks an input for tick " + std::to_string(k));
@@ -107,9 +122,12 @@ void InProcessRun::run() {
     }
     for (auto& [t, book] : books) book.forget_through(k);
     for (const auto& l : locals) books.at(l.troop).add(l);
-    if (many_troops)
+    if (many_troops) {
+      std::vector<std::shared_ptr<const GroupInfo>> shared;
+      for (const auto& g : groups) shared.push_back(std::make_shared<const GroupInfo>(g));
       for (auto& [t, book] : books)
-        for (const auto& g : groups) book.add(g);
+        for (const auto& g : shared) book.add(g);
+    }
     // The coordinator answers tick k's samples; the leaders use its answers at k + 1.
     if (arbiter) {
       if (!arbiter->update(k, groups, live_troops(s_, lost_at, k)))

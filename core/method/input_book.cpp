@@ -43,6 +43,20 @@ std::optional<std::vector<RobotState>> InputBook::troop_states(const TroopBrain&
   return out;
 }
 
+std::optional<Needs> InputBook::needs(const TroopBrain& b, Tick k) const {
+  auto it = states_.find(k);
+  if (it == states_.end()) return std::nullopt;
+  // The leader: the first robot not lost (TroopBrain::leader_index), else the first.
+  std::optional<std::size_t> leader;
+  const std::vector<RobotId>& ids = b.troop_robots();
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    auto s = it->second.find(ids[i]);
+    if (s == it->second.end()) return std::nullopt;
+    if (!leader && !s->second.lost) leader = i;
+  }
+  return b.needs(k, leader.value_or(0));
+}
+
 namespace {
 
 // The sample of exactly `k` (exact), else the newest one not after it.
@@ -59,9 +73,10 @@ const T* sample_of(const std::map<Tick, T>& m, Tick k, bool exact) {
 }  // namespace
 
 const GroupInfo* InputBook::group_sample(TroopId t, Tick k, bool exact) const {
-  const auto of_t = [t](const std::map<TroopId, GroupInfo>& at) -> const GroupInfo* {
+  const auto of_t =
+      [t](const std::map<TroopId, std::shared_ptr<const GroupInfo>>& at) -> const GroupInfo* {
     const auto j = at.find(t);
-    return j == at.end() ? nullptr : &j->second;
+    return j == at.end() ? nullptr : j->second.get();
   };
   if (exact) {
     const auto it = groups_.find(k);
@@ -107,6 +122,7 @@ std::optional<Observation> InputBook::assemble(const TroopBrain& b, Tick k, bool
     for (const auto& t : s_.troops)
       if (published_at(t, lost_at_, silent_, k - 1)) live.insert(t.id);
     live.erase(b.troop());
+    obs.groups_prev.reserve(live.size());
     for (TroopId t : live) {
       const GroupInfo* g = group_sample(t, k - 1, strict);
       if (g)

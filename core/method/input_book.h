@@ -1,5 +1,6 @@
 #pragma once
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <vector>
@@ -18,7 +19,10 @@ class InputBook {
 
   void add(const RobotState& st) { states_[st.tick][st.id] = st; }
   void add(const LocalInfo& l) { local_[l.tick] = l; }
-  void add(const GroupInfo& g) { groups_[g.tick][g.troop] = g; }
+  void add(const GroupInfo& g) { add(std::make_shared<const GroupInfo>(g)); }
+  /// Every book of a process (and, in-process, of the run) gets every
+  /// leader's GroupInfo, claims and all: one copy, shared, rather than one each.
+  void add(std::shared_ptr<const GroupInfo> g) { groups_[g->tick][g->troop] = std::move(g); }
   /// RunStatus(k): the robots lost so far, each with the tick it was declared
   /// lost, where each stands (a lost robot stops there: a wreck), and which
   /// were lost for silence (published_at: whose troop published nothing then).
@@ -45,6 +49,10 @@ class InputBook {
   /// missing. strict (lockstep): exactly the samples of k and k - 1; otherwise
   /// (realtime) the newest ones not after k - 1, and no wait for RunStatus.
   std::optional<Observation> assemble(const TroopBrain& b, Tick k, bool strict) const;
+  /// What b needs at tick k (TroopBrain::needs), or nullopt while a troop
+  /// state of k is missing. Two robots of one troop with the same needs get
+  /// the same Observation from assemble: it reads the brain for nothing else.
+  std::optional<Needs> needs(const TroopBrain& b, Tick k) const;
 
   /// Drops what no tick after k can need (keeps k's LocalInfo and GroupInfo).
   void forget_through(Tick k);
@@ -57,7 +65,7 @@ class InputBook {
   const Scenario& s_;
   std::map<Tick, std::map<RobotId, RobotState>> states_;
   std::map<Tick, LocalInfo> local_;
-  std::map<Tick, std::map<TroopId, GroupInfo>> groups_;
+  std::map<Tick, std::map<TroopId, std::shared_ptr<const GroupInfo>>> groups_;
   std::optional<Tick> status_tick_;
   std::map<RobotId, Tick> lost_at_;
   std::map<RobotId, Vec2> wrecks_;

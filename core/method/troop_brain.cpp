@@ -40,8 +40,11 @@ std::size_t TroopBrain::leader_index(const std::vector<RobotState>& troop) const
 }
 
 Needs TroopBrain::needs(Tick k, const std::vector<RobotState>& troop) const {
+  return needs(k, leader_index(troop));
+}
+
+Needs TroopBrain::needs(Tick k, std::size_t leader) const {
   Needs n;
-  const std::size_t leader = leader_index(troop);
   n.leads = leader == index_;
   n.groups_prev = n.leads && k > 0 && scenario_.troops.size() > 1;
   n.succession = k > 0 && prev_leader_ && *prev_leader_ != leader;

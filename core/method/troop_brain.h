@@ -47,6 +47,7 @@ struct Decision {
 
 /// The inputs a robot must wait for before step() at tick k (lockstep).
 struct Needs {
+  bool operator==(const Needs&) const = default;
   bool leads = false;
   bool local_prev = false;   ///< own troop's LocalInfo(k-1)
   bool groups_prev = false;  ///< GroupInfo(k-1) of every other live leader
@@ -77,6 +78,8 @@ class TroopBrain {
 
   /// What step() at tick k needs, given the troop's states at k.
   Needs needs(Tick k, const std::vector<RobotState>& troop) const;
+  /// The same, given the index of the troop's first robot not lost at k.
+  Needs needs(Tick k, std::size_t leader) const;
   Decision step(const Observation& obs);
 
   /// As a leader with more than two troops in the run: the arbitrations its
