@@ -82,11 +82,28 @@ void raise_blockers(std::vector<TroopId>& order, const std::map<TroopId, const G
   }
 }
 
+namespace {
+
+// The samples, in place.
+std::vector<const GroupInfo*> pointers(const std::vector<GroupInfo>& groups) {
+  std::vector<const GroupInfo*> out;
+  out.reserve(groups.size());
+  for (const GroupInfo& g : groups) out.push_back(&g);
+  return out;
+}
+
+}  // namespace
+
 std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<GroupInfo>& groups,
                                                            const ClaimParams& p) {
+  return nominal_conflicts(pointers(groups), p);
+}
+
+std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(
+    const std::vector<const GroupInfo*>& groups, const ClaimParams& p) {
   std::vector<const GroupInfo*> live;
-  for (const GroupInfo& g : groups)
-    if (moving(g)) live.push_back(&g);
+  for (const GroupInfo* g : groups)
+    if (moving(*g)) live.push_back(g);
   std::sort(live.begin(), live.end(),
             [](const GroupInfo* a, const GroupInfo* b) { return a->troop < b->troop; });
   // Boxes first: with 40 troops, 780 pairs of four claim tests each, and
@@ -159,9 +176,13 @@ std::vector<TroopId> rank_cluster(const std::vector<const GroupInfo*>& members,
 }
 
 void ClusterOrders::update(Tick stamp, const std::vector<GroupInfo>& groups) {
+  update(stamp, pointers(groups));
+}
+
+void ClusterOrders::update(Tick stamp, const std::vector<const GroupInfo*>& groups) {
   std::map<TroopId, const GroupInfo*> at;
-  for (const GroupInfo& g : groups)
-    if (moving(g)) at[g.troop] = &g;
+  for (const GroupInfo* g : groups)
+    if (moving(*g)) at[g->troop] = g;
   const auto edges = nominal_conflicts(groups, cp_);
 
   // Members that arrived or are gone leave; a conflict among those left keeps it alive.
@@ -290,15 +311,20 @@ RankedCluster from_arbitration(const Arbitration& a) {
 
 bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
                      const std::vector<TroopId>& live) {
+  return update(stamp, pointers(groups), live);
+}
+
+bool Arbiter::update(Tick stamp, const std::vector<const GroupInfo*>& groups,
+                     const std::vector<TroopId>& live) {
   // Only live troops count: a troop just declared lost may still have a sample.
   std::map<TroopId, const GroupInfo*> at;
-  for (const GroupInfo& g : groups)
-    if (g.tick == stamp && std::find(live.begin(), live.end(), g.troop) != live.end())
-      at[g.troop] = &g;
+  for (const GroupInfo* g : groups)
+    if (g->tick == stamp && std::find(live.begin(), live.end(), g->troop) != live.end())
+      at[g->troop] = g;
   for (TroopId t : live)
     if (!at.count(t)) return false;  // a sample for this tick is missing: hold
-  std::vector<GroupInfo> now;
-  for (const auto& [t, g] : at) now.push_back(*g);  // once each, even if `live` repeats one
+  std::vector<const GroupInfo*> now;
+  for (const auto& [t, g] : at) now.push_back(g);  // once each, even if `live` repeats one
   orders_.update(stamp, now);
   publish();
   return true;

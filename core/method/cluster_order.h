@@ -14,6 +14,10 @@ namespace shoal {
 /// stopped obstacles to everyone: they conflict with no one here.
 std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<GroupInfo>& groups,
                                                            const ClaimParams& p);
+/// The same on samples held elsewhere: every leader's fallback steps on its
+/// observation's GroupInfo, claims and all, which are not copied for it.
+std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(
+    const std::vector<const GroupInfo*>& groups, const ClaimParams& p);
 
 /// Whether troop n cannot wait for the others of its cluster: where it stands
 /// now (its hull at rest, widened by how far it goes before it can stop: one
@@ -59,6 +63,7 @@ class ClusterOrders {
 
   /// Steps on every live troop's sample stamped `stamp`.
   void update(Tick stamp, const std::vector<GroupInfo>& groups);
+  void update(Tick stamp, const std::vector<const GroupInfo*>& groups);
   const std::vector<RankedCluster>& current() const { return current_; }
   /// The cluster that ranks troop t, if any.
   const RankedCluster* of(TroopId t) const;
@@ -93,6 +98,8 @@ class Arbiter {
   /// ids). Returns false and changes nothing (hold) when a live troop's sample
   /// for that tick is missing.
   bool update(Tick stamp, const std::vector<GroupInfo>& groups, const std::vector<TroopId>& live);
+  bool update(Tick stamp, const std::vector<const GroupInfo*>& groups,
+              const std::vector<TroopId>& live);
   /// Takes over orders decided elsewhere (a restarted coordinator, or a
   /// leader whose coordinator was lost): the last ones it heard.
   void inherit(const std::vector<Arbitration>& in_force);

@@ -38,10 +38,11 @@ void ClusterRole::take_over(const GroupInfo& echo, const StrategyRules& rules) {
 bool ClusterRole::follow_order(LocalInfo& p, const Observation& obs, const GroupInfo& own,
                                PairDecision& pair, const TroopMotion& motion) {
   if (!arbiter_) arbiter_.emplace(claim_params(scenario_), arbiter_params(scenario_));
-  std::vector<GroupInfo> groups = obs.groups_prev;
-  groups.push_back(own);
+  std::vector<const GroupInfo*> groups;
+  for (const GroupInfo& g : obs.groups_prev) groups.push_back(&g);
+  groups.push_back(&own);
   std::vector<TroopId> live;
-  for (const GroupInfo& g : groups) live.push_back(g.troop);
+  for (const GroupInfo* g : groups) live.push_back(g->troop);
   // A sample of k - 1 missing (realtime): the orders in force hold.
   const Tick stamp = obs.tick - 1;
   if (own.tick == stamp) arbiter_->update(stamp, groups, live);
