@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 
 namespace shoal {
 namespace {
@@ -100,10 +99,75 @@ struct Open {
   double key;
   std::size_t cell;
 };
-struct Later {
-  bool operator()(const Open& a, const Open& b) const {
-    return b.key < a.key || (!(a.key < b.key) && b.cell < a.cell);
+bool before(const Open& a, const Open& b) {
+  return a.key < b.key || (!(b.key < a.key) && a.cell < b.cell);
+}
+
+// A*'s open cells, one entry each, keyed by cost plus heuristic: a cell
+// whose cost falls has its key lowered in place. A heap that took a new entry
+// for every improvement (and skipped the stale ones as they came up) grew
+// with them, and sifting through it was a third of A*'s time. The cells come
+// out in the same order: each time the least (key, cell) of the open cells'
+// current keys.
+class OpenCells {
+ public:
+  explicit OpenCells(std::size_t cells) : at_(cells, kNone) {}
+  bool empty() const { return heap_.empty(); }
+  /// Opens `cell` with `key`, or lowers its key to `key`.
+  void put(std::size_t cell, double key) {
+    std::size_t i = at_[cell];
+    if (i == kNone) {
+      i = heap_.size();
+      heap_.push_back({key, cell});
+    } else {
+      heap_[i].key = key;
+    }
+    up(i);
   }
+  Open pop() {
+    const Open top = heap_.front();
+    at_[top.cell] = kNone;
+    const Open last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      heap_.front() = last;
+      at_[last.cell] = 0;
+      down(0);
+    }
+    return top;
+  }
+
+ private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  void place(std::size_t i, const Open& e) {
+    heap_[i] = e;
+    at_[e.cell] = i;
+  }
+  void up(std::size_t i) {
+    const Open e = heap_[i];
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 2;
+      if (!before(e, heap_[parent])) break;
+      place(i, heap_[parent]);
+      i = parent;
+    }
+    place(i, e);
+  }
+  void down(std::size_t i) {
+    const Open e = heap_[i];
+    const std::size_t n = heap_.size();
+    for (;;) {
+      std::size_t child = 2 * i + 1;
+      if (child >= n) break;
+      if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
+      if (!before(heap_[child], e)) break;
+      place(i, heap_[child]);
+      i = child;
+    }
+    place(i, e);
+  }
+  std::vector<Open> heap_;
+  std::vector<std::size_t> at_;  ///< each cell's place in heap_, kNone when not open
 };
 
 std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
@@ -139,16 +203,16 @@ std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
   double steps[3][3];
   for (int di = -1; di <= 1; ++di)
     for (int dj = -1; dj <= 1; ++dj) steps[di + 1][dj + 1] = p.cell * std::hypot(di, dj);
-  std::priority_queue<Open, std::vector<Open>, Later> open;
+  OpenCells open(n);
   cost[index(si, sj)] = 0;
-  open.push({(goal - centre(si, sj)).norm(), index(si, sj)});
+  open.put(index(si, sj), (goal - centre(si, sj)).norm());
   const std::size_t target = index(gi, gj);
   while (!open.empty()) {
-    const auto [key, c] = open.top();
-    open.pop();
+    const auto [key, c] = open.pop();
     if (c == target) break;
     const int ci = static_cast<int>(c % nx), cj = static_cast<int>(c / nx);
-    if (key - (goal - centre(ci, cj)).norm() > cost[c] + 1e-12) continue;  // stale entry
+    // (A stale key: none, with keys lowered in place; the rule stands.)
+    if (key - (goal - centre(ci, cj)).norm() > cost[c] + 1e-12) continue;
     for (int di = -1; di <= 1; ++di)
       for (int dj = -1; dj <= 1; ++dj) {
         if (di == 0 && dj == 0) continue;
@@ -161,7 +225,7 @@ std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
         if (g + 1e-12 >= cost[m]) continue;
         cost[m] = g;
         from[m] = static_cast<std::int64_t>(c);
-        open.push({g + (goal - q).norm(), m});
+        open.put(m, g + (goal - q).norm());
       }
   }
   if (!std::isfinite(cost[target])) return {};
