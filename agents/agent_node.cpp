@@ -75,7 +75,7 @@ void AgentNode::receive_scenario() {
 
 void AgentNode::build_robots() {
   const Scenario& s = scenario_->scenario;
-  ctx_ = WireContext{&s, &rejects_};
+  ctx_ = wire_context(s, &rejects_);
   for (RobotId id : opt_.robots) {
     if (!s.troop_of(id))
       throw AgentUsageError("robot " + std::to_string(id) + " is not in scenario " + s.name);
@@ -222,8 +222,10 @@ void AgentNode::drain() {
   }
   if (groups_in_)
     groups_in_->take([&](const msg::GroupInfo& m) {
-      if (const auto g = from_msg(m, ctx_))
-        for (auto& r : robots_) r->book.add(*g);
+      if (auto g = from_msg(m, ctx_)) {
+        const auto shared = std::make_shared<const GroupInfo>(std::move(*g));
+        for (auto& r : robots_) r->book.add(shared);
+      }
     });
 }
 

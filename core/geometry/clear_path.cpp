@@ -3,30 +3,68 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 
 namespace shoal {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The standing robots with the distance each one must be kept at.
+// m of rounding a centre's distance to the plan's box is allowed: far more
+// than a distance's rounding error, far less than a cell.
+constexpr double kBoxTolerance = 1e-6;
+
+// The standing robots with the distance each one must be kept at, nearest
+// the plan's box first. Every point the plan asks about lies in that box (the
+// grid's cells and what lies between them), so a centre's distance to the box
+// bounds its distance to any of them: the scans below stop at the first
+// centre from which on none can change the answer. A plan across one troop
+// among many standing troops asks a few centres for every cell it opens
+// instead of all. Minimum and maximum do not depend on the order of their
+// terms, so the answers are those of a scan over every centre.
 struct Field {
   std::vector<Vec2> centres;
   std::vector<double> hard;
   double soft = 0;
+  std::vector<double> reach;  ///< each centre's distance to the box, less the tolerance
+  std::vector<double> floor;  ///< no centre from i on has an excess below floor[i] in the box
+
+  Field(const std::vector<Vec2>& standing, std::vector<double> hard_of, double soft_distance,
+        const Vec2& lo, const Vec2& hi)
+      : soft(soft_distance) {
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t i = 0; i < standing.size(); ++i) {
+      const Vec2& c = standing[i];
+      const Vec2 out(std::max({0.0, lo.x() - c.x(), c.x() - hi.x()}),
+                     std::max({0.0, lo.y() - c.y(), c.y() - hi.y()}));
+      order.push_back({out.norm() - kBoxTolerance, i});
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& [d, i] : order) {
+      centres.push_back(standing[i]);
+      hard.push_back(hard_of[i]);
+      reach.push_back(d);
+      floor.push_back(d - hard_of[i]);
+    }
+    for (std::size_t i = floor.size(); i-- > 1;) floor[i - 1] = std::min(floor[i - 1], floor[i]);
+  }
 
   // How much farther than its own hard distance the nearest centre is.
   double excess(const Vec2& q) const {
     double e = kInf;
-    for (std::size_t i = 0; i < centres.size(); ++i)
+    for (std::size_t i = 0; i < centres.size() && floor[i] < e; ++i)
       e = std::min(e, (q - centres[i]).norm() - hard[i]);
     return e;
+  }
+  // excess(q) >= 0.
+  bool clear(const Vec2& q) const {
+    for (std::size_t i = 0; i < centres.size() && floor[i] < 0; ++i)
+      if ((q - centres[i]).norm() - hard[i] < 0) return false;
+    return true;
   }
   // 0 beyond the soft distance of every centre, 1 at a hard distance.
   double crowding(const Vec2& q) const {
     double c = 0;
-    for (std::size_t i = 0; i < centres.size(); ++i) {
+    for (std::size_t i = 0; i < centres.size() && reach[i] < soft; ++i) {
       const double span = soft - hard[i];
       if (span <= 0) continue;
       c = std::max(c, std::clamp((soft - (q - centres[i]).norm()) / span, 0.0, 1.0));
@@ -46,6 +84,90 @@ struct Field {
       e = std::min(e, segment_excess(pts[i], pts[i + 1], step));
     return e;
   }
+};
+
+// The box every point a plan asks about lies in: the grid's (astar), one
+// cell wider for its last row and column.
+std::pair<Vec2, Vec2> plan_box(const Vec2& start, const Vec2& goal, const ClearPathParams& p) {
+  const Vec2 lo = start.cwiseMin(goal) - Vec2::Constant(p.margin + p.cell);
+  const Vec2 hi = start.cwiseMax(goal) + Vec2::Constant(p.margin + 2 * p.cell);
+  return {lo, hi};
+}
+
+// A* pops the cheapest entry first, ties to the lower cell index.
+struct Open {
+  double key;
+  std::size_t cell;
+};
+bool before(const Open& a, const Open& b) {
+  return a.key < b.key || (!(b.key < a.key) && a.cell < b.cell);
+}
+
+// A*'s open cells, one entry each, keyed by cost plus heuristic: a cell
+// whose cost falls has its key lowered in place. A heap that took a new entry
+// for every improvement (and skipped the stale ones as they came up) grew
+// with them, and sifting through it was a third of A*'s time. The cells come
+// out in the same order: each time the least (key, cell) of the open cells'
+// current keys.
+class OpenCells {
+ public:
+  explicit OpenCells(std::size_t cells) : at_(cells, kNone) {}
+  bool empty() const { return heap_.empty(); }
+  /// Opens `cell` with `key`, or lowers its key to `key`.
+  void put(std::size_t cell, double key) {
+    std::size_t i = at_[cell];
+    if (i == kNone) {
+      i = heap_.size();
+      heap_.push_back({key, cell});
+    } else {
+      heap_[i].key = key;
+    }
+    up(i);
+  }
+  Open pop() {
+    const Open top = heap_.front();
+    at_[top.cell] = kNone;
+    const Open last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      heap_.front() = last;
+      at_[last.cell] = 0;
+      down(0);
+    }
+    return top;
+  }
+
+ private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  void place(std::size_t i, const Open& e) {
+    heap_[i] = e;
+    at_[e.cell] = i;
+  }
+  void up(std::size_t i) {
+    const Open e = heap_[i];
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 2;
+      if (!before(e, heap_[parent])) break;
+      place(i, heap_[parent]);
+      i = parent;
+    }
+    place(i, e);
+  }
+  void down(std::size_t i) {
+    const Open e = heap_[i];
+    const std::size_t n = heap_.size();
+    for (;;) {
+      std::size_t child = 2 * i + 1;
+      if (child >= n) break;
+      if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
+      if (!before(heap_[child], e)) break;
+      place(i, heap_[child]);
+      i = child;
+    }
+    place(i, e);
+  }
+  std::vector<Open> heap_;
+  std::vector<std::size_t> at_;  ///< each cell's place in heap_, kNone when not open
 };
 
 std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
@@ -69,34 +191,41 @@ std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
   std::vector<signed char> state(n, 0);  // 0 unknown, 1 free, -1 blocked
   const auto free_cell = [&](int i, int j) {
     signed char& s = state[index(i, j)];
-    if (s == 0)
-      s = (i == si && j == sj) || (i == gi && j == gj) || f.excess(centre(i, j)) >= 0 ? 1 : -1;
+    if (s == 0) s = (i == si && j == sj) || (i == gi && j == gj) || f.clear(centre(i, j)) ? 1 : -1;
     return s == 1;
   };
-  using Item = std::pair<double, std::size_t>;  // (cost + heuristic, cell): ties by cell index
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  // A cell's crowding, once: up to eight neighbours relax into it.
+  std::vector<double> crowding(n, -1);
+  const auto crowding_of = [&](std::size_t m, const Vec2& q) {
+    if (crowding[m] < 0) crowding[m] = f.crowding(q);
+    return crowding[m];
+  };
+  double steps[3][3];
+  for (int di = -1; di <= 1; ++di)
+    for (int dj = -1; dj <= 1; ++dj) steps[di + 1][dj + 1] = p.cell * std::hypot(di, dj);
+  OpenCells open(n);
   cost[index(si, sj)] = 0;
-  open.push({(goal - centre(si, sj)).norm(), index(si, sj)});
+  open.put(index(si, sj), (goal - centre(si, sj)).norm());
   const std::size_t target = index(gi, gj);
   while (!open.empty()) {
-    const auto [key, c] = open.top();
-    open.pop();
+    const auto [key, c] = open.pop();
     if (c == target) break;
     const int ci = static_cast<int>(c % nx), cj = static_cast<int>(c / nx);
-    if (key - (goal - centre(ci, cj)).norm() > cost[c] + 1e-12) continue;  // stale entry
+    // (A stale key: none, with keys lowered in place; the rule stands.)
+    if (key - (goal - centre(ci, cj)).norm() > cost[c] + 1e-12) continue;
     for (int di = -1; di <= 1; ++di)
       for (int dj = -1; dj <= 1; ++dj) {
         if (di == 0 && dj == 0) continue;
         const int ni = ci + di, nj = cj + dj;
         if (ni < 0 || nj < 0 || ni >= nx || nj >= ny || !free_cell(ni, nj)) continue;
         const Vec2 q = centre(ni, nj);
-        const double step = p.cell * std::hypot(di, dj);
-        const double g = cost[c] + step * (1 + p.soft_weight * f.crowding(q));
+        const double step = steps[di + 1][dj + 1];
         const std::size_t m = index(ni, nj);
+        const double g = cost[c] + step * (1 + p.soft_weight * crowding_of(m, q));
         if (g + 1e-12 >= cost[m]) continue;
         cost[m] = g;
         from[m] = static_cast<std::int64_t>(c);
-        open.push({g + (goal - q).norm(), m});
+        open.put(m, g + (goal - q).norm());
       }
   }
   if (!std::isfinite(cost[target])) return {};
@@ -158,13 +287,13 @@ std::optional<Polyline> plan_clear_path(const Vec2& start, const Vec2& goal,
                                         const std::vector<Vec2>& standing,
                                         const ClearPathParams& p) {
   if ((goal - start).norm() < 1e-9) return std::nullopt;
-  Field f;
-  f.soft = p.soft;
+  std::vector<double> hard;
   for (const Vec2& c : standing) {
     const double d = std::min((start - c).norm(), (goal - c).norm());
-    f.centres.push_back(c);
-    f.hard.push_back(std::min(p.hard, d - p.cell));
+    hard.push_back(std::min(p.hard, d - p.cell));
   }
+  const auto [lo, hi] = plan_box(start, goal, p);
+  const Field f(standing, std::move(hard), p.soft, lo, hi);
   const std::vector<Vec2> cells = astar(start, goal, f, p);
   if (cells.size() < 2) return std::nullopt;
   std::vector<Vec2> pts = smooth(shortcut(cells, f, p), f, p);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace shoal {
@@ -81,24 +82,68 @@ void raise_blockers(std::vector<TroopId>& order, const std::map<TroopId, const G
   }
 }
 
+namespace {
+
+// The samples, in place.
+std::vector<const GroupInfo*> pointers(const std::vector<GroupInfo>& groups) {
+  std::vector<const GroupInfo*> out;
+  out.reserve(groups.size());
+  for (const GroupInfo& g : groups) out.push_back(&g);
+  return out;
+}
+
+}  // namespace
+
 std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(const std::vector<GroupInfo>& groups,
                                                            const ClaimParams& p) {
+  return nominal_conflicts(pointers(groups), p);
+}
+
+std::vector<std::pair<TroopId, TroopId>> nominal_conflicts(
+    const std::vector<const GroupInfo*>& groups, const ClaimParams& p) {
   std::vector<const GroupInfo*> live;
-  for (const GroupInfo& g : groups)
-    if (moving(g)) live.push_back(&g);
+  for (const GroupInfo* g : groups)
+    if (moving(*g)) live.push_back(g);
   std::sort(live.begin(), live.end(),
             [](const GroupInfo* a, const GroupInfo* b) { return a->troop < b->troop; });
-  std::vector<Claim> claims;
-  for (const GroupInfo* g : live) claims.push_back(nominal_claim(*g, p));
+  // Boxes first: with 40 troops, 780 pairs of four claim tests each, and
+  // every leader's fallback runs them too. A nominal claim is drawn only
+  // once its reach (nominal_claim_reach) meets another claim's box.
+  struct Side {
+    const Claim* claim;
+    ClaimBox box;
+  };
+  std::vector<Side> published;
+  std::vector<ClaimBox> reach;
+  for (const GroupInfo* g : live) {
+    published.push_back({&g->claim, ClaimBox(g->claim)});
+    reach.push_back(nominal_claim_reach(*g, p));
+  }
+  std::vector<std::optional<Claim>> drawn(live.size());
+  std::vector<ClaimBox> drawn_box(live.size());
+  const auto nominal = [&](std::size_t i) {
+    if (!drawn[i]) {
+      drawn[i] = nominal_claim(*live[i], p);
+      drawn_box[i] = ClaimBox(*drawn[i]);
+    }
+    return Side{&*drawn[i], drawn_box[i]};
+  };
+  const auto conflict = [](const Side& a, const Side& b) {
+    return a.box.meets(b.box, kClaimBoxSlack) && claims_conflict(*a.claim, *b.claim);
+  };
+  const auto near = [](const ClaimBox& a, const ClaimBox& b) { return a.meets(b, kClaimBoxSlack); };
   std::vector<std::pair<TroopId, TroopId>> out;
   // The claims they publish count too: a troop that goes round another, or
   // slows, moves elsewhere than its nominal claim says.
   for (std::size_t i = 0; i < live.size(); ++i)
-    for (std::size_t j = i + 1; j < live.size(); ++j)
-      if (claims_conflict(claims[i], claims[j]) ||
-          claims_conflict(live[i]->claim, live[j]->claim) ||
-          claims_conflict(claims[i], live[j]->claim) || claims_conflict(live[i]->claim, claims[j]))
+    for (std::size_t j = i + 1; j < live.size(); ++j) {
+      const Side& pi = published[i];
+      const Side& pj = published[j];
+      if ((near(reach[i], reach[j]) && conflict(nominal(i), nominal(j))) || conflict(pi, pj) ||
+          (near(reach[i], pj.box) && conflict(nominal(i), pj)) ||
+          (near(pi.box, reach[j]) && conflict(pi, nominal(j))))
         out.push_back({live[i]->troop, live[j]->troop});
+    }
   return out;
 }
 
@@ -131,9 +176,13 @@ std::vector<TroopId> rank_cluster(const std::vector<const GroupInfo*>& members,
 }
 
 void ClusterOrders::update(Tick stamp, const std::vector<GroupInfo>& groups) {
+  update(stamp, pointers(groups));
+}
+
+void ClusterOrders::update(Tick stamp, const std::vector<const GroupInfo*>& groups) {
   std::map<TroopId, const GroupInfo*> at;
-  for (const GroupInfo& g : groups)
-    if (moving(g)) at[g.troop] = &g;
+  for (const GroupInfo* g : groups)
+    if (moving(*g)) at[g->troop] = g;
   const auto edges = nominal_conflicts(groups, cp_);
 
   // Members that arrived or are gone leave; a conflict among those left keeps it alive.
@@ -262,15 +311,20 @@ RankedCluster from_arbitration(const Arbitration& a) {
 
 bool Arbiter::update(Tick stamp, const std::vector<GroupInfo>& groups,
                      const std::vector<TroopId>& live) {
+  return update(stamp, pointers(groups), live);
+}
+
+bool Arbiter::update(Tick stamp, const std::vector<const GroupInfo*>& groups,
+                     const std::vector<TroopId>& live) {
   // Only live troops count: a troop just declared lost may still have a sample.
   std::map<TroopId, const GroupInfo*> at;
-  for (const GroupInfo& g : groups)
-    if (g.tick == stamp && std::find(live.begin(), live.end(), g.troop) != live.end())
-      at[g.troop] = &g;
+  for (const GroupInfo* g : groups)
+    if (g->tick == stamp && std::find(live.begin(), live.end(), g->troop) != live.end())
+      at[g->troop] = g;
   for (TroopId t : live)
     if (!at.count(t)) return false;  // a sample for this tick is missing: hold
-  std::vector<GroupInfo> now;
-  for (const auto& [t, g] : at) now.push_back(*g);  // once each, even if `live` repeats one
+  std::vector<const GroupInfo*> now;
+  for (const auto& [t, g] : at) now.push_back(g);  // once each, even if `live` repeats one
   orders_.update(stamp, now);
   publish();
   return true;
