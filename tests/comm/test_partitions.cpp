@@ -134,7 +134,7 @@ TEST(Partitions, LeaderGroupInfoReachesGlobalAndNotTheTroop) {
 
   // What arrived is that GroupInfo, and it passes the boundary checks.
   RejectCounter rejects;
-  const WireContext ctx{&s, &rejects};
+  const WireContext ctx = wire_context(s, &rejects);
   const auto g = from_msg(global.got[0], ctx);
   ASSERT_TRUE(g.has_value());
   EXPECT_EQ(rejects.total(), 0u);

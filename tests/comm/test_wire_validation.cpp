@@ -220,7 +220,7 @@ TEST(WireValidation, BadSamplesAreRejectedAndCountedThroughDds) {
   ASSERT_TRUE(t0.leader.local.has_value());
   ASSERT_TRUE(t0.leader.group.has_value());
   RejectCounter rejects;
-  const WireContext ctx{&s, &rejects};
+  const WireContext ctx = wire_context(s, &rejects);
 
   Probe<msg::RobotState> states;
   Probe<msg::GroupInfo> groups;
@@ -402,7 +402,7 @@ TEST(WireValidation, RoundTripIsBitIdentical) {
   ASSERT_TRUE(t0.leader.local.has_value());
   ASSERT_TRUE(t0.leader.group.has_value());
   RejectCounter rejects;
-  const WireContext ctx{&s, &rejects};
+  const WireContext ctx = wire_context(s, &rejects);
   // Doubles that a decimal or float detour would change.
   const double tiny = std::numeric_limits<double>::denorm_min();
   const double third = 1.0 / 3.0;
@@ -525,7 +525,7 @@ TEST(WireValidation, StandingRobotsThatAreNoPointsOrTooManyAreRefused) {
   const Scenario s = load_scenario_file(one_troop_path());
   const Tick0 t0 = tick0(s);
   RejectCounter rejects;
-  const WireContext ctx{&s, &rejects};
+  const WireContext ctx = wire_context(s, &rejects);
   LocalInfo l = *t0.leader.local;
   l.standing = {{0.1, 0.2}, {0.3, 0.4}};
   const msg::LocalInfo good = to_msg(l);
@@ -543,7 +543,7 @@ TEST(WireValidation, ABadClaimIsRefused) {
   const Scenario s = load_scenario_file(one_troop_path());
   const Tick0 t0 = tick0(s);
   RejectCounter rejects;
-  const WireContext ctx{&s, &rejects};
+  const WireContext ctx = wire_context(s, &rejects);
   GroupInfo g = *t0.leader.group;
   g.claim.entries = {{5, 10, octagon_around({{0, 0}}, 0.1)}};
   const msg::GroupInfo good = to_msg(g);
@@ -588,7 +588,7 @@ TEST(WireValidation, ABadClaimIsRefused) {
 TEST(WireValidation, ArbitrationRoundTripsAndBadOnesAreRejected) {
   const Scenario s = load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
   RejectCounter rejects;
-  const WireContext ctx{&s, &rejects};
+  const WireContext ctx = wire_context(s, &rejects);
   Arbitration a;
   a.cluster = 1;
   a.tick = 40;
@@ -644,7 +644,7 @@ TEST(WireValidation, ArbitrationRoundTripsAndBadOnesAreRejected) {
 TEST(WireValidation, ACoordinatorMarkCountsAtMostOneAnswerPerCluster) {
   const Scenario s = load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
   RejectCounter rejects;
-  const WireContext ctx{&s, &rejects};
+  const WireContext ctx = wire_context(s, &rejects);
   msg::CoordinatorTick m;
   m.stamp(57);
   m.arbitrations(1);
@@ -664,7 +664,7 @@ TEST(WireValidation, ACoordinatorMarkCountsAtMostOneAnswerPerCluster) {
 TEST(WireValidation, EchoedClusterOrdersRoundTripAndBadOnesAreRefused) {
   const Scenario s = load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
   RejectCounter rejects;
-  const WireContext ctx{&s, &rejects};
+  const WireContext ctx = wire_context(s, &rejects);
   GroupInfo g;
   g.troop = 3;
   g.leader = 301;
