@@ -41,11 +41,11 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain, "DDS domain id, own to this run (not 0)")
       ->required()
       ->check(CLI::Range(1, 232));
-  app.add_option("--robots", o.robots, "robots N (default 7)")->check(CLI::Range(1, 1024));
+  app.add_option("--robots", o.robots, "robots N (default 7)")->check(CLI::Range(1, 4096));
   app.add_option("--troop-size", o.troop_size, "robots per troop S (default 7)")
       ->check(CLI::Range(1, 64));
   app.add_option("--per-process", o.per_process, "robots per agent process K (default 1)")
-      ->check(CLI::Range(1, 1024));
+      ->check(CLI::Range(1, 4096));
   app.add_option("--mode", o.mode, "lockstep (default) or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--ticks", o.ticks, "ticks to run (default 1000)")->check(CLI::PositiveNumber);

@@ -6,7 +6,8 @@
 #    payload sizes with a null simulator and null agents on WaitSets;
 #  - the in-process run of the same scenario (the computation alone).
 # Rows: lockstep with one process per robot (7, 28, 98 robots), packed agents (one per
-# troop: 98 robots), realtime at 20 Hz; start-up time, CPU per tick, peak RSS.
+# troop: 98 robots), realtime at 20 Hz, the 216-robot meeting swarm packed, 2 000 robots
+# packed at 10 Hz; start-up time, CPU per tick, peak RSS.
 # The 98-robot one-process-per-robot row runs with --loss-timeout 30: on two cores its
 # first ticks take seconds each, and the 3 s default would declare robots lost.
 # Writes RESULTS_DIR/scale.json, scale.md and scale.svg. Nothing asserts on time; a run
@@ -39,11 +40,11 @@ load() { cut -d' ' -f1 /proc/loadavg; }
 
 # row NAME KIND ROBOTS PROCS -- COMMAND...: runs COMMAND (timed, with its children's
 # peak RSS), then appends what it printed or wrote to rows.jsonl.
-bare() {  # bare NAME ROBOTS PER_PROCESS [extra args]
+bare() {  # [TS=TROOP_SIZE] bare NAME ROBOTS PER_PROCESS [extra args]; troops of 7 by default
   local name=$1 n=$2 k=$3; shift 3
   echo "scale: bare loop $name (load $(load))" >&2
   local l; l=$(load)
-  if timeout 600 "$BIN/shoal-bench-bare" --domain "$D" --robots "$n" --troop-size 7 \
+  if timeout 600 "$BIN/shoal-bench-bare" --domain "$D" --robots "$n" --troop-size "${TS:-7}" \
     --per-process "$k" "$@" >"$WORK/$name.json" 2>"$WORK/$name.log"; then
     python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); r.update(name=sys.argv[2],kind="bare",load=float(sys.argv[3])); print(json.dumps(r))' \
       "$WORK/$name.json" "$name" "$l" >>"$ROWS"
@@ -112,6 +113,14 @@ shoal_run "realtime-28" realtime bench/scenarios/lockstep-28.yaml --mode realtim
 bare "bare-rt-98-k7" 98 7 --mode realtime --rate 20 --ticks 400
 shoal_run "realtime-98-packed" realtime bench/scenarios/lanes-98.yaml --agent-per-troop \
   --mode realtime --rate 20
+# Where troops meet: 216 robots in 18 troops of 12, one agent per troop.
+shoal_run "packed-meet-216" packed bench/scenarios/meet-216.yaml --agent-per-troop
+shoal_run "inproc-meet-216" in-process bench/scenarios/meet-216.yaml --in-process
+# 2 000 robots in 40 agents of 50, realtime at 10 Hz.
+TS=50 bare "bare-rt-2000-k50" 2000 50 --mode realtime --rate 10 --ticks 300
+shoal_run "realtime-2000-packed" realtime bench/scenarios/lanes-2000.yaml --agent-per-troop \
+  --mode realtime --rate 10
+shoal_run "inproc-2000" in-process bench/scenarios/lanes-2000.yaml --in-process
 
 python3 "$ROOT/bench/scale_report.py" "$ROWS" "$OUT" "bench/scale.sh $*"
 echo "scale: wrote $OUT/scale.json, scale.md, scale.svg" >&2

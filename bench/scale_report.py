@@ -22,6 +22,8 @@ PAIRS = {
     "packed-98": ("bare-98-k7", "inproc-98"),
     "realtime-28": ("bare-rt-28", None),
     "realtime-98-packed": ("bare-rt-98-k7", None),
+    "packed-meet-216": (None, "inproc-meet-216"),
+    "realtime-2000-packed": ("bare-rt-2000-k50", "inproc-2000"),
 }
 
 
@@ -42,7 +44,7 @@ def median_latency(r):
 
 summary = []
 for name, (bare_name, ip_name) in PAIRS.items():
-    s, b = rows.get(name), rows.get(bare_name)
+    s, b = rows.get(name), rows.get(bare_name) if bare_name else None
     ip = rows.get(ip_name) if ip_name else None
     summary.append({
         "row": name,
@@ -107,12 +109,13 @@ import math
 series = {
     "one process per robot": [("lockstep-7", 7), ("lockstep-28", 28), ("lockstep-98", 98)],
     "bare loop, one per robot": [("bare-7", 7), ("bare-28", 28), ("bare-98-k1", 98)],
-    "packed (agent per troop)": [("packed-98", 98)],
-    "in-process": [("inproc-7", 7), ("inproc-28", 28), ("inproc-98", 98)],
+    "packed (agent per troop)": [("packed-98", 98), ("packed-meet-216", 216)],
+    "in-process": [("inproc-7", 7), ("inproc-28", 28), ("inproc-98", 98),
+                   ("inproc-meet-216", 216), ("inproc-2000", 2000)],
 }
 colours = ["#1f77b4", "#7f7f7f", "#d62728", "#2ca02c"]
 W, H, L, B = 640, 400, 70, 50
-xs = [math.log10(5), math.log10(150)]
+xs = [math.log10(5), math.log10(3000)]
 vals = [rate(rows.get(n)) for s in series.values() for n, _ in s]
 vals = [v for v in vals if v]
 ys = [math.log10(min(vals) / 2), math.log10(max(vals) * 2)] if vals else [0, 3]
@@ -129,7 +132,7 @@ svg = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" font-f
        f'<text x="{W/2}" y="14" text-anchor="middle">lockstep ticks/s against robots (log-log)</text>',
        f'<line x1="{L}" y1="{H-B}" x2="{W-20}" y2="{H-B}" stroke="black"/>',
        f'<line x1="{L}" y1="20" x2="{L}" y2="{H-B}" stroke="black"/>']
-for n in (7, 28, 98):
+for n in (7, 28, 98, 216, 2000):
     x, _ = px(n, 10 ** ys[0])
     svg.append(f'<text x="{x}" y="{H-B+16}" text-anchor="middle">{n}</text>')
 for e in range(math.ceil(ys[0]), math.floor(ys[1]) + 1):
