@@ -65,6 +65,7 @@ for name, (bare_name, ip_name) in PAIRS.items():
         "peak_rss_kib": (s or {}).get("peak_rss_kib"),
         "arrived": (s or {}).get("arrived"),
         "collisions": (s or {}).get("collisions"),
+        "lost": (s or {}).get("lost"),
         "failed": bool((s or {}).get("failed")),
         "load": (s or {}).get("load"),
     })
@@ -84,11 +85,11 @@ md = ["# Scale", "", f"Written by `{command}` (`make bench`). Machine: 2 cores, 
       "in-process run of the same scenario.", "",
       "| row | robots | procs | ticks/s | bare | of bare | in-proc | of in-proc | "
       "latency median (ms) | of bare | late % | held % | start-up (s) | CPU s/tick | "
-      "peak RSS (MiB) | arrived | collisions | load |",
-      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+      "peak RSS (MiB) | arrived | lost | collisions | load |",
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
 for r in summary:
     lat = r["latency_median_us"]
-    md.append("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+    md.append("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
         r["row"] + (" (failed)" if r["failed"] else ""), fmt(r["robots"], "{}"),
         fmt(r["processes"], "{}"), fmt(r["ticks_per_second"]), fmt(r["bare_ticks_per_second"]),
         fmt(r["of_bare"], "{:.2f}"), fmt(r["in_process_ticks_per_second"]),
@@ -96,7 +97,8 @@ for r in summary:
         fmt(r["latency_of_bare"], "{:.2f}"), fmt(r["late_pct"], "{:.2f}"),
         fmt(r["held_pct"], "{:.2f}"), fmt(r["startup_s"]), fmt(r["cpu_s_per_tick"], "{:.4f}"),
         fmt(None if r["peak_rss_kib"] is None else r["peak_rss_kib"] / 1024, "{:.0f}"),
-        fmt(r["arrived"], "{}"), fmt(r["collisions"], "{}"), fmt(r["load"], "{:.2f}")))
+        fmt(r["arrived"], "{}"), fmt(r["lost"], "{}"), fmt(r["collisions"], "{}"),
+        fmt(r["load"], "{:.2f}")))
 md += ["", "Peak RSS is the largest single process of the run (GNU time's %M over the",
        "launcher and its children). A row marked failed did not start or wrote no report",
        "(SHOAL_BENCH_KEEP=1 keeps its logs).", ""]
