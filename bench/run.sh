@@ -15,12 +15,8 @@
 # SHOAL_BENCH_KEEP=1 keeps the run folders (printed at the end).
 set -euo pipefail
 
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-BUILD="$(cd "${1:-$ROOT/build}" && pwd)"
-OUT="${2:-$ROOT/bench/results}"
-mkdir -p "$OUT"
-OUT="$(cd "$OUT" && pwd)"
-BIN="$BUILD/bin"
+# shellcheck source=bench/dirs.sh
+source "$(dirname "${BASH_SOURCE[0]}")/dirs.sh"
 SAMPLES="${SHOAL_BENCH_SAMPLES:-400}"
 RATE=20
 COMMAND="bench/run.sh $*"

@@ -14,12 +14,8 @@
 # that fails or does not start is reported as such. SHOAL_BENCH_KEEP=1 keeps run folders.
 set -euo pipefail
 
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-BUILD="$(cd "${1:-$ROOT/build}" && pwd)"
-OUT="${2:-$ROOT/bench/results}"
-mkdir -p "$OUT"
-OUT="$(cd "$OUT" && pwd)"
-BIN="$BUILD/bin"
+# shellcheck source=bench/dirs.sh
+source "$(dirname "${BASH_SOURCE[0]}")/dirs.sh"
 for exe in shoal shoal-bench-bare; do
   [[ -x "$BIN/$exe" ]] || { echo "scale: $BIN/$exe is missing: build first" >&2; exit 2; }
 done
