@@ -189,7 +189,10 @@ void World::move(std::size_t i) {
     if (commands_[i].avoiding) ++tallies_[i].avoidance_ticks;
   }
   const Pose2 next = integrate_unicycle(st.pose, u, cfg_.dt);
-  tallies_[i].path_length += std::hypot(next.x - st.pose.x, next.y - st.pose.y);
+  // sqrt, not hypot: a step is millimetres, far from overflow, and hypot's
+  // care for it cost a tenth of the whole step.
+  const double dx = next.x - st.pose.x, dy = next.y - st.pose.y;
+  tallies_[i].path_length += std::sqrt(dx * dx + dy * dy);
   if (!st.arrived && !st.lost) st.energy += power(u, cfg_.drive.half_axle, cfg_.energy) * cfg_.dt;
   st.pose = next;
   st.applied = u;
@@ -245,19 +248,14 @@ void World::for_each_near_pair(double radius, double limit, F&& f) {
     });
 }
 
-// Uses the positions in pts_, the rays reading their range.
+// Uses the positions in pts_, the rays reading their range. One grid look-up
+// per robot files its neighbour list (every body in reach), and its rays are
+// cast at once, while that list is still in cache.
+// Branch-free filing (each candidate is written, and kept when in reach): a
+// third of the candidates are, in no order a predictor could learn.
 void World::sense() {
   const double r = cfg_.drive.body_radius;
   const double range = cfg_.sensing.ray_range;
-  file_neighbours();
-  for (std::size_t i = 0; i < pts_.size(); ++i)
-    if (near_start_[i] < near_start_[i + 1]) cast_rays(i, r, range);
-}
-
-// One grid look-up per robot: its neighbour list holds every body in reach.
-// Branch-free filing (each candidate is written, and kept when in reach): a
-// third of the candidates are, in no order a predictor could learn.
-void World::file_neighbours() {
   const double reach2 = reach() * reach();
   ray_grid_.rebuild(pts_, reach());
   near_start_.resize(pts_.size() + 1);
@@ -272,11 +270,12 @@ void World::file_neighbours() {
         filed += (*first != i) & ((pts_[*first] - pts_[i]).squaredNorm() < reach2);
       }
     });
+    if (near_start_[i] < filed) cast_rays(i, near_start_[i], filed, r, range);
   }
   near_start_.back() = static_cast<std::uint32_t>(filed);
 }
 
-void World::cast_rays(std::size_t i, double r, double range) {
+void World::cast_rays(std::size_t i, std::size_t first, std::size_t last, double r, double range) {
   RobotState& st = states_[i];
   // The exact direction of a ray costs a cos and a sin, and most rays miss
   // every body in reach: a cheap direction (the heading turned by the bearing)
@@ -285,7 +284,7 @@ void World::cast_rays(std::size_t i, double r, double range) {
   const double tol = kMissTolerance * (1 + reach()) * (1 + reach());
   std::array<Vec2, kRayBearings.size()> dirs;
   unsigned known = 0;  // bit k: dirs[k] is computed
-  for (std::uint32_t n = near_start_[i]; n < near_start_[i + 1]; ++n) {
+  for (std::size_t n = first; n < last; ++n) {
     const Vec2& other = pts_[near_[n]];
     for (unsigned may = rays_that_may_hit(heading, pts_[i], other, r, tol); may != 0;
          may &= may - 1) {

@@ -79,8 +79,8 @@ class World {
   void move(std::size_t i);
   void check_arrival(std::size_t i);
   void sense();
-  void file_neighbours();
-  void cast_rays(std::size_t i, double r, double range);
+  /// Casts robot i's rays against its neighbours near_[first, last).
+  void cast_rays(std::size_t i, std::size_t first, std::size_t last, double r, double range);
   void account_pairs();
   /// Calls f(i, j, squared distance) for i < j, at least for every pair closer
   /// than `limit` (others are not needed): among every pair when there are few
