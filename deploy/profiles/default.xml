@@ -15,6 +15,11 @@
         <transport_id>shm</transport_id>
         <type>SHM</type>
         <segment_size>4194304</segment_size>
+        <!-- Descriptors a process's port holds (default 512). The simulator's port takes
+             every robot's command each tick: 2 000 robots overflowed it, and each dropped
+             sample waited for a heartbeat (1 s) to be repaired. The bare loop of 2 000
+             robots at 10 Hz missed 95 % of its commands with 512, none with 8192. -->
+        <port_queue_capacity>8192</port_queue_capacity>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>udp</transport_id>
