@@ -126,20 +126,20 @@ int run_agent(const Options& o) {
   ready.run_id(o.run_id);
   ready.role("agent");
   for (std::uint32_t r : l.robots_of_process(proc)) ready.robots().push_back(r);
-  ready_out->write(&ready);
+  write_sample(ready_out, ready, "Ready");
 
   // The loop. Commands go out as soon as a troop's states of tick k are all
   // in; a newer complete tick supersedes an older incomplete one (realtime).
   const auto answer = [&](TroopBook& b, std::uint64_t k) {
     if (b.leader_hosted) {
       msg::LocalInfo li = make_local(l, b.troop, k);
-      b.local_out->write(&li);
+      write_sample(b.local_out, li, "LocalInfo");
       msg::GroupInfo gi = make_group(l, b.troop, k);
-      group_out->write(&gi);
+      write_sample(group_out, gi, "GroupInfo");
     }
     for (std::uint32_t r : b.hosted) {
       msg::WheelCommand c = make_command(r, k);
-      command_out->write(&c);
+      write_sample(command_out, c, "WheelCommand");
     }
     b.next = k + 1;
     b.have.erase(b.have.begin(), b.have.upper_bound(k));

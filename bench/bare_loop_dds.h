@@ -16,6 +16,14 @@ namespace bare {
 
 namespace dds = eprosima::fastdds::dds;
 
+/// Writes one sample, or throws: a sample the type cannot serialize (a sequence
+/// past its bound) is otherwise dropped without a word, and the loop measured
+/// would not be the loop of that shape.
+template <class M>
+void write_sample(dds::DataWriter* w, M& sample, const char* what) {
+  if (!w->write(&sample)) throw shoal::DdsError(std::string("cannot write a ") + what + " sample");
+}
+
 class Node {
  public:
   explicit Node(const shoal::DdsOptions& o) : part_(o) {}

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "bare_loop.h"
+#include "wire_limits.h"
 
 namespace bare {
 
@@ -160,7 +161,8 @@ msg::GroupInfo make_group(const Layout& l, std::uint32_t troop, std::uint64_t ti
   for (std::size_t i = 0; i < kClaimSlices; ++i)
     m.claim().push_back(octagon(tick + i * step, tick + (i + 1) * step, 1.0 + 0.01 * i, 2.0));
   m.claim().push_back(octagon(tick + kHorizon, tick + kHorizon + 1, 1.3, 2.0));
-  for (std::uint32_t i = 0; i < size; ++i) {
+  // One committed region per robot, as many as the wire holds.
+  for (std::uint32_t i = 0; i < std::min<std::uint32_t>(size, shoal::wire::kMaxClaimEntries); ++i) {
     m.commit().push_back(octagon(tick + 1, kForever, 1.0 - 0.1 * i, 2.0));
     m.intent().push_back(octagon(tick + 2, kForever, 1.0 - 0.1 * i, 2.0));
   }

@@ -183,7 +183,7 @@ class Sim {
   /// Tells the agents the run is over, as Shoal's RunStatus(finished) does.
   void finish(bool ok) {
     msg::RunStatus st = make_status(next_tick_, ok ? kFinished : kFailed);
-    status_out_->write(&st);
+    write_sample(status_out_, st, "RunStatus");
     status_out_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
   }
 
@@ -198,10 +198,10 @@ class Sim {
   void publish(std::uint64_t k) {
     sent_at_.push_back(Clock::now());
     msg::RunStatus st = make_status(k, kRunning);
-    status_out_->write(&st);
+    write_sample(status_out_, st, "RunStatus");
     for (std::uint32_t r = 1; r <= l_.n; ++r) {
       msg::RobotState s = make_state(r, l_.troop_of(r), k);
-      state_out_[l_.troop_of(r) - 1]->write(&s);
+      write_sample(state_out_[l_.troop_of(r) - 1], s, "RobotState");
     }
     next_tick_ = k + 1;
   }
