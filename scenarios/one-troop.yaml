@@ -3,7 +3,6 @@
 name: one-troop
 dt: 0.05          # s per tick
 time_limit: 120   # s
-domain: 0
 
 troops:
   - id: 1

@@ -8,7 +8,6 @@
 name: bench-lanes-196
 dt: 0.05
 time_limit: 120
-domain: 0
 
 generate:
   - lanes:

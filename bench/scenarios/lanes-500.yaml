@@ -9,7 +9,6 @@
 name: bench-lanes-500
 dt: 0.05
 time_limit: 120
-domain: 0
 
 generate:
   - lanes:

@@ -6,7 +6,6 @@
 name: bench-lockstep-7
 dt: 0.05
 time_limit: 120
-domain: 0
 
 generate:
   - lanes:

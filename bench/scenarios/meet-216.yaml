@@ -8,7 +8,6 @@
 name: bench-meet-216
 dt: 0.05
 time_limit: 300
-domain: 0
 
 generate:
   - head_on_pairs:

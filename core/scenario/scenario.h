@@ -56,12 +56,17 @@ const char* to_string(CoordinatorMode m);
 /// "auto", "on" or "off"; nullopt for anything else.
 std::optional<CoordinatorMode> parse_coordinator_mode(const std::string& name);
 
+/// Shoal's DDS domain when nothing says otherwise: not 0, the default of ROS 2
+/// and of most DDS tools, whose traffic a swarm should neither hear nor join.
+inline constexpr std::uint32_t kDefaultDomain = 42;
+
 /// A whole run's description, validated (see scenario_loader.h).
 struct Scenario {
   std::string name;
   double dt = 0.05;           ///< s per tick
   double time_limit = 120.0;  ///< simulated s before the run gives up
-  std::uint32_t domain = 0;   ///< DDS domain id (overridable by --domain / SHOAL_DOMAIN)
+  std::uint32_t domain =
+      kDefaultDomain;  ///< DDS domain id (overridable by --domain / SHOAL_DOMAIN)
   std::uint64_t seed = 1;
   Strategy strategy = Strategy::lorenz;
   CoordinatorMode coordinator = CoordinatorMode::automatic;

@@ -53,7 +53,7 @@ TEST(ScenarioModel, ShippedOneTroopLoads) {
   EXPECT_EQ(s.name, "one-troop");
   EXPECT_DOUBLE_EQ(s.dt, 0.05);
   EXPECT_DOUBLE_EQ(s.time_limit, 120.0);
-  EXPECT_EQ(s.domain, 0u);
+  EXPECT_EQ(s.domain, kDefaultDomain);  // the file names none
   ASSERT_EQ(s.troops.size(), 1u);
   EXPECT_EQ(s.robot_count(), 7u);
   EXPECT_EQ(s.all_robots(), (std::vector<RobotId>{1, 2, 3, 4, 5, 6, 7}));

@@ -35,7 +35,6 @@ std::vector<RobotId> ids(RobotId first, std::size_t n) {
 const char* const kLockstep28ByHand = R"(name: bench-lockstep-28
 dt: 0.05
 time_limit: 120
-domain: 0
 
 troops:
   - id: 1
