@@ -42,11 +42,10 @@ AgentNode::AgentNode(AgentOptions o) : opt_(std::move(o)) {
   DdsOptions d = opt_.dds;
   if (d.name.empty()) d.name = "shoal-agent-" + std::to_string(opt_.robots.front());
   part_ = std::make_unique<Participant>(d);
-  scenario_in_ =
-      part_->reader<msg::ScenarioText>(tp::kScenario, tp::kRunPartition, "run_reader", &wake_);
-  status_in_ =
-      part_->reader<msg::RunStatus>(tp::kRunStatus, tp::kRunPartition, "run_reader", &wake_);
-  ready_out_ = part_->writer<msg::Ready>(tp::kReady, tp::kRunPartition, "run_writer");
+  // Told no run, it looks in every run's control partition for the only one.
+  const std::string control =
+      opt_.run.empty() ? tp::kEveryRunControl : tp::RunPartitions(opt_.run).control();
+  scenario_in_ = part_->reader<msg::ScenarioText>(tp::kScenario, control, "run_reader", &wake_);
 }
 
 AgentNode::~AgentNode() {
@@ -60,8 +59,14 @@ AgentNode::~AgentNode() {
 }
 
 void AgentNode::receive_scenario() {
-  scenario_ = wait_for_scenario(*scenario_in_, wake_, opt_.scenario_wait_s, opt_.dds.domain, stop_);
+  scenario_ =
+      wait_for_scenario(*scenario_in_, wake_,
+                        {opt_.scenario_wait_s, static_cast<int>(opt_.dds.domain), opt_.run}, stop_);
   if (!scenario_) return;
+  parts_.emplace(scenario_->run_id);
+  status_in_ =
+      part_->reader<msg::RunStatus>(tp::kRunStatus, parts_->control(), "run_reader", &wake_);
+  ready_out_ = part_->writer<msg::Ready>(tp::kReady, parts_->control(), "run_writer");
   if (!opt_.scenario_file.empty()) {
     const std::string mine = fnv1a64_hex(read_text_file(opt_.scenario_file));
     if (mine != scenario_->hash)
@@ -69,8 +74,8 @@ void AgentNode::receive_scenario() {
                             ") is not the scenario the simulator runs (" +
                             scenario_->scenario.name + ", hash " + scenario_->hash + ")");
   }
-  spdlog::info("scenario {} ({}), mode {}", scenario_->scenario.name, scenario_->hash,
-               run::to_string(scenario_->mode));
+  spdlog::info("scenario {} ({}), mode {}, run {}", scenario_->scenario.name, scenario_->hash,
+               run::to_string(scenario_->mode), scenario_->run_id);
 }
 
 void AgentNode::build_robots() {
@@ -84,7 +89,7 @@ void AgentNode::build_robots() {
     auto& link = troops_[t];
     if (!link) {
       link = std::make_unique<TroopLink>();
-      const std::string troop = tp::troop_partition(t);
+      const std::string troop = parts_->troop(t);
       link->states_in =
           part_->reader<msg::RobotState>(tp::kRobotState, troop, "state_reader", &wake_);
       link->local_in = part_->reader<msg::LocalInfo>(tp::kLocalInfo, troop, "info_reader", &wake_);
@@ -94,14 +99,14 @@ void AgentNode::build_robots() {
   }
   if (s.troops.size() > 1)
     groups_in_ =
-        part_->reader<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_reader", &wake_);
-  command_out_ = part_->writer<msg::WheelCommand>(tp::kWheelCommand, tp::kActuationPartition,
-                                                  "command_writer");
+        part_->reader<msg::GroupInfo>(tp::kGroupInfo, parts_->global(), "info_reader", &wake_);
+  command_out_ =
+      part_->writer<msg::WheelCommand>(tp::kWheelCommand, parts_->actuation(), "command_writer");
   if (s.troops.size() > 2) {
-    arbitration_in_ = part_->reader<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition,
-                                                      "info_reader", &wake_);
+    arbitration_in_ =
+        part_->reader<msg::Arbitration>(tp::kArbitration, parts_->global(), "info_reader", &wake_);
     coordinator_tick_in_ = part_->reader<msg::CoordinatorTick>(
-        tp::kCoordinatorTick, tp::kGlobalPartition, "info_reader", &wake_);
+        tp::kCoordinatorTick, parts_->global(), "info_reader", &wake_);
   }
   // Before Ready for a leader and its successor (wiring.h, kStandingLeaders):
   // a writer made mid-run is matched by every process only seconds later.
@@ -110,10 +115,10 @@ void AgentNode::build_robots() {
 
 void AgentNode::make_global_writers() {
   if (group_out_) return;
-  group_out_ = part_->writer<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_writer");
+  group_out_ = part_->writer<msg::GroupInfo>(tp::kGroupInfo, parts_->global(), "info_writer");
   if (scenario_->scenario.troops.size() > 2)
     arbitration_out_ =
-        part_->writer<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition, "info_writer");
+        part_->writer<msg::Arbitration>(tp::kArbitration, parts_->global(), "info_writer");
 }
 
 // What this process must be matched with before it says Ready (wiring.h):

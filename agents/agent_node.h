@@ -11,6 +11,7 @@
 #include "method/troop_brain.h"
 #include "participant.h"
 #include "run_protocol.h"
+#include "topics.h"
 #include "wiring.h"
 
 namespace shoal {
@@ -22,6 +23,7 @@ struct AgentOptions {
   double scenario_wait_s = 60;  ///< how long to wait for the simulator's Scenario
   double idle_timeout_s = 30;   ///< no data this long: the simulator is gone
   Peers peers;                  ///< the run's processes, when the launcher says
+  std::string run;              ///< the run to join; empty: the only one on the domain
 };
 
 /// Thrown for a problem the user caused (wrong robot id, scenario mismatch).
@@ -61,6 +63,7 @@ class AgentNode {
   Wakeup wake_;
   std::atomic<bool> stop_{false};
   std::unique_ptr<Participant> part_;
+  std::optional<topics::RunPartitions> parts_;  ///< the joined run's, once its Scenario is in
   std::shared_ptr<Reader<msg::ScenarioText>> scenario_in_;
   std::shared_ptr<Reader<msg::RunStatus>> status_in_;
   std::unique_ptr<Writer<msg::Ready>> ready_out_;

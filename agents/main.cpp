@@ -5,6 +5,7 @@
 #include "agent_node.h"
 #include "process_setup.h"
 #include "scenario/scenario_loader.h"
+#include "scenario_wait.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -19,7 +20,7 @@ int main(int argc, char** argv) {
   auto* many = app.add_option("--robots", robots, "several robots on one participant (comma list)")
                    ->delimiter(',')
                    ->excludes(one);
-  app.add_option("--domain", domain, "DDS domain id (default $SHOAL_DOMAIN, else the scenario's)")
+  app.add_option("--domain", domain, "DDS domain id (default $SHOAL_DOMAIN, else 42)")
       ->check(CLI::Range(0, 232));
   app.add_option("--scenario", o.scenario_file, "check the simulator's scenario against this file")
       ->check(CLI::ExistingFile);
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   app.add_flag("--run-coordinator", o.peers.coordinator,
                "a shoal-coordinator takes part (shoal run sets it)");
   shoal::add_discovery_options(app, o.dds);
+  shoal::add_run_option(app, o.run, "default: the only run on the domain");
   app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
       ->check(CLI::PositiveNumber);
   app.add_option("--idle-timeout", o.idle_timeout_s, "seconds without progress before giving up")
@@ -48,12 +50,15 @@ int main(int argc, char** argv) {
   }
   shoal::setup_logging("shoal-agent", log_level);
   o.robots = many->count() ? robots : std::vector<std::uint32_t>{robot};
-  o.dds.domain = shoal::resolve_domain(domain, 0);
+  o.dds.domain = shoal::resolve_domain(domain, shoal::kDefaultDomain);
   try {
     shoal::AgentNode node(o);
     const shoal::StopOnSignal on_signal([&] { node.stop(); });
     return node.run();
   } catch (const shoal::AgentUsageError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const shoal::SeveralRuns& e) {
     spdlog::error("{}", e.what());
     return 2;
   } catch (const shoal::ScenarioInvalid& e) {

@@ -43,17 +43,18 @@ int run_agent(const Options& o) {
   const Layout l{o.robots, o.troop_size, o.per_process};
   const std::uint32_t proc = l.process_of(o.first);
   Node node(dds_options(o, "shoal-bench-bare-agent-" + std::to_string(o.first)));
+  const tp::RunPartitions parts(o.run_id);
   const bool many_troops = l.troops() > 1;
 
   // One reader per topic and partition, shared by the robots hosted here.
-  auto* status_in = node.reader<msg::RunStatus>(tp::kRunStatus, tp::kRunPartition, "run_reader");
-  auto* ready_out = node.writer<msg::Ready>(tp::kReady, tp::kRunPartition, "run_writer");
+  auto* status_in = node.reader<msg::RunStatus>(tp::kRunStatus, parts.control(), "run_reader");
+  auto* ready_out = node.writer<msg::Ready>(tp::kReady, parts.control(), "run_writer");
   auto* command_out =
-      node.writer<msg::WheelCommand>(tp::kWheelCommand, tp::kActuationPartition, "command_writer");
+      node.writer<msg::WheelCommand>(tp::kWheelCommand, parts.actuation(), "command_writer");
   dds::DataReader* groups_in = nullptr;
   // Shoal's agents read the other leaders' GroupInfo only when there are others.
   if (many_troops)
-    groups_in = node.reader<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_reader");
+    groups_in = node.reader<msg::GroupInfo>(tp::kGroupInfo, parts.global(), "info_reader");
   dds::DataWriter* group_out = nullptr;
   std::map<std::uint32_t, TroopBook> books;
   bool standing = false;
@@ -66,14 +67,14 @@ int run_agent(const Options& o) {
     standing = standing || l.is_standing(r);
   }
   for (auto& [t, b] : books) {
-    const std::string part = tp::troop_partition(t);
+    const std::string part = parts.troop(t);
     b.states = node.reader<msg::RobotState>(tp::kRobotState, part, "state_reader");
     b.local_in = node.reader<msg::LocalInfo>(tp::kLocalInfo, part, "info_reader");
     if (b.leader_hosted)
       b.local_out = node.writer<msg::LocalInfo>(tp::kLocalInfo, part, "info_writer");
   }
   if (standing)
-    group_out = node.writer<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_writer");
+    group_out = node.writer<msg::GroupInfo>(tp::kGroupInfo, parts.global(), "info_writer");
 
   if (o.notify_fd >= 0) {
     // Lets the simulator start the next batch of agents.

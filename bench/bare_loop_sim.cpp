@@ -70,17 +70,17 @@ std::vector<std::string> agent_args(const Options& o, std::uint32_t first) {
 class Sim {
  public:
   Sim(const Options& o, const Layout& l, Children& kids)
-      : o_(o), l_(l), kids_(kids), node_(dds_options(o, "shoal-bench-bare-sim")) {
-    status_out_ = node_.writer<msg::RunStatus>(tp::kRunStatus, tp::kRunPartition, "run_writer");
+      : o_(o), l_(l), kids_(kids), parts_(o.run_id), node_(dds_options(o, "shoal-bench-bare-sim")) {
+    status_out_ = node_.writer<msg::RunStatus>(tp::kRunStatus, parts_.control(), "run_writer");
     for (std::uint32_t t = 1; t <= l.troops(); ++t)
       state_out_.push_back(
-          node_.writer<msg::RobotState>(tp::kRobotState, tp::troop_partition(t), "state_writer"));
-    commands_in_ = node_.reader<msg::WheelCommand>(tp::kWheelCommand, tp::kActuationPartition,
-                                                   "command_reader");
-    ready_in_ = node_.reader<msg::Ready>(tp::kReady, tp::kRunPartition, "run_reader");
+          node_.writer<msg::RobotState>(tp::kRobotState, parts_.troop(t), "state_writer"));
+    commands_in_ =
+        node_.reader<msg::WheelCommand>(tp::kWheelCommand, parts_.actuation(), "command_reader");
+    ready_in_ = node_.reader<msg::Ready>(tp::kReady, parts_.control(), "run_reader");
     // As Shoal's simulator: every troop's LocalInfo (wildcard) and every GroupInfo.
-    local_in_ = node_.reader<msg::LocalInfo>(tp::kLocalInfo, tp::kAnyTroopPartition, "info_reader");
-    group_in_ = node_.reader<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_reader");
+    local_in_ = node_.reader<msg::LocalInfo>(tp::kLocalInfo, parts_.any_troop(), "info_reader");
+    group_in_ = node_.reader<msg::GroupInfo>(tp::kGroupInfo, parts_.global(), "info_reader");
   }
 
   /// Every endpoint matched and every agent Ready; false (logged) otherwise.
@@ -222,6 +222,7 @@ class Sim {
   const Options& o_;
   Layout l_;
   Children& kids_;
+  const tp::RunPartitions parts_;
   Node node_;
   dds::DataWriter* status_out_ = nullptr;
   std::vector<dds::DataWriter*> state_out_;

@@ -52,6 +52,10 @@ using namespace std::chrono_literals;
 constexpr const char* kPingTopic = "bench/ping";
 constexpr const char* kPongTopic = "bench/pong";
 constexpr shoal::TroopId kTroop = 1;
+// Shoal's partition names, under a run of the ping-pong's own.
+shoal::topics::RunPartitions parts() {
+  return shoal::topics::RunPartitions("bench-pingpong");
+}
 constexpr std::uint32_t kRobot = 1;
 // The tick of the last ping: pong exits when it sees it.
 constexpr std::uint64_t kStopTick = std::numeric_limits<std::uint64_t>::max();
@@ -110,10 +114,10 @@ shoal::msg::RobotState make_ping(std::uint64_t seq) {
 int run_pong(const Options& o) {
   shoal::Wakeup wake;
   shoal::Participant part(dds_options(o, "shoal-bench-pong"));
-  auto in = part.reader<shoal::msg::RobotState>(kPingTopic, shoal::topics::troop_partition(kTroop),
-                                                "state_reader", &wake);
-  auto out = part.writer<shoal::msg::WheelCommand>(kPongTopic, shoal::topics::kActuationPartition,
-                                                   "command_writer");
+  auto in =
+      part.reader<shoal::msg::RobotState>(kPingTopic, parts().troop(kTroop), "state_reader", &wake);
+  auto out =
+      part.writer<shoal::msg::WheelCommand>(kPongTopic, parts().actuation(), "command_writer");
   auto last = Clock::now();
   const auto idle =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.idle_timeout_s));
@@ -201,9 +205,9 @@ class Ping {
   explicit Ping(const Options& o)
       : opt_(o),
         part_(dds_options(o, "shoal-bench-ping")),
-        out_(part_.writer<shoal::msg::RobotState>(
-            kPingTopic, shoal::topics::troop_partition(kTroop), "state_writer")),
-        in_(part_.reader<shoal::msg::WheelCommand>(kPongTopic, shoal::topics::kActuationPartition,
+        out_(part_.writer<shoal::msg::RobotState>(kPingTopic, parts().troop(kTroop),
+                                                  "state_writer")),
+        in_(part_.reader<shoal::msg::WheelCommand>(kPongTopic, parts().actuation(),
                                                    "command_reader", &wake_)) {}
 
   /// One round trip in µs (until every pong's reply is in), or nothing when
@@ -309,11 +313,11 @@ int run_ping(const Options& o) {
     out["domain"] = o.domain;
     out["ping"] = {{"topic", kPingTopic},
                    {"type", "shoal::msg::RobotState"},
-                   {"partition", shoal::topics::troop_partition(kTroop)},
+                   {"partition", parts().troop(kTroop)},
                    {"profiles", "state_writer / state_reader"}};
     out["pong"] = {{"topic", kPongTopic},
                    {"type", "shoal::msg::WheelCommand"},
-                   {"partition", shoal::topics::kActuationPartition},
+                   {"partition", parts().actuation()},
                    {"profiles", "command_writer / command_reader"}};
     out["profile_file"] = o.profile.empty() ? shoal::default_profile_file() : o.profile;
     if (o.fanout > 1) {

@@ -9,6 +9,8 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "run_id.h"
+
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -78,6 +80,16 @@ StopOnSignal::~StopOnSignal() {
   const char b = 'q';  // wakes the watcher if no signal came
   [[maybe_unused]] const auto n = ::write(g_stop_pipe[1], &b, 1);
   watcher_.join();
+}
+
+void add_run_option(CLI::App& app, std::string& run, const std::string& what) {
+  app.add_option("--run,--run-id", run, "the run's id, its partitions shoal/ID/...; " + what)
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return valid_run_id(v) ? std::string()
+                                   : "not a run id; expected " + std::string(kRunIdRule);
+          },
+          "ID"));
 }
 
 void add_discovery_options(CLI::App& app, DdsOptions& dds) {

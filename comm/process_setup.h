@@ -21,6 +21,11 @@ int usage_exit(const CLI::App& app, const CLI::ParseError& e);
 /// every Shoal process (and in `shoal run`, which passes them on).
 void add_discovery_options(CLI::App& app, DdsOptions& dds);
 
+/// --run ID (and its old name --run-id): the run whose partitions the process
+/// uses (topics.h RunPartitions), checked against run_id.h's rule. `what` says
+/// what an empty one means for this process.
+void add_run_option(CLI::App& app, std::string& run, const std::string& what);
+
 /// Calls `stop` once SIGINT or SIGTERM arrives. The handler only sets a flag
 /// (the one thing a signal handler may safely do); a watcher thread calls stop,
 /// which may lock and notify. Handlers stay installed for the process's life.

@@ -16,12 +16,29 @@ inline constexpr const char* kRunStatus = "shoal/run_status";
 inline constexpr const char* kScenario = "shoal/scenario";
 inline constexpr const char* kReady = "shoal/ready";
 
-inline constexpr const char* kGlobalPartition = "shoal/global";
-inline constexpr const char* kActuationPartition = "shoal/actuation";
-inline constexpr const char* kRunPartition = "shoal/run";
-inline constexpr const char* kAnyTroopPartition = "shoal/troop/*";
-inline std::string troop_partition(TroopId t) {
-  return "shoal/troop/" + std::to_string(t);
-}
+/// The partitions of one run, every name under shoal/<run>/, so that two runs
+/// on one domain never hear each other. The run id is the launcher's (or a
+/// hand-started simulator's own); run_id.h says which ids can be one.
+class RunPartitions {
+ public:
+  explicit RunPartitions(const std::string& run) : prefix_("shoal/" + run + "/") {}
+  /// Troop leaders' GroupInfo, Arbitration and the coordinator's ticks.
+  std::string global() const { return prefix_ + "global"; }
+  /// WheelCommand, agents to the simulator.
+  std::string actuation() const { return prefix_ + "actuation"; }
+  /// Scenario, Ready and RunStatus: the run's own bookkeeping.
+  std::string control() const { return prefix_ + "run"; }
+  /// One troop's RobotState and LocalInfo.
+  std::string troop(TroopId t) const { return prefix_ + "troop/" + std::to_string(t); }
+  /// Every troop partition of the run (a reader's pattern).
+  std::string any_troop() const { return prefix_ + "troop/*"; }
+
+ private:
+  std::string prefix_;
+};
+
+/// Every run's control partition (a reader's pattern): where a process that is
+/// not told its run looks for Scenarios.
+inline constexpr const char* kEveryRunControl = "shoal/*/run";
 
 }  // namespace shoal::topics

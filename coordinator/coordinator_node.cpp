@@ -20,20 +20,25 @@ CoordinatorNode::CoordinatorNode(CoordinatorOptions o) : opt_(std::move(o)) {
   DdsOptions d = opt_.dds;
   if (d.name.empty()) d.name = "shoal-coordinator";
   part_ = std::make_unique<Participant>(d);
-  scenario_in_ =
-      part_->reader<msg::ScenarioText>(tp::kScenario, tp::kRunPartition, "run_reader", &wake_);
-  status_in_ =
-      part_->reader<msg::RunStatus>(tp::kRunStatus, tp::kRunPartition, "run_reader", &wake_);
-  groups_in_ =
-      part_->reader<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_reader", &wake_);
+  // Told no run, it looks in every run's control partition for the only one.
+  const std::string control =
+      opt_.run.empty() ? tp::kEveryRunControl : tp::RunPartitions(opt_.run).control();
+  scenario_in_ = part_->reader<msg::ScenarioText>(tp::kScenario, control, "run_reader", &wake_);
+}
+
+// The run's endpoints, once its Scenario says which run it is.
+void CoordinatorNode::join(const std::string& run) {
+  const tp::RunPartitions parts(run);
+  status_in_ = part_->reader<msg::RunStatus>(tp::kRunStatus, parts.control(), "run_reader", &wake_);
+  groups_in_ = part_->reader<msg::GroupInfo>(tp::kGroupInfo, parts.global(), "info_reader", &wake_);
   // A restarted coordinator hears what its predecessor published (transient local).
-  inherited_in_ = part_->reader<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition,
-                                                  "info_reader", &wake_);
-  ready_out_ = part_->writer<msg::Ready>(tp::kReady, tp::kRunPartition, "run_writer");
+  inherited_in_ =
+      part_->reader<msg::Arbitration>(tp::kArbitration, parts.global(), "info_reader", &wake_);
+  ready_out_ = part_->writer<msg::Ready>(tp::kReady, parts.control(), "run_writer");
   arbitration_out_ =
-      part_->writer<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition, "info_writer");
-  tick_out_ = part_->writer<msg::CoordinatorTick>(tp::kCoordinatorTick, tp::kGlobalPartition,
-                                                  "info_writer");
+      part_->writer<msg::Arbitration>(tp::kArbitration, parts.global(), "info_writer");
+  tick_out_ =
+      part_->writer<msg::CoordinatorTick>(tp::kCoordinatorTick, parts.global(), "info_writer");
 }
 
 CoordinatorNode::~CoordinatorNode() {
@@ -44,12 +49,16 @@ CoordinatorNode::~CoordinatorNode() {
 }
 
 void CoordinatorNode::receive_scenario() {
-  scenario_ = wait_for_scenario(*scenario_in_, wake_, opt_.scenario_wait_s, opt_.dds.domain, stop_);
+  scenario_ =
+      wait_for_scenario(*scenario_in_, wake_,
+                        {opt_.scenario_wait_s, static_cast<int>(opt_.dds.domain), opt_.run}, stop_);
   if (!scenario_) return;
+  join(scenario_->run_id);
   const Scenario& s = scenario_->scenario;
   ctx_ = wire_context(s, &rejects_);
   arbiter_.emplace(claim_params(s), arbiter_params(s));
-  spdlog::info("scenario {} ({}): {} troops", s.name, scenario_->hash, s.troops.size());
+  spdlog::info("scenario {} ({}): {} troops, run {}", s.name, scenario_->hash, s.troops.size(),
+               scenario_->run_id);
 }
 
 void CoordinatorNode::publish_ready() {

@@ -21,10 +21,11 @@ struct CoordinatorOptions {
   double idle_timeout_s = 30;      ///< no new tick this long: the run is gone
   std::size_t agents = 0;          ///< agent processes in the run (0: unknown); see wiring.h
   std::size_t global_writers = 0;  ///< of them, those with GroupInfo writers before Ready
+  std::string run;                 ///< the run to join; empty: the only one on the domain
 };
 
 /// shoal-coordinator (ARCHITECTURE.md "Processes"): reads every leader's
-/// GroupInfo on shoal/global, runs the Arbiter on each tick's complete set of
+/// GroupInfo on shoal/<run>/global, runs the Arbiter on each tick's complete set of
 /// live troops' samples, and publishes, for that tick, one Arbitration per
 /// risk cluster of three or more troops. Restarted, it inherits the
 /// arbitrations last published (transient local) and goes on from the newest
@@ -42,6 +43,7 @@ class CoordinatorNode {
 
  private:
   void receive_scenario();
+  void join(const std::string& run);
   void publish_ready();
   void drain();
   bool try_step();

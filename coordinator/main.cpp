@@ -5,6 +5,7 @@
 #include "coordinator_node.h"
 #include "process_setup.h"
 #include "scenario/scenario_loader.h"
+#include "scenario_wait.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -13,7 +14,7 @@ int main(int argc, char** argv) {
   shoal::CoordinatorOptions o;
   int domain = -1;
   std::string log_level;
-  app.add_option("--domain", domain, "DDS domain id (default $SHOAL_DOMAIN, else 0)")
+  app.add_option("--domain", domain, "DDS domain id (default $SHOAL_DOMAIN, else 42)")
       ->check(CLI::Range(0, 232));
   app.add_option("--profile", o.dds.profile_file, "Fast DDS XML profiles file")
       ->check(CLI::ExistingFile);
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("--run-global-writers", o.global_writers,
                  "agent processes with GroupInfo writers before Ready (shoal run sets it)");
   shoal::add_discovery_options(app, o.dds);
+  shoal::add_run_option(app, o.run, "default: the only run on the domain");
   app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
       ->check(CLI::PositiveNumber);
   app.add_option("--idle-timeout", o.idle_timeout_s, "seconds without a new tick before giving up")
@@ -34,11 +36,14 @@ int main(int argc, char** argv) {
     return shoal::usage_exit(app, e);
   }
   shoal::setup_logging("shoal-coordinator", log_level);
-  o.dds.domain = shoal::resolve_domain(domain, 0);
+  o.dds.domain = shoal::resolve_domain(domain, shoal::kDefaultDomain);
   try {
     shoal::CoordinatorNode node(o);
     const shoal::StopOnSignal on_signal([&] { node.stop(); });
     return node.run();
+  } catch (const shoal::SeveralRuns& e) {
+    spdlog::error("{}", e.what());
+    return 2;
   } catch (const shoal::ScenarioInvalid& e) {
     spdlog::error("the simulator's scenario is invalid here:\n{}", e.what());
     return 2;

@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
                   "seconds to wait for every process to start (default 60, plus 1 per agent "
                   "process beyond 20)")
       ->check(CLI::PositiveNumber);
+  shoal::add_run_option(*run, ro.run, "default: one of its own");
   run->add_option("--discovery", ro.discovery,
                   "simple, server (a Fast DDS Discovery Server for the run) or auto (default: "
                   "server from " +

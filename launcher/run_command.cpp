@@ -21,6 +21,7 @@
 #include "participant.h"
 #include "paths.h"
 #include "priority_check.h"
+#include "run_id.h"
 #include "scenario/scenario_loader.h"
 #include "shm_ports.h"
 #include "summary.h"
@@ -183,8 +184,9 @@ int run_scenario(const RunOptions& o) {
   const bool with_coordinator = wants_coordinator(s) && !o.no_coordinator;
   if (o.in_process) return run_in_process(s, path, dir, with_coordinator, losses, o.quiet);
   const std::string bin = executable_dir();
-  const std::string run_id = std::to_string(getpid()) + "-" + std::to_string(std::time(nullptr));
-  std::vector<std::string> common = {"--domain", std::to_string(domain)};
+  // Every process of the run is told it: their partitions are shoal/<run>/...
+  const std::string run_id = o.run.empty() ? new_run_id() : o.run;
+  std::vector<std::string> common = {"--domain", std::to_string(domain), "--run", run_id};
   const auto groups = agent_groups(s, o);
   const bool server =
       o.discovery == "server" || (o.discovery == "auto" && groups.size() >= kServerFromProcesses);
@@ -207,8 +209,6 @@ int run_scenario(const RunOptions& o) {
                                        o.mode,
                                        "--rate",
                                        std::to_string(o.rate_hz),
-                                       "--run-id",
-                                       run_id,
                                        "--loss-timeout",
                                        std::to_string(o.loss_timeout_s),
                                        "--ready-timeout",
@@ -227,8 +227,8 @@ int run_scenario(const RunOptions& o) {
   std::signal(SIGTERM, on_signal);
   if (!o.quiet)
     std::cout << "shoal run " << s.name << ": " << s.robot_count() << " robots in "
-              << s.troops.size() << " troop(s), " << o.mode << ", domain " << domain
-              << (with_coordinator ? ", with shoal-coordinator" : "") << "\n"
+              << s.troops.size() << " troop(s), " << o.mode << ", domain " << domain << ", run "
+              << run_id << (with_coordinator ? ", with shoal-coordinator" : "") << "\n"
               << "  run folder " << dir << "\n";
   std::ofstream sim_log(dir + "/sim.log", std::ios::app);
   // The server first: clients retry until it answers, but each retry is a wait.

@@ -29,6 +29,7 @@ struct RunOptions {
   /// simple, server (a Fast DDS Discovery Server started for the run), or
   /// auto: server from kServerFromProcesses agent processes on.
   std::string discovery = "auto";
+  std::string run;  ///< the run id, its partitions shoal/<run>/...; empty: one of its own
   /// Seconds the simulator waits for every process to be Ready and matched,
   /// and the agents for the Scenario; 0: 60, plus a second per agent process
   /// beyond 20 (discovery grows with the square of the processes: 98 robot

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "process_setup.h"
+#include "run_id.h"
 #include "scenario/scenario_loader.h"
 #include "sim_node.h"
 #include "wire_limits.h"
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
   app.add_option("--loss-timeout", o.loss_timeout_s, "seconds of silence before a robot is lost")
       ->check(CLI::PositiveNumber);
   app.add_option("--tracking-delay", delays, "ROBOT=TICKS: report ROBOT's pose TICKS ticks late");
-  app.add_option("--run-id", o.run_id, "run identifier the agents echo in Ready");
+  shoal::add_run_option(app, o.run_id, "default: one of its own");
   app.add_option("--mark-at", o.marks_s,
                  "SECONDS: print 'mark: SECONDS' once the run's clock reaches it (repeatable)")
       ->check(CLI::NonNegativeNumber);
@@ -72,11 +73,7 @@ int main(int argc, char** argv) {
                     text.size(), shoal::wire::kMaxScenarioText);
       return 2;
     }
-    if (o.run_id.size() > shoal::wire::kMaxRunId) {
-      spdlog::error("--run-id: {} characters; expected at most {}", o.run_id.size(),
-                    shoal::wire::kMaxRunId);
-      return 2;
-    }
+    if (o.run_id.empty()) o.run_id = shoal::new_run_id();
     shoal::Scenario s = shoal::parse_scenario(text, o.scenario_file);
     for (const auto& [robot, ticks] : o.tracking_delay)
       if (!s.troop_of(robot)) {

@@ -55,25 +55,25 @@ SimNode::SimNode(SimOptions o, Scenario s, std::string scenario_text)
   DdsOptions d = opt_.dds;
   if (d.name.empty()) d.name = "shoal-sim";
   part_ = std::make_unique<Participant>(d);
-  scenario_out_ = part_->writer<msg::ScenarioText>(tp::kScenario, tp::kRunPartition, "run_writer");
-  status_out_ = part_->writer<msg::RunStatus>(tp::kRunStatus, tp::kRunPartition, "run_writer");
+  const tp::RunPartitions parts(opt_.run_id);
+  scenario_out_ = part_->writer<msg::ScenarioText>(tp::kScenario, parts.control(), "run_writer");
+  status_out_ = part_->writer<msg::RunStatus>(tp::kRunStatus, parts.control(), "run_writer");
   for (const auto& t : scenario_.troops)
     state_out_[t.id] =
-        part_->writer<msg::RobotState>(tp::kRobotState, tp::troop_partition(t.id), "state_writer");
-  commands_in_ = part_->reader<msg::WheelCommand>(tp::kWheelCommand, tp::kActuationPartition,
+        part_->writer<msg::RobotState>(tp::kRobotState, parts.troop(t.id), "state_writer");
+  commands_in_ = part_->reader<msg::WheelCommand>(tp::kWheelCommand, parts.actuation(),
                                                   "command_reader", &wake_);
-  ready_in_ = part_->reader<msg::Ready>(tp::kReady, tp::kRunPartition, "run_reader", &wake_);
+  ready_in_ = part_->reader<msg::Ready>(tp::kReady, parts.control(), "run_reader", &wake_);
   local_in_ =
-      part_->reader<msg::LocalInfo>(tp::kLocalInfo, tp::kAnyTroopPartition, "info_reader", &wake_);
+      part_->reader<msg::LocalInfo>(tp::kLocalInfo, parts.any_troop(), "info_reader", &wake_);
   // Every leader's claim, for the report's claim checks.
-  group_in_ =
-      part_->reader<msg::GroupInfo>(tp::kGroupInfo, tp::kGlobalPartition, "info_reader", &wake_);
+  group_in_ = part_->reader<msg::GroupInfo>(tp::kGroupInfo, parts.global(), "info_reader", &wake_);
   if (scenario_.troops.size() > 2)
-    arbitration_in_ = part_->reader<msg::Arbitration>(tp::kArbitration, tp::kGlobalPartition,
-                                                      "info_reader", &wake_);
+    arbitration_in_ =
+        part_->reader<msg::Arbitration>(tp::kArbitration, parts.global(), "info_reader", &wake_);
   if (opt_.coordinator)
-    coordinator_tick_in_ = part_->reader<msg::CoordinatorTick>(
-        tp::kCoordinatorTick, tp::kGlobalPartition, "info_reader", &wake_);
+    coordinator_tick_in_ = part_->reader<msg::CoordinatorTick>(tp::kCoordinatorTick, parts.global(),
+                                                               "info_reader", &wake_);
 }
 
 SimNode::~SimNode() {

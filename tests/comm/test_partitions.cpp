@@ -1,6 +1,7 @@
 // Partition isolation over real Fast DDS (ARCHITECTURE.md "DDS layout"): a
-// troop's partition is its local network, shoal/global is the leaders' network,
-// and the simulator's wildcard subscriber shoal/troop/* hears every troop.
+// troop's partition is its local network, shoal/<run>/global is the leaders'
+// network, the simulator's wildcard subscriber shoal/<run>/troop/* hears every
+// troop of its run, and another run's partitions are another world.
 // Every absence is checked beside a control reader that does receive the same
 // publication, so "nothing arrived" cannot mean "discovery was slow".
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 #include "dds_probe.h"
 #include "method/troop_brain.h"
 #include "participant.h"
+#include "run_protocol.h"
 #include "scenario/scenario_loader.h"
 #include "test_domain.h"
 #include "topics.h"
@@ -23,6 +25,9 @@
 
 namespace shoal {
 namespace {
+
+// The partitions of a run of the test's own.
+const topics::RunPartitions kParts("test-run");
 
 using namespace std::chrono_literals;
 using test::options;
@@ -64,11 +69,10 @@ TEST(Partitions, TroopReaderHearsNothingFromAnotherTroop) {
   Probe<msg::RobotState> isolated, control;
   Participant sub(options("partitions-sub"));
   Participant pub(options("partitions-pub"));
-  isolated.open(sub, topics::kRobotState, topics::troop_partition(1), "state_reader");
-  control.open(sub, topics::kRobotState, topics::troop_partition(2), "state_reader");
+  isolated.open(sub, topics::kRobotState, kParts.troop(1), "state_reader");
+  control.open(sub, topics::kRobotState, kParts.troop(2), "state_reader");
 
-  auto troop2 =
-      pub.writer<msg::RobotState>(topics::kRobotState, topics::troop_partition(2), "state_writer");
+  auto troop2 = pub.writer<msg::RobotState>(topics::kRobotState, kParts.troop(2), "state_writer");
   constexpr std::size_t kSent = 5;
   for (Tick k = 0; k < kSent; ++k) ASSERT_TRUE(troop2->write(state_msg(10, 2, k)));
 
@@ -82,8 +86,7 @@ TEST(Partitions, TroopReaderHearsNothingFromAnotherTroop) {
 
   // The isolated reader is alive: a writer in its own partition reaches it,
   // and that sample in turn stays out of shoal/troop/2.
-  auto troop1 =
-      pub.writer<msg::RobotState>(topics::kRobotState, topics::troop_partition(1), "state_writer");
+  auto troop1 = pub.writer<msg::RobotState>(topics::kRobotState, kParts.troop(1), "state_writer");
   ASSERT_TRUE(troop1->write(state_msg(1, 1, 100)));
   ASSERT_TRUE(wait_for([&] { return isolated.drain() >= 1; }, kArrival));
   EXPECT_FALSE(wait_for(
@@ -97,6 +100,42 @@ TEST(Partitions, TroopReaderHearsNothingFromAnotherTroop) {
   EXPECT_EQ(isolated.got[0].troop_id(), 1u);
   EXPECT_EQ(isolated.got[0].tick(), 100u);
   EXPECT_EQ(control.got.size(), kSent);
+}
+
+// Two runs on one domain: the same troop of another run is another partition,
+// and every run's control partition is heard by the pattern that a process
+// told no run reads its Scenario from.
+TEST(Partitions, AnotherRunsTroopIsNotHeardAndEveryRunsControlIs) {
+  const topics::RunPartitions other("other-run");
+  Probe<msg::RobotState> isolated, control;
+  Probe<msg::ScenarioText> every_run;
+  Participant sub(options("partitions-sub"));
+  Participant pub(options("partitions-pub"));
+  isolated.open(sub, topics::kRobotState, kParts.troop(1), "state_reader");
+  control.open(sub, topics::kRobotState, other.troop(1), "state_reader");
+  every_run.open(sub, topics::kScenario, topics::kEveryRunControl, "run_reader");
+
+  auto theirs = pub.writer<msg::RobotState>(topics::kRobotState, other.troop(1), "state_writer");
+  constexpr std::size_t kSent = 5;
+  for (Tick k = 0; k < kSent; ++k) ASSERT_TRUE(theirs->write(state_msg(1, 1, k)));
+  ASSERT_TRUE(wait_for([&] { return control.drain() >= kSent; }, kArrival))
+      << "the control reader in " << other.troop(1) << " got " << control.got.size();
+  EXPECT_FALSE(wait_for([&] { return isolated.drain() > 0; }, kSilence))
+      << "a reader in " << kParts.troop(1) << " heard troop 1 of another run";
+  EXPECT_EQ(isolated.matched_writers(), 0);
+
+  // Scenario is keyed by run: the pattern's reader keeps each run's.
+  auto mine = pub.writer<msg::ScenarioText>(topics::kScenario, kParts.control(), "run_writer");
+  auto yours = pub.writer<msg::ScenarioText>(topics::kScenario, other.control(), "run_writer");
+  ASSERT_TRUE(
+      mine->write(run::make_scenario_text("a", "name: a", run::Mode::lockstep, 20, "test-run")));
+  ASSERT_TRUE(
+      yours->write(run::make_scenario_text("b", "name: b", run::Mode::lockstep, 20, "other-run")));
+  ASSERT_TRUE(wait_for([&] { return every_run.drain() >= 2; }, kArrival))
+      << "the reader of " << topics::kEveryRunControl << " got " << every_run.got.size();
+  std::set<std::string> runs;
+  for (const auto& m : every_run.got) runs.insert(m.run_id().to_string());
+  EXPECT_EQ(runs, (std::set<std::string>{"test-run", "other-run"}));
 }
 
 TEST(Partitions, LeaderGroupInfoReachesGlobalAndNotTheTroop) {
@@ -118,11 +157,10 @@ TEST(Partitions, LeaderGroupInfoReachesGlobalAndNotTheTroop) {
   Probe<msg::GroupInfo> global, troop1;
   Participant sub(options("group-sub"));
   Participant pub(options("group-pub"));
-  global.open(sub, topics::kGroupInfo, topics::kGlobalPartition, "info_reader");
-  troop1.open(sub, topics::kGroupInfo, topics::troop_partition(1), "info_reader");
+  global.open(sub, topics::kGroupInfo, kParts.global(), "info_reader");
+  troop1.open(sub, topics::kGroupInfo, kParts.troop(1), "info_reader");
   // As the agent does (agents/agent_node.cpp): shoal/group_info in shoal/global.
-  auto out =
-      pub.writer<msg::GroupInfo>(topics::kGroupInfo, topics::kGlobalPartition, "info_writer");
+  auto out = pub.writer<msg::GroupInfo>(topics::kGroupInfo, kParts.global(), "info_writer");
   ASSERT_TRUE(out->write(to_msg(*d.group)));
 
   ASSERT_TRUE(wait_for([&] { return global.drain() >= 1; }, kArrival))
@@ -155,15 +193,12 @@ TEST(Partitions, WildcardSubscriberHearsEveryTroopButNotGlobal) {
   Participant sub(options("wildcard-sub"));
   Participant pub(options("wildcard-pub"));
   // The simulator's LocalInfo subscriber (simulator/sim_node.cpp).
-  any_troop.open(sub, topics::kLocalInfo, topics::kAnyTroopPartition, "info_reader");
-  global.open(sub, topics::kLocalInfo, topics::kGlobalPartition, "info_reader");
+  any_troop.open(sub, topics::kLocalInfo, kParts.any_troop(), "info_reader");
+  global.open(sub, topics::kLocalInfo, kParts.global(), "info_reader");
 
-  auto troop1 =
-      pub.writer<msg::LocalInfo>(topics::kLocalInfo, topics::troop_partition(1), "info_writer");
-  auto troop2 =
-      pub.writer<msg::LocalInfo>(topics::kLocalInfo, topics::troop_partition(2), "info_writer");
-  auto in_global =
-      pub.writer<msg::LocalInfo>(topics::kLocalInfo, topics::kGlobalPartition, "info_writer");
+  auto troop1 = pub.writer<msg::LocalInfo>(topics::kLocalInfo, kParts.troop(1), "info_writer");
+  auto troop2 = pub.writer<msg::LocalInfo>(topics::kLocalInfo, kParts.troop(2), "info_writer");
+  auto in_global = pub.writer<msg::LocalInfo>(topics::kLocalInfo, kParts.global(), "info_writer");
   constexpr TroopId kGlobalMark = 77;  // troop id of the sample published in shoal/global
   ASSERT_TRUE(troop1->write(local_msg(1, 1, 0)));
   ASSERT_TRUE(troop2->write(local_msg(2, 8, 0)));

@@ -34,6 +34,9 @@
 namespace shoal {
 namespace {
 
+// The partitions of a run of the test's own.
+const topics::RunPartitions kParts("test-run");
+
 using namespace std::chrono_literals;
 using test::options;
 using test::Probe;
@@ -228,17 +231,17 @@ TEST(WireValidation, BadSamplesAreRejectedAndCountedThroughDds) {
   Probe<msg::WheelCommand> commands;
   Participant sub(options("wire-sub"));
   Participant pub(options("wire-pub"));
-  const std::string troop = topics::troop_partition(1);
+  const std::string troop = kParts.troop(1);
   states.open(sub, topics::kRobotState, troop, "state_reader");
-  groups.open(sub, topics::kGroupInfo, topics::kGlobalPartition, "info_reader");
+  groups.open(sub, topics::kGroupInfo, kParts.global(), "info_reader");
   locals.open(sub, topics::kLocalInfo, troop, "info_reader");
-  commands.open(sub, topics::kWheelCommand, topics::kActuationPartition, "command_reader");
+  commands.open(sub, topics::kWheelCommand, kParts.actuation(), "command_reader");
   auto states_out = pub.writer<msg::RobotState>(topics::kRobotState, troop, "state_writer");
   auto groups_out =
-      pub.writer<msg::GroupInfo>(topics::kGroupInfo, topics::kGlobalPartition, "info_writer");
+      pub.writer<msg::GroupInfo>(topics::kGroupInfo, kParts.global(), "info_writer");
   auto locals_out = pub.writer<msg::LocalInfo>(topics::kLocalInfo, troop, "info_writer");
   auto commands_out = pub.writer<msg::WheelCommand>(topics::kWheelCommand,
-                                                    topics::kActuationPartition, "command_writer");
+                                                    kParts.actuation(), "command_writer");
   // WheelCommand is volatile: a sample written before the match is lost.
   ASSERT_TRUE(wait_for(
       [&] {

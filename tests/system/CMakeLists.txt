@@ -16,7 +16,8 @@ list(REMOVE_ITEM system_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/test_many_troops.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/test_hundred_processes.cpp)
 add_executable(shoal_system_tests ${system_sources})
-target_link_libraries(shoal_system_tests PRIVATE shoal_system_support GTest::gtest_main shoal::warnings)
+target_link_libraries(shoal_system_tests PRIVATE shoal_system_support shoal::child_process GTest::gtest_main
+                      shoal::warnings)
 gtest_discover_tests(shoal_system_tests PROPERTIES LABELS system TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 
 add_executable(shoal_realtime_tests test_realtime.cpp)

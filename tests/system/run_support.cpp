@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -24,7 +25,7 @@ std::string quote(const std::string& s) {
 }
 
 std::string fresh_dir(const std::string& tag) {
-  static int counter = 0;
+  static std::atomic<int> counter = 0;  // two runs may start from two threads
   const fs::path d = fs::temp_directory_path() / ("shoal-test-" + std::to_string(getpid()) + "-" +
                                                   tag + "-" + std::to_string(counter++));
   fs::remove_all(d);
