@@ -1,11 +1,18 @@
 # Runs fastddsgen and fails on any error it prints: fastddsgen 2.3 can exit 0
 # after a parse error, which would leave stale generated code in the build.
 file(REMOVE ${OUT}/${BASE}.h)
+set(typeobject -typeobject)
+if(PLAIN)
+  set(typeobject)  # as a Fast DDS program that is not Shoal: no TypeObjects
+endif()
 execute_process(
-  COMMAND ${FASTDDSGEN} -cs -typeobject -replace -d ${OUT} ${IDL}
+  COMMAND ${FASTDDSGEN} -cs ${typeobject} -replace -d ${OUT} ${IDL}
   OUTPUT_VARIABLE out ERROR_VARIABLE out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0 OR out MATCHES "error|Exception" OR NOT EXISTS ${OUT}/${BASE}.h)
   message(FATAL_ERROR "fastddsgen failed on ${IDL}:\n${out}")
+endif()
+if(PLAIN)
+  return()
 endif()
 # Every generated constructor registers all TypeObjects again ("Just to
 # register all known types"): a locked map walk per message, most of an

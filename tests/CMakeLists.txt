@@ -12,6 +12,7 @@ gtest_discover_tests(shoal_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 6
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/comm/CMakeLists.txt)
   add_subdirectory(comm)
 endif()
+add_subdirectory(interop)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/system/CMakeLists.txt)
   add_subdirectory(system)
 endif()

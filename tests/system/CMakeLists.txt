@@ -7,7 +7,8 @@ target_link_libraries(shoal_system_support PUBLIC nlohmann_json::nlohmann_json G
 target_compile_definitions(shoal_system_support PUBLIC
   SHOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHOAL_BINARY_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-add_dependencies(shoal_system_support shoal shoal-sim shoal-agent shoal-coordinator)
+add_dependencies(shoal_system_support shoal shoal-sim shoal-agent shoal-coordinator
+                 shoal-test-foreign-fastdds)
 
 # The realtime test measures the achieved tick rate: it runs alone (RUN_SERIAL),
 # so a lockstep test hogging both cores cannot slow it.
