@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "run_id.h"
 #include "scenario/scenario_loader.h"
 #include "wire_limits.h"
 #include "world/recording.h"
@@ -27,6 +28,11 @@ ReceivedScenario from_msg(const msg::ScenarioText& m) {
   r.text = text;
   r.hash = m.hash().to_string();
   r.run_id = m.run_id().to_string();
+  // The run id names the partitions the receiver joins: a pattern character
+  // in it would have the receiver hear other runs.
+  if (!valid_run_id(r.run_id))
+    throw std::runtime_error("scenario message: run id '" + r.run_id + "' is not one; expected " +
+                             kRunIdRule);
   r.mode = static_cast<Mode>(m.mode());
   r.rate_hz = m.rate_hz();
   return r;

@@ -237,11 +237,10 @@ TEST(WireValidation, BadSamplesAreRejectedAndCountedThroughDds) {
   locals.open(sub, topics::kLocalInfo, troop, "info_reader");
   commands.open(sub, topics::kWheelCommand, kParts.actuation(), "command_reader");
   auto states_out = pub.writer<msg::RobotState>(topics::kRobotState, troop, "state_writer");
-  auto groups_out =
-      pub.writer<msg::GroupInfo>(topics::kGroupInfo, kParts.global(), "info_writer");
+  auto groups_out = pub.writer<msg::GroupInfo>(topics::kGroupInfo, kParts.global(), "info_writer");
   auto locals_out = pub.writer<msg::LocalInfo>(topics::kLocalInfo, troop, "info_writer");
-  auto commands_out = pub.writer<msg::WheelCommand>(topics::kWheelCommand,
-                                                    kParts.actuation(), "command_writer");
+  auto commands_out =
+      pub.writer<msg::WheelCommand>(topics::kWheelCommand, kParts.actuation(), "command_writer");
   // WheelCommand is volatile: a sample written before the match is lost.
   ASSERT_TRUE(wait_for(
       [&] {
@@ -778,6 +777,13 @@ TEST(RunProtocol, TamperedTextThrows) {
   m = good;
   m.mode(2);
   EXPECT_THROW(run::from_msg(m), std::runtime_error);
+
+  // A run id that is a partition pattern: joined, it would hear every run.
+  for (const char* id : {"*", "a/b", "run[1]", ""}) {
+    m = good;
+    m.run_id(id);
+    EXPECT_THROW(run::from_msg(m), std::runtime_error) << "run id '" << id << "'";
+  }
 
   // A text that matches its hash but is no valid scenario.
   const std::string invalid = "name: broken\ndt: -1\ntroops: []\n";
