@@ -42,10 +42,8 @@ AgentNode::AgentNode(AgentOptions o) : opt_(std::move(o)) {
   DdsOptions d = opt_.dds;
   if (d.name.empty()) d.name = "shoal-agent-" + std::to_string(opt_.robots.front());
   part_ = std::make_unique<Participant>(d);
-  // Told no run, it looks in every run's control partition for the only one.
-  const std::string control =
-      opt_.run.empty() ? tp::kEveryRunControl : tp::RunPartitions(opt_.run).control();
-  scenario_in_ = part_->reader<msg::ScenarioText>(tp::kScenario, control, "run_reader", &wake_);
+  scenario_in_ = part_->reader<msg::ScenarioText>(tp::kScenario, tp::scenario_partition(opt_.run),
+                                                  "run_reader", &wake_);
 }
 
 AgentNode::~AgentNode() {

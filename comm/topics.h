@@ -41,4 +41,10 @@ class RunPartitions {
 /// not told its run looks for Scenarios.
 inline constexpr const char* kEveryRunControl = "shoal/*/run";
 
+/// Where a process joining `run` reads its Scenario: that run's control
+/// partition, or every run's when it is told none (it then joins the only one).
+inline std::string scenario_partition(const std::string& run) {
+  return run.empty() ? kEveryRunControl : RunPartitions(run).control();
+}
+
 }  // namespace shoal::topics
