@@ -12,8 +12,9 @@
 
 namespace shoal::test {
 
-/// A DDS domain id in [1, 200] of the test process's own, never 0 (the
-/// default domain of every Shoal process and of most DDS tools), so that test
+/// A DDS domain id in [1, 200] of the test process's own, never 0 (the domain
+/// of ROS 2 and most DDS tools) nor 42 (Shoal's default: a `make demo` or a
+/// hand-started agent lives there), so that test
 /// processes running in parallel (ctest -j runs each discovered test as its own
 /// process) and a demo running beside them never hear each other. Constant for
 /// the life of the process.
@@ -24,10 +25,12 @@ namespace shoal::test {
 /// 200 apart would otherwise share a domain, and one's agents would join the
 /// other's simulator.
 inline int test_domain_id() {
+  constexpr int kShoalDefaultDomain = 42;  // core/scenario/scenario.h kDefaultDomain
   static const int id = [] {
     const int start = static_cast<int>(::getpid() % 200);
     for (int i = 0; i < 200; ++i) {
       const int candidate = 1 + (start + i) % 200;
+      if (candidate == kShoalDefaultDomain) continue;
       const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
       if (fd < 0) break;
       sockaddr_un addr{};
@@ -40,7 +43,7 @@ inline int test_domain_id() {
         return candidate;  // the socket stays open, holding the id, until exit
       ::close(fd);
     }
-    return 1 + start;
+    return 1 + (start == kShoalDefaultDomain - 1 ? start + 1 : start);
   }();
   return id;
 }
