@@ -11,6 +11,11 @@ packages=(
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   default-jre-headless
+  # tests/hosts: namespaces and a bridge (ip), and the wire capture; tshark's
+  # wireshark-common asks about non-root capture, answered "no" by
+  # DEBIAN_FRONTEND=noninteractive below (the test captures as root).
+  iproute2
+  tshark
 )
 
 missing=()
