@@ -79,6 +79,7 @@ SHOAL_TOPIC_TYPE(CoordinatorTick);
 SHOAL_TOPIC_TYPE(RunStatus);
 SHOAL_TOPIC_TYPE(ScenarioText);
 SHOAL_TOPIC_TYPE(Ready);
+SHOAL_TOPIC_TYPE(AgentReport);
 #undef SHOAL_TOPIC_TYPE
 
 template <class M>

@@ -15,6 +15,7 @@ inline constexpr const char* kCoordinatorTick = "shoal/coordinator_tick";
 inline constexpr const char* kRunStatus = "shoal/run_status";
 inline constexpr const char* kScenario = "shoal/scenario";
 inline constexpr const char* kReady = "shoal/ready";
+inline constexpr const char* kAgentReport = "shoal/agent_report";
 
 /// The partitions of one run, every name under shoal/<run>/, so that two runs
 /// on one domain never hear each other. The run id is the launcher's (or a
@@ -26,7 +27,7 @@ class RunPartitions {
   std::string global() const { return prefix_ + "global"; }
   /// WheelCommand, agents to the simulator.
   std::string actuation() const { return prefix_ + "actuation"; }
-  /// Scenario, Ready and RunStatus: the run's own bookkeeping.
+  /// Scenario, Ready, RunStatus and AgentReport: the run's own bookkeeping.
   std::string control() const { return prefix_ + "run"; }
   /// One troop's RobotState and LocalInfo.
   std::string troop(TroopId t) const { return prefix_ + "troop/" + std::to_string(t); }

@@ -18,5 +18,7 @@ inline constexpr std::size_t kMaxReadyRobots = 1024;
 inline constexpr std::size_t kMaxScenarioText = 60000;
 inline constexpr std::size_t kMaxScenarioName = 256;
 inline constexpr std::size_t kMaxRunId = 64;
+inline constexpr std::size_t kMaxRejectCauses = 64;
+inline constexpr std::size_t kMaxRejectCause = 128;
 
 }  // namespace shoal::wire
