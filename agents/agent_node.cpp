@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "agent_report.h"
 #include "method/input_book.h"
 #include "scenario/scenario_loader.h"
 #include "scenario_wait.h"
@@ -53,6 +54,7 @@ AgentNode::~AgentNode() {
   command_out_.reset();
   arbitration_out_.reset();
   ready_out_.reset();
+  report_out_.reset();
   part_.reset();
 }
 
@@ -65,6 +67,7 @@ void AgentNode::receive_scenario() {
   status_in_ =
       part_->reader<msg::RunStatus>(tp::kRunStatus, parts_->control(), "run_reader", &wake_);
   ready_out_ = part_->writer<msg::Ready>(tp::kReady, parts_->control(), "run_writer");
+  report_out_ = part_->writer<msg::AgentReport>(tp::kAgentReport, parts_->control(), "run_writer");
   if (!opt_.scenario_file.empty()) {
     const std::string mine = fnv1a64_hex(read_text_file(opt_.scenario_file));
     if (mine != scenario_->hash)
@@ -127,7 +130,8 @@ std::vector<MatchCheck> AgentNode::wiring() const {
   const Peers& p = opt_.peers;
   const std::size_t c = p.coordinator ? 1 : 0;
   std::vector<MatchCheck> checks = {at_least("command writer", command_out_.get(), 1),
-                                    at_least("run status reader", status_in_.get(), 1)};
+                                    at_least("run status reader", status_in_.get(), 1),
+                                    at_least("agent report writer", report_out_.get(), 1)};
   for (const auto& [t, link] : troops_) {
     checks.push_back(
         at_least("troop " + std::to_string(t) + " state reader", link->states_in.get(), 1));
@@ -166,6 +170,15 @@ void AgentNode::publish_ready() {
   m.role("agent");
   for (RobotId id : opt_.robots) m.robots().push_back(id);
   ready_out_->write(m);
+}
+
+// The simulator waits for this (bounded) before it writes the report; the
+// sample must be acknowledged before the participant goes, or it goes with it.
+void AgentNode::send_report() {
+  report_out_->write(to_agent_report(part_->guid(), scenario_->run_id, rejects_.by_cause()));
+  if (report_out_->raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0)) !=
+      ReturnCode_t::RETCODE_OK)
+    spdlog::warn("the simulator did not acknowledge this agent's report within 5 s");
 }
 
 void AgentNode::drain() {
@@ -283,6 +296,7 @@ int AgentNode::run() {
     if (phase_ == run::Phase::finished || phase_ == run::Phase::failed) {
       spdlog::info("run over (phase {}), {} samples rejected", static_cast<int>(phase_),
                    rejects_.total());
+      send_report();
       return 0;
     }
     bool progressed = false;

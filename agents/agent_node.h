@@ -56,6 +56,7 @@ class AgentNode {
   void make_global_writers();
   std::vector<MatchCheck> wiring() const;
   void publish_ready();
+  void send_report();
   void drain();
   bool try_step(Robot& r);
 
@@ -67,6 +68,7 @@ class AgentNode {
   std::shared_ptr<Reader<msg::ScenarioText>> scenario_in_;
   std::shared_ptr<Reader<msg::RunStatus>> status_in_;
   std::unique_ptr<Writer<msg::Ready>> ready_out_;
+  std::unique_ptr<Writer<msg::AgentReport>> report_out_;  ///< rejects, once the run is over
   std::optional<run::ReceivedScenario> scenario_;
   RejectCounter rejects_;
   WireContext ctx_;

@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "agent_report.h"
 #include "method/arbitration.h"
 #include "topics.h"
 #include "wire_limits.h"
@@ -64,6 +65,8 @@ SimNode::SimNode(SimOptions o, Scenario s, std::string scenario_text)
   commands_in_ = part_->reader<msg::WheelCommand>(tp::kWheelCommand, parts.actuation(),
                                                   "command_reader", &wake_);
   ready_in_ = part_->reader<msg::Ready>(tp::kReady, parts.control(), "run_reader", &wake_);
+  reports_in_ =
+      part_->reader<msg::AgentReport>(tp::kAgentReport, parts.control(), "run_reader", &wake_);
   local_in_ =
       part_->reader<msg::LocalInfo>(tp::kLocalInfo, parts.any_troop(), "info_reader", &wake_);
   // Every leader's claim, for the report's claim checks.
@@ -458,6 +461,38 @@ void SimNode::print_marks() {
   if (printed) std::fflush(stdout);
 }
 
+// Agents send their AgentReport when they see the run finished. Only an agent
+// with a robot still live is waited for (one whose robots are all lost has
+// stopped, or was killed), and no longer than the loss timeout: a report that
+// does not come leaves its agent's rejects out, it does not hold the run.
+std::map<std::string, std::uint64_t> SimNode::run_rejects(bool wait) {
+  std::set<std::string> awaited;
+  for (const auto& p : processes_) {
+    if (p["role"] != "agent") continue;
+    for (RobotId id : p["robots"].get<std::vector<RobotId>>())
+      if (scenario_.troop_of(id) && !world_.states()[world_.index_of(id)].lost)
+        awaited.insert(p["participant"].get<std::string>());
+  }
+  std::map<std::string, std::uint64_t> agents;
+  const auto deadline = std::chrono::time_point_cast<Clock::duration>(
+      Clock::now() + seconds(wait ? opt_.loss_timeout_s : 0));
+  for (;;) {
+    reports_in_->take([&](const msg::AgentReport& m) {
+      if (m.run_id().to_string() != opt_.run_id) return;
+      if (awaited.erase(m.participant().to_string()) == 0) return;  // unknown, or twice
+      add_agent_report(m, agents, rejects_);
+    });
+    if (awaited.empty() || Clock::now() > deadline) break;
+    wake_.wait_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(100)));
+  }
+  if (!awaited.empty())
+    spdlog::warn("{} agent(s) sent no report of their rejected samples within {} s", awaited.size(),
+                 opt_.loss_timeout_s);
+  auto all = rejects_.by_cause();
+  for (const auto& [cause, n] : agents) all[cause] += n;
+  return all;
+}
+
 void SimNode::finish(EndReason why) {
   const double wall = std::chrono::duration<double>(Clock::now() - started_).count();
   msg::RunStatus st;
@@ -501,7 +536,7 @@ void SimNode::finish(EndReason why) {
   json robots = json::object();
   for (const auto& [id, p] : robot_process_) robots[std::to_string(id)] = p;
   json rejected = json::object();
-  for (const auto& [cause, n] : rejects_.by_cause()) rejected[cause] = n;
+  for (const auto& [cause, n] : run_rejects(why != EndReason::interrupted)) rejected[cause] = n;
   report["meta"] = {{"date", utc_now()},
                     {"runner", "dds"},
                     {"run_id", opt_.run_id},

@@ -73,6 +73,8 @@ class SimNode {
   void print_marks();
   void declare_losses();
   void finish(EndReason why);
+  /// The rejects of this process and of every live agent's AgentReport, by cause.
+  std::map<std::string, std::uint64_t> run_rejects(bool wait);
   RobotState tracked(std::size_t i) const;
 
   SimOptions opt_;
@@ -92,6 +94,7 @@ class SimNode {
   std::map<TroopId, std::unique_ptr<Writer<msg::RobotState>>> state_out_;
   std::shared_ptr<Reader<msg::WheelCommand>> commands_in_;
   std::shared_ptr<Reader<msg::Ready>> ready_in_;
+  std::shared_ptr<Reader<msg::AgentReport>> reports_in_;
   std::shared_ptr<Reader<msg::LocalInfo>> local_in_;
   std::shared_ptr<Reader<msg::GroupInfo>> group_in_;
   std::shared_ptr<Reader<msg::Arbitration>> arbitration_in_;
