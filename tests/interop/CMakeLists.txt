@@ -5,3 +5,18 @@ shoal_idl_target(shoal_idl_plain ${PROJECT_SOURCE_DIR}/idl/shoal.idl PLAIN)
 shoal_idl_target(foreign_idl ${CMAKE_CURRENT_SOURCE_DIR}/hello.idl PLAIN)
 add_executable(shoal-test-foreign-fastdds foreign_fastdds.cpp)
 target_link_libraries(shoal-test-foreign-fastdds PRIVATE shoal_idl_plain foreign_idl shoal::warnings)
+
+# An Eclipse Cyclone DDS 0.10 program (C API), neither Shoal nor Fast DDS:
+# Shoal's types as Cyclone's idlc compiles idl/shoal.idl at build time, with
+# no XTypes type information (-t), as Shoal announces none. It links only
+# Cyclone's library and idlc's output.
+enable_language(C)
+find_package(CycloneDDS REQUIRED)
+idlc_generate(TARGET shoal_idl_cyclone_sources FILES ${PROJECT_SOURCE_DIR}/idl/shoal.idl
+              DEFAULT_EXTENSIBILITY final NO_TYPE_INFO)
+# A library of its own, so that idlc's code builds without the project's warning set.
+add_library(shoal_idl_cyclone STATIC)
+target_link_libraries(shoal_idl_cyclone PRIVATE shoal_idl_cyclone_sources PUBLIC CycloneDDS::ddsc)
+target_include_directories(shoal_idl_cyclone PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+add_executable(shoal-test-cyclone cyclone_reader.c)
+target_link_libraries(shoal-test-cyclone PRIVATE shoal_idl_cyclone shoal::warnings)
