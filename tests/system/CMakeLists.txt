@@ -8,7 +8,7 @@ target_compile_definitions(shoal_system_support PUBLIC
   SHOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHOAL_BINARY_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(shoal_system_support shoal shoal-sim shoal-agent shoal-coordinator
-                 shoal-test-foreign-fastdds)
+                 shoal-test-foreign-fastdds shoal-test-cyclone)
 
 # The realtime test measures the achieved tick rate: it runs alone (RUN_SERIAL),
 # so a lockstep test hogging both cores cannot slow it.
