@@ -108,13 +108,8 @@ static int drain(dds_entity_t reader, FILE* out, const char* partition, int is_s
   return printed;
 }
 
-static int read_run(dds_entity_t participant, const char* run, unsigned long troop,
-                    const char* out_path, int groups, char** group_partitions) {
-  FILE* out = fopen(out_path, "w");
-  if (!out) {
-    fprintf(stderr, "shoal-test-cyclone: cannot write %s\n", out_path);
-    return 1;
-  }
+static int read_run(dds_entity_t participant, const char* run, unsigned long troop, FILE* out,
+                    int groups, char** group_partitions) {
   const dds_entity_t state_topic =
       dds_create_topic(participant, &shoal_msg_RobotState_desc, "shoal/robot_state", NULL, NULL);
   const dds_entity_t group_topic =
@@ -208,12 +203,18 @@ int main(int argc, char** argv) {
   signal(SIGINT, on_signal);
   int rc;
   if (strcmp(role, "read") == 0 && argc - 6 <= MAX_GROUP_READERS && argc >= 6) {
+    FILE* out = fopen(argv[5], "w");
+    if (!out) {
+      fprintf(stderr, "shoal-test-cyclone: cannot write %s\n", argv[5]);
+      return 1;
+    }
     const dds_entity_t participant = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
     if (participant < 0) {
       fprintf(stderr, "shoal-test-cyclone: no participant: %s\n", dds_strretcode(participant));
+      fclose(out);
       return 1;
     }
-    rc = read_run(participant, argv[3], troop, argv[5], argc - 6, argv + 6);
+    rc = read_run(participant, argv[3], troop, out, argc - 6, argv + 6);
     dds_delete(participant);
   } else if (strcmp(role, "malformed") == 0 && argc == 7) {
     unsigned long robot = 0, readers = 0;
