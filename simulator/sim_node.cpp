@@ -466,9 +466,10 @@ void SimNode::print_marks() {
 // stopped, or was killed), and no longer than the loss timeout: a report that
 // does not come leaves its agent's rejects out, it does not hold the run.
 std::map<std::string, std::uint64_t> SimNode::run_rejects(bool wait) {
-  std::set<std::string> awaited;
+  std::set<std::string> agents_of_run, awaited, heard;
   for (const auto& p : processes_) {
     if (p["role"] != "agent") continue;
+    agents_of_run.insert(p["participant"].get<std::string>());
     for (RobotId id : p["robots"].get<std::vector<RobotId>>())
       if (scenario_.troop_of(id) && !world_.states()[world_.index_of(id)].lost)
         awaited.insert(p["participant"].get<std::string>());
@@ -479,7 +480,10 @@ std::map<std::string, std::uint64_t> SimNode::run_rejects(bool wait) {
   for (;;) {
     reports_in_->take([&](const msg::AgentReport& m) {
       if (m.run_id().to_string() != opt_.run_id) return;
-      if (awaited.erase(m.participant().to_string()) == 0) return;  // unknown, or twice
+      // An agent whose robots are lost may still report; one not of the run, or twice, may not.
+      const std::string from = m.participant().to_string();
+      if (!agents_of_run.count(from) || !heard.insert(from).second) return;
+      awaited.erase(from);
       add_agent_report(m, agents, rejects_);
     });
     if (awaited.empty() || Clock::now() > deadline) break;
