@@ -16,6 +16,8 @@ packages=(
   # DEBIAN_FRONTEND=noninteractive below (the test captures as root).
   iproute2
   tshark
+  # tests/interop: a Cyclone DDS reader of a run (a second DDS implementation)
+  cyclonedds-dev cyclonedds-tools
 )
 
 missing=()
