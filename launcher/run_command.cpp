@@ -129,6 +129,86 @@ int run_in_process(const Scenario& s, const std::string& path, const std::string
 
 }  // namespace
 
+RunPlan plan_run(const Scenario& s, const RunOptions& o, std::uint32_t domain,
+                 const std::string& run_id, const PlanPlaces& at, const std::vector<Fault>& faults,
+                 const std::vector<run::Loss>& losses) {
+  const bool with_coordinator = wants_coordinator(s) && !o.no_coordinator;
+  std::vector<std::string> common = {"--domain", std::to_string(domain), "--run", run_id};
+  const auto groups = agent_groups(s, o);
+  const bool server =
+      o.discovery == "server" || (o.discovery == "auto" && groups.size() >= kServerFromProcesses);
+  if (server)
+    common.insert(common.end(),
+                  {"--discovery", "server", "--discovery-address", at.discovery_address});
+  const double ready_timeout =
+      o.ready_timeout_s > 0
+          ? o.ready_timeout_s
+          : 60.0 + 1.0 * static_cast<double>(std::max<std::size_t>(groups.size(), 20) - 20);
+  if (!o.profile.empty()) common.insert(common.end(), {"--profile", o.profile});
+  if (!o.log_level.empty()) common.insert(common.end(), {"--log-level", o.log_level});
+
+  RunPlan plan;
+  if (server)
+    plan.discovery_server = PlannedProcess{"fast-discovery-server",
+                                           "discovery-server.log",
+                                           discovery_server_command(at.discovery_address),
+                                           {}};
+  std::vector<std::string> sim_args = {at.bin + "/shoal-sim",
+                                       "--scenario",
+                                       at.scenario,
+                                       "--out",
+                                       at.dir,
+                                       "--mode",
+                                       o.mode,
+                                       "--rate",
+                                       std::to_string(o.rate_hz),
+                                       "--loss-timeout",
+                                       std::to_string(o.loss_timeout_s),
+                                       "--ready-timeout",
+                                       number(ready_timeout, "%.17g")};
+  sim_args.insert(sim_args.end(), common.begin(), common.end());
+  for (const auto& d : o.tracking_delays) sim_args.insert(sim_args.end(), {"--tracking-delay", d});
+  if (with_coordinator) sim_args.push_back("--coordinator");
+  // Faults land on the run's clock, not the wall's: the simulator says when.
+  for (const Fault& f : faults)
+    sim_args.insert(sim_args.end(), {"--mark-at", number(f.at_s, "%.17g")});
+  for (const run::Loss& l : losses)
+    sim_args.insert(sim_args.end(),
+                    {"--lose", std::to_string(l.robot) + "@" + std::to_string(l.tick)});
+  plan.sim = {"shoal-sim", "sim.log", sim_args, {}};
+
+  const std::size_t global_writers = global_writers_from_start(s, groups);
+  if (with_coordinator) {
+    std::vector<std::string> c = {at.bin + "/shoal-coordinator"};
+    c.insert(c.end(), common.begin(), common.end());
+    c.insert(c.end(), {"--run-agents", std::to_string(groups.size()), "--run-global-writers",
+                       std::to_string(global_writers)});
+    plan.coordinator = PlannedProcess{"shoal-coordinator", "coordinator.log", c, {}};
+  }
+  for (const auto& g : groups) {
+    std::vector<std::string> a = {at.bin + "/shoal-agent"};
+    if (g.size() == 1)
+      a.insert(a.end(), {"--robot", std::to_string(g.front())});
+    else
+      a.insert(a.end(), {"--robots", join_ids(g)});
+    a.insert(a.end(),
+             {"--scenario", at.scenario, "--scenario-wait", number(ready_timeout, "%.17g")});
+    // Every agent hosts one troop (agent_groups): the processes it must be wired to.
+    const TroopId troop = s.troop_of(g.front())->id;
+    const auto troop_hosts = std::count_if(groups.begin(), groups.end(), [&](const auto& h) {
+      return s.troop_of(h.front())->id == troop;
+    });
+    a.insert(a.end(),
+             {"--run-agents", std::to_string(groups.size()), "--troop-agents",
+              std::to_string(troop_hosts), "--run-global-writers", std::to_string(global_writers)});
+    if (with_coordinator) a.push_back("--run-coordinator");
+    a.insert(a.end(), common.begin(), common.end());
+    plan.agents.push_back(
+        {"shoal-agent " + join_ids(g), "agent-" + std::to_string(g.front()) + ".log", a, g});
+  }
+  return plan;
+}
+
 int run_scenario(const RunOptions& o) {
   const std::string given = resolve_scenario(o.scenario.empty() ? default_scenario() : o.scenario);
   std::string path = given;
@@ -183,45 +263,11 @@ int run_scenario(const RunOptions& o) {
   // More than two troops (or `coordinator: on`): a coordinator arbitrates clusters.
   const bool with_coordinator = wants_coordinator(s) && !o.no_coordinator;
   if (o.in_process) return run_in_process(s, path, dir, with_coordinator, losses, o.quiet);
-  const std::string bin = executable_dir();
   // Every process of the run is told it: their partitions are shoal/<run>/...
   const std::string run_id = o.run.empty() ? new_run_id() : o.run;
-  std::vector<std::string> common = {"--domain", std::to_string(domain), "--run", run_id};
-  const auto groups = agent_groups(s, o);
-  const bool server =
-      o.discovery == "server" || (o.discovery == "auto" && groups.size() >= kServerFromProcesses);
-  const std::string server_address = default_discovery_address(domain);
-  if (server)
-    common.insert(common.end(), {"--discovery", "server", "--discovery-address", server_address});
-  const double ready_timeout =
-      o.ready_timeout_s > 0
-          ? o.ready_timeout_s
-          : 60.0 + 1.0 * static_cast<double>(std::max<std::size_t>(groups.size(), 20) - 20);
-  if (!o.profile.empty()) common.insert(common.end(), {"--profile", o.profile});
-  if (!o.log_level.empty()) common.insert(common.end(), {"--log-level", o.log_level});
-
-  std::vector<std::string> sim_args = {bin + "/shoal-sim",
-                                       "--scenario",
-                                       path,
-                                       "--out",
-                                       dir,
-                                       "--mode",
-                                       o.mode,
-                                       "--rate",
-                                       std::to_string(o.rate_hz),
-                                       "--loss-timeout",
-                                       std::to_string(o.loss_timeout_s),
-                                       "--ready-timeout",
-                                       number(ready_timeout, "%.17g")};
-  sim_args.insert(sim_args.end(), common.begin(), common.end());
-  for (const auto& d : o.tracking_delays) sim_args.insert(sim_args.end(), {"--tracking-delay", d});
-  if (with_coordinator) sim_args.push_back("--coordinator");
-  // Faults land on the run's clock, not the wall's: the simulator says when.
-  for (const Fault& f : faults)
-    sim_args.insert(sim_args.end(), {"--mark-at", number(f.at_s, "%.17g")});
-  for (const run::Loss& l : losses)
-    sim_args.insert(sim_args.end(),
-                    {"--lose", std::to_string(l.robot) + "@" + std::to_string(l.tick)});
+  const RunPlan plan =
+      plan_run(s, o, domain, run_id,
+               {executable_dir(), path, dir, default_discovery_address(domain)}, faults, losses);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -231,46 +277,24 @@ int run_scenario(const RunOptions& o) {
               << run_id << (with_coordinator ? ", with shoal-coordinator" : "") << "\n"
               << "  run folder " << dir << "\n";
   std::ofstream sim_log(dir + "/sim.log", std::ios::app);
+  auto start = [&](const PlannedProcess& p, bool piped = false) {
+    return std::make_unique<ChildProcess>(p.label, p.argv, dir + "/" + p.log, piped);
+  };
   // The server first: clients retry until it answers, but each retry is a wait.
   std::unique_ptr<ChildProcess> discovery_server;
-  if (server) {
-    if (!o.quiet) std::cout << "  discovery server on " << server_address << "\n";
-    discovery_server = std::make_unique<ChildProcess>("fast-discovery-server",
-                                                      discovery_server_command(server_address),
-                                                      dir + "/discovery-server.log");
+  if (plan.discovery_server) {
+    if (!o.quiet)
+      std::cout << "  discovery server on " << default_discovery_address(domain) << "\n";
+    discovery_server = start(*plan.discovery_server);
   }
-  auto sim = std::make_unique<ChildProcess>("shoal-sim", sim_args, dir + "/sim.log", true);
-  const std::size_t global_writers = global_writers_from_start(s, groups);
+  auto sim = start(plan.sim, true);
   std::unique_ptr<ChildProcess> coordinator;
-  if (with_coordinator) {
-    std::vector<std::string> c = {bin + "/shoal-coordinator"};
-    c.insert(c.end(), common.begin(), common.end());
-    c.insert(c.end(), {"--run-agents", std::to_string(groups.size()), "--run-global-writers",
-                       std::to_string(global_writers)});
-    coordinator = std::make_unique<ChildProcess>("shoal-coordinator", c, dir + "/coordinator.log");
-  }
+  if (plan.coordinator) coordinator = start(*plan.coordinator);
   std::vector<std::unique_ptr<ChildProcess>> agents;
   std::map<RobotId, ChildProcess*> host_of;
-  for (const auto& g : groups) {
-    std::vector<std::string> a = {bin + "/shoal-agent"};
-    if (g.size() == 1)
-      a.insert(a.end(), {"--robot", std::to_string(g.front())});
-    else
-      a.insert(a.end(), {"--robots", join_ids(g)});
-    a.insert(a.end(), {"--scenario", path, "--scenario-wait", number(ready_timeout, "%.17g")});
-    // Every agent hosts one troop (agent_groups): the processes it must be wired to.
-    const TroopId troop = s.troop_of(g.front())->id;
-    const auto troop_hosts = std::count_if(groups.begin(), groups.end(), [&](const auto& h) {
-      return s.troop_of(h.front())->id == troop;
-    });
-    a.insert(a.end(),
-             {"--run-agents", std::to_string(groups.size()), "--troop-agents",
-              std::to_string(troop_hosts), "--run-global-writers", std::to_string(global_writers)});
-    if (with_coordinator) a.push_back("--run-coordinator");
-    a.insert(a.end(), common.begin(), common.end());
-    agents.push_back(std::make_unique<ChildProcess>(
-        "shoal-agent " + join_ids(g), a, dir + "/agent-" + std::to_string(g.front()) + ".log"));
-    for (RobotId id : g) host_of[id] = agents.back().get();
+  for (const PlannedProcess& p : plan.agents) {
+    agents.push_back(start(p));
+    for (RobotId id : p.robots) host_of[id] = agents.back().get();
   }
 
   std::string pending;

@@ -4,6 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "faults.h"
+#include "run_protocol.h"
+#include "scenario/scenario.h"
+
 namespace shoal {
 
 struct RunOptions {
@@ -36,6 +40,39 @@ struct RunOptions {
   /// processes took 51 s on a quiet 2-core machine, 114 s beside two CPU hogs).
   double ready_timeout_s = 0;
 };
+
+/// One process of a run: what `shoal run` starts, or `shoal compose` puts in a service.
+struct PlannedProcess {
+  std::string label;  ///< "shoal-sim", "shoal-agent 101,102" ...
+  std::string log;    ///< its log file's name in the run folder
+  std::vector<std::string> argv;
+  std::vector<RobotId> robots;  ///< an agent's robots; empty for the others
+};
+
+/// Where a run's processes find their programs and files, and each other: the
+/// launcher's own paths for `shoal run`, the image's for `shoal compose`.
+struct PlanPlaces {
+  std::string bin;                ///< folder of shoal-sim, shoal-agent, shoal-coordinator
+  std::string scenario;           ///< the scenario file every process reads
+  std::string dir;                ///< the run folder, where shoal-sim writes the report
+  std::string discovery_address;  ///< IPv4:PORT of the Discovery Server, when one runs
+};
+
+/// Every process of a run and its argv, as `shoal run` starts them.
+struct RunPlan {
+  std::optional<PlannedProcess> discovery_server;
+  PlannedProcess sim;
+  std::optional<PlannedProcess> coordinator;
+  std::vector<PlannedProcess> agents;
+};
+
+/// The processes `o` asks for on scenario `s` (already checked): the agents
+/// grouped per robot, per --robots-per-agent or per troop, the coordinator
+/// when one runs, a Discovery Server for --discovery server (or auto, from
+/// kServerFromProcesses agents on). `faults` and `losses` reach the simulator.
+RunPlan plan_run(const Scenario& s, const RunOptions& o, std::uint32_t domain,
+                 const std::string& run_id, const PlanPlaces& at,
+                 const std::vector<Fault>& faults = {}, const std::vector<run::Loss>& losses = {});
 
 /// `shoal run`: validates, starts the simulator and the agents, shows progress,
 /// collects logs into the run folder and prints the summary. Returns the exit
