@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "compose_command.h"
 #include "paths.h"
 #include "process_setup.h"
 #include "run_command.h"
@@ -151,6 +152,9 @@ int main(int argc, char** argv) {
   auto* rep = app.add_subcommand("report", "print the summary of a finished run");
   rep->add_option("run_folder", dir, "the run folder holding report.json")->required();
 
+  shoal::ComposeOptions co;
+  auto* compose = shoal::add_compose_command(app, co);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -164,5 +168,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (*rep) return report(dir);
+  if (*compose) return shoal::compose_scenario(co);
   return 2;
 }
