@@ -11,6 +11,8 @@ packages=(
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   default-jre-headless
+  podman runc iptables golang-github-containers-common mmdebstrap
+  podman-compose docker-compose
 )
 
 missing=()
