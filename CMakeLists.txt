@@ -25,9 +25,6 @@ find_package(CGAL REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 
-# Where processes find the Fast DDS XML profiles when no --profile is given.
-set(SHOAL_PROFILES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/deploy/profiles")
-
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_subdirectory(idl)
@@ -37,6 +34,8 @@ add_subdirectory(simulator)
 add_subdirectory(agents)
 add_subdirectory(coordinator)
 add_subdirectory(launcher)
+
+include(ShoalInstall)
 
 if(SHOAL_BUILD_TESTS)
   enable_testing()

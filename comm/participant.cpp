@@ -11,11 +11,8 @@
 #include <mutex>
 #include <sstream>
 
+#include "data_dirs.h"
 #include "shoalTypeObject.h"
-
-#ifndef SHOAL_PROFILES_DIR
-#define SHOAL_PROFILES_DIR "deploy/profiles"
-#endif
 
 namespace shoal {
 
@@ -23,7 +20,7 @@ using namespace eprosima::fastdds::dds;
 
 std::string default_profile_file() {
   if (const char* env = std::getenv("SHOAL_PROFILE"); env && *env) return env;
-  return std::string(SHOAL_PROFILES_DIR) + "/default.xml";
+  return data_file("profiles", "default.xml");
 }
 
 std::vector<std::string> discovery_server_command(const std::string& address) {
@@ -36,7 +33,7 @@ std::vector<std::string> discovery_server_command(const std::string& address) {
           "-p",
           address.substr(colon + 1),
           "-x",
-          std::string(SHOAL_PROFILES_DIR) + "/discovery-server.xml"};
+          data_file("profiles", "discovery-server.xml")};
 }
 
 std::uint32_t resolve_domain(int flag_value, std::uint32_t scenario_domain) {

@@ -46,12 +46,13 @@ std::string default_discovery_address(std::uint32_t domain);
 /// processes on two cores do not get through in time.
 inline constexpr std::size_t kServerFromProcesses = 48;
 /// The command that starts the Discovery Server for `address` ("IPv4:PORT"):
-/// fast-discovery-server with id 0 and deploy/profiles/discovery-server.xml.
+/// fast-discovery-server with id 0 and the shipped discovery-server.xml (data_dirs.h).
 /// Debian's `fastdds discovery` wrapper looks for the tool in the wrong place
 /// ("fast-discovery-server tool not found!"), so the server itself is called.
 std::vector<std::string> discovery_server_command(const std::string& address);
 
-/// The default profiles file: $SHOAL_PROFILE when set, else deploy/profiles/default.xml.
+/// The default profiles file: $SHOAL_PROFILE when set, else the shipped default.xml
+/// (data_dirs.h: beside the executable, or $SHOAL_DATA_DIR); DataFileMissing if absent.
 std::string default_profile_file();
 /// Domain from --domain, else $SHOAL_DOMAIN, else the scenario's.
 std::uint32_t resolve_domain(int flag_value, std::uint32_t scenario_domain);

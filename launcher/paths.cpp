@@ -1,12 +1,9 @@
 #include "paths.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 
-#ifndef SHOAL_SCENARIOS_DIR
-#define SHOAL_SCENARIOS_DIR "scenarios"
-#endif
+#include "data_dirs.h"
 
 namespace fs = std::filesystem;
 
@@ -17,8 +14,7 @@ std::string executable_dir() {
 }
 
 std::string scenarios_dir() {
-  if (const char* env = std::getenv("SHOAL_SCENARIOS"); env && *env) return env;
-  return SHOAL_SCENARIOS_DIR;
+  return data_dir("scenarios").path;
 }
 
 std::string resolve_scenario(const std::string& name_or_path) {
@@ -26,6 +22,10 @@ std::string resolve_scenario(const std::string& name_or_path) {
   for (const std::string& candidate :
        {scenarios_dir() + "/" + name_or_path, scenarios_dir() + "/" + name_or_path + ".yaml"})
     if (fs::exists(candidate)) return candidate;
+  // A bare name is one of the built-in scenarios: the loader then reports the
+  // path it was looked for at (a missing or moved share/shoal shows there).
+  if (name_or_path.find('/') == std::string::npos && !name_or_path.ends_with(".yaml"))
+    return scenarios_dir() + "/" + name_or_path + ".yaml";
   return name_or_path;  // the loader reports it as unreadable, with its name
 }
 

@@ -6,7 +6,8 @@ namespace shoal {
 
 /// The folder holding this executable (and shoal-sim, shoal-agent beside it).
 std::string executable_dir();
-/// Built-in scenarios: $SHOAL_SCENARIOS, else the source tree's scenarios/.
+/// Built-in scenarios: $SHOAL_SCENARIOS, else $SHOAL_DATA_DIR/scenarios, else
+/// ../share/shoal/scenarios beside this executable (comm/data_dirs.h).
 std::string scenarios_dir();
 /// A path as given, or a built-in scenario's name ("one-troop" or "one-troop.yaml").
 std::string resolve_scenario(const std::string& name_or_path);
