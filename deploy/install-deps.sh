@@ -11,6 +11,7 @@ packages=(
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   default-jre-headless
+  strace dpkg-dev  # tests/install watches the installed programs; cpack -G DEB uses dpkg-shlibdeps
 )
 
 missing=()
