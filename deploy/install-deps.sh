@@ -11,6 +11,9 @@ packages=(
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   default-jre-headless
+  strace dpkg-dev  # tests/install watches the installed programs; cpack -G DEB uses dpkg-shlibdeps
+  # tests/containers: the offline image (podman, runc for Debian's podman 4.3,
+  # iptables for netavark, policy.json) and both compose tools
   podman runc iptables golang-github-containers-common mmdebstrap
   podman-compose docker-compose
 )
