@@ -48,16 +48,8 @@ fi
 
 stage=$(mktemp -d)
 trap 'rm -rf "$stage"' EXIT
-DESTDIR=$stage cmake --install "$build" --prefix /usr >/dev/null
-if [ ! -e "$stage/usr/bin/shoal-agent" ] && ! grep -q shoal-agent "$build/cmake_install.cmake" \
-  "$build"/*/cmake_install.cmake 2>/dev/null; then
-  # A build without install rules yet (branch `install`): the same layout by hand.
-  src=$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$build/CMakeCache.txt")
-  mkdir -p "$stage/usr/bin" "$stage/usr/share/shoal"
-  cp "$build"/bin/shoal "$build"/bin/shoal-{sim,agent,coordinator} "$stage/usr/bin/"
-  cp -r "$src/deploy/profiles" "$src/scenarios" "$stage/usr/share/shoal/"
-  strip --strip-debug "$stage"/usr/bin/*
-fi
+# --strip: the debug info of a RelWithDebInfo build is most of its size.
+DESTDIR=$stage cmake --install "$build" --prefix /usr --strip >/dev/null
 [ -x "$stage/usr/bin/shoal-agent" ] || {
   echo "build-image.sh: cmake --install $build installed no usr/bin/shoal-agent; expected" \
     "the installed tree (bin/shoal*, share/shoal)" >&2
