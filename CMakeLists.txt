@@ -36,6 +36,7 @@ add_subdirectory(coordinator)
 add_subdirectory(launcher)
 
 include(ShoalInstall)
+include(Packaging)
 
 if(SHOAL_BUILD_TESTS)
   enable_testing()
