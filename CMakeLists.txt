@@ -36,6 +36,7 @@ add_subdirectory(comm)
 add_subdirectory(simulator)
 add_subdirectory(agents)
 add_subdirectory(coordinator)
+add_subdirectory(monitor)
 add_subdirectory(launcher)
 
 if(SHOAL_BUILD_TESTS)

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "monitor_command.h"
 #include "paths.h"
 #include "process_setup.h"
 #include "run_command.h"
@@ -145,6 +146,9 @@ int main(int argc, char** argv) {
                     "print one line each, write no tables; exit 1 if one of them fails");
   sweep->add_option("--scenarios", so.scenarios, "write every cell's scenario YAML into DIR");
 
+  shoal::MonitorOptions mo;
+  auto* monitor = shoal::add_monitor_command(app, mo);
+
   auto* list = app.add_subcommand("list", "list the built-in scenarios");
 
   std::string dir;
@@ -164,5 +168,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (*rep) return report(dir);
+  if (*monitor) return shoal::run_monitor(mo);
   return 2;
 }

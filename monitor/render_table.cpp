@@ -11,16 +11,21 @@ namespace {
 // diff both read.
 class Row {
  public:
-  explicit Row(std::ostringstream& o) : o_(o) { o_ << "  "; }
-  ~Row() { o_ << "\n"; }
+  explicit Row(std::ostringstream& o) : o_(o) { line_ << "  "; }
+  ~Row() {
+    std::string s = line_.str();
+    s.erase(s.find_last_not_of(' ') + 1);
+    o_ << s << "\n";
+  }
   template <class T>
   Row& col(const T& v, int width) {
-    o_ << std::left << std::setw(width) << v << " ";
+    line_ << std::left << std::setw(width) << v << " ";
     return *this;
   }
 
  private:
   std::ostringstream& o_;
+  std::ostringstream line_;
 };
 
 std::string fixed(double v, int digits) {
@@ -102,16 +107,16 @@ std::string render_table(const Snapshot& s, const std::string& now) {
     topics(o, r);
   }
   o << "\nparticipants (" << s.participants.size() << ")\n";
-  Row(o).col("role", 12).col("of", 10).col("host", 14).col("pid", 8).col("runs", 28).col("guid", 0);
+  Row(o).col("role", 12).col("of", 10).col("host", 24).col("pid", 8).col("runs", 20).col("guid", 0);
   for (const auto& p : s.participants) {
     std::string runs;
     for (const auto& r : p.runs) runs += (runs.empty() ? "" : ",") + r;
     Row(o)
         .col(p.role.empty() ? p.name.empty() ? "?" : p.name : p.role, 12)
         .col(dash_if_empty(p.of), 10)
-        .col(dash_if_empty(p.host), 14)
+        .col(dash_if_empty(p.host), 24)
         .col(dash_if_empty(p.process), 8)
-        .col(dash_if_empty(runs), 28)
+        .col(dash_if_empty(runs), 20)
         .col(p.guid, 0);
   }
   return o.str();
