@@ -67,9 +67,18 @@ int once(MonitorNode& node, MonitorState& state, const MonitorOptions& o,
     // Shoal is there, no run is running: what it sees is the answer.
   }
   // Readers are made as writers are discovered; each must match them all
-  // before the window opens, or its first second would count short.
-  poll_until(node, stop, std::min(o.timeout_s, 5.0), [&] {
-    return node.data_readers() > 0 && node.data_readers_matched() == node.data_readers();
+  // before the window opens, or its first second would count short. A
+  // loaded host announces a participant's endpoints seconds apart: the
+  // writers seen must also have stopped growing for a second.
+  std::size_t seen = node.writers_discovered();
+  double settled_since = node.now();
+  poll_until(node, stop, o.timeout_s, [&] {
+    if (node.writers_discovered() != seen) {
+      seen = node.writers_discovered();
+      settled_since = node.now();
+    }
+    return node.now() - settled_since >= 1.0 && node.data_readers() > 0 &&
+           node.data_readers_matched() == node.data_readers();
   });
   poll_until(node, stop, 0.5, [] { return false; });  // matched writers' first samples come in
   poll_until(node, stop, o.window_s, [] { return false; });

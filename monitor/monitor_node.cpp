@@ -78,7 +78,7 @@ class DiscoveryListener : public DomainParticipantListener {
     node_.state_.writer(guid, text(w.guid().guidPrefix), topic, partitions);
     {
       std::lock_guard lk(node_.m_);
-      writers_[guid] = {topic, partitions};
+      if (writers_.emplace(guid, std::pair{topic, partitions}).second) ++node_.writers_discovered_;
     }
     for (const auto& p : partitions) node_.wanted({topic, w.typeName().to_string(), p});
   }

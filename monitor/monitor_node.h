@@ -3,6 +3,7 @@
 // nothing and says no Ready. It learns from built-in discovery which writers
 // exist on which (topic, partition) and makes one best-effort, volatile reader
 // per pair, feeding MonitorState with what it reads.
+#include <atomic>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -36,6 +37,8 @@ class MonitorNode {
   /// writer discovered there.
   std::size_t data_readers() const;
   std::size_t data_readers_matched() const;
+  /// Writers discovered so far (each counted once, however many partitions).
+  std::size_t writers_discovered() const { return writers_discovered_; }
   /// Seconds on the clock MonitorState is stamped with.
   Seconds now() const;
 
@@ -56,6 +59,7 @@ class MonitorNode {
   std::size_t writers_on(const std::string& topic, const std::string& partition) const;
 
   MonitorState& state_;
+  std::atomic<std::size_t> writers_discovered_{0};
   const std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
   std::unique_ptr<DiscoveryListener> discovery_;
   std::unique_ptr<Participant> part_;

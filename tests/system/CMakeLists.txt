@@ -15,7 +15,8 @@ add_dependencies(shoal_system_support shoal shoal-sim shoal-agent shoal-coordina
 file(GLOB system_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(REMOVE_ITEM system_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/test_many_troops.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/test_hundred_processes.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_hundred_processes.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_monitor.cpp)
 add_executable(shoal_system_tests ${system_sources})
 target_link_libraries(shoal_system_tests PRIVATE shoal_system_support shoal::child_process GTest::gtest_main
                       shoal::warnings)
@@ -32,4 +33,10 @@ gtest_discover_tests(shoal_realtime_tests PROPERTIES LABELS system RUN_SERIAL TR
 add_executable(shoal_swarm_tests test_many_troops.cpp test_hundred_processes.cpp)
 target_link_libraries(shoal_swarm_tests PRIVATE shoal_system_support GTest::gtest_main shoal::warnings)
 gtest_discover_tests(shoal_swarm_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
+                     DISCOVERY_TIMEOUT 60)
+
+# shoal monitor measures topic rates of a realtime run: alone, as the realtime test.
+add_executable(shoal_monitor_tests test_monitor.cpp)
+target_link_libraries(shoal_monitor_tests PRIVATE shoal_system_support GTest::gtest_main shoal::warnings)
+gtest_discover_tests(shoal_monitor_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
                      DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,163 @@
+// `shoal monitor` attached to real runs over DDS: what it reports against the
+// run's own report, and that a run with it attached is the run without it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <future>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "run_support.h"
+#include "test_domain.h"
+
+namespace {
+
+using nlohmann::json;
+using shoal::test::RunResult;
+using shoal::test::shoal_run;
+
+// Two troops, far apart, driving 1.2 m at 0.1 m/s: about 12 s of steady
+// traffic in realtime, no meeting to change who sends what.
+const char* kScenario = R"(name: monitor-two-troops
+dt: 0.05
+time_limit: 60
+troops:
+  - id: 1
+    robots: [1, 2, 3]
+    start: {x: -0.6, y: 0.0}
+    target: {x: 0.6, y: 0.0}
+    cruise_speed: 0.1
+    formation: {shape: wedge, spacing: 0.12}
+  - id: 2
+    robots: [11, 12]
+    start: {x: 0.6, y: 1.5}
+    target: {x: -0.6, y: 1.5}
+    cruise_speed: 0.1
+    formation: {shape: line, spacing: 0.12}
+)";
+
+struct Monitor {
+  int exit_code = -1;
+  std::string out;
+  json doc;
+};
+
+// `shoal monitor ARGS --domain <the test's>`: its stdout (the document) apart
+// from its stderr (messages), which goes to the test's log.
+Monitor monitor(const std::vector<std::string>& args) {
+  std::string cmd = std::string(SHOAL_BINARY_DIR) + "/shoal monitor";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " --domain " + std::to_string(shoal::test::test_domain_id());
+  Monitor m;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while (p && (n = std::fread(buf.data(), 1, buf.size(), p)) > 0) m.out.append(buf.data(), n);
+  const int st = p ? ::pclose(p) : -1;
+  m.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  m.doc = json::parse(m.out, nullptr, false);
+  return m;
+}
+
+const json* find_topic(const json& run, const std::string& topic, const std::string& partition) {
+  for (const auto& t : run["topics"])
+    if (t["topic"] == topic && t["partition"] == partition) return &t;
+  return nullptr;
+}
+
+TEST(Monitor, OnceJsonOfARealtimeRunMatchesItsReport) {
+  const std::string scenario = shoal::test::write_temp_file("monitor.yaml", kScenario);
+  const std::string run_id = "monitor-rt";
+  auto run = std::async(std::launch::async, [&] {
+    return shoal_run({scenario, "--mode", "realtime", "--rate", "20", "--run", run_id});
+  });
+  const Monitor m =
+      monitor({"--once", "--json", "--run", run_id, "--window", "2", "--timeout", "120"});
+  const RunResult r = run.get();
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(m.exit_code, 0) << m.out;
+  ASSERT_FALSE(m.doc.is_discarded()) << m.out;
+  ASSERT_EQ(m.doc["runs"].size(), 1u) << m.out;
+  const json& seen = m.doc["runs"][0];
+  EXPECT_EQ(seen["run"], run_id);
+  EXPECT_EQ(seen["phase"], "running");
+
+  // The window lies inside the run's steady part: after tick 0, and ended a
+  // second before the run did.
+  const auto ticks = r.report["summary"]["ticks"].get<std::uint64_t>();
+  ASSERT_FALSE(seen["window"]["first_tick"].is_null()) << m.out;
+  EXPECT_GT(seen["window"]["first_tick"].get<std::uint64_t>(), 0u);
+  EXPECT_LT(seen["window"]["last_tick"].get<std::uint64_t>() + 20, ticks) << m.out;
+
+  // Troops and their robots, as the report has them.
+  std::map<std::uint32_t, std::size_t> robots;
+  for (const auto& t : r.report["troops"])
+    robots[t["id"].get<std::uint32_t>()] = t["robots"].size();
+  std::map<std::uint32_t, std::size_t> monitored;
+  for (const auto& t : seen["troops"])
+    monitored[t["id"].get<std::uint32_t>()] = t["robots"].get<std::size_t>();
+  EXPECT_EQ(monitored, robots) << m.out;
+
+  // Rates: the run's achieved tick rate times the instances on each topic
+  // and partition, within 10 %.
+  const double hz = r.report["wall_clock"]["ticks_per_second"].get<double>();
+  const std::string prefix = "shoal/" + run_id + "/";
+  std::size_t all = 0;
+  const auto expect_rate = [&](const std::string& topic, const std::string& partition,
+                               std::size_t instances) {
+    const json* t = find_topic(seen, topic, prefix + partition);
+    ASSERT_NE(t, nullptr) << topic << " in " << partition << " not reported:\n" << m.out;
+    EXPECT_NEAR((*t)["rate_hz"].get<double>(), hz * instances, 0.1 * hz * instances)
+        << topic << " in " << partition << ": " << t->dump();
+  };
+  for (const auto& [troop, n] : robots) {
+    expect_rate("shoal/robot_state", "troop/" + std::to_string(troop), n);
+    all += n;
+  }
+  expect_rate("shoal/wheel_command", "actuation", all);
+  expect_rate("shoal/run_status", "run", 1);
+  expect_rate("shoal/group_info", "global", robots.size());
+
+  // Every command answered a state the monitor saw.
+  EXPECT_GT(seen["loop_latency_us"]["samples"].get<std::size_t>(), 0u) << m.out;
+  // The simulator and one agent per robot, by their participant names.
+  std::size_t agents = 0, sims = 0;
+  for (const auto& p : m.doc["participants"]) {
+    agents += p["role"] == "agent";
+    sims += p["role"] == "sim";
+  }
+  EXPECT_EQ(sims, 1u) << m.out;
+  EXPECT_EQ(agents, all) << m.out;
+}
+
+TEST(Monitor, ALockstepRunWithAMonitorAttachedIsTheRunWithout) {
+  const std::string scenario = shoal::test::write_temp_file("monitor.yaml", kScenario);
+  const RunResult alone = shoal_run({scenario});
+  ASSERT_EQ(alone.exit_code, 0) << alone.output;
+  // The monitor is there before the run starts (its participant discovered
+  // while every process waits for its peers) and reads it mid-run.
+  auto watched = std::async(std::launch::async, [&] {
+    return monitor(
+        {"--once", "--json", "--run", "monitor-ls", "--window", "2", "--timeout", "120"});
+  });
+  const RunResult with = shoal_run({scenario, "--run", "monitor-ls"});
+  const Monitor m = watched.get();
+  ASSERT_EQ(with.exit_code, 0) << with.output;
+  ASSERT_EQ(m.exit_code, 0) << m.out;
+  ASSERT_FALSE(m.doc.is_discarded()) << m.out;
+  ASSERT_EQ(m.doc["runs"].size(), 1u) << m.out;
+  EXPECT_GT(m.doc["runs"][0]["window"]["ticks"].get<std::size_t>(), 0u) << m.out;
+  EXPECT_EQ(with.report["recording_digest"], alone.report["recording_digest"]);
+  EXPECT_EQ(shoal::test::report_difference(alone.report, with.report), "");
+}
+
+TEST(Monitor, OnceOnADomainWithNothingOfShoalSaysSoAndFails) {
+  const Monitor m = monitor({"--once", "--json", "--timeout", "2"});
+  EXPECT_EQ(m.exit_code, 1);
+  EXPECT_TRUE(m.out.empty()) << m.out;  // no document on stdout
+}
+
+}  // namespace
