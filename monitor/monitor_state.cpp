@@ -50,6 +50,13 @@ Role role_of(const std::string& name) {
   return {rest.substr(0, cut), rest.substr(cut + 1)};
 }
 
+std::string pid_of(const std::string& process) {
+  const auto colon = process.rfind(':');
+  const std::string tail = colon == std::string::npos ? process : process.substr(colon + 1);
+  if (tail.empty() || tail.find_first_not_of("0123456789") != std::string::npos) return "";
+  return tail;
+}
+
 std::string phase_name(std::uint8_t phase) {
   switch (phase) {
     case 0:
@@ -97,6 +104,7 @@ void MonitorState::participant(const std::string& guid, const std::string& name,
   p.host = prop("fastdds.physical_data.host");
   p.user = prop("fastdds.physical_data.user");
   p.process = prop("fastdds.physical_data.process");
+  p.pid = pid_of(p.process);
 }
 
 void MonitorState::participant_gone(const std::string& guid) {

@@ -32,9 +32,13 @@ struct Role {
   std::string role, of;
 };
 Role role_of(const std::string& participant_name);
+/// The pid in fastdds.physical_data.process ("shoal-agent:1234", or "1234").
+std::string pid_of(const std::string& process);
 
 struct ParticipantView {
-  std::string guid, name, role, of, host, user, process;
+  std::string guid, name, role, of, host, user;
+  std::string process;         ///< as announced: Shoal's say "<program>:<pid>"
+  std::string pid;             ///< the digits after the process's last ':', or all of it
   std::set<std::string> runs;  ///< runs it writes into (from its writers' partitions)
 };
 

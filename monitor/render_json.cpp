@@ -70,6 +70,7 @@ nlohmann::json render_json(const Snapshot& s) {
                             {"host", p.host},
                             {"user", p.user},
                             {"process", p.process},
+                            {"pid", p.pid},
                             {"runs", p.runs}});
   return {{"domain", s.domain},
           {"window_s", s.window_s},

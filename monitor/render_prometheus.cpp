@@ -120,7 +120,8 @@ std::string render_prometheus(const Snapshot& s) {
            {"role", p.role},
            {"of", p.of},
            {"host", p.host},
-           {"pid", p.process}},
+           {"process", p.process},
+           {"pid", p.pid}},
           1);
   e.add("shoal_participants", "gauge", "Participants discovered on the domain.",
         {{"domain", std::to_string(s.domain)}}, static_cast<double>(s.participants.size()));

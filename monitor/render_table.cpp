@@ -115,7 +115,7 @@ std::string render_table(const Snapshot& s, const std::string& now) {
         .col(p.role.empty() ? p.name.empty() ? "?" : p.name : p.role, 12)
         .col(dash_if_empty(p.of), 10)
         .col(dash_if_empty(p.host), 24)
-        .col(dash_if_empty(p.process), 8)
+        .col(dash_if_empty(p.pid), 8)
         .col(dash_if_empty(runs), 20)
         .col(p.guid, 0);
   }

@@ -36,6 +36,13 @@ TEST(MonitorRole, ReadsTheRoleAndWhatItIsOfFromTheName) {
   EXPECT_EQ(role_of("talker").role, "");
 }
 
+TEST(MonitorRole, ThePidIsTheProcesssLastNumber) {
+  EXPECT_EQ(shoal::monitor::pid_of("shoal-sim:4321"), "4321");
+  EXPECT_EQ(shoal::monitor::pid_of("4321"), "4321");
+  EXPECT_EQ(shoal::monitor::pid_of("talker"), "");
+  EXPECT_EQ(shoal::monitor::pid_of(""), "");
+}
+
 TEST(MonitorRates, CountTheSamplesOfTheLastWindowPerTopicAndPartition) {
   MonitorState s(42, "", 1.0);
   s.writer("w1", "p1", "shoal/robot_state", {"shoal/r/troop/1"});
@@ -150,7 +157,7 @@ TEST(MonitorParticipants, KeepHostUserAndProcessFromTheProperties) {
   s.participant("01.03", "shoal-agent robot 4",
                 {{"fastdds.physical_data.host", "h1"},
                  {"fastdds.physical_data.user", "u"},
-                 {"fastdds.physical_data.process", "1234"}});
+                 {"fastdds.physical_data.process", "shoal-agent:1234"}});
   s.writer("w", "01.03", "shoal/wheel_command", {"shoal/r/actuation"});
   EXPECT_TRUE(s.saw_shoal());
   const auto snap = s.snapshot(0);
@@ -159,7 +166,8 @@ TEST(MonitorParticipants, KeepHostUserAndProcessFromTheProperties) {
   EXPECT_EQ(p.role, "agent");
   EXPECT_EQ(p.of, "robot 4");
   EXPECT_EQ(p.host, "h1");
-  EXPECT_EQ(p.process, "1234");
+  EXPECT_EQ(p.process, "shoal-agent:1234");
+  EXPECT_EQ(p.pid, "1234");
   EXPECT_EQ(p.runs.count("r"), 1u);
   s.participant_gone("01.03");
   EXPECT_EQ(s.snapshot(0).participants.size(), 1u);
