@@ -19,25 +19,34 @@ using nlohmann::json;
 using shoal::test::RunResult;
 using shoal::test::shoal_run;
 
-// Two troops, far apart, driving 1.2 m at 0.1 m/s: about 12 s of steady
-// traffic in realtime, no meeting to change who sends what.
-const char* kScenario = R"(name: monitor-two-troops
-dt: 0.05
-time_limit: 60
-troops:
-  - id: 1
-    robots: [1, 2, 3]
-    start: {x: -0.6, y: 0.0}
-    target: {x: 0.6, y: 0.0}
-    cruise_speed: 0.1
-    formation: {shape: wedge, spacing: 0.12}
-  - id: 2
-    robots: [11, 12]
-    start: {x: 0.6, y: 1.5}
-    target: {x: -0.6, y: 1.5}
-    cruise_speed: 0.1
-    formation: {shape: line, spacing: 0.12}
-)";
+// Two troops, far apart, each driving 2 x `half` m at 0.1 m/s: no meeting to
+// change who sends what. half 0.6: about 12 s of steady traffic in realtime.
+std::string two_troops(const std::string& half) {
+  return "name: monitor-two-troops\n"
+         "dt: 0.05\n"
+         "time_limit: 150\n"
+         "troops:\n"
+         "  - id: 1\n"
+         "    robots: [1, 2, 3]\n"
+         "    start: {x: -" +
+         half +
+         ", y: 0.0}\n"
+         "    target: {x: " +
+         half +
+         ", y: 0.0}\n"
+         "    cruise_speed: 0.1\n"
+         "    formation: {shape: wedge, spacing: 0.12}\n"
+         "  - id: 2\n"
+         "    robots: [11, 12]\n"
+         "    start: {x: " +
+         half +
+         ", y: 1.5}\n"
+         "    target: {x: -" +
+         half +
+         ", y: 1.5}\n"
+         "    cruise_speed: 0.1\n"
+         "    formation: {shape: line, spacing: 0.12}\n";
+}
 
 struct Monitor {
   int exit_code = -1;
@@ -69,7 +78,7 @@ const json* find_topic(const json& run, const std::string& topic, const std::str
 }
 
 TEST(Monitor, OnceJsonOfARealtimeRunMatchesItsReport) {
-  const std::string scenario = shoal::test::write_temp_file("monitor.yaml", kScenario);
+  const std::string scenario = shoal::test::write_temp_file("monitor.yaml", two_troops("0.6"));
   const std::string run_id = "monitor-rt";
   auto run = std::async(std::launch::async, [&] {
     return shoal_run({scenario, "--mode", "realtime", "--rate", "20", "--run", run_id});
@@ -134,7 +143,10 @@ TEST(Monitor, OnceJsonOfARealtimeRunMatchesItsReport) {
 }
 
 TEST(Monitor, ALockstepRunWithAMonitorAttachedIsTheRunWithout) {
-  const std::string scenario = shoal::test::write_temp_file("monitor.yaml", kScenario);
+  // Lockstep runs as fast as the processes go (some 600 ticks/s on 2 cores):
+  // 12 m, some 2 400 ticks, so that the monitor's readers match well before
+  // the run ends.
+  const std::string scenario = shoal::test::write_temp_file("monitor.yaml", two_troops("6.0"));
   const RunResult alone = shoal_run({scenario});
   ASSERT_EQ(alone.exit_code, 0) << alone.output;
   // The monitor is there before the run starts (its participant discovered
@@ -149,7 +161,11 @@ TEST(Monitor, ALockstepRunWithAMonitorAttachedIsTheRunWithout) {
   ASSERT_EQ(m.exit_code, 0) << m.out;
   ASSERT_FALSE(m.doc.is_discarded()) << m.out;
   ASSERT_EQ(m.doc["runs"].size(), 1u) << m.out;
-  EXPECT_GT(m.doc["runs"][0]["window"]["ticks"].get<std::size_t>(), 0u) << m.out;
+  // It read the run: states of both troops reached it.
+  std::size_t troops_read = 0;
+  for (const auto& t : m.doc["runs"][0]["topics"])
+    troops_read += t["topic"] == "shoal/robot_state" && t["total"].get<std::size_t>() > 0;
+  EXPECT_EQ(troops_read, 2u) << m.out;
   EXPECT_EQ(with.report["recording_digest"], alone.report["recording_digest"]);
   EXPECT_EQ(shoal::test::report_difference(alone.report, with.report), "");
 }
