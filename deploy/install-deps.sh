@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libcpp-httplib-dev
   default-jre-headless
   # tests/hosts: namespaces and a bridge (ip), and the wire capture; tshark's
   # wireshark-common asks about non-root capture, answered "no" by

@@ -19,6 +19,7 @@
 #include "faults.h"
 #include "in_process.h"
 #include "participant.h"
+#include "participant_names.h"
 #include "paths.h"
 #include "priority_check.h"
 #include "run_id.h"
@@ -202,6 +203,7 @@ RunPlan plan_run(const Scenario& s, const RunOptions& o, std::uint32_t domain,
              {"--run-agents", std::to_string(groups.size()), "--troop-agents",
               std::to_string(troop_hosts), "--run-global-writers", std::to_string(global_writers)});
     if (with_coordinator) a.push_back("--run-coordinator");
+    if (o.agent_per_troop) a.insert(a.end(), {"--participant-name", troop_participant_name(troop)});
     a.insert(a.end(), common.begin(), common.end());
     plan.agents.push_back(
         {"shoal-agent " + join_ids(g), "agent-" + std::to_string(g.front()) + ".log", a, g});
