@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "method/input_book.h"
+#include "participant_names.h"
 #include "scenario/scenario_loader.h"
 #include "scenario_wait.h"
 #include "topics.h"
@@ -40,7 +41,7 @@ AgentNode::AgentNode(AgentOptions o) : opt_(std::move(o)) {
   if (opt_.robots.empty())
     throw AgentUsageError("no robot to host: give --robot ID or --robots LIST");
   DdsOptions d = opt_.dds;
-  if (d.name.empty()) d.name = "shoal-agent-" + std::to_string(opt_.robots.front());
+  if (d.name.empty()) d.name = agent_participant_name(opt_.robots);
   part_ = std::make_unique<Participant>(d);
   scenario_in_ = part_->reader<msg::ScenarioText>(tp::kScenario, tp::scenario_partition(opt_.run),
                                                   "run_reader", &wake_);

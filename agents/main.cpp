@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   app.add_flag("--run-coordinator", o.peers.coordinator,
                "a shoal-coordinator takes part (shoal run sets it)");
   shoal::add_discovery_options(app, o.dds);
+  shoal::add_monitoring_options(app, o.dds);
   shoal::add_run_option(app, o.run, "default: the only run on the domain");
   app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
       ->check(CLI::PositiveNumber);

@@ -8,6 +8,7 @@
 
 #include "bare_loop.h"
 #include "bare_loop_dds.h"
+#include "participant_names.h"
 #include "topics.h"
 
 namespace bare {
@@ -42,7 +43,8 @@ struct Endpoint {
 int run_agent(const Options& o) {
   const Layout l{o.robots, o.troop_size, o.per_process};
   const std::uint32_t proc = l.process_of(o.first);
-  Node node(dds_options(o, "shoal-bench-bare-agent-" + std::to_string(o.first)));
+  Node node(
+      dds_options(o, "shoal-bench-bare agent " + shoal::robots_label(l.robots_of_process(proc))));
   const tp::RunPartitions parts(o.run_id);
   const bool many_troops = l.troops() > 1;
 

@@ -70,7 +70,7 @@ std::vector<std::string> agent_args(const Options& o, std::uint32_t first) {
 class Sim {
  public:
   Sim(const Options& o, const Layout& l, Children& kids)
-      : o_(o), l_(l), kids_(kids), parts_(o.run_id), node_(dds_options(o, "shoal-bench-bare-sim")) {
+      : o_(o), l_(l), kids_(kids), parts_(o.run_id), node_(dds_options(o, "shoal-bench-bare sim")) {
     status_out_ = node_.writer<msg::RunStatus>(tp::kRunStatus, parts_.control(), "run_writer");
     for (std::uint32_t t = 1; t <= l.troops(); ++t)
       state_out_.push_back(

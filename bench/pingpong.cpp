@@ -113,7 +113,7 @@ shoal::msg::RobotState make_ping(std::uint64_t seq) {
 
 int run_pong(const Options& o) {
   shoal::Wakeup wake;
-  shoal::Participant part(dds_options(o, "shoal-bench-pong"));
+  shoal::Participant part(dds_options(o, "shoal-bench-pingpong pong"));
   auto in =
       part.reader<shoal::msg::RobotState>(kPingTopic, parts().troop(kTroop), "state_reader", &wake);
   auto out =
@@ -204,7 +204,7 @@ class Ping {
  public:
   explicit Ping(const Options& o)
       : opt_(o),
-        part_(dds_options(o, "shoal-bench-ping")),
+        part_(dds_options(o, "shoal-bench-pingpong ping")),
         out_(part_.writer<shoal::msg::RobotState>(kPingTopic, parts().troop(kTroop),
                                                   "state_writer")),
         in_(part_.reader<shoal::msg::WheelCommand>(kPongTopic, parts().actuation(),

@@ -6,6 +6,11 @@
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 
+#include <pwd.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -111,6 +116,40 @@ void load_profiles(const std::string& file) {
   loaded = file;
 }
 
+// Sets a participant property to `value`. Not marked propagate: Fast DDS 2.9
+// sends the three physical data properties in its discovery data whenever the
+// participant has them (PDP::set_external_participant_properties_), and a
+// propagated one would be sent a second time (tests/comm/test_participant_identity).
+void set_property(DomainParticipantQos& qos, const std::string& name, const std::string& value) {
+  auto& props = qos.properties().properties();
+  for (auto& p : props)
+    if (p.name() == name) {
+      p.value(value);
+      p.propagate(false);
+      return;
+    }
+  props.emplace_back(name, value, false);
+}
+
+// Fast DDS fills the physical data properties only for programs compiled
+// with FASTDDS_STATISTICS, and then with "host:<default domain>" as the host;
+// Shoal sets them itself so that any participant's discovery (Fast DDS
+// Monitor, a plain program) says which machine, user and process each one is.
+// The process is "<program>:<pid>": the pid alone does not say which of a
+// run's programs it is.
+void set_physical_data(DomainParticipantQos& qos) {
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
+  std::string user;
+  if (const passwd* pw = ::getpwuid(::geteuid()); pw && pw->pw_name) user = pw->pw_name;
+  if (user.empty()) user = "uid " + std::to_string(::geteuid());
+  const std::string process =
+      std::string(program_invocation_short_name) + ":" + std::to_string(::getpid());
+  set_property(qos, parameter_policy_physical_data_host, host);
+  set_property(qos, parameter_policy_physical_data_user, user);
+  set_property(qos, parameter_policy_physical_data_process, process);
+}
+
 }  // namespace
 
 Participant::Participant(const DdsOptions& o) {
@@ -122,6 +161,7 @@ Participant::Participant(const DdsOptions& o) {
   if (f->get_participant_qos_from_profile(o.participant_profile, qos) != ReturnCode_t::RETCODE_OK)
     throw DdsError("no participant profile '" + o.participant_profile + "' in the profile file");
   if (!o.name.empty()) qos.name(o.name);
+  set_physical_data(qos);
   if (o.discovery == Discovery::server)
     use_discovery_server(qos, o.discovery_address.empty() ? default_discovery_address(o.domain)
                                                           : o.discovery_address);

@@ -101,4 +101,9 @@ void add_discovery_options(CLI::App& app, DdsOptions& dds) {
                  "the Discovery Server's IPv4:PORT (default 127.0.0.1:11811+domain)");
 }
 
+void add_monitoring_options(CLI::App& app, DdsOptions& dds) {
+  app.add_option("--participant-name", dds.name,
+                 "the participant name monitoring tools show (default: the process's own)");
+}
+
 }  // namespace shoal

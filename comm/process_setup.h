@@ -21,6 +21,11 @@ int usage_exit(const CLI::App& app, const CLI::ParseError& e);
 /// every Shoal process (and in `shoal run`, which passes them on).
 void add_discovery_options(CLI::App& app, DdsOptions& dds);
 
+/// --participant-name NAME: the name the process's participant announces in
+/// discovery (monitoring tools show it); by default the process's own, e.g.
+/// "shoal-sim", "shoal-agent robot 4" (comm/participant_names.h).
+void add_monitoring_options(CLI::App& app, DdsOptions& dds);
+
 /// --run ID (and its old name --run-id): the run whose partitions the process
 /// uses (topics.h RunPartitions), checked against run_id.h's rule. `what` says
 /// what an empty one means for this process.

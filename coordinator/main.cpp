@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("--run-global-writers", o.global_writers,
                  "agent processes with GroupInfo writers before Ready (shoal run sets it)");
   shoal::add_discovery_options(app, o.dds);
+  shoal::add_monitoring_options(app, o.dds);
   shoal::add_run_option(app, o.run, "default: the only run on the domain");
   app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
       ->check(CLI::PositiveNumber);

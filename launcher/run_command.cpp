@@ -19,6 +19,7 @@
 #include "faults.h"
 #include "in_process.h"
 #include "participant.h"
+#include "participant_names.h"
 #include "paths.h"
 #include "priority_check.h"
 #include "run_id.h"
@@ -267,6 +268,7 @@ int run_scenario(const RunOptions& o) {
              {"--run-agents", std::to_string(groups.size()), "--troop-agents",
               std::to_string(troop_hosts), "--run-global-writers", std::to_string(global_writers)});
     if (with_coordinator) a.push_back("--run-coordinator");
+    if (o.agent_per_troop) a.insert(a.end(), {"--participant-name", troop_participant_name(troop)});
     a.insert(a.end(), common.begin(), common.end());
     agents.push_back(std::make_unique<ChildProcess>(
         "shoal-agent " + join_ids(g), a, dir + "/agent-" + std::to_string(g.front()) + ".log"));

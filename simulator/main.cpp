@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   app.add_option("--profile", o.dds.profile_file, "Fast DDS XML profiles file")
       ->check(CLI::ExistingFile);
   shoal::add_discovery_options(app, o.dds);
+  shoal::add_monitoring_options(app, o.dds);
   app.add_option("--log-level", log_level,
                  "trace|debug|info|warn|error (default $SHOAL_LOG_LEVEL)");
   try {

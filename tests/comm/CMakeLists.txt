@@ -2,7 +2,7 @@
 # Each discovered test runs as its own process under ctest, on a domain id
 # derived from its pid (tests/support/test_domain.h), so tests run in parallel.
 add_executable(shoal_comm_tests test_partitions.cpp test_wire_validation.cpp test_shm_ports.cpp
-                                shm_cleanup.cpp)
+                                test_participant_identity.cpp shm_cleanup.cpp)
 target_link_libraries(shoal_comm_tests PRIVATE shoal::comm shoal::warnings GTest::gtest_main)
 target_include_directories(shoal_comm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(shoal_comm_tests PRIVATE SHOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
