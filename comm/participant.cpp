@@ -162,6 +162,7 @@ Participant::Participant(const DdsOptions& o) {
     throw DdsError("no participant profile '" + o.participant_profile + "' in the profile file");
   if (!o.name.empty()) qos.name(o.name);
   set_physical_data(qos);
+  if (o.statistics) set_property(qos, "fastdds.statistics", kStatisticsTopics);
   if (o.discovery == Discovery::server)
     use_discovery_server(qos, o.discovery_address.empty() ? default_discovery_address(o.domain)
                                                           : o.discovery_address);

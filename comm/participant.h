@@ -32,7 +32,16 @@ struct DdsOptions {
   std::string name;  ///< participant name, for monitoring tools
   Discovery discovery = Discovery::simple;
   std::string discovery_address;  ///< server mode: IPv4:PORT; empty: the domain's default
+  /// Fast DDS statistics writers on (kStatisticsTopics): what Fast DDS Monitor shows.
+  bool statistics = false;
 };
+
+/// The statistics topics --statistics enables, as the ';'-separated list the
+/// participant property fastdds.statistics takes (fastdds/statistics/topic_names.hpp).
+inline constexpr const char* kStatisticsTopics =
+    "_fastdds_statistics_history2history_latency;_fastdds_statistics_network_latency;"
+    "_fastdds_statistics_publication_throughput;_fastdds_statistics_subscription_throughput;"
+    "_fastdds_statistics_discovered_entity;_fastdds_statistics_physical_data";
 
 /// "simple" or "server"; throws DdsError naming the value and what is expected.
 Discovery parse_discovery(const std::string& s);

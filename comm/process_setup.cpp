@@ -104,6 +104,9 @@ void add_discovery_options(CLI::App& app, DdsOptions& dds) {
 void add_monitoring_options(CLI::App& app, DdsOptions& dds) {
   app.add_option("--participant-name", dds.name,
                  "the participant name monitoring tools show (default: the process's own)");
+  app.add_flag("--statistics", dds.statistics,
+               "publish Fast DDS statistics (latency, throughput, discovery, physical data) for "
+               "Fast DDS Monitor");
 }
 
 }  // namespace shoal

@@ -23,7 +23,8 @@ void add_discovery_options(CLI::App& app, DdsOptions& dds);
 
 /// --participant-name NAME: the name the process's participant announces in
 /// discovery (monitoring tools show it); by default the process's own, e.g.
-/// "shoal-sim", "shoal-agent robot 4" (comm/participant_names.h).
+/// "shoal-sim", "shoal-agent robot 4" (comm/participant_names.h). --statistics:
+/// the participant publishes Fast DDS's statistics topics (DdsOptions::statistics).
 void add_monitoring_options(CLI::App& app, DdsOptions& dds);
 
 /// --run ID (and its old name --run-id): the run whose partitions the process

@@ -122,6 +122,10 @@ int main(int argc, char** argv) {
       ->excludes(mode)
       ->excludes(rate)
       ->excludes(delay);
+  run->add_flag("--statistics", ro.statistics,
+                "every process publishes Fast DDS statistics, for Fast DDS Monitor "
+                "(docs/monitoring-fastdds.md)")
+      ->excludes("--in-process");
 
   std::vector<std::string> files;
   auto* val = app.add_subcommand("validate", "check scenario files without running anything");

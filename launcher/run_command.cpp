@@ -200,6 +200,7 @@ int run_scenario(const RunOptions& o) {
           : 60.0 + 1.0 * static_cast<double>(std::max<std::size_t>(groups.size(), 20) - 20);
   if (!o.profile.empty()) common.insert(common.end(), {"--profile", o.profile});
   if (!o.log_level.empty()) common.insert(common.end(), {"--log-level", o.log_level});
+  if (o.statistics) common.push_back("--statistics");
 
   std::vector<std::string> sim_args = {bin + "/shoal-sim",
                                        "--scenario",
