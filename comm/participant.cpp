@@ -9,7 +9,7 @@
 #include <pwd.h>
 #include <unistd.h>
 
-#include <cerrno>
+#include <cerrno>  // program_invocation_short_name (glibc)
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
