@@ -5,10 +5,13 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
+#include <fastdds/statistics/dds/domain/DomainParticipant.hpp>
+#include <fastdds/statistics/dds/publisher/qos/DataWriterQos.hpp>
 
 #include <pwd.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>  // program_invocation_short_name (glibc)
 #include <cstdio>
 #include <cstdlib>
@@ -150,6 +153,28 @@ void set_physical_data(DomainParticipantQos& qos) {
   set_property(qos, parameter_policy_physical_data_process, process);
 }
 
+// Creates the statistics writers of kStatisticsTopics. Not through the
+// fastdds.statistics property: its writers have Fast DDS's recommended QoS,
+// whose 10 instances (2.9's default) keep the discovery events of the first
+// 10 entities a participant discovers and drop the rest.
+void enable_statistics(DomainParticipant* p) {
+  namespace st = eprosima::fastdds::statistics::dds;
+  DataWriterQos q = st::STATISTICS_DATAWRITER_QOS;  // reliable, transient local, pull mode
+  q.resource_limits().max_instances = 4096;
+  q.resource_limits().max_samples_per_instance = q.history().depth;
+  q.resource_limits().max_samples = 4096 * q.history().depth;
+  auto* sp = st::DomainParticipant::narrow(p);
+  std::string topics = kStatisticsTopics;
+  for (std::size_t at = 0; at < topics.size();) {
+    const std::size_t end = std::min(topics.find(';', at), topics.size());
+    const std::string topic = topics.substr(at, end - at);
+    if (!sp || sp->enable_statistics_datawriter(topic, q) != ReturnCode_t::RETCODE_OK)
+      throw DdsError("cannot enable the Fast DDS statistics topic " + topic +
+                     ": expected a Fast DDS built with FASTDDS_STATISTICS (Debian's is)");
+    at = end + 1;
+  }
+}
+
 }  // namespace
 
 Participant::Participant(const DdsOptions& o) {
@@ -162,12 +187,18 @@ Participant::Participant(const DdsOptions& o) {
     throw DdsError("no participant profile '" + o.participant_profile + "' in the profile file");
   if (!o.name.empty()) qos.name(o.name);
   set_physical_data(qos);
-  if (o.statistics) set_property(qos, "fastdds.statistics", kStatisticsTopics);
   if (o.discovery == Discovery::server)
     use_discovery_server(qos, o.discovery_address.empty() ? default_discovery_address(o.domain)
                                                           : o.discovery_address);
   p_ = f->create_participant(o.domain, qos);
   if (!p_) throw DdsError("cannot create a participant on domain " + std::to_string(o.domain));
+  if (!o.statistics) return;
+  try {
+    enable_statistics(p_);
+  } catch (const DdsError&) {
+    f->delete_participant(p_);  // the destructor does not run for a constructor that throws
+    throw;
+  }
 }
 
 Participant::~Participant() {

@@ -36,8 +36,8 @@ struct DdsOptions {
   bool statistics = false;
 };
 
-/// The statistics topics --statistics enables, as the ';'-separated list the
-/// participant property fastdds.statistics takes (fastdds/statistics/topic_names.hpp).
+/// The statistics topics --statistics enables, ';'-separated as the participant
+/// property fastdds.statistics takes them (fastdds/statistics/topic_names.hpp).
 inline constexpr const char* kStatisticsTopics =
     "_fastdds_statistics_history2history_latency;_fastdds_statistics_network_latency;"
     "_fastdds_statistics_publication_throughput;_fastdds_statistics_subscription_throughput;"

@@ -227,5 +227,27 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
+    <!-- The QoS of every statistics writer (the name Fast DDS 2.9 looks up):
+         reliable, transient local, keep last 10, asynchronous, with room for 4096
+         instances; with 2.9's default of 10, a participant's discovery writer keeps
+         the events of the first 10 entities it discovers, no more. Push mode, unlike
+         the flag's pull mode (fastdds.push_mode false): given here, pull mode left
+         the latency and throughput readers of a run all but empty. -->
+    <data_writer profile_name="GENERIC_STATISTICS_PROFILE">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>40960</max_samples>
+          <max_instances>4096</max_instances>
+          <max_samples_per_instance>10</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_writer>
   </profiles>
 </dds>
