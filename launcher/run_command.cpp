@@ -147,6 +147,7 @@ RunPlan plan_run(const Scenario& s, const RunOptions& o, std::uint32_t domain,
           : 60.0 + 1.0 * static_cast<double>(std::max<std::size_t>(groups.size(), 20) - 20);
   if (!o.profile.empty()) common.insert(common.end(), {"--profile", o.profile});
   if (!o.log_level.empty()) common.insert(common.end(), {"--log-level", o.log_level});
+  if (o.statistics) common.push_back("--statistics");
 
   RunPlan plan;
   if (server)
