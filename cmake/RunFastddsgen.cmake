@@ -5,8 +5,13 @@ set(typeobject -typeobject)
 if(PLAIN)
   set(typeobject)  # as a Fast DDS program that is not Shoal: no TypeObjects
 endif()
+# Its own temporary folder: fastddsgen preprocesses into <tmp>/<name>.idl.cc,
+# /tmp by default, so two runs on one IDL at once (Shoal's types and the plain
+# ones of tests/interop, or two build trees) parsed each other's half-written
+# file and generated truncated code.
+file(MAKE_DIRECTORY ${OUT}/fastddsgen-tmp)
 execute_process(
-  COMMAND ${FASTDDSGEN} -cs ${typeobject} -replace -d ${OUT} ${IDL}
+  COMMAND ${FASTDDSGEN} -cs ${typeobject} -replace -t ${OUT}/fastddsgen-tmp -d ${OUT} ${IDL}
   OUTPUT_VARIABLE out ERROR_VARIABLE out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0 OR out MATCHES "error|Exception" OR NOT EXISTS ${OUT}/${BASE}.h)
   message(FATAL_ERROR "fastddsgen failed on ${IDL}:\n${out}")
