@@ -7,19 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "command.h"
+
 namespace shoal::test {
 
-struct Command {
-  int exit_code = -1;
-  std::string output;  ///< stdout and stderr
-};
-
-/// Runs argv (no shell) and returns its exit code and output.
-Command run_command(const std::vector<std::string>& argv);
 /// True when `program` is on PATH.
 bool have_program(const std::string& program);
 /// `shoal compose SCENARIO --out DIR ARGS...`; the compose file, parsed (none on failure).
 std::optional<YAML::Node> compose(const std::string& scenario, const std::string& dir,
-                                  const std::vector<std::string>& args, Command* result = nullptr);
+                                  const std::vector<std::string>& args,
+                                  CommandResult* result = nullptr);
 
 }  // namespace shoal::test

@@ -29,7 +29,7 @@ class ComposeFile : public ::testing::Test {
   YAML::Node write(const std::vector<std::string>& args) {
     std::vector<std::string> all = {"--domain", std::to_string(test_domain_id())};
     all.insert(all.end(), args.begin(), args.end());
-    Command c;
+    CommandResult c;
     const auto doc = compose(source_path("scenarios/four-way.yaml"), dir_, all, &c);
     EXPECT_EQ(c.exit_code, 0) << c.output;
     return doc.value_or(YAML::Node());
@@ -141,21 +141,21 @@ TEST_F(ComposeFile, PodmanComposeAndDockerComposeAcceptIt) {
     if (podman_compose && v.podman_compose_reads) {
       // podman-compose 1.0.3 has no `config`: --dry-run reads the whole file
       // and prints the podman commands it would run.
-      const Command c = run_command(
+      const CommandResult c = run_command(
           {"podman-compose", "-p", project(), "-f", file, "--dry-run", "up", "--no-start"});
       EXPECT_EQ(c.exit_code, 0) << "podman-compose --dry-run up: " << c.output;
       EXPECT_NE(c.output.find("--ulimit nofile=4096:4096"), std::string::npos) << c.output;
       EXPECT_NE(c.output.find("/usr/bin/shoal-agent --robot"), std::string::npos) << c.output;
     }
     if (docker_compose) {
-      const Command c = run_command({"docker-compose", "-f", file, "config", "-q"});
+      const CommandResult c = run_command({"docker-compose", "-f", file, "config", "-q"});
       EXPECT_EQ(c.exit_code, 0) << "docker-compose config: " << c.output;
     }
   }
 }
 
 TEST_F(ComposeFile, AMissingScenarioIsRefusedWithItsName) {
-  Command c;
+  CommandResult c;
   EXPECT_FALSE(compose(dir_ + "/no-such.yaml", dir_ + "/out", {}, &c).has_value());
   EXPECT_EQ(c.exit_code, 2);
   EXPECT_NE(c.output.find("no-such.yaml"), std::string::npos) << c.output;

@@ -45,7 +45,7 @@ class ContainerRun : public ::testing::Test {
   // Every container of this test's label, then its network (and with them
   // their network namespaces): nothing of a run is left, pass or fail.
   void clean() {
-    const Command ids =
+    const CommandResult ids =
         run_command({"podman", "ps", "-aq", "--filter", "label=shoal.test=" + prefix_});
     std::vector<std::string> rm = {"podman", "rm", "-f", "-t", "1"};
     std::istringstream in(ids.output);
@@ -58,7 +58,7 @@ class ContainerRun : public ::testing::Test {
 
   // `podman run -d` for one service of the compose file, as podman-compose
   // would start it, with the flags Debian's podman 4.3 needs here.
-  Command start(const std::string& name, const YAML::Node& svc) {
+  CommandResult start(const std::string& name, const YAML::Node& svc) {
     std::vector<std::string> argv = {
         "podman", "run", "-d", "--name", container(name), "--label", "shoal.test=" + prefix_};
     argv.insert(argv.end(), kRuntime.begin(), kRuntime.end());
@@ -80,7 +80,7 @@ class ContainerRun : public ::testing::Test {
     return run_command(argv);
   }
   int exit_code(const std::string& name) {
-    const Command c = run_command({"timeout", "60", "podman", "wait", container(name)});
+    const CommandResult c = run_command({"timeout", "60", "podman", "wait", container(name)});
     return c.exit_code == 0 ? std::stoi(c.output) : -1;
   }
 
@@ -88,12 +88,12 @@ class ContainerRun : public ::testing::Test {
 };
 
 TEST_F(ContainerRun, FourWayInOneContainerPerProcessEqualsInProcess) {
-  const Command image =
+  const CommandResult image =
       run_command({source_path("deploy/containers/build-image.sh"), std::string(SHOAL_BUILD_DIR)});
   ASSERT_EQ(image.exit_code, 0) << image.output;
   const std::string tag = last_line(image.output);  // the script prints the image last
 
-  Command c;
+  CommandResult c;
   const auto parsed = compose(
       source_path("scenarios/four-way.yaml"), dir_,
       {"--domain", std::to_string(test_domain_id()), "--image", tag, "--loss-timeout", "20"}, &c);
@@ -101,7 +101,7 @@ TEST_F(ContainerRun, FourWayInOneContainerPerProcessEqualsInProcess) {
   const YAML::Node doc = *parsed;
   const std::string subnet =
       doc["networks"]["shoal"]["ipam"]["config"][0]["subnet"].as<std::string>();
-  const Command net =
+  const CommandResult net =
       run_command({"podman", "network", "create", "--internal", "--subnet", subnet, network()});
   ASSERT_EQ(net.exit_code, 0) << net.output;
   // The simulator last: it starts the clock once every process is Ready.
@@ -110,13 +110,14 @@ TEST_F(ContainerRun, FourWayInOneContainerPerProcessEqualsInProcess) {
     if (kv.first.as<std::string>() != "simulator") order.push_back(kv.first.as<std::string>());
   order.push_back("simulator");
   for (const auto& name : order) {
-    const Command s = start(name, doc["services"][name]);
+    const CommandResult s = start(name, doc["services"][name]);
     ASSERT_EQ(s.exit_code, 0) << name << ": " << s.output;
   }
   ASSERT_EQ(order.size(), 14u);
 
   // The run's own limits end it (time_limit, --ready-timeout); this is a backstop.
-  const Command sim = run_command({"timeout", "600", "podman", "wait", container("simulator")});
+  const CommandResult sim =
+      run_command({"timeout", "600", "podman", "wait", container("simulator")});
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
   EXPECT_EQ(std::stoi(sim.output), 0)
       << run_command({"podman", "logs", "--tail", "40", container("simulator")}).output;

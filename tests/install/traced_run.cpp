@@ -10,16 +10,12 @@
 #include <fstream>
 #include <regex>
 
+#include "command.h"
+
 namespace fs = std::filesystem;
 
 namespace shoal::test {
 namespace {
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 // A path as the kernel would see it: relative ones against the cwd the command
 // ran in (Shoal's programs do not chdir), ".." and symlinks resolved as far as
@@ -40,14 +36,14 @@ TracedRun traced_run(const std::vector<std::string>& argv, const std::string& cw
   const std::string log = (fs::path(cwd) / "strace.log").string();
   fs::remove(log);
   std::string cmd =
-      "cd " + quote(cwd) + " && env -u SHOAL_DATA_DIR -u SHOAL_SCENARIOS -u SHOAL_PROFILE";
-  for (const auto& e : env) cmd += " " + quote(e);
+      "cd " + shell_quote(cwd) + " && env -u SHOAL_DATA_DIR -u SHOAL_SCENARIOS -u SHOAL_PROFILE";
+  for (const auto& e : env) cmd += " " + shell_quote(e);
   // --seccomp-bpf stops the children only at the traced calls: a DDS run under
   // it keeps nearly its own pace.
   if (trace)
-    cmd +=
-        " " + quote(SHOAL_STRACE) + " -f -qq --seccomp-bpf -e trace=openat,execve -o " + quote(log);
-  for (const auto& a : argv) cmd += " " + quote(a);
+    cmd += " " + shell_quote(SHOAL_STRACE) + " -f -qq --seccomp-bpf -e trace=openat,execve -o " +
+           shell_quote(log);
+  for (const auto& a : argv) cmd += " " + shell_quote(a);
   cmd += " 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;

@@ -1,5 +1,5 @@
 # System tests: real processes through the launcher, asserting on run reports.
-add_library(shoal_system_support STATIC run_support.cpp coordinator_checks.cpp)
+add_library(shoal_system_support STATIC run_support.cpp coordinator_checks.cpp command.cpp)
 target_include_directories(shoal_system_support PUBLIC ${PROJECT_SOURCE_DIR}/tests/support
                            ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shoal_system_support PUBLIC nlohmann_json::nlohmann_json GTest::gtest

@@ -11,18 +11,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "command.h"
 #include "test_domain.h"
 
 namespace fs = std::filesystem;
 
 namespace shoal::test {
 namespace {
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 std::string fresh_dir(const std::string& tag) {
   static std::atomic<int> counter = 0;  // two runs may start from two threads
@@ -34,8 +29,8 @@ std::string fresh_dir(const std::string& tag) {
 }
 
 RunResult execute(const std::vector<std::string>& args, const std::string& dir) {
-  std::string cmd = quote(std::string(SHOAL_BINARY_DIR) + "/shoal");
-  for (const auto& a : args) cmd += " " + quote(a);
+  std::string cmd = shell_quote(std::string(SHOAL_BINARY_DIR) + "/shoal");
+  for (const auto& a : args) cmd += " " + shell_quote(a);
   cmd += " 2>&1";
   RunResult r;
   r.dir = dir;

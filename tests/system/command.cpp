@@ -7,17 +7,17 @@
 #include <stdexcept>
 
 namespace shoal::test {
-namespace {
-
-std::string quote(const std::string& s) {
+std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
 }
 
+namespace {
+
 std::string joined(const std::vector<std::string>& argv) {
   std::string cmd;
-  for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + quote(a);
+  for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + shell_quote(a);
   return cmd;
 }
 
@@ -25,7 +25,7 @@ std::string joined(const std::vector<std::string>& argv) {
 
 CommandResult run_command(const std::vector<std::string>& argv, const std::string& stderr_file) {
   CommandResult r;
-  const std::string redirect = stderr_file.empty() ? " 2>&1" : " 2>" + quote(stderr_file);
+  const std::string redirect = stderr_file.empty() ? " 2>&1" : " 2>" + shell_quote(stderr_file);
   FILE* p = ::popen((joined(argv) + redirect).c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf;

@@ -1,10 +1,13 @@
 #pragma once
-// Runs a helper program (ip, tshark) to its end and keeps what it printed: the
-// namespaces, the bridge and the capture are made with the tools a user has.
+// Runs a helper program (shoal, ip, tshark, podman, strace) to its end and keeps
+// what it printed: the tests drive the tools a user has, as a user would.
 #include <string>
 #include <vector>
 
 namespace shoal::test {
+
+/// `s` as one word for /bin/sh, in single quotes.
+std::string shell_quote(const std::string& s);
 
 struct CommandResult {
   int exit_code = -1;  ///< or 128 + signal
