@@ -37,6 +37,10 @@ gtest_discover_tests(shoal_swarm_tests PROPERTIES LABELS system RUN_SERIAL TRUE 
 
 # shoal monitor measures topic rates of a realtime run: alone, as the realtime test.
 add_executable(shoal_monitor_tests test_monitor.cpp)
-target_link_libraries(shoal_monitor_tests PRIVATE shoal_system_support GTest::gtest_main shoal::warnings)
+# The Prometheus test scrapes /metrics with cpp-httplib's client (pkg-config only in Debian).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(httplib_client REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(shoal_monitor_tests PRIVATE shoal_system_support shoal::child_process
+                      PkgConfig::httplib_client GTest::gtest_main shoal::warnings)
 gtest_discover_tests(shoal_monitor_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
                      DISCOVERY_TIMEOUT 60)

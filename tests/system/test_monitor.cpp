@@ -1,7 +1,11 @@
 // `shoal monitor` attached to real runs over DDS: what it reports against the
 // run's own report, and that a run with it attached is the run without it.
 #include <gtest/gtest.h>
+#include <httplib.h>
 #include <sys/wait.h>
+
+#include <csignal>
+#include <thread>
 
 #include <array>
 #include <cstdio>
@@ -10,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "child_process.h"
 #include "run_support.h"
 #include "test_domain.h"
 
@@ -168,6 +173,54 @@ TEST(Monitor, ALockstepRunWithAMonitorAttachedIsTheRunWithout) {
   EXPECT_EQ(troops_read, 2u) << m.out;
   EXPECT_EQ(with.report["recording_digest"], alone.report["recording_digest"]);
   EXPECT_EQ(shoal::test::report_difference(alone.report, with.report), "");
+}
+
+TEST(Monitor, PrometheusServesTheRunsTroopsAndRatesWhileItRuns) {
+  const std::string scenario = shoal::test::write_temp_file("monitor.yaml", two_troops("0.6"));
+  const std::string run_id = "monitor-prom";
+  const int domain = shoal::test::test_domain_id();
+  const int port = 20000 + domain;  // the test's domain is its own, so is this port
+  shoal::ChildProcess mon(
+      "shoal monitor",
+      {std::string(SHOAL_BINARY_DIR) + "/shoal", "monitor", "--prometheus", std::to_string(port),
+       "--run", run_id, "--domain", std::to_string(domain)},
+      testing::TempDir() + "/monitor-prometheus.log", true);
+  auto run = std::async(std::launch::async, [&] {
+    return shoal_run({scenario, "--mode", "realtime", "--rate", "20", "--run", run_id});
+  });
+
+  // Scraped as Prometheus would, until the run's last troop has a rate.
+  httplib::Client http("127.0.0.1", port);
+  const std::string wanted = "shoal_topic_rate_hz{run=\"" + run_id +
+                             "\",topic=\"shoal/robot_state\",partition=\"shoal/" + run_id +
+                             "/troop/2\"}";
+  int status = 0;
+  std::string type, body;
+  while (run.wait_for(std::chrono::milliseconds(500)) != std::future_status::ready) {
+    const auto res = http.Get("/metrics");
+    if (!res) continue;
+    status = res->status;
+    type = res->get_header_value("Content-Type");
+    body = res->body;
+    const auto at = body.find(wanted + " ");
+    if (at != std::string::npos && std::stod(body.substr(at + wanted.size() + 1)) > 0) break;
+  }
+  const RunResult r = run.get();
+  mon.signal(SIGTERM);
+  ASSERT_TRUE(mon.wait_for(10)) << "shoal monitor did not end on SIGTERM";
+  EXPECT_EQ(mon.exit_code(), 0);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  EXPECT_EQ(status, 200);
+  EXPECT_EQ(type.rfind("text/plain; version=0.0.4", 0), 0u) << type;
+  EXPECT_NE(body.find("# TYPE shoal_topic_rate_hz gauge"), std::string::npos) << body;
+  EXPECT_NE(body.find(wanted + " "), std::string::npos) << body;
+  for (const auto& t : r.report["troops"]) {
+    const std::string line = "shoal_troop_robots{run=\"" + run_id + "\",troop=\"" +
+                             std::to_string(t["id"].get<int>()) + "\"} " +
+                             std::to_string(t["robots"].size()) + "\n";
+    EXPECT_NE(body.find(line), std::string::npos) << line << " not in\n" << body;
+  }
 }
 
 TEST(Monitor, OnceOnADomainWithNothingOfShoalSaysSoAndFails) {
