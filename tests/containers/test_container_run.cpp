@@ -40,7 +40,8 @@ class ContainerRun : public ::testing::Test {
   void TearDown() override {
     if (prefix_.empty()) return;
     clean();
-    if (!dir_.empty()) fs::remove_all(dir_);
+    std::error_code ec;  // a TearDown must not throw: what it cannot remove stays
+    if (!dir_.empty()) fs::remove_all(dir_, ec);
   }
   // Every container of this test's label, then its network (and with them
   // their network namespaces): nothing of a run is left, pass or fail.
@@ -79,9 +80,14 @@ class ContainerRun : public ::testing::Test {
     for (const auto& a : svc["command"]) argv.push_back(a.as<std::string>());
     return run_command(argv);
   }
-  int exit_code(const std::string& name) {
-    const CommandResult c = run_command({"timeout", "60", "podman", "wait", container(name)});
-    return c.exit_code == 0 ? std::stoi(c.output) : -1;
+  // The container's exit code, as `podman wait` prints it on stdout (its
+  // warnings go to a file); -1 when it says none.
+  int exit_code(const std::string& name, int wait_s = 60) {
+    const CommandResult c = run_command(
+        {"timeout", std::to_string(wait_s), "podman", "wait", container(name)}, dir_ + "/wait.err");
+    int code = -1;
+    std::istringstream(c.output) >> code;
+    return c.exit_code == 0 ? code : -1;
   }
 
   std::string prefix_, dir_;
@@ -92,6 +98,18 @@ TEST_F(ContainerRun, FourWayInOneContainerPerProcessEqualsInProcess) {
       run_command({source_path("deploy/containers/build-image.sh"), std::string(SHOAL_BUILD_DIR)});
   ASSERT_EQ(image.exit_code, 0) << image.output;
   const std::string tag = last_line(image.output);  // the script prints the image last
+  // Every program of the image starts: its libraries are all there.
+  for (const char* program : {"shoal", "shoal-sim", "shoal-agent", "shoal-coordinator"}) {
+    const CommandResult help =
+        run_command({"podman", "run", "--rm", "--runtime", "runc", "--ulimit", "nofile=4096:4096",
+                     "--ulimit", "nproc=4096:4096", "--network", "none", tag,
+                     std::string("/usr/bin/") + program, "--help"});
+    EXPECT_EQ(help.exit_code, 0) << program << " in " << tag << ":\n" << help.output;
+  }
+  const CommandResult list =
+      run_command({"podman", "run", "--rm", "--runtime", "runc", "--ulimit", "nofile=4096:4096",
+                   "--ulimit", "nproc=4096:4096", "--network", "none", tag, "shoal", "list"});
+  EXPECT_NE(list.output.find("four-way"), std::string::npos) << list.output;
 
   CommandResult c;
   const auto parsed = compose(
@@ -116,10 +134,7 @@ TEST_F(ContainerRun, FourWayInOneContainerPerProcessEqualsInProcess) {
   ASSERT_EQ(order.size(), 14u);
 
   // The run's own limits end it (time_limit, --ready-timeout); this is a backstop.
-  const CommandResult sim =
-      run_command({"timeout", "600", "podman", "wait", container("simulator")});
-  ASSERT_EQ(sim.exit_code, 0) << sim.output;
-  EXPECT_EQ(std::stoi(sim.output), 0)
+  EXPECT_EQ(exit_code("simulator", 600), 0)
       << run_command({"podman", "logs", "--tail", "40", container("simulator")}).output;
   for (const auto& name : order)
     EXPECT_EQ(exit_code(name), 0)
