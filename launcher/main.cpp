@@ -168,15 +168,22 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return shoal::usage_exit(app, e);
   }
-  if (*run) return shoal::run_scenario(ro);
-  if (*val) return validate(files);
-  if (*sweep) return shoal::run_sweep(so);
-  if (*list) {
-    for (const auto& n : shoal::builtin_scenarios()) std::cout << n << "\n";
-    return 0;
+  // Each command reports the errors it expects; this is for the rest (a data
+  // file missing from a moved installation, say): a message, never an abort.
+  try {
+    if (*run) return shoal::run_scenario(ro);
+    if (*val) return validate(files);
+    if (*sweep) return shoal::run_sweep(so);
+    if (*list) {
+      for (const auto& n : shoal::builtin_scenarios()) std::cout << n << "\n";
+      return 0;
+    }
+    if (*rep) return report(dir);
+    if (*compose) return shoal::compose_scenario(co);
+    if (*monitor) return shoal::run_monitor(mo);
+  } catch (const std::exception& e) {
+    std::cerr << "shoal " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
+    return 2;
   }
-  if (*rep) return report(dir);
-  if (*compose) return shoal::compose_scenario(co);
-  if (*monitor) return shoal::run_monitor(mo);
   return 2;
 }

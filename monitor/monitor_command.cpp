@@ -149,7 +149,7 @@ int run_monitor(MonitorOptions o) {
   std::unique_ptr<MonitorNode> node;
   try {
     node = std::make_unique<MonitorNode>(o.dds, state);
-  } catch (const DdsError& e) {
+  } catch (const std::exception& e) {  // DdsError, or a profile that is not there
     std::cerr << "shoal monitor: " << e.what() << "\n";
     return 3;
   }

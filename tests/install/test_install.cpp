@@ -189,6 +189,24 @@ TEST_F(InstalledShoal, WithoutItsDataSaysWhereItLookedAndWhatToSet) {
       << a.output;
   EXPECT_NE(a.output.find("set SHOAL_DATA_DIR"), std::string::npos) << a.output;
 
+  // The launcher's own lookups (the Discovery Server's profile, the
+  // monitor's): a message and exit 2 or 3, not an abort.
+  const std::string scenario = data + "/scenarios/one-troop.yaml";
+  for (const std::vector<std::string>& argv :
+       {std::vector<std::string>{"run", scenario, "--discovery", "server"},
+        {"compose", scenario, "--discovery", "server", "--out", scratch_ + "/compose"},
+        {"monitor", "--once", "--timeout", "1"}}) {
+    std::vector<std::string> cmd = {prefix_ + "/bin/shoal"};
+    cmd.insert(cmd.end(), argv.begin(), argv.end());
+    cmd.insert(cmd.end(), {"--domain", std::to_string(test_domain_id())});
+    const auto r = traced_run(cmd, work_, {}, false);
+    EXPECT_TRUE(r.exit_code == 2 || r.exit_code == 3) << argv[0] << ": " << r.exit_code << "\n"
+                                                      << r.output;
+    EXPECT_NE(r.output.find("tried " + prefix_ + "/share/shoal/profiles/"), std::string::npos)
+        << argv[0] << ":\n"
+        << r.output;
+  }
+
   const auto d = traced_run({prefix_ + "/bin/shoal", "validate", "one-troop"}, work_,
                             {"SHOAL_DATA_DIR=" + data}, false);
   EXPECT_EQ(d.exit_code, 0) << d.output;
