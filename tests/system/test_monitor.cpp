@@ -175,6 +175,18 @@ TEST(Monitor, ALockstepRunWithAMonitorAttachedIsTheRunWithout) {
   EXPECT_EQ(shoal::test::report_difference(alone.report, with.report), "");
 }
 
+// The value of the sample `series` (name and labels) in a Prometheus text
+// exposition; -1 when it has none.
+double value_of(const std::string& text, const std::string& series) {
+  const auto at = text.find(series + " ");
+  if (at == std::string::npos) return -1;
+  try {
+    return std::stod(text.substr(at + series.size() + 1));
+  } catch (const std::logic_error&) {
+    return -1;
+  }
+}
+
 TEST(Monitor, PrometheusServesTheRunsTroopsAndRatesWhileItRuns) {
   const std::string scenario = shoal::test::write_temp_file("monitor.yaml", two_troops("0.6"));
   const std::string run_id = "monitor-prom";
@@ -184,7 +196,7 @@ TEST(Monitor, PrometheusServesTheRunsTroopsAndRatesWhileItRuns) {
       "shoal monitor",
       {std::string(SHOAL_BINARY_DIR) + "/shoal", "monitor", "--prometheus", std::to_string(port),
        "--run", run_id, "--domain", std::to_string(domain)},
-      testing::TempDir() + "/monitor-prometheus.log", true);
+      testing::TempDir() + "/monitor-prometheus.log");
   auto run = std::async(std::launch::async, [&] {
     return shoal_run({scenario, "--mode", "realtime", "--rate", "20", "--run", run_id});
   });
@@ -202,8 +214,7 @@ TEST(Monitor, PrometheusServesTheRunsTroopsAndRatesWhileItRuns) {
     status = res->status;
     type = res->get_header_value("Content-Type");
     body = res->body;
-    const auto at = body.find(wanted + " ");
-    if (at != std::string::npos && std::stod(body.substr(at + wanted.size() + 1)) > 0) break;
+    if (value_of(body, wanted) > 0) break;
   }
   const RunResult r = run.get();
   mon.signal(SIGTERM);
@@ -214,7 +225,7 @@ TEST(Monitor, PrometheusServesTheRunsTroopsAndRatesWhileItRuns) {
   EXPECT_EQ(status, 200);
   EXPECT_EQ(type.rfind("text/plain; version=0.0.4", 0), 0u) << type;
   EXPECT_NE(body.find("# TYPE shoal_topic_rate_hz gauge"), std::string::npos) << body;
-  EXPECT_NE(body.find(wanted + " "), std::string::npos) << body;
+  EXPECT_GT(value_of(body, wanted), 0) << wanted << " has no rate in\n" << body;
   for (const auto& t : r.report["troops"]) {
     const std::string line = "shoal_troop_robots{run=\"" + run_id + "\",troop=\"" +
                              std::to_string(t["id"].get<int>()) + "\"} " +
