@@ -21,7 +21,8 @@ build: configure
 demo: build
 	@$(BUILD)/bin/shoal run $(SCENARIO)
 
-# Unit, comm and system tests (ctest labels unit, comm, system).
+# Every test: ctest labels unit, comm, system, install, netns (network
+# namespaces and tshark: root) and container (podman: root).
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 600
 
