@@ -1,10 +1,8 @@
 #include "traced_run.h"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -44,13 +42,9 @@ TracedRun traced_run(const std::vector<std::string>& argv, const std::string& cw
     cmd += " " + shell_quote(SHOAL_STRACE) + " -f -qq --seccomp-bpf -e trace=openat,execve -o " +
            shell_quote(log);
   for (const auto& a : argv) cmd += " " + shell_quote(a);
-  cmd += " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while (p && (n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int st = p ? ::pclose(p) : -1;
-  r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  const CommandResult c = run_shell(cmd + " 2>&1");
+  r.output = c.output;
+  r.exit_code = c.exit_code;
 
   if (!trace) return r;
   std::ifstream in(log);

@@ -23,10 +23,9 @@ std::string joined(const std::vector<std::string>& argv) {
 
 }  // namespace
 
-CommandResult run_command(const std::vector<std::string>& argv, const std::string& stderr_file) {
+CommandResult run_shell(const std::string& command_line) {
   CommandResult r;
-  const std::string redirect = stderr_file.empty() ? " 2>&1" : " 2>" + shell_quote(stderr_file);
-  FILE* p = ::popen((joined(argv) + redirect).c_str(), "r");
+  FILE* p = ::popen(command_line.c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf;
   std::size_t n;
@@ -34,6 +33,11 @@ CommandResult run_command(const std::vector<std::string>& argv, const std::strin
   const int st = ::pclose(p);
   r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
   return r;
+}
+
+CommandResult run_command(const std::vector<std::string>& argv, const std::string& stderr_file) {
+  const std::string redirect = stderr_file.empty() ? " 2>&1" : " 2>" + shell_quote(stderr_file);
+  return run_shell(joined(argv) + redirect);
 }
 
 std::string run_or_throw(const std::vector<std::string>& argv) {

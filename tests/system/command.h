@@ -14,6 +14,10 @@ struct CommandResult {
   std::string output;  ///< stdout and stderr together, unless told otherwise
 };
 
+/// Runs a /bin/sh command line to its end; output is what it printed on stdout
+/// (with `2>&1` in it, stderr too).
+CommandResult run_shell(const std::string& command_line);
+
 /// Runs argv (argv[0] a path or a name on PATH) through /bin/sh with every
 /// argument quoted, and waits for it. With `stderr_file`, stderr goes there and
 /// output holds stdout alone (tshark run as root warns on stderr).

@@ -1,10 +1,8 @@
 #include "run_support.h"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -31,15 +29,11 @@ std::string fresh_dir(const std::string& tag) {
 RunResult execute(const std::vector<std::string>& args, const std::string& dir) {
   std::string cmd = shell_quote(std::string(SHOAL_BINARY_DIR) + "/shoal");
   for (const auto& a : args) cmd += " " + shell_quote(a);
-  cmd += " 2>&1";
   RunResult r;
   r.dir = dir;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while (p && (n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int st = p ? ::pclose(p) : -1;
-  r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  const CommandResult c = run_shell(cmd + " 2>&1");
+  r.output = c.output;
+  r.exit_code = c.exit_code;
   if (!dir.empty() && fs::exists(dir + "/report.json"))
     r.report = nlohmann::json::parse(read_file(dir + "/report.json"));
   return r;
