@@ -150,6 +150,17 @@ void set_physical_data(DomainParticipantQos& qos) {
   set_property(qos, parameter_policy_physical_data_process, process);
 }
 
+std::vector<std::string> statistics_topics() {
+  std::vector<std::string> topics;
+  const std::string all = kStatisticsTopics;
+  for (std::size_t at = 0; at < all.size();) {
+    const std::size_t end = std::min(all.find(';', at), all.size());
+    topics.push_back(all.substr(at, end - at));
+    at = end + 1;
+  }
+  return topics;
+}
+
 // Creates the statistics writers of kStatisticsTopics. Not through the
 // fastdds.statistics property: its writers have Fast DDS's recommended QoS,
 // whose 10 instances (2.9's default) keep the discovery events of the first
@@ -161,15 +172,22 @@ void enable_statistics(DomainParticipant* p) {
   q.resource_limits().max_samples_per_instance = q.history().depth;
   q.resource_limits().max_samples = 4096 * q.history().depth;
   auto* sp = st::DomainParticipant::narrow(p);
-  std::string topics = kStatisticsTopics;
-  for (std::size_t at = 0; at < topics.size();) {
-    const std::size_t end = std::min(topics.find(';', at), topics.size());
-    const std::string topic = topics.substr(at, end - at);
+  for (const std::string& topic : statistics_topics())
     if (!sp || sp->enable_statistics_datawriter(topic, q) != ReturnCode_t::RETCODE_OK)
       throw DdsError("cannot enable the Fast DDS statistics topic " + topic +
                      ": expected a Fast DDS built with FASTDDS_STATISTICS (Debian's is)");
-    at = end + 1;
-  }
+}
+
+// Deletes the statistics writers (those of --statistics and those of the
+// fastdds.statistics property; the others are not there and say so) while
+// the participant still runs. Deleting it with them deadlocked in Fast DDS
+// 2.9 about 1 run in 10: a receive thread, holding its receiver's lock, wrote
+// a peer's network latency into the statistics writer, whose lock teardown
+// held, while teardown waited for that receiver's lock (gdb, shoal-agent).
+void disable_statistics(DomainParticipant* p) {
+  auto* sp = eprosima::fastdds::statistics::dds::DomainParticipant::narrow(p);
+  if (!sp) return;
+  for (const std::string& topic : statistics_topics()) sp->disable_statistics_datawriter(topic);
 }
 
 }  // namespace
@@ -200,6 +218,7 @@ Participant::Participant(const DdsOptions& o) {
 
 Participant::~Participant() {
   if (!p_) return;
+  disable_statistics(p_);
   p_->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(p_);
 }
