@@ -207,6 +207,10 @@ Participant::Participant(const DdsOptions& o) {
                                                           : o.discovery_address);
   p_ = f->create_participant(o.domain, qos);
   if (!p_) throw DdsError("cannot create a participant on domain " + std::to_string(o.domain));
+  const auto& props = qos.properties().properties();
+  statistics_ = o.statistics || std::any_of(props.begin(), props.end(), [](const auto& p) {
+                  return p.name() == "fastdds.statistics";
+                });
   if (!o.statistics) return;
   try {
     enable_statistics(p_);
@@ -218,7 +222,9 @@ Participant::Participant(const DdsOptions& o) {
 
 Participant::~Participant() {
   if (!p_) return;
-  disable_statistics(p_);
+  // Only where there are some: on a participant without them, asking to
+  // disable them crashed (shoal monitor's, Fast DDS 2.9).
+  if (statistics_) disable_statistics(p_);
   p_->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(p_);
 }

@@ -216,6 +216,7 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber(const std::string& partition);
 
   eprosima::fastdds::dds::DomainParticipant* p_ = nullptr;
+  bool statistics_ = false;  ///< it has statistics writers (--statistics or the profile's property)
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, eprosima::fastdds::dds::Publisher*> publishers_;
   std::map<std::string, eprosima::fastdds::dds::Subscriber*> subscribers_;
