@@ -11,6 +11,7 @@
 #include "control/sbc.h"
 #include "geometry/angle.h"
 #include "geometry/clear_path.h"
+#include "method/lobe_yield.h"
 #include "method/lorenz.h"
 #include "method/risk.h"
 #include "method/troop_brain.h"
@@ -332,12 +333,16 @@ Twist TroopMotion::drive_route(const RobotState& st, double speed_cap, double sh
 Twist TroopMotion::drive_bypass(const RobotState& st, const SubLeaderPlan& sp,
                                 const LocalInfo& plan) {
   const Tick split_tick = plan.split_tick;
-  if (bypass_for_ != split_tick || !bypass_) {
+  if (bypass_for_ != split_tick || !bypass_ || bypass_spot_ != sp.apogee) {
+    // A new bypass, or its waiting spot pushed on (method/lobe_yield.h).
     const Bypass b =
         rebuild_bypass(sp.origin, plan.forward, sp.side, plan.sigma, sp.k, sp.i_start, sp.i_end);
-    bypass_ = PathFollower(b.path(), scenario_.frenet);
-    bypass_->reset(bypass_->path().project(st.pose.position(), 0, 0.1));
+    const bool fresh = bypass_for_ != split_tick || !bypass_;
+    const double at = fresh ? 0.0 : bypass_->s();
+    bypass_ = PathFollower(lobe_way(b, sp.apogee), scenario_.frenet);
+    bypass_->reset(fresh ? bypass_->path().project(st.pose.position(), 0, 0.1) : at);
     bypass_for_ = split_tick;
+    bypass_spot_ = sp.apogee;
   }
   const double remaining = bypass_->remaining();
   // Hold at the apogee (the path's end) until the troop's leader calls unification.

@@ -178,6 +178,7 @@ class TroopMotion {
   // Bypass following (as a sub-leader).
   std::optional<PathFollower> bypass_;
   std::optional<Tick> bypass_for_;
+  Vec2 bypass_spot_ = Vec2::Zero();  ///< the waiting spot bypass_ ends at
 };
 
 }  // namespace shoal

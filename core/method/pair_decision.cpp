@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "method/lobe_yield.h"
 #include "method/lorenz.h"
 #include "method/motion.h"
 #include "method/risk.h"
@@ -9,6 +10,28 @@
 #include "method/troop_plan.h"
 
 namespace shoal {
+namespace {
+
+// The live robots of the lobe sub-leader `lead` heads: itself and those that
+// flock behind it, directly or behind one that does.
+std::vector<Pose2> lobe_poses(const Observation& obs, const LocalInfo& p, RobotId lead) {
+  std::vector<RobotId> lobe{lead};
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const Assignment& a : p.assignments)
+      if (a.role == Role::flock && std::count(lobe.begin(), lobe.end(), a.ref) &&
+          !std::count(lobe.begin(), lobe.end(), a.robot)) {
+        lobe.push_back(a.robot);
+        grew = true;
+      }
+  }
+  std::vector<Pose2> out;
+  for (const RobotState& st : obs.troop)
+    if (!st.lost && std::count(lobe.begin(), lobe.end(), st.id)) out.push_back(st.pose);
+  return out;
+}
+
+}  // namespace
 
 PairDecision::PairDecision(const Scenario& s, const TroopSpec& t) : scenario_(s), troop_(&t) {}
 
@@ -173,16 +196,21 @@ void PairDecision::answer(LocalInfo& p, const Observation& obs, const GroupInfo&
   }
   const Corridor c = corridor_of(peer, r);
   if (p.mode == TroopMode::bifurcation) {
+    // The spot moves on no faster than the lobe drives on to it.
+    const double v_push = troop_->cruise_speed;
     for (SubLeaderPlan& sp : p.subleaders) {
       const std::size_t i = robot_index(*troop_, sp.robot);
       if (i >= obs.troop.size() || obs.troop[i].lost) continue;
       const Bypass b =
           rebuild_bypass(sp.origin, p.forward, sp.side, p.sigma, sp.k, sp.i_start, sp.i_end);
-      const Polyline path = b.path();
+      const bool in_way = lobe_holds_up(peer, lobe_poses(obs, p, sp.robot), scenario_.drive);
+      if (in_way) sp.apogee = pushed_on(b, sp.apogee, v_push * scenario_.dt, kMaxLobePush);
+      const Polyline path = lobe_way(b, sp.apogee);
       const double remaining = path.length() - path.project(obs.troop[i].pose.position());
       const bool overtaken = sector_of(p.alpha) == Sector::same_direction;
       sp.speed = synchronised_speed(scenario_, remaining, b.max_curvature(), c, sp.apogee,
                                     overtaken ? troop_->cruise_speed : scenario_.drive.v_min);
+      if (in_way) sp.speed = std::max(sp.speed, v_push);
     }
     return;
   }

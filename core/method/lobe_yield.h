@@ -1,0 +1,40 @@
+#pragma once
+#include <vector>
+
+#include "control/drive.h"
+#include "method/lorenz.h"
+#include "method/messages.h"
+
+namespace shoal {
+
+/// A lobe that waits at its apogee for the priority troop P must not stand in
+/// P's way (docs/method.md "A lobe in the way moves on"). Its apogee was
+/// placed clear of P's corridor as P went at the split; a wreck P goes round,
+/// or a successor's new heading, can turn P's way into it since. Robots cannot
+/// back away nor turn on the spot, and commitment never lets P touch the lobe,
+/// so P and the lobe would stand so for good.
+
+/// m: the farthest a waiting spot is pushed on past the apogee.
+inline constexpr double kMaxLobePush = 0.5;
+
+/// s: how far ahead P's way is looked at, at full speed. A lobe told to move
+/// on drives at its troop's cruise speed, so it is out of P's way (some
+/// 2 r + 2 cm sideways) well before P, slowed by commitment as it nears, gets
+/// there.
+inline constexpr double kLobeLookahead = 1.5;
+
+/// Whether the robots of a lobe at `lobe` stand in P's way (its GroupInfo
+/// `p`): some robot of P heads at one of them, passing closer than 2 r + 2 cm
+/// within kLobeLookahead s of driving straight on at v_max.
+bool lobe_holds_up(const GroupInfo& p, const std::vector<Pose2>& lobe, const DriveLimits& d);
+
+/// The lobe's waiting spot pushed `step` m further on along its path's last
+/// direction (at an apogee of the lobe, outward: away from P's corridor), at
+/// most `max_push` m past the path's end. `spot` is the current waiting spot.
+Vec2 pushed_on(const Bypass& b, const Vec2& spot, double step, double max_push);
+
+/// The sub-leader's way to its waiting spot: the Lorenz path, then straight
+/// on to `spot` when that lies past the path's end.
+Polyline lobe_way(const Bypass& b, const Vec2& spot);
+
+}  // namespace shoal
