@@ -87,6 +87,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "shoal-sim: %s\n", e.what());
       return 2;
     }
+    if (const auto e =
+            shoal::watchdog_range_error(o.scenario_file, s.command_watchdog, o.loss_timeout_s);
+        !e.empty()) {
+      std::fprintf(stderr, "shoal-sim: %s\n", e.c_str());
+      return 2;
+    }
     o.dds.domain = shoal::resolve_domain(domain, s.domain);
     shoal::SimNode node(o, std::move(s), text);
     const shoal::StopOnSignal on_signal([&] { node.stop(); });

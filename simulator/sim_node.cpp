@@ -52,6 +52,8 @@ SimNode::SimNode(SimOptions o, Scenario s, std::string scenario_text)
       world_(World::from_scenario(scenario_)),
       recorder_(scenario_) {
   ctx_ = wire_context(scenario_, &rejects_);
+  if (opt_.mode == run::Mode::realtime)
+    watchdog_.emplace(scenario_.command_watchdog, 1.0 / opt_.rate_hz);
   created_ = Clock::now();
   DdsOptions d = opt_.dds;
   if (d.name.empty()) d.name = "shoal-sim";
@@ -352,7 +354,11 @@ void SimNode::realtime_tick(Clock::time_point deadline) {
     if (world_.states()[i].lost) continue;
     auto it = pending_.find(i);
     // The step k -> k+1 applies the newest command stamped <= k; none for k: held.
-    if (it != pending_.end() && it->second.tick <= k) {
+    const bool have = it != pending_.end() && it->second.tick <= k;
+    if (!watchdog_->allows(world_.states()[i].id, k,
+                           have ? std::optional<Tick>(it->second.tick) : std::nullopt)) {
+      world_.set_command(i, WheelCommand{world_.states()[i].id, k, {}, false});  // stopped
+    } else if (have) {
       if (it->second.tick < k) ++held_;
       world_.set_command(i, it->second);
     } else {
@@ -365,6 +371,7 @@ void SimNode::realtime_tick(Clock::time_point deadline) {
                    opt_.loss_timeout_s);
       world_.mark_lost(i);
       silent_.insert(i);
+      watchdog_->lost(world_.states()[i].id, k);
     }
   }
 }
@@ -444,6 +451,7 @@ void SimNode::declare_losses() {
     if (l.tick != k || world_.states()[i].lost) continue;
     spdlog::warn("robot {} lost at tick {}: --lose", l.robot, k);
     world_.mark_lost(i);
+    if (watchdog_) watchdog_->lost(l.robot, k);
     std::printf("lose: robot %u declared lost at tick %llu\n", static_cast<unsigned>(l.robot),
                 static_cast<unsigned long long>(k));
     std::fflush(stdout);
@@ -537,6 +545,8 @@ void SimNode::finish(EndReason why) {
       {"late_samples", recorder_.late()},
       {"commands_expected", static_cast<std::uint64_t>(ticks) * world_.states().size()}};
   report["wall_clock"]["loop_latency_us"] = latency_summary(latency_us_);
+  if (watchdog_) watchdog_->run_over(world_.tick());
+  report["wall_clock"]["watchdog"] = watchdog_ ? watchdog_->report() : json(nullptr);
   json robots = json::object();
   for (const auto& [id, p] : robot_process_) robots[std::to_string(id)] = p;
   json rejected = json::object();

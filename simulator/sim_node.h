@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "command_watchdog.h"
 #include "convert.h"
 #include "participant.h"
 #include "run_protocol.h"
@@ -113,7 +114,8 @@ class SimNode {
   std::uint64_t held_ = 0, late_ = 0;
   // Control-loop latency: RobotState(k) published -> WheelCommand(k) received.
   std::map<Tick, std::chrono::steady_clock::time_point> published_at_;  ///< recent ticks
-  std::set<std::size_t> silent_;  ///< robots lost for silence (not --lose'd)
+  std::set<std::size_t> silent_;             ///< robots lost for silence (not --lose'd)
+  std::optional<CommandWatchdog> watchdog_;  ///< realtime only
   std::vector<double> latency_us_;
   /// created_: the simulator's participant exists; started_: every process is Ready.
   std::chrono::steady_clock::time_point created_, started_, last_progress_;

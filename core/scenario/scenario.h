@@ -65,6 +65,9 @@ struct Scenario {
   std::string name;
   double dt = 0.05;           ///< s per tick
   double time_limit = 120.0;  ///< simulated s before the run gives up
+  /// Realtime: a robot whose newest command is older than this (s) is stopped
+  /// by the simulator; within (0, the loss timeout), checked where both are known.
+  double command_watchdog = 0.25;
   std::uint32_t domain =
       kDefaultDomain;  ///< DDS domain id (overridable by --domain / SHOAL_DOMAIN)
   std::uint64_t seed = 1;

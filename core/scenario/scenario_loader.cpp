@@ -622,8 +622,8 @@ void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
   const Value top{root, root.Mark(), ""};
   const MapReader m(
       c, top,
-      {"name", "dt", "time_limit", "domain", "seed", "strategy", "coordinator", "robot", "control",
-       "sensing", "energy", "method", "troops", "random_troops", "generate"},
+      {"name", "dt", "time_limit", "command_watchdog", "domain", "seed", "strategy", "coordinator",
+       "robot", "control", "sensing", "energy", "method", "troops", "random_troops", "generate"},
       "a scenario map");
   if (!m.ok()) return;
 
@@ -636,6 +636,7 @@ void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
   }
   opt_number(c, m, "dt", kPositive + " (s)", kIsPositive, &s->dt);
   opt_number(c, m, "time_limit", kPositive + " (s)", kIsPositive, &s->time_limit);
+  opt_number(c, m, "command_watchdog", kPositive + " (s)", kIsPositive, &s->command_watchdog);
   if (const auto vd = m.get("domain"))
     if (const auto d = integer(c, *vd, "an integer in [0, 232]", 0, 232))
       s->domain = static_cast<std::uint32_t>(*d);
