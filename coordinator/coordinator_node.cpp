@@ -8,6 +8,7 @@
 
 #include "control/drive.h"
 #include "scenario_wait.h"
+#include "stamp_choice.h"
 #include "topics.h"
 #include "wire_limits.h"
 
@@ -126,17 +127,27 @@ bool CoordinatorNode::try_step() {
   if (samples_.empty()) return false;
   // A fresh coordinator starts from the newest tick it has heard anything of.
   if (!next_) next_ = samples_.rbegin()->first;
-  const auto it = samples_.find(*next_);
-  if (it == samples_.end()) {
+  if (!samples_.count(*next_)) {
     // Ticks it has missed (realtime, or a restart) are gone: go on from the newest.
     if (samples_.rbegin()->first > *next_ + 1) next_ = samples_.rbegin()->first;
     return false;
   }
+  StampChoiceInput in{
+      {}, *next_, status_tick_, scenario_->mode == run::Mode::realtime, [&](Tick s) {
+        return live_troops(s);
+      }};
+  for (const auto& [stamp, by_troop] : samples_)
+    for (const auto& [t, g] : by_troop) in.heard[stamp].insert(t);
+  const auto stamp = stamp_to_arbitrate(in);
+  if (!stamp) return false;
+  if (*stamp != *next_)
+    spdlog::info("ticks {}-{} lack a troop's GroupInfo and tick {} is complete: answering {}",
+                 *next_, *stamp - 1, *stamp, *stamp);
+  next_ = *stamp;
+  const auto it = samples_.find(*next_);
   const std::vector<TroopId> live = live_troops(*next_);
   std::vector<GroupInfo> groups;
   for (const auto& [t, g] : it->second) groups.push_back(g);
-  // Lockstep: the simulator's RunStatus of the tick says who is lost at it.
-  if (status_tick_ < *next_) return false;
   if (!arbiter_->update(*next_, groups, live)) return false;  // a live troop's sample missing
   for (const Arbitration& a : arbiter_->current()) arbitration_out_->write(to_msg(a, *next_));
   // Then the mark that this stamp is answered: leaders wait for it, and the

@@ -2,11 +2,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Unit tests: core, and the processes' parts that need no DDS (the simulator's
-# command watchdog). One executable, one ctest entry per test.
+# command watchdog, the coordinator's choice of stamp). One executable, one
+# ctest entry per test.
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(shoal_unit_tests ${unit_sources})
-target_link_libraries(shoal_unit_tests PRIVATE shoal::core shoal::sim_parts shoal::warnings
-                      GTest::gtest_main)
+target_link_libraries(shoal_unit_tests PRIVATE shoal::core shoal::sim_parts shoal::coordinator_parts
+                      shoal::warnings GTest::gtest_main)
 target_compile_definitions(shoal_unit_tests PRIVATE
   SHOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(shoal_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
