@@ -22,19 +22,27 @@ double non_negative(const std::string& t) {
 
 }  // namespace
 
+double silence_limit_s(double loss_timeout_s) {
+  return loss_timeout_s + 5.0;
+}
+
 Fault parse_fault(const std::string& text, bool stall, const Scenario& s, bool coordinator_runs,
                   const std::string& why_no_coordinator) {
   Fault f;
   const std::string flag = stall ? "--stall" : "--kill";
   const std::string form = stall ? "ROBOT@SECONDS:DURATION or coordinator@SECONDS:DURATION, "
                                    "e.g. 4@3.5:2"
-                                 : "ROBOT@SECONDS or coordinator@SECONDS, e.g. 4@3.5";
+                                 : "ROBOT@SECONDS, coordinator@SECONDS or sim@SECONDS, e.g. 4@3.5";
   const std::string where = flag + " " + text + ": ";
   try {
     const auto at = text.find('@');
     if (at == std::string::npos) throw std::invalid_argument(text);
     const std::string who = text.substr(0, at);
-    if (who != "coordinator") {
+    if (who == "sim") {
+      // A frozen simulator is the whole run paused, not a fault of the swarm.
+      if (stall) throw std::invalid_argument(text);
+      f.simulator = true;
+    } else if (who != "coordinator") {
       std::size_t used = 0;
       const unsigned long robot = std::stoul(who, &used);
       if (used != who.size() || robot == 0 || who[0] == '-' || who[0] == '+')
@@ -57,7 +65,7 @@ Fault parse_fault(const std::string& text, bool stall, const Scenario& s, bool c
   if (f.at_s >= s.time_limit)
     throw std::invalid_argument(where + "at " + number(f.at_s) + " s, not before scenario " +
                                 s.name + "'s time limit of " + number(s.time_limit) + " s");
-  if (f.robot == 0 && !coordinator_runs)
+  if (f.robot == 0 && !f.simulator && !coordinator_runs)
     throw std::invalid_argument(where + "no coordinator runs in scenario " + s.name +
                                 why_no_coordinator);
   if (f.robot != 0 && !s.troop_of(f.robot))

@@ -82,8 +82,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"simple", "server", "auto"}));
   auto* kill =
       run->add_option("--kill", ro.kills,
-                      "ROBOT@SECONDS or coordinator@SECONDS: kill -9 that robot's agent (or the "
-                      "coordinator) once the run's clock (tick x dt) reaches SECONDS");
+                      "ROBOT@SECONDS, coordinator@SECONDS or sim@SECONDS: kill -9 that robot's "
+                      "agent (or the coordinator, or the simulator) once the run's clock (tick x "
+                      "dt) reaches SECONDS");
   auto* stall = run->add_option(
       "--stall", ro.stalls,
       "ROBOT@SECONDS:DURATION or coordinator@SECONDS:DURATION: freeze that robot's agent (or the "

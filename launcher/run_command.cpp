@@ -14,8 +14,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 
 #include "child_process.h"
+#include "command_watchdog.h"
+#include "exit_record.h"
 #include "faults.h"
 #include "in_process.h"
 #include "participant.h"
@@ -107,6 +110,19 @@ int conclude(const nlohmann::json& report, const std::string& dir, bool quiet, b
   return report_succeeded(report) && !crashed ? 0 : 1;
 }
 
+// The robots report.json lists as lost; none when there is no report.
+std::set<RobotId> lost_in_report(const std::string& path) {
+  std::set<RobotId> ids;
+  try {
+    std::ifstream f(path);
+    if (!f) return ids;
+    for (const auto& l : nlohmann::json::parse(f).at("summary").at("lost"))
+      ids.insert(l.at("id").get<RobotId>());
+  } catch (const std::exception&) {  // unreadable: read again, and said so, below
+  }
+  return ids;
+}
+
 int run_in_process(const Scenario& s, const std::string& path, const std::string& dir,
                    bool with_coordinator, const std::vector<run::Loss>& losses, bool quiet) {
   if (!quiet)
@@ -148,6 +164,9 @@ RunPlan plan_run(const Scenario& s, const RunOptions& o, std::uint32_t domain,
   if (!o.profile.empty()) common.insert(common.end(), {"--profile", o.profile});
   if (!o.log_level.empty()) common.insert(common.end(), {"--log-level", o.log_level});
   if (o.statistics) common.push_back("--statistics");
+  // The simulator's death ends them all within this (--kill sim@S).
+  const std::vector<std::string> silence = {"--idle-timeout",
+                                            number(silence_limit_s(o.loss_timeout_s), "%.17g")};
 
   RunPlan plan;
   if (server)
@@ -183,6 +202,7 @@ RunPlan plan_run(const Scenario& s, const RunOptions& o, std::uint32_t domain,
   if (with_coordinator) {
     std::vector<std::string> c = {at.bin + "/shoal-coordinator"};
     c.insert(c.end(), common.begin(), common.end());
+    c.insert(c.end(), silence.begin(), silence.end());
     c.insert(c.end(), {"--run-agents", std::to_string(groups.size()), "--run-global-writers",
                        std::to_string(global_writers)});
     plan.coordinator = PlannedProcess{"shoal-coordinator", "coordinator.log", c, {}};
@@ -206,6 +226,7 @@ RunPlan plan_run(const Scenario& s, const RunOptions& o, std::uint32_t domain,
     if (with_coordinator) a.push_back("--run-coordinator");
     if (o.agent_per_troop) a.insert(a.end(), {"--participant-name", troop_participant_name(troop)});
     a.insert(a.end(), common.begin(), common.end());
+    a.insert(a.end(), silence.begin(), silence.end());
     plan.agents.push_back(
         {"shoal-agent " + join_ids(g), "agent-" + std::to_string(g.front()) + ".log", a, g});
   }
@@ -239,6 +260,9 @@ int run_scenario(const RunOptions& o) {
     for (const auto& k : o.stalls)
       faults.push_back(parse_fault(k, true, s, coordinator_runs, why_not));
     losses = run::parse_losses(o.losses, s);
+    if (const auto e = watchdog_range_error(given, s.command_watchdog, o.loss_timeout_s);
+        !e.empty())
+      throw std::invalid_argument(e);
     domain = resolve_domain(o.domain, s.domain);
   } catch (const ScenarioInvalid& e) {
     std::cerr << e.what() << "\n";
@@ -347,7 +371,8 @@ int run_scenario(const RunOptions& o) {
     for (std::size_t i = 0; i < faults.size(); ++i) {
       if (fired[i] || faults[i].at_s > run_clock) continue;
       const Fault& f = faults[i];
-      ChildProcess* victim = f.robot == 0 ? coordinator.get() : host_of.at(f.robot);
+      ChildProcess* victim =
+          f.simulator ? sim.get() : (f.robot == 0 ? coordinator.get() : host_of.at(f.robot));
       if (!o.quiet)
         std::cout << "  fault injection: " << (f.for_s > 0 ? "stall " : "kill -9 ")
                   << victim->label() << " (pid " << victim->pid() << ")"
@@ -368,12 +393,22 @@ int run_scenario(const RunOptions& o) {
   pump_sim_output(0);
 
   bool crashed = false;
+  // A simulator that died leaves them waiting for a tick: they end on their own
+  // within their silence limit, counted from its last tick.
+  const double wait_s = silence_limit_s(o.loss_timeout_s) + 2.0;
+  const bool sim_died = sim->killed_by_signal();
+  std::set<const ChildProcess*> stopped;
   {
     std::vector<ChildProcess*> all;
     for (auto& a : agents) all.push_back(a.get());
-    for (ChildProcess* a : stop_all(all, 10.0, 2.0))
+    for (ChildProcess* a : stop_all(all, wait_s, 2.0)) {
       std::cerr << "shoal run: " << a->label() << " did not exit after the run; terminated\n";
+      stopped.insert(a);
+    }
   }
+  // Robots the simulator declared lost: an agent paused past the loss timeout
+  // wakes, sees its robots lost and exits 1, as one whose robots were --lose'd.
+  const std::set<RobotId> reported_lost = lost_in_report(dir + "/report.json");
   for (auto& a : agents) {
     const bool was_killed = std::any_of(faults.begin(), faults.end(), [&](const Fault& f) {
       return f.for_s == 0 && f.robot != 0 && host_of.at(f.robot) == a.get();
@@ -384,24 +419,28 @@ int run_scenario(const RunOptions& o) {
     for (const auto& [id, host] : host_of)
       if (host == a.get()) {
         ++hosted;
-        lost_here += std::any_of(losses.begin(), losses.end(),
+        lost_here += reported_lost.count(id) > 0 ||
+                     std::any_of(losses.begin(), losses.end(),
                                  [id = id](const run::Loss& l) { return l.robot == id; });
       }
     const bool all_lost = hosted > 0 && lost_here == hosted && a->exit_code() == 1;
-    if (a->exit_code() != 0 && !was_killed && !all_lost) {
+    if (a->exit_code() != 0 && !was_killed && !all_lost && !(sim_died && a->exit_code() == 1)) {
       std::cerr << "shoal run: " << a->label() << " exited with code " << a->exit_code()
                 << " (see its log in " << dir << ")\n";
       crashed = true;
     }
   }
   if (coordinator) {
-    if (!coordinator->wait_for(10.0)) {
+    if (!coordinator->wait_for(wait_s)) {
       std::cerr << "shoal run: shoal-coordinator did not exit after the run; terminating it\n";
       coordinator->terminate(2.0);
+      stopped.insert(coordinator.get());
     }
-    const bool was_killed = std::any_of(
-        faults.begin(), faults.end(), [](const Fault& f) { return f.for_s == 0 && f.robot == 0; });
-    if (coordinator->exit_code() != 0 && !was_killed) {
+    const bool was_killed = std::any_of(faults.begin(), faults.end(), [](const Fault& f) {
+      return f.for_s == 0 && f.robot == 0 && !f.simulator;
+    });
+    if (coordinator->exit_code() != 0 && !was_killed &&
+        !(sim_died && coordinator->exit_code() == 1)) {
       std::cerr << "shoal run: shoal-coordinator exited with code " << coordinator->exit_code()
                 << " (see " << dir << "/coordinator.log)\n";
       crashed = true;
@@ -421,6 +460,32 @@ int run_scenario(const RunOptions& o) {
   if (std::system("fastdds shm clean >/dev/null 2>&1") != 0)
     std::cerr << "shoal run: 'fastdds shm clean' failed; /dev/shm may hold stale segments\n";
   remove_closed_shm_ports(static_cast<int>(domain));
+  {
+    std::vector<ProcessExit> exits;
+    auto note = [&](const char* role, const ChildProcess* c) {
+      exits.push_back({role, c->label(), static_cast<int>(c->pid()), c->exit_code(),
+                       c->killed_by_signal(), stopped.count(c) > 0});
+    };
+    note("simulator", sim.get());
+    if (coordinator) note("coordinator", coordinator.get());
+    for (const auto& a : agents) note("agent", a.get());
+    if (discovery_server) note("discovery-server", discovery_server.get());
+    write_exit_record(dir, exits);
+  }
+  if (sim_died) {
+    std::size_t own = 0, others = agents.size() + (coordinator ? 1 : 0);
+    for (const auto& a : agents) own += !stopped.count(a.get()) && a->exit_code() == 1;
+    if (coordinator) own += !stopped.count(coordinator.get()) && coordinator->exit_code() == 1;
+    std::cerr << "shoal run: the simulator (pid " << sim->pid() << ") died of signal "
+              << sim->exit_code() - 128
+              << (run_clock >= 0 ? " after the run's clock reached " + number(run_clock) + " s"
+                                 : "")
+              << ": no report; " << own << " of " << others
+              << " agent and coordinator processes ended on their own (exit 1) within their "
+              << number(silence_limit_s(o.loss_timeout_s))
+              << " s silence limit; how each ended is in " << dir << "/exits.json\n";
+    return 1;
+  }
 
   const int sim_rc = sim->exit_code();
   if (sim_rc != 0) {
