@@ -116,8 +116,8 @@ std::set<RobotId> lost_in_report(const std::string& path) {
   try {
     std::ifstream f(path);
     if (!f) return ids;
-    for (const auto& l : nlohmann::json::parse(f).at("summary").at("lost"))
-      ids.insert(l.at("id").get<RobotId>());
+    const nlohmann::json report = nlohmann::json::parse(f);
+    for (const auto& l : report.at("summary").at("lost")) ids.insert(l.at("id").get<RobotId>());
   } catch (const std::exception&) {  // unreadable: read again, and said so, below
   }
   return ids;
