@@ -39,7 +39,8 @@ TEST(CommandWatchdog, AStopThatEndsInALossSaysSoAndTheRunOverLeavesItAlone) {
   for (Tick k = 50; k < 60; ++k) EXPECT_FALSE(w.allows(9, k, Tick{40}));
   w.lost(9, 60);
   w.run_over(80);
-  const auto& e = w.report()["robots"]["9"]["episodes"];
+  const auto r = w.report();
+  const auto& e = r["robots"]["9"]["episodes"];
   ASSERT_EQ(e.size(), 1u);
   EXPECT_EQ(e[0]["from_tick"], 50);
   EXPECT_EQ(e[0]["to_tick"], 60);
@@ -50,7 +51,8 @@ TEST(CommandWatchdog, AStopInCourseWhenTheRunEndsEndsWithTheRun) {
   CommandWatchdog w(0.1, 0.05);
   EXPECT_FALSE(w.allows(2, 10, Tick{5}));
   w.run_over(12);
-  const auto& e = w.report()["robots"]["2"]["episodes"];
+  const auto r = w.report();
+  const auto& e = r["robots"]["2"]["episodes"];
   ASSERT_EQ(e.size(), 1u);
   EXPECT_EQ(e[0]["outcome"], "run_over");
   EXPECT_EQ(e[0]["to_tick"], 12);
