@@ -16,7 +16,8 @@ file(GLOB system_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cp
 list(REMOVE_ITEM system_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/test_many_troops.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/test_hundred_processes.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/test_monitor.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_monitor.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_faults.cpp)
 add_executable(shoal_system_tests ${system_sources})
 target_link_libraries(shoal_system_tests PRIVATE shoal_system_support shoal::child_process GTest::gtest_main
                       shoal::warnings)
@@ -26,6 +27,13 @@ add_executable(shoal_realtime_tests test_realtime.cpp)
 target_link_libraries(shoal_realtime_tests PRIVATE shoal_system_support GTest::gtest_main shoal::warnings)
 gtest_discover_tests(shoal_realtime_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
                      DISCOVERY_TIMEOUT 60)
+
+# Faults survived (docs/faults.md): their own program, so `ctest -L system -R Faults`
+# (and the fault matrix's author) can build and run them without the rest. In
+# parallel with the others: the stalls' outcomes have seconds of margin.
+add_executable(shoal_fault_tests test_faults.cpp)
+target_link_libraries(shoal_fault_tests PRIVATE shoal_system_support GTest::gtest_main shoal::warnings)
+gtest_discover_tests(shoal_fault_tests PROPERTIES LABELS system TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 
 # Six and eight troops over DDS (8 and 10 processes a run), and 98 robot
 # processes: one at a time, nothing beside it; two at once on 2 cores took 15
