@@ -17,6 +17,7 @@ packages=(
   # DEBIAN_FRONTEND=noninteractive below (the test captures as root).
   iproute2
   tshark
+  nftables  # tests/hosts: a lossy LAN drops UDP with an nft numgen rule (netem is not here)
   # tests/interop: a Cyclone DDS reader of a run (a second DDS implementation)
   cyclonedds-dev cyclonedds-tools
   strace dpkg-dev  # tests/install watches the installed programs; cpack -G DEB uses dpkg-shlibdeps

@@ -31,6 +31,18 @@ class HostLan {
   std::vector<std::string> on(const std::string& host, const std::vector<std::string>& argv) const;
   std::vector<std::string> on_bridge(const std::vector<std::string>& argv) const;
 
+  /// Which of a host's UDP datagrams a lossy link drops: those it receives on
+  /// eth0, those it sends, or both (each with the same probability).
+  enum class Direction { inbound, outbound, both };
+  /// Drops each UDP datagram through `host`'s eth0 in `direction` with
+  /// probability percent / 100 (an nftables `numgen random` rule in the
+  /// host's namespace: netem is not in this kernel). 0 removes the rule; a
+  /// second call replaces it. Throws std::invalid_argument outside [0, 100].
+  /// Only UDP: Shoal between hosts is UDP, and ping and ip stay reliable.
+  void set_udp_loss(const std::string& host, int percent, Direction direction) const;
+  /// UDP datagrams the loss rule dropped so far on that host (0 with none).
+  long udp_dropped(const std::string& host) const;
+
   /// Kills every process left in a namespace named `<prefix>-*` and deletes
   /// those namespaces (their veths and bridge go with them): what a test that
   /// crashed before its teardown left. Returns how many namespaces it removed.
