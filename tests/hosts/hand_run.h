@@ -16,9 +16,11 @@ struct HandRun {
   std::string out_dir;        ///< the run folder
   std::string run_id;
   int domain = 0;
-  std::string profile;           ///< --profile for every process
-  std::string discovery_server;  ///< IPv4:PORT of a Discovery Server; empty: simple discovery
-  double loss_timeout_s = 20;    ///< as the system tests': two cores shared by 14 processes
+  std::string profile;            ///< --profile for every process
+  std::string discovery_server;   ///< IPv4:PORT of a Discovery Server; empty: simple discovery
+  double loss_timeout_s = 20;     ///< as the system tests': two cores shared by 14 processes
+  std::string mode = "lockstep";  ///< or "realtime", at `rate` ticks per wall-clock second
+  double rate = 20;
 };
 
 /// `shoal run`'s ready timeout for `agents` agent processes.
