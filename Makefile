@@ -4,7 +4,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo $(if $(CI),-DSHOAL_WERROR=ON,)
 SCENARIO ?=
 
-.PHONY: all deps configure build demo test test-unit bench format clean
+.PHONY: all deps configure build demo test test-unit bench bench-faults format clean
 
 all: build
 
@@ -31,6 +31,10 @@ test-unit: build
 
 bench: build
 	@bench/run.sh $(BUILD) bench/results
+
+# The fault matrix alone (also part of bench): bench/results/faults.{md,json}.
+bench-faults: build
+	@bench/faults.sh $(BUILD) bench/results
 
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.h')
