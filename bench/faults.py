@@ -25,6 +25,9 @@ LOSS_TIMEOUT_S = os.environ.get("SHOAL_FAULTS_LOSS_TIMEOUT", "10")
 # (every lost last datagram of a tick waits for a heartbeat): those rows run the
 # scenario's first seconds, and compare with the in-process run of the same.
 LOSSY_LOCKSTEP_S = os.environ.get("SHOAL_FAULTS_LOSSY_LOCKSTEP_S", "10")
+# The folder of an interrupted run of this matrix (SHOAL_BENCH_KEEP=1 kept it): rows
+# found there with their row.json are taken as they are, not run again.
+REUSE = os.environ.get("SHOAL_FAULTS_REUSE")
 
 
 def row(fault, scenario, mode, args=(), at=None, victim=None, expect="lost", loss=None):
@@ -40,10 +43,15 @@ def row(fault, scenario, mode, args=(), at=None, victim=None, expect="lost", los
                 victim=victim, expect=expect, loss=loss)
 
 
+# Lockstep runs every fault; realtime (a run takes its scenario's time in wall-clock
+# seconds, and more on a loaded machine) the ones whose timing differs there.
+REALTIME = {"kill -9 follower", "kill -9 leader, mid-split", "kill -9 coordinator, mid-decision",
+            "kill -9 simulator", "SIGSTOP agent 5 s", "packet loss 20 %",
+            "tracking delay 4 tick(s), troop 1"}
 ROWS = []
 for mode in ("lockstep", "realtime"):
     same_or_none = "same" if mode == "lockstep" else "none"
-    ROWS += [
+    rows = [
         row("kill -9 follower", "paper-head-on", mode, ["--kill", "3@8"], 8, "3"),
         row("kill -9 follower", "four-way", mode, ["--kill", "102@10"], 10, "102"),
         row("kill -9 leader, in formation", "paper-head-on", mode, ["--kill", "5@3"], 3, "5"),
@@ -63,11 +71,19 @@ for mode in ("lockstep", "realtime"):
         row("packet loss 40 %", "paper-head-on", mode, expect="named", loss=40),
     ]
     for ticks in (1, 4):
-        ROWS.append(row(f"tracking delay {ticks} tick(s), one robot", "paper-head-on", mode,
+        rows.append(row(f"tracking delay {ticks} tick(s), one robot", "paper-head-on", mode,
                         ["--tracking-delay", f"2={ticks}"], expect="none"))
         troop = [a for r in ("1", "2", "3", "4") for a in ("--tracking-delay", f"{r}={ticks}")]
-        ROWS.append(row(f"tracking delay {ticks} tick(s), troop 1", "paper-head-on", mode,
+        rows.append(row(f"tracking delay {ticks} tick(s), troop 1", "paper-head-on", mode,
                         troop, expect="none"))
+    if mode == "realtime":
+        rows = [r for r in rows if r["fault"] in REALTIME and r["scenario"] == "paper-head-on"
+                or r["fault"] == "kill -9 coordinator, mid-decision"]
+    ROWS += rows
+
+
+def slug(r):
+    return re.sub(r"[^a-z0-9]+", "-", f"{r['mode']} {r['scenario']} {r['fault']}".lower()).strip("-")
 
 
 def help_text():
@@ -121,7 +137,14 @@ def run(i, r):
     if why:
         r["outcome"] = why
         return r
-    d = f"{WORK}/row-{i}"
+    d = f"{WORK}/{slug(r)}"
+    if REUSE and os.path.exists(f"{REUSE}/{slug(r)}/row.json"):
+        # A row of an earlier, interrupted matrix run of this build: its figures as they were.
+        d = f"{REUSE}/{slug(r)}"
+        r.update(load(f"{d}/row.json"))
+        r["report"] = load(f"{d}/report.json")
+        r["reused"] = True
+        return r
     domain = DOMAINS.get()
     try:
         if r["loss"] is not None:
@@ -150,6 +173,10 @@ def run(i, r):
         r["wall_s"] = round(time.monotonic() - start, 1)
     finally:
         DOMAINS.put(domain)
+    os.makedirs(d, exist_ok=True)
+    with open(f"{d}/row.json", "w") as f:
+        json.dump({k: r.get(k) for k in ("command", "exit_code", "wall_s", "udp_dropped",
+                                         "stderr_tail", "outcome", "scenario") if k in r}, f)
     r["report"] = load(f"{d}/report.json")
     if r["expect"] == "same" and os.path.exists(f"{d}/scenario.yaml"):
         # The loss-free run of exactly the scenario that ran (time limit included).
