@@ -21,7 +21,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # Bounds against a hang, not figures: a lockstep run under 40 % loss is slow.
 ROW_TIMEOUT_S = int(os.environ.get("SHOAL_FAULTS_ROW_TIMEOUT", "900"))
 LOSS_TIMEOUT_S = os.environ.get("SHOAL_FAULTS_LOSS_TIMEOUT", "10")
-# Lockstep under packet loss makes about a tick a second on a loaded two-core machine
+# Lockstep under packet loss makes 1 to 3 ticks a second on a loaded two-core machine
 # (every lost last datagram of a tick waits for a heartbeat): those rows run the
 # scenario's first seconds, and compare with the in-process run of the same.
 LOSSY_LOCKSTEP_S = os.environ.get("SHOAL_FAULTS_LOSSY_LOCKSTEP_S", "10")
@@ -143,6 +143,7 @@ def run(i, r):
         d = f"{REUSE}/{slug(r)}"
         r.update(load(f"{d}/row.json"))
         r["report"] = load(f"{d}/report.json")
+        r["reference"] = load(f"{d}-reference/report.json")
         r["reused"] = True
         return r
     domain = DOMAINS.get()
@@ -219,12 +220,14 @@ def figures(r):
     r["detect_s"] = (round(ticks[0] * dt - r["at"], 2)
                      if ticks and r["at"] is not None and isinstance(ticks[0], int) else None)
     e = r["expect"]
+    # A loss stamped before the fault is a false alarm, not a detection.
+    early = r["detect_s"] is not None and r["detect_s"] < 0
     if e == "lost":
-        ok = lost_ids == [r["victim"]]
+        ok = lost_ids == [r["victim"]] and not early
     elif e == "lost-or-rejoined":
         ok = lost_ids in ([], [r["victim"]])
     elif e == "coordinator":
-        ok = rep.get("coordinator_lost_tick") is not None and not lost_ids
+        ok = rep.get("coordinator_lost_tick") is not None and not lost_ids and not early
     elif e == "sim":
         ok = r.get("exit_code") == 1
     elif e == "same":
@@ -241,6 +244,9 @@ def figures(r):
     return r
 
 
+LOAD_START = f"{os.getloadavg()[0]:.1f}"
+
+
 def main():
     started = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
     t0 = time.monotonic()
@@ -248,7 +254,10 @@ def main():
         done = list(pool.map(lambda a: run(*a), enumerate(ROWS)))
     rows = [figures(r) for r in done]
     total = round(time.monotonic() - t0)
-    doc = {"command": COMMAND, "started": started, "wall_s": total,
+    reused = sum(1 for r in rows if r.get("reused"))
+    rows_wall = round(sum(r.get("wall_s") or 0 for r in rows))
+    doc = {"command": COMMAND, "started": started, "wall_s": total, "rows_wall_s": rows_wall,
+           "rows_reused": reused,
            "domains": [D0, D0 + 1], "rows": rows}
     with open(f"{OUT}/faults.json", "w") as f:
         json.dump(doc, f, indent=2)
@@ -261,12 +270,18 @@ def main():
         "# Fault matrix",
         "",
         f"`{COMMAND}`, started {started}, {total} s in all, two rows at a time on "
-        f"domains {D0} and {D0 + 1}. Each row is one run of `shoal run` with the fault's flag "
+        f"domains {D0} and {D0 + 1}"
+        + (f" ({reused} rows taken as they were from an interrupted earlier run of the same "
+           f"build, SHOAL_FAULTS_REUSE; the rows' own wall times sum to {rows_wall} s)"
+           if reused else "")
+        + f"; 1-minute load average {LOAD_START} at the start, "
+        f"{os.getloadavg()[0]:.1f} at the end (two cores, shared). Each row is one run of `shoal run` with the fault's flag "
         "(packet loss: `shoal-test-lossy-run`, the run across network namespaces with every "
         "host dropping that share of the UDP datagrams it receives). Arrived: robots home of "
         "those not lost. Detect: the victim's loss tick (or `coordinator_lost_tick`) times dt, "
-        "minus the fault's time. Report correct: the victim, and only it, is in the lost list "
-        "(a stall: it or nobody; the coordinator: `coordinator_lost_tick` set and no robot "
+        "minus the fault's time (0 in lockstep: the simulator waits, and the run's clock with it, "
+        "for the loss timeout). Report correct: the victim, and only it, is in the lost list "
+        "and no loss is stamped before the fault (a stall: it or nobody; the coordinator: `coordinator_lost_tick` set and no robot "
         "lost; the simulator: exit 1; lockstep loss of 5 and 20 %: the loss-free report, "
         "outside wall_clock and meta; 40 %: every lost robot named; delays: nobody lost).",
         "",

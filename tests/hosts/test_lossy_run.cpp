@@ -4,10 +4,12 @@
 // and reliable QoS resends every lost one, so the run is the loss-free run
 // (the in-process run, which the loss-free runs across hosts equal:
 // test_hosts.cpp) outside wall_clock and meta, to the recording's digest.
-// Lockstep under that loss makes a few ticks a second, so it runs the first
-// 10 s of paper-head-on here (the whole run: bench/faults.sh). Realtime does
+// Lockstep under that loss makes 1 to 3 ticks a second on a loaded machine,
+// so it runs the first 10 s of paper-head-on (200 ticks). Realtime does
 // not wait: a command that comes late is held, and wall_clock counts those
-// ticks; the robots still never touch, the whole run through.
+// ticks; the robots still never touch. Realtime runs the first 30 s: the
+// troops are closest at 19.8 s and within 0.5 m of each other from 12.4 s
+// to 24 s (the in-process recording), so that is the meeting whole.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -88,7 +90,7 @@ TEST_F(LossyLanRun, LockstepUnder20PercentLossIsTheLossFreeRun) {
 }
 
 TEST_F(LossyLanRun, RealtimeUnder20PercentLossHasNoCollisionAndCountsHeldCommands) {
-  const LossyRunResult r = run("realtime", 20);
+  const LossyRunResult r = run("realtime", 20, 30);
   ASSERT_EQ(r.error, "");
   EXPECT_GT(r.udp_dropped, 0) << "the LAN lost nothing: the test tested no loss";
   ASSERT_FALSE(r.report.is_null());

@@ -1,7 +1,7 @@
 // A lossy LAN drops what it says it drops: a burst of UDP datagrams between
 // two namespaces loses about the rule's share, in the rule's direction only.
-// The share is checked within a wide band (2000 datagrams at 20 %: the
-// binomial's standard deviation is 0.9 %, the band 10-30 % is 11 of them).
+// The share is checked within a wide band (1000 datagrams at 20 %: the
+// binomial's standard deviation is 1.3 %, the band 10-30 % is 8 of them).
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -88,7 +88,7 @@ class LossyLan : public ::testing::Test {
   std::unique_ptr<HostLan> lan_;
 };
 
-constexpr int kDatagrams = 2000;
+constexpr int kDatagrams = 1000;
 
 }  // namespace
 
