@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "data_dirs.h"
+#include "security.h"
 #include "shoalTypeObject.h"
 
 namespace shoal {
@@ -205,7 +206,11 @@ Participant::Participant(const DdsOptions& o) {
   if (o.discovery == Discovery::server)
     use_discovery_server(qos, o.discovery_address.empty() ? default_discovery_address(o.domain)
                                                           : o.discovery_address);
+  if (!o.keystore.empty()) set_security_properties(qos, o.keystore, o.identity);
   p_ = f->create_participant(o.domain, qos);
+  if (!p_ && !o.keystore.empty())
+    throw DdsError("cannot create a participant on domain " + std::to_string(o.domain) + ": " +
+                   secure_participant_refused(o.keystore, o.identity));
   if (!p_) throw DdsError("cannot create a participant on domain " + std::to_string(o.domain));
   const auto& props = qos.properties().properties();
   statistics_ = o.statistics || std::any_of(props.begin(), props.end(), [](const auto& p) {

@@ -34,6 +34,9 @@ struct DdsOptions {
   std::string discovery_address;  ///< server mode: IPv4:PORT; empty: the domain's default
   /// Fast DDS statistics writers on (kStatisticsTopics): what Fast DDS Monitor shows.
   bool statistics = false;
+  /// DDS-Security: a keystore folder (keystore.h) and the identity in it; empty: unsecured.
+  std::string keystore;
+  std::string identity;
 };
 
 /// The statistics topics --statistics enables, ';'-separated as the participant
@@ -127,6 +130,20 @@ class Reader : public eprosima::fastdds::dds::DataReaderListener {
     while (r_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       f(m);
+      ++n;
+    }
+    return n;
+  }
+  /// Calls f(sample, info) for every valid sample waiting, oldest first: for
+  /// readers that must know which writer a sample came from.
+  template <class F>
+  std::size_t take_with_info(F&& f) {
+    std::size_t n = 0;
+    M m;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (r_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      f(m, info);
       ++n;
     }
     return n;
