@@ -3,9 +3,11 @@
 #include <CLI/CLI.hpp>
 
 #include "agent_node.h"
+#include "keystore.h"
 #include "process_setup.h"
 #include "scenario/scenario_loader.h"
 #include "scenario_wait.h"
+#include "security_options.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
                "a shoal-coordinator takes part (shoal run sets it)");
   shoal::add_discovery_options(app, o.dds);
   shoal::add_monitoring_options(app, o.dds);
+  shoal::add_security_options(app, o.dds, "");
   shoal::add_run_option(app, o.run, "default: the only run on the domain");
   app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
       ->check(CLI::PositiveNumber);
@@ -51,6 +54,7 @@ int main(int argc, char** argv) {
   }
   shoal::setup_logging("shoal-agent", log_level);
   o.robots = many->count() ? robots : std::vector<std::uint32_t>{robot};
+  shoal::default_identity(o.dds, shoal::keystore::robots_identity(o.robots));
   o.dds.domain = shoal::resolve_domain(domain, shoal::kDefaultDomain);
   try {
     shoal::AgentNode node(o);

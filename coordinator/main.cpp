@@ -3,9 +3,11 @@
 #include <CLI/CLI.hpp>
 
 #include "coordinator_node.h"
+#include "keystore.h"
 #include "process_setup.h"
 #include "scenario/scenario_loader.h"
 #include "scenario_wait.h"
+#include "security_options.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -24,6 +26,7 @@ int main(int argc, char** argv) {
                  "agent processes with GroupInfo writers before Ready (shoal run sets it)");
   shoal::add_discovery_options(app, o.dds);
   shoal::add_monitoring_options(app, o.dds);
+  shoal::add_security_options(app, o.dds, shoal::keystore::kCoordinator);
   shoal::add_run_option(app, o.run, "default: the only run on the domain");
   app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
       ->check(CLI::PositiveNumber);

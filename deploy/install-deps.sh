@@ -24,6 +24,8 @@ packages=(
   # iptables for netavark, policy.json) and both compose tools
   podman runc iptables golang-github-containers-common mmdebstrap
   podman-compose docker-compose
+  # shoal keys: the DDS-Security keystore is made with the openssl command-line tool
+  openssl
 )
 
 missing=()

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "compose_command.h"
+#include "keys_command.h"
 #include "monitor_command.h"
 #include "paths.h"
 #include "process_setup.h"
@@ -128,6 +129,12 @@ int main(int argc, char** argv) {
                 "every process publishes Fast DDS statistics, for Fast DDS Monitor "
                 "(docs/monitoring-fastdds.md)")
       ->excludes("--in-process");
+  auto* secure = run->add_option("--secure", ro.secure,
+                                 "DDS-Security: every process with its identity of keystore DIR "
+                                 "(`shoal keys`); alone: a keystore made in the run folder")
+                     ->expected(0, 1)
+                     ->type_name("[DIR]")
+                     ->excludes("--in-process");
 
   std::vector<std::string> files;
   auto* val = app.add_subcommand("validate", "check scenario files without running anything");
@@ -160,6 +167,9 @@ int main(int argc, char** argv) {
   auto* rep = app.add_subcommand("report", "print the summary of a finished run");
   rep->add_option("run_folder", dir, "the run folder holding report.json")->required();
 
+  shoal::KeysOptions ko;
+  auto* keys = shoal::add_keys_command(app, ko);
+
   shoal::ComposeOptions co;
   auto* compose = shoal::add_compose_command(app, co);
 
@@ -170,8 +180,10 @@ int main(int argc, char** argv) {
   }
   // Each command reports the errors it expects; this is for the rest (a data
   // file missing from a moved installation, say): a message, never an abort.
+  ro.secure_on = secure->count() > 0;
   try {
     if (*run) return shoal::run_scenario(ro);
+    if (*keys) return shoal::keys_command(ko);
     if (*val) return validate(files);
     if (*sweep) return shoal::run_sweep(so);
     if (*list) {

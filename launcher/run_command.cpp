@@ -14,6 +14,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <thread>
 
 #include "child_process.h"
 #include "faults.h"
@@ -23,6 +24,7 @@
 #include "paths.h"
 #include "priority_check.h"
 #include "run_id.h"
+#include "run_secure.h"
 #include "scenario/scenario_loader.h"
 #include "shm_ports.h"
 #include "summary.h"
@@ -268,9 +270,14 @@ int run_scenario(const RunOptions& o) {
   if (o.in_process) return run_in_process(s, path, dir, with_coordinator, losses, o.quiet);
   // Every process of the run is told it: their partitions are shoal/<run>/...
   const std::string run_id = o.run.empty() ? new_run_id() : o.run;
-  const RunPlan plan =
+  RunPlan plan =
       plan_run(s, o, domain, run_id,
                {executable_dir(), path, dir, default_discovery_address(domain)}, faults, losses);
+  if (o.secure_on)
+    if (const std::string why = secure_plan(plan, s, o, dir); !why.empty()) {
+      std::cerr << "shoal run: " << why << "\n";
+      return 2;
+    }
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -296,6 +303,8 @@ int run_scenario(const RunOptions& o) {
   std::vector<std::unique_ptr<ChildProcess>> agents;
   std::map<RobotId, ChildProcess*> host_of;
   for (const PlannedProcess& p : plan.agents) {
+    if (o.secure_on && !agents.empty())  // run_secure.h: Fast DDS 2.9 loses secure matches
+      std::this_thread::sleep_for(std::chrono::duration<double>(kSecureStartGapSeconds));
     agents.push_back(start(p));
     for (RobotId id : p.robots) host_of[id] = agents.back().get();
   }

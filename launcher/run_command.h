@@ -40,6 +40,10 @@ struct RunOptions {
   /// beyond 20 (discovery grows with the square of the processes: 98 robot
   /// processes took 51 s on a quiet 2-core machine, 114 s beside two CPU hogs).
   double ready_timeout_s = 0;
+  /// --secure: DDS-Security with this keystore (run_secure.h); empty with
+  /// `secure` set: a keystore made in the run folder.
+  std::string secure;
+  bool secure_on = false;
 };
 
 /// One process of a run: what `shoal run` starts, or `shoal compose` puts in a service.

@@ -7,10 +7,12 @@
 #include <mutex>
 #include <thread>
 
+#include "keystore.h"
 #include "monitor_node.h"
 #include "process_setup.h"
 #include "render.h"
 #include "scenario/scenario.h"
+#include "security_options.h"
 
 // Last: it pulls in <resolv.h>, whose _res macro breaks Eigen's headers.
 #include <httplib.h>
@@ -125,6 +127,7 @@ CLI::App* add_monitor_command(CLI::App& app, MonitorOptions& o) {
   m->add_option("--profile", o.profile, "Fast DDS XML profiles file")->check(CLI::ExistingFile);
   m->add_option("--log-level", o.log_level, "log level (default $SHOAL_LOG_LEVEL, else warn)");
   add_discovery_options(*m, o.dds);
+  add_security_options(*m, o.dds, keystore::kMonitor);
   return m;
 }
 

@@ -2,9 +2,11 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "keystore.h"
 #include "process_setup.h"
 #include "run_id.h"
 #include "scenario/scenario_loader.h"
+#include "security_options.h"
 #include "sim_node.h"
 #include "wire_limits.h"
 
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   shoal::add_discovery_options(app, o.dds);
   shoal::add_monitoring_options(app, o.dds);
+  shoal::add_security_options(app, o.dds, shoal::keystore::kSimulator);
   app.add_option("--log-level", log_level,
                  "trace|debug|info|warn|error (default $SHOAL_LOG_LEVEL)");
   try {
