@@ -21,6 +21,7 @@ namespace shoal {
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 namespace tp = topics;
+using eprosima::fastdds::dds::SampleInfo;
 
 namespace {
 std::chrono::duration<double> seconds(double s) {
@@ -91,7 +92,7 @@ bool SimNode::wait_for_ready() {
   const auto deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(seconds(opt_.ready_timeout_s));
   while ((!missing.empty() || coordinator_missing) && !stop_) {
-    ready_in_->take([&](const msg::Ready& m) {
+    ready_in_->take_with_info([&](const msg::Ready& m, const SampleInfo& info) {
       if (m.run_id().to_string() != opt_.run_id || m.robots().size() > wire::kMaxReadyRobots)
         return;
       json p{{"participant", m.participant().to_string()},
@@ -102,6 +103,10 @@ bool SimNode::wait_for_ready() {
       if (m.role().to_string() == "coordinator") coordinator_missing = false;
       for (std::uint32_t id : m.robots()) {
         if (!scenario_.troop_of(id)) continue;
+        if (!binding_.bind(id, info.sample_identity.writer_guid().guidPrefix)) {
+          rejects_.reject(tp::kReady, "a robot another participant announced first");
+          continue;
+        }
         robot_process_[id] = {{"pid", m.pid()}, {"participant", m.participant().to_string()}};
         missing.erase(id);
       }
@@ -241,9 +246,12 @@ void SimNode::publish_tick() {
 std::size_t SimNode::take_commands(std::map<std::size_t, WheelCommand>& into) {
   const Tick k = world_.tick();
   std::size_t fresh = 0;
-  commands_in_->take([&](const msg::WheelCommand& m) {
+  commands_in_->take_with_info([&](const msg::WheelCommand& m, const SampleInfo& info) {
     const auto c = from_msg(m, ctx_);
     if (!c) return;
+    if (!binding_.allows(c->id, info.sample_identity.writer_guid().guidPrefix))
+      return rejects_.reject(tp::kWheelCommand,
+                             "not from the robot's agent (its Ready's participant)");
     const std::size_t i = world_.index_of(c->id);
     if (world_.states()[i].lost) return;  // a lost robot is no longer heard
     last_heard_[i] = Clock::now();

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "command_binding.h"
 #include "convert.h"
 #include "participant.h"
 #include "run_protocol.h"
@@ -110,6 +111,7 @@ class SimNode {
   std::map<std::size_t, std::chrono::steady_clock::time_point> last_heard_;
   nlohmann::json processes_ = nlohmann::json::array();
   std::map<RobotId, nlohmann::json> robot_process_;
+  CommandBinding binding_;  ///< who may command each robot: its Ready's participant
   std::uint64_t held_ = 0, late_ = 0;
   // Control-loop latency: RobotState(k) published -> WheelCommand(k) received.
   std::map<Tick, std::chrono::steady_clock::time_point> published_at_;  ///< recent ticks
