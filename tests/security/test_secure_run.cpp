@@ -1,0 +1,227 @@
+// DDS-Security per troop, seen as a user sees it: two lockstep paper-head-on
+// runs through `shoal run`, one unsecured and one with --secure, each beside
+// intruders (tests/security/intruder.cpp) and under a tshark capture, over
+// UDP only. The runs are made once for all the checks below: each run is
+// ~10-20 s, and six separate ones would cost a minute and a half more.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "child_process.h"
+#include "run_support.h"
+#include "scenario/scenario_loader.h"
+#include "test_domain.h"
+#include "wire_capture.h"
+#include "world/world.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace shoal::test {
+namespace {
+
+const std::string kCommandKey =
+    "shoal/wheel_command: not from the robot's agent (its Ready's participant)";
+
+std::string bin(const std::string& name) {
+  return std::string(SHOAL_BINARY_DIR) + "/" + name;
+}
+
+std::string scratch() {
+  static const std::string d = [] {
+    const fs::path p = fs::temp_directory_path() / ("shoal-security-" + std::to_string(getpid()));
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p.string();
+  }();
+  return d;
+}
+
+// One run: its report, what each intruder saw, and its capture file.
+struct Observed {
+  RunResult run;
+  std::map<std::string, json> intruders;
+  std::string capture;
+};
+
+struct Intruder {
+  std::string name;
+  std::vector<std::string> args;  ///< beyond --domain, --run, --out, --profile
+};
+
+Observed run_beside(const std::string& run_id, const std::vector<std::string>& run_args,
+                    const std::vector<Intruder>& intruders) {
+  Observed o;
+  const std::string udp = source_path("deploy/profiles/udp.xml");
+  const int domain = test_domain_id();
+  // RTPS ports of the domain (7400 + 250 d + ...): this run's traffic, not another test's.
+  const int base = 7400 + 250 * domain;
+  o.capture = scratch() + "/" + run_id + ".pcapng";
+  WireCapture capture({}, "any", o.capture,
+                      "udp and udp[2:2] >= " + std::to_string(base) + " and udp[2:2] < " +
+                          std::to_string(base + 250));
+  std::vector<std::unique_ptr<ChildProcess>> running;
+  for (const Intruder& i : intruders) {
+    std::vector<std::string> argv = {bin("shoal-test-intruder"),
+                                     "--domain",
+                                     std::to_string(domain),
+                                     "--run",
+                                     run_id,
+                                     "--profile",
+                                     udp,
+                                     "--out",
+                                     scratch() + "/" + run_id + "-" + i.name + ".json"};
+    argv.insert(argv.end(), i.args.begin(), i.args.end());
+    running.push_back(std::make_unique<ChildProcess>(
+        i.name, argv, scratch() + "/" + run_id + "-" + i.name + ".log"));
+  }
+  // One agent per troop: the same report as one per robot, and a secure start
+  // of 2 agents, not 7 (run_secure.h: secure agents start 3 s apart).
+  std::vector<std::string> args = {"paper-head-on", "--agent-per-troop", "--run",
+                                   run_id,          "--profile",         udp};
+  args.insert(args.end(), run_args.begin(), run_args.end());
+  o.run = shoal_run(args);
+  for (auto& p : running) p->terminate(10.0);
+  EXPECT_EQ(capture.stop(), 0) << "see " << o.capture << ".log";
+  for (const Intruder& i : intruders) {
+    const std::string file = scratch() + "/" + run_id + "-" + i.name + ".json";
+    o.intruders[i.name] = fs::exists(file) ? json::parse(read_file(file)) : json();
+  }
+  return o;
+}
+
+// Every robot's start pose (x, y) as the CDR of RobotState carries it: two
+// little-endian doubles, side by side.
+std::vector<std::string> start_poses_as_cdr() {
+  const World w =
+      World::from_scenario(load_scenario_file(source_path("scenarios/paper-head-on.yaml")));
+  std::vector<std::string> out;
+  for (const auto& s : w.states()) {
+    std::string bytes(16, '\0');
+    std::memcpy(bytes.data(), &s.pose.x, 8);
+    std::memcpy(bytes.data() + 8, &s.pose.y, 8);
+    out.push_back(bytes);
+  }
+  return out;
+}
+
+std::size_t occurrences(const std::string& haystack, const std::string& needle) {
+  std::size_t n = 0;
+  for (auto at = haystack.find(needle); at != std::string::npos; at = haystack.find(needle, at + 1))
+    ++n;
+  return n;
+}
+
+class SecureRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    keys_ = scratch() + "/keys";
+    const std::string other = scratch() + "/other-keys";  // another identity CA altogether
+    ASSERT_EQ(shoal_cmd({"keys", "paper-head-on", "--out", keys_, "-q"}).exit_code, 0);
+    ASSERT_EQ(shoal_cmd({"keys", "paper-head-on", "--out", other, "-q"}).exit_code, 0);
+    reference_ = new RunResult(shoal_run({"paper-head-on", "--in-process"}));
+    const std::string tag = std::to_string(getpid());
+    // A hijacker of robot 5 on an unsecured run: nothing stops it but the binding.
+    unsecured_ = new Observed(run_beside("plain-" + tag, {}, {{"hijacker", {"--robot", "5"}}}));
+    secure_ = new Observed(run_beside(
+        "secure-" + tag, {"--secure", keys_},
+        {// Robot 3's own valid identity writing commands keyed robot 5.
+         {"hijacker", {"--robot", "5", "--troop", "1", "--secure", keys_, "--identity", "robot-3"}},
+         {"unauthenticated", {"--robot", "5", "--troop", "2"}},
+         {"other-ca", {"--robot", "5", "--troop", "1", "--secure", other, "--identity", "robot-3"}},
+         {"troop-1-prober",
+          {"--mode", "partition", "--own-troop", "1", "--troop", "2", "--secure", keys_,
+           "--identity", "robot-1"}}}));
+  }
+  static void TearDownTestSuite() {
+    delete reference_;
+    delete unsecured_;
+    delete secure_;
+    fs::remove_all(scratch());
+  }
+  static std::string keys_;
+  static RunResult* reference_;
+  static Observed* unsecured_;
+  static Observed* secure_;
+};
+std::string SecureRun::keys_;
+RunResult* SecureRun::reference_ = nullptr;
+Observed* SecureRun::unsecured_ = nullptr;
+Observed* SecureRun::secure_ = nullptr;
+
+TEST_F(SecureRun, BothRunsSucceedAndTheSecureReportEqualsTheUnsecuredOne) {
+  ASSERT_EQ(reference_->exit_code, 0) << reference_->output;
+  ASSERT_EQ(unsecured_->run.exit_code, 0) << unsecured_->run.output;
+  ASSERT_EQ(secure_->run.exit_code, 0) << secure_->run.output;
+  EXPECT_EQ(report_difference(unsecured_->run.report, secure_->run.report), "");
+  EXPECT_EQ(report_difference(reference_->report, secure_->run.report), "");
+}
+
+TEST_F(SecureRun, AnotherParticipantsCommandsForARobotAreRejectedAndCountedUnsecured) {
+  const json& h = unsecured_->intruders.at("hijacker");
+  ASSERT_TRUE(h.value("participant", false)) << h.dump();
+  EXPECT_GT(h.value("status_read", 0), 0) << h.dump();
+  EXPECT_GT(h.value("command_readers_matched", 0), 0) << h.dump();
+  EXPECT_GT(h.value("commands_written", 0), 0) << h.dump();
+  // The run is the one it would have been without the hijacker.
+  EXPECT_EQ(report_difference(reference_->report, unsecured_->run.report), "");
+  EXPECT_GT(unsecured_->run.report["meta"]["rejected_samples"].value(kCommandKey, 0), 0)
+      << unsecured_->run.report["meta"]["rejected_samples"].dump();
+}
+
+TEST_F(SecureRun, ARobotsOwnValidIdentityCannotCommandAnotherRobot) {
+  const json& h = secure_->intruders.at("hijacker");
+  ASSERT_TRUE(h.value("participant", false)) << h.dump();
+  EXPECT_GT(h.value("status_read", 0), 0) << h.dump();  // authenticated and granted
+  EXPECT_GT(h.value("states_read", 0), 0) << h.dump();  // its own troop's states
+  EXPECT_GT(h.value("command_readers_matched", 0), 0) << h.dump();
+  EXPECT_GT(h.value("commands_written", 0), 0) << h.dump();
+  EXPECT_GT(secure_->run.report["meta"]["rejected_samples"].value(kCommandKey, 0), 0)
+      << secure_->run.report["meta"]["rejected_samples"].dump();
+}
+
+TEST_F(SecureRun, OutsidersReceiveNothingAndInjectNothing) {
+  for (const char* name : {"unauthenticated", "other-ca"}) {
+    const json& i = secure_->intruders.at(name);
+    ASSERT_TRUE(i.value("participant", false)) << name << ": " << i.dump();
+    EXPECT_GT(i.value("commands_written", 0), 0) << name << ": " << i.dump();
+    EXPECT_EQ(i.value("states_read", -1), 0) << name << ": " << i.dump();
+    EXPECT_EQ(i.value("status_read", -1), 0) << name << ": " << i.dump();
+    EXPECT_EQ(i.value("command_readers_matched", -1), 0) << name << ": " << i.dump();
+  }
+  // Not even rejected: none of their commands reached the simulator's reader.
+  // The hijacker (authenticated) is the only one whose commands were.
+  EXPECT_EQ(report_difference(reference_->report, secure_->run.report), "");
+}
+
+TEST_F(SecureRun, ATroopsIdentityCannotReadAnotherTroop) {
+  const json& p = secure_->intruders.at("troop-1-prober");
+  ASSERT_TRUE(p.value("participant", false)) << p.dump();
+  EXPECT_FALSE(p.value("foreign_reader_created", true)) << p.dump();
+  EXPECT_GT(p.value("own_states_before_move", 0), 0) << p.dump();
+  EXPECT_EQ(p.value("foreign_states_after_move", -1), 0) << p.dump();
+}
+
+TEST_F(SecureRun, TheWireCarriesNoPayloadWhenSecure) {
+  const std::string plain = read_file(unsecured_->capture), secure = read_file(secure_->capture);
+  std::size_t in_plain = 0, in_secure = 0;
+  for (const std::string& pose : start_poses_as_cdr()) {
+    in_plain += occurrences(plain, pose);
+    in_secure += occurrences(secure, pose);
+  }
+  EXPECT_GT(in_plain, 0u) << "the unsecured capture " << unsecured_->capture
+                          << " should hold the start poses";
+  EXPECT_EQ(in_secure, 0u) << secure_->capture;
+  EXPECT_GT(occurrences(plain, "cruise_speed"), 0u);  // the scenario text, as published
+  EXPECT_EQ(occurrences(secure, "cruise_speed"), 0u);
+  // The secure capture is not empty: it holds the run, encrypted.
+  EXPECT_GT(occurrences(secure, "RTPS"), 1000u);
+}
+
+}  // namespace
+}  // namespace shoal::test
