@@ -9,7 +9,7 @@ target_include_directories(shoal_security_unit_tests PRIVATE ${PROJECT_SOURCE_DI
                            ${PROJECT_SOURCE_DIR}/launcher)
 target_compile_definitions(shoal_security_unit_tests PRIVATE SHOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(shoal_security_unit_tests PRIVATE shoal::comm GTest::gtest_main shoal::warnings)
-gtest_discover_tests(shoal_security_unit_tests PROPERTIES LABELS "unit;security"
+gtest_discover_tests(shoal_security_unit_tests PROPERTIES LABELS security
                      DISCOVERY_TIMEOUT 60)
 
 # A participant beside a run: a hijacker, an outsider, a prober of partitions.
