@@ -6,7 +6,8 @@
 #  (b) lockstep ticks per second for 7, 14 and 28 robots, one agent process each
 #      (bench/scenarios/lockstep-N.yaml);
 #  (c) World::step time for 100, 1000 and 10000 robots (shoal-bench-world);
-#  (d) the two-troop sweep (shoal sweep), (e) lost leaders (bench/loss.sh, loss.md).
+#  (d) the two-troop sweep (shoal sweep), (e) lost leaders (bench/loss.sh, loss.md),
+#  (f) scale (bench/scale.sh), (g) the cost of DDS-Security (bench/security.sh, security.md).
 #
 # Writes RESULTS_DIR/foundation.json and RESULTS_DIR/foundation.md. Every DDS run
 # gets its own domain id, derived from this script's pid. Nothing here asserts on
@@ -383,6 +384,11 @@ RC[loss]=0
 step "scale: bench/scale.sh $BUILD $OUT"
 RC[scale]=0
 "$ROOT/bench/scale.sh" "$BUILD" "$OUT" >"$WORK/scale.log" 2>&1 || RC[scale]=$?
+
+# (g) The cost of DDS-Security: secure beside unsecured (bench/security.sh, security.md).
+step "security: bench/security.sh $BUILD $OUT"
+RC[security]=0
+"$ROOT/bench/security.sh" "$BUILD" "$OUT" >"$WORK/security.log" 2>&1 || RC[security]=$?
 
 failed=0
 for k in "${!RC[@]}"; do
