@@ -7,7 +7,8 @@
 #      (bench/scenarios/lockstep-N.yaml);
 #  (c) World::step time for 100, 1000 and 10000 robots (shoal-bench-world);
 #  (d) the two-troop sweep (shoal sweep), (e) lost leaders (bench/loss.sh, loss.md),
-#  (f) scale (bench/scale.sh), (g) the fault matrix (bench/faults.sh, faults.md).
+#  (f) scale (bench/scale.sh), (g) the fault matrix (bench/faults.sh, faults.md),
+#  (h) the cost of DDS-Security (bench/security.sh, security.md).
 #
 # Writes RESULTS_DIR/foundation.json and RESULTS_DIR/foundation.md. Every DDS run
 # gets its own domain id, derived from this script's pid. Nothing here asserts on
@@ -390,6 +391,11 @@ step "faults: bench/faults.sh $BUILD $OUT"
 RC[faults]=0
 SHOAL_BENCH_D0="$D0" "$ROOT/bench/faults.sh" "$BUILD" "$OUT" >"$WORK/faults.log" 2>&1 ||
   RC[faults]=$?
+
+# (h) The cost of DDS-Security: secure beside unsecured (bench/security.sh, security.md).
+step "security: bench/security.sh $BUILD $OUT"
+RC[security]=0
+"$ROOT/bench/security.sh" "$BUILD" "$OUT" >"$WORK/security.log" 2>&1 || RC[security]=$?
 
 failed=0
 for k in "${!RC[@]}"; do
