@@ -1,6 +1,6 @@
 # shoal::comm — the only code that sees Fast DDS and the generated types.
 add_library(shoal_comm STATIC convert.cpp participant.cpp run_protocol.cpp process_setup.cpp scenario_wait.cpp
-            in_process.cpp shm_ports.cpp wiring.cpp run_id.cpp agent_report.cpp data_dirs.cpp
+            in_process.cpp shm_ports.cpp mapped_files.cpp wiring.cpp run_id.cpp agent_report.cpp data_dirs.cpp
             participant_names.cpp)
 add_library(shoal::comm ALIAS shoal_comm)
 target_include_directories(shoal_comm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

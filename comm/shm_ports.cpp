@@ -2,9 +2,17 @@
 
 #include <fcntl.h>
 #include <semaphore.h>
+#include <unistd.h>
 
 #include <filesystem>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
 #include <system_error>
+#include <vector>
+
+#include "mapped_files.h"
 
 namespace shoal {
 namespace {
@@ -51,23 +59,72 @@ class PortMutex {
   bool free_ = false, held_ = false;
 };
 
+/// A port that may be removed: its segment and mutex files as they were seen.
+struct Candidate {
+  std::string name;  ///< fastrtps_portN
+  FileId segment;
+  std::optional<FileId> mutex;
+};
+
+bool has_lock_file(const fs::path& dir, const std::string& name) {
+  std::error_code ec;
+  return fs::exists(dir / (name + "_el"), ec) || fs::exists(dir / (name + "_sl"), ec);
+}
+
+// In use: a live process maps the segment (a writer has it open; a listener
+// too) or the mutex (it is opening or closing the port right now; this
+// process's own mapping, of the mutex it holds, does not count).
+bool in_use(const Candidate& c, const MappedFiles& maps) {
+  return maps.mapped(c.segment) || (c.mutex && maps.mapped_by_other(*c.mutex, ::getpid()));
+}
+
+std::set<FileId> files_of(const std::vector<Candidate>& cs) {
+  std::set<FileId> out;
+  for (const auto& c : cs) {
+    out.insert(c.segment);
+    if (c.mutex) out.insert(*c.mutex);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::size_t remove_closed_shm_ports(int domain, const std::string& dir_name) {
   if (domain < 0) return 0;
   const fs::path dir(dir_name);
   const int first = 7400 + 250 * domain;
-  std::size_t removed = 0;
+  std::vector<Candidate> candidates;
   for (int port = first; port < first + 250; ++port) {
     const std::string name = "fastrtps_port" + std::to_string(port);
-    const fs::path segment = dir / name;
+    const auto segment = file_id(dir / name);
+    if (!segment || has_lock_file(dir, name)) continue;
+    candidates.push_back({name, *segment, file_id(dir / ("sem." + name + "_mutex"))});
+  }
+  if (candidates.empty()) return 0;
+  // First without the mutexes, to leave alone the ports in use (most of them
+  // while anything runs on the domain), then again holding the mutexes of the
+  // rest: no process can open one of those ports until it is released.
+  const MappedFiles before = MappedFiles::scan(dir, files_of(candidates));
+  if (!before.complete()) return 0;
+  std::vector<Candidate> unused;
+  std::vector<std::unique_ptr<PortMutex>> held;
+  for (const auto& c : candidates) {
+    if (in_use(c, before)) continue;
+    auto mutex = std::make_unique<PortMutex>(dir, c.name + "_mutex");
+    if (!mutex->free()) continue;  // a listener is creating it, or someone holds it
+    unused.push_back(c);
+    held.push_back(std::move(mutex));
+  }
+  const MappedFiles now = MappedFiles::scan(dir, files_of(unused));
+  if (!now.complete()) return 0;
+  std::size_t removed = 0;
+  for (const auto& c : unused) {
+    if (in_use(c, now) || has_lock_file(dir, c.name) || file_id(dir / c.name) != c.segment)
+      continue;
     std::error_code ec;
-    if (!fs::exists(segment, ec)) continue;
-    const PortMutex mutex(dir, name + "_mutex");
-    if (!mutex.free()) continue;  // a listener is creating it, or someone holds it
-    if (fs::exists(dir / (name + "_el"), ec) || fs::exists(dir / (name + "_sl"), ec)) continue;
-    if (!fs::remove(segment, ec)) continue;
-    fs::remove(mutex.file(), ec);
+    if (!fs::remove(dir / c.name, ec)) continue;
+    if (c.mutex && file_id(dir / ("sem." + c.name + "_mutex")) == c.mutex)
+      fs::remove(dir / ("sem." + c.name + "_mutex"), ec);
     ++removed;
   }
   return removed;

@@ -6,6 +6,8 @@
 // exited cleanly left 28 such files. Only the "_el"/"_sl" lock file that
 // marks a live listener goes, and `fastdds shm clean` treats only ports that
 // still have one (a killed listener), so the rest pile up run after run.
+// Writers to a port take no lock file, so only /proc/PID/maps says whether
+// a live process still uses one (mapped_files.h).
 #include <cstddef>
 #include <string>
 
@@ -15,11 +17,16 @@ namespace shoal {
 /// domain `domain`: ports 7400 + 250 * domain .. + 249, the domain's own under
 /// Fast DDS's default port mapping (the profiles in deploy/profiles keep it; a
 /// custom profile with other ports or a participant id of 120 or more would
-/// not). A port is closed when it has no lock file and its mutex can be taken
-/// (it is held while a listener creates the port); it is removed under that
-/// mutex. Call it once every process of the run has exited: another process
-/// on the same domain keeps a lock file for each port it listens on. `dir`:
-/// /dev/shm unless testing. Returns the number of ports removed.
+/// not). A port is closed when no listener's lock file marks it, no live
+/// process maps its segment or its mutex, and its mutex can be taken (it is
+/// held while a process opens or creates the port); it is removed under that
+/// mutex. The mappings matter: a process that has written to a port keeps it
+/// mapped, with no lock file, for its whole life, and removing it then cuts
+/// that process off from the next participant to listen on that port (it
+/// writes into the old segment; docs/interop.md "Sharing a domain"). When a
+/// Fast DDS process's mappings cannot be read (another user's, without
+/// privilege; mapped_files.h) nothing is removed. `dir`: /dev/shm unless
+/// testing. Returns the number of ports removed.
 std::size_t remove_closed_shm_ports(int domain, const std::string& dir = "/dev/shm");
 
 }  // namespace shoal
