@@ -20,3 +20,9 @@ target_link_libraries(shoal_idl_cyclone PRIVATE shoal_idl_cyclone_sources PUBLIC
 target_include_directories(shoal_idl_cyclone PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 add_executable(shoal-test-cyclone cyclone_reader.c)
 target_link_libraries(shoal-test-cyclone PRIVATE shoal_idl_cyclone shoal::warnings)
+
+# A Fast DDS program with DDS-Security on and a CA of its own (keys from
+# make_stranger_keys.sh, the openssl CLI): it tries to authenticate every
+# participant on the domain. Like shoal-test-foreign-fastdds, only Fast DDS.
+add_executable(shoal-test-secure-stranger secure_stranger.cpp)
+target_link_libraries(shoal-test-secure-stranger PRIVATE shoal_idl_plain foreign_idl shoal::warnings)
