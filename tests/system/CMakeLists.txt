@@ -16,7 +16,8 @@ file(GLOB system_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cp
 list(REMOVE_ITEM system_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/test_many_troops.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/test_hundred_processes.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/test_monitor.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_monitor.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/test_strangers.cpp)
 add_executable(shoal_system_tests ${system_sources})
 target_link_libraries(shoal_system_tests PRIVATE shoal_system_support shoal::child_process GTest::gtest_main
                       shoal::warnings)
@@ -43,4 +44,13 @@ pkg_check_modules(httplib_client REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(shoal_monitor_tests PRIVATE shoal_system_support shoal::child_process
                       PkgConfig::httplib_client GTest::gtest_main shoal::warnings)
 gtest_discover_tests(shoal_monitor_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
+                     DISCOVERY_TIMEOUT 60)
+
+# Two runs and a dozen strangers on one domain (test_strangers.cpp): alone, as
+# the realtime test; it removes the closed ports its strangers leave (shoal::comm).
+add_executable(shoal_strangers_tests test_strangers.cpp)
+target_link_libraries(shoal_strangers_tests PRIVATE shoal_system_support shoal::child_process
+                      shoal::comm GTest::gtest_main shoal::warnings)
+add_dependencies(shoal_strangers_tests shoal-test-secure-stranger)
+gtest_discover_tests(shoal_strangers_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
                      DISCOVERY_TIMEOUT 60)
