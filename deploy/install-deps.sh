@@ -19,6 +19,7 @@ packages=(
   tshark
   # tests/interop: a Cyclone DDS reader of a run (a second DDS implementation)
   cyclonedds-dev cyclonedds-tools
+  openssl  # tests/interop/make_stranger_keys.sh: the secure stranger's keystore
   strace dpkg-dev  # tests/install watches the installed programs; cpack -G DEB uses dpkg-shlibdeps
   # tests/containers: the offline image (podman, runc for Debian's podman 4.3,
   # iptables for netavark, policy.json) and both compose tools
