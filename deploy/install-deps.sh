@@ -20,6 +20,7 @@ packages=(
   nftables  # tests/hosts: a lossy LAN drops UDP with an nft numgen rule (netem is not here)
   # tests/interop: a Cyclone DDS reader of a run (a second DDS implementation)
   cyclonedds-dev cyclonedds-tools
+  openssl  # tests/interop/make_stranger_keys.sh: the secure stranger's keystore
   strace dpkg-dev  # tests/install watches the installed programs; cpack -G DEB uses dpkg-shlibdeps
   # tests/containers: the offline image (podman, runc for Debian's podman 4.3,
   # iptables for netavark, policy.json) and both compose tools
