@@ -6,6 +6,7 @@ target_link_libraries(shoal_child_process PRIVATE shoal::warnings)
 add_library(shoal::child_process ALIAS shoal_child_process)
 
 add_executable(shoal main.cpp run_command.cpp faults.cpp paths.cpp summary.cpp
-               priority_check.cpp sweep_command.cpp sweep_many.cpp compose_command.cpp)
+               priority_check.cpp sweep_command.cpp sweep_cell.cpp sweep_confirm.cpp
+               sweep_tables.cpp sweep_many.cpp compose_command.cpp)
 target_link_libraries(shoal PRIVATE shoal::comm shoal::monitor shoal::child_process CLI11::CLI11
                       nlohmann_json::nlohmann_json yaml-cpp shoal::warnings)
