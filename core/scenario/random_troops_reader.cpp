@@ -61,10 +61,8 @@ void read_random_troops(Checker& c, TroopContext& ctx, const Value& v, bool troo
     const MapReader ma(c, *va, {"width", "height"}, "an arena map");
     if (ma.ok()) {
       std::optional<double> w, h;
-      if (const auto vw = ma.require("width", kPositive + " (m)"))
-        w = number(c, *vw, kPositive + " (m)", kIsPositive);
-      if (const auto vh = ma.require("height", kPositive + " (m)"))
-        h = number(c, *vh, kPositive + " (m)", kIsPositive);
+      if (const auto vw = ma.require("width", kLength)) w = number(c, *vw, kLength, kIsLength);
+      if (const auto vh = ma.require("height", kLength)) h = number(c, *vh, kLength, kIsLength);
       if (w && h) {
         p.width = *w;
         p.height = *h;
@@ -95,8 +93,8 @@ void read_random_troops(Checker& c, TroopContext& ctx, const Value& v, bool troo
     ok = false;
   }
 
-  const auto vsp = m.require("spacing", kPositive + " (m), the wedge's spacing");
-  const auto spacing = vsp ? number(c, *vsp, kPositive + " (m)", kIsPositive) : std::nullopt;
+  const auto vsp = m.require("spacing", kLength + ", the wedge's spacing");
+  const auto spacing = vsp ? number(c, *vsp, kLength, kIsLength) : std::nullopt;
   if (spacing) p.spacing = *spacing;
   ok &= spacing.has_value();
 

@@ -79,19 +79,18 @@ std::optional<std::uint64_t> count_key(Checker& c, const MapReader& m, const std
   return v ? integer(c, *v, expect, lo, hi) : std::nullopt;
 }
 
-/// A required number > 0 (m).
+/// A required length (m).
 std::optional<double> length_key(Checker& c, const MapReader& m, const std::string& key,
                                  const std::string& what) {
-  const std::string expect = kPositive + " (m)";
-  const auto v = m.require(key, expect + ", " + what);
-  return v ? number(c, *v, expect, kIsPositive) : std::nullopt;
+  const auto v = m.require(key, kLength + ", " + what);
+  return v ? number(c, *v, kLength, kIsLength) : std::nullopt;
 }
 
-/// An optional number > 0 (m), `fallback` when absent.
+/// An optional length (m), `fallback` when absent.
 std::optional<double> length_key(Checker& c, const MapReader& m, const std::string& key,
                                  double fallback) {
   const auto v = m.get(key);
-  return v ? number(c, *v, kPositive + " (m)", kIsPositive) : fallback;
+  return v ? number(c, *v, kLength, kIsLength) : fallback;
 }
 
 std::optional<Vec2> origin_key(Checker& c, const MapReader& m) {
@@ -100,8 +99,8 @@ std::optional<Vec2> origin_key(Checker& c, const MapReader& m) {
   const MapReader mo(c, *v, {"x", "y"}, "a point map");
   if (!mo.ok()) return std::nullopt;
   std::optional<double> x, y;
-  if (const auto vx = mo.require("x", "a number (m)")) x = number(c, *vx, "a number (m)", kAny);
-  if (const auto vy = mo.require("y", "a number (m)")) y = number(c, *vy, "a number (m)", kAny);
+  if (const auto vx = mo.require("x", kCoordinate)) x = number(c, *vx, kCoordinate, kIsCoordinate);
+  if (const auto vy = mo.require("y", kCoordinate)) y = number(c, *vy, kCoordinate, kIsCoordinate);
   if (!x || !y) return std::nullopt;
   return Vec2(*x, *y);
 }

@@ -8,13 +8,11 @@
 
 #include "formation/formation.h"
 #include "scenario/scenario.h"
+#include "scenario/scenario_bounds.h"
 #include "scenario/yaml_checks.h"
 
 namespace shoal {
 
-/// Robots in one troop at most: the wire bound of a troop's assignments
-/// (shoal.idl), shared with random_troops.
-inline constexpr std::uint64_t kMaxTroopRobots = 64;
 /// Robots the whole `generate` section may add: twice the largest bench
 /// scenario, so that a typo (20000 for 2000) fails at once instead of
 /// building a swarm that would take hours to simulate.

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <utility>
 
+#include "scenario/clock_and_totals.h"
 #include "scenario/random_troops_reader.h"
 #include "scenario/scenario_sections.h"
 #include "scenario/troop_reader.h"
@@ -63,15 +64,8 @@ void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
       "a scenario map");
   if (!m.ok()) return;
 
-  if (const auto vn = m.require("name", "a non-empty string")) {
-    if (!vn->node.IsScalar() || vn->node.Scalar().empty())
-      c.error(*vn, "expected a non-empty string, got " +
-                       (vn->node.IsScalar() ? std::string("an empty string") : describe(vn->node)));
-    else
-      s->name = vn->node.Scalar();
-  }
-  opt_number(c, m, "dt", kPositive + " (s)", kIsPositive, &s->dt);
-  opt_number(c, m, "time_limit", kPositive + " (s)", kIsPositive, &s->time_limit);
+  read_name(c, m, s);
+  read_clock(c, m, s);
   if (const auto vd = m.get("domain"))
     if (const auto d = integer(c, *vd, "an integer in [0, 232]", 0, 232))
       s->domain = static_cast<std::uint32_t>(*d);
@@ -102,7 +96,7 @@ void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
   if (const auto v = m.get("control")) read_control(c, *v, &s->sbc, &s->frenet, &ctx.ok);
   if (const auto v = m.get("sensing")) read_sensing(c, *v, &s->avoidance, &ctx.ok);
   if (const auto v = m.get("energy")) read_energy(c, *v, &s->energy);
-  if (const auto v = m.get("method")) read_method(c, *v, &s->method, &ctx.ok);
+  if (const auto v = m.get("method")) read_method(c, *v, s->drive, &s->method, &ctx.ok);
   const auto vt = m.get("troops");
   const auto vg = m.get("generate");
   const auto vr = m.get("random_troops");
@@ -113,6 +107,8 @@ void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
     m.require("troops",
               "a non-empty list of troops, generate to lay them out, or random_troops to draw "
               "them from the seed");
+  else
+    check_totals(c, vt ? *vt : vg ? *vg : *vr, *s);
 }
 
 }  // namespace
@@ -135,6 +131,12 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     }
     for (std::size_t i = 1; i < docs.size(); ++i)
       c.error(docs[i].Mark(), "", "expected a single YAML document, got another one here");
+    // Once it parses (a syntax error says more about a huge file than its size).
+    if (text.size() > kMaxScenarioBytes)
+      c.error(origin, "",
+              std::to_string(text.size()) + " bytes; expected at most " +
+                  std::to_string(kMaxScenarioBytes) +
+                  " (the simulator publishes the scenario whole, in one ScenarioText sample)");
   } catch (const YAML::Exception& e) {
     c.error(e.mark, "", "YAML syntax error: " + e.msg);
   }

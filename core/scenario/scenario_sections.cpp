@@ -12,14 +12,23 @@ void read_robot(Checker& c, const Value& v, DriveLimits* d, Validity* ok) {
     ok->geometry = ok->v_max = false;
     return;
   }
-  ok->geometry &= opt_number(c, m, "body_radius", kPositive + " (m)", kIsPositive, &d->body_radius);
-  opt_number(c, m, "half_axle", kPositive + " (m)", kIsPositive, &d->half_axle);
+  ok->geometry &= opt_number(c, m, "body_radius", kLength, kIsLength, &d->body_radius);
+  opt_number(c, m, "half_axle", kLength, kIsLength, &d->half_axle);
   bool vmax_given = false, vmin_given = false;
-  const bool wheel_ok =
-      opt_number(c, m, "wheel_speed_max", kPositive + " (m/s)", kIsPositive, &d->wheel_speed_max);
+  const bool wheel_ok = opt_number(
+      c, m, "wheel_speed_max", "a number in (0, " + num(kMaxWheelSpeed) + "] (m/s)",
+      [](double x) { return x > 0 && x <= kMaxWheelSpeed; }, &d->wheel_speed_max);
   d->v_max = d->wheel_speed_max;  // default: the wheels' limit
   ok->v_max = opt_number(c, m, "v_max", kPositive + " (m/s)", kIsPositive, &d->v_max, &vmax_given);
   if (!vmax_given) ok->v_max = wheel_ok;
+  // The paper's V_m = wheel_speed_max / (1 + b |kappa|) is wheel_speed_max on a
+  // straight path: no robot of the model drives faster.
+  if (vmax_given && ok->v_max && wheel_ok && d->v_max > d->wheel_speed_max) {
+    c.error(*m.get("v_max"),
+            "expected a number > 0 and <= wheel_speed_max = " + num(d->wheel_speed_max) +
+                " m/s (V_m on a straight path), got " + num(d->v_max));
+    ok->v_max = false;
+  }
   const bool vmin_ok =
       opt_number(c, m, "v_min", "a number >= 0 (m/s)", kNonNegative, &d->v_min, &vmin_given);
   if (ok->v_max && vmin_ok && !(d->v_min < d->v_max)) {
@@ -42,7 +51,7 @@ void read_control(Checker& c, const Value& v, SbcGains* sbc, FrenetGains* fr, Va
     if (ms.ok()) {
       opt_number(c, ms, "a1", kPositive + " (1/s)", kIsPositive, &sbc->a1);
       opt_number(c, ms, "a2", kPositive + " (1/s)", kIsPositive, &sbc->a2);
-      ok->geometry &= opt_number(c, ms, "d", kPositive + " (m)", kIsPositive, &sbc->d);
+      ok->geometry &= opt_number(c, ms, "d", kLength, kIsLength, &sbc->d);
     } else {
       ok->geometry = false;
     }
@@ -70,9 +79,8 @@ void read_sensing(Checker& c, const Value& v, AvoidanceParams* a, Validity* ok) 
   }
   bool range_given = false, avoid_given = false;
   const bool range_ok =
-      opt_number(c, m, "ray_range", kPositive + " (m)", kIsPositive, &a->ray_range, &range_given);
-  const bool avoid_ok =
-      opt_number(c, m, "d_avoid", kPositive + " (m)", kIsPositive, &a->d_avoid, &avoid_given);
+      opt_number(c, m, "ray_range", kLength, kIsLength, &a->ray_range, &range_given);
+  const bool avoid_ok = opt_number(c, m, "d_avoid", kLength, kIsLength, &a->d_avoid, &avoid_given);
   ok->geometry &= avoid_ok;
   if (range_ok && avoid_ok && !(a->d_avoid < a->ray_range)) {
     const Value where = m.get(avoid_given ? "d_avoid" : "ray_range").value_or(v);
@@ -89,17 +97,22 @@ void read_energy(Checker& c, const Value& v, EnergyParams* e) {
   opt_number(c, m, "e0", kPositive + " (J)", kIsPositive, &e->e0);
 }
 
-void read_method(Checker& c, const Value& v, MethodParams* p, Validity* ok) {
+void read_method(Checker& c, const Value& v, const DriveLimits& d, MethodParams* p, Validity* ok) {
   const MapReader m(c, v, {"arrive_radius", "arrive_speed", "final_gain", "r_proximity"},
                     "a map of method parameters");
   if (!m.ok()) {
     ok->geometry = false;
     return;
   }
-  opt_number(c, m, "arrive_radius", kPositive + " (m)", kIsPositive, &p->arrive_radius);
-  opt_number(c, m, "arrive_speed", kPositive + " (m/s)", kIsPositive, &p->arrive_speed);
+  opt_number(c, m, "arrive_radius", kLength, kIsLength, &p->arrive_radius);
+  bool speed_given = false;
+  if (opt_number(c, m, "arrive_speed", kPositive + " (m/s)", kIsPositive, &p->arrive_speed,
+                 &speed_given) &&
+      speed_given && ok->v_max && p->arrive_speed > d.v_max)
+    c.error(*m.get("arrive_speed"), "expected " + kPositive + " and <= v_max = " + num(d.v_max) +
+                                        " m/s, got " + num(p->arrive_speed));
   opt_number(c, m, "final_gain", kPositive + " (1/s)", kIsPositive, &p->final_gain);
-  ok->geometry &= opt_number(c, m, "r_proximity", kPositive + " (m)", kIsPositive, &p->r_proximity);
+  ok->geometry &= opt_number(c, m, "r_proximity", kLength, kIsLength, &p->r_proximity);
 }
 
 }  // namespace shoal::scenario_yaml

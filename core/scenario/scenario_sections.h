@@ -18,6 +18,7 @@ void read_robot(Checker& c, const Value& v, DriveLimits* d, Validity* ok);
 void read_control(Checker& c, const Value& v, SbcGains* sbc, FrenetGains* fr, Validity* ok);
 void read_sensing(Checker& c, const Value& v, AvoidanceParams* a, Validity* ok);
 void read_energy(Checker& c, const Value& v, EnergyParams* e);
-void read_method(Checker& c, const Value& v, MethodParams* p, Validity* ok);
+/// `d`: the robot model, whose v_max bounds arrive_speed.
+void read_method(Checker& c, const Value& v, const DriveLimits& d, MethodParams* p, Validity* ok);
 
 }  // namespace shoal::scenario_yaml

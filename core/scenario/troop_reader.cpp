@@ -22,8 +22,8 @@ std::optional<Vec2> read_point(Checker& c, const Value& v, bool with_heading,
                                    : MapReader(c, v, {"x", "y"}, "a point map");
   if (!m.ok()) return std::nullopt;
   std::optional<double> x, y;
-  if (const auto vx = m.require("x", "a number (m)")) x = number(c, *vx, "a number (m)", kAny);
-  if (const auto vy = m.require("y", "a number (m)")) y = number(c, *vy, "a number (m)", kAny);
+  if (const auto vx = m.require("x", kCoordinate)) x = number(c, *vx, kCoordinate, kIsCoordinate);
+  if (const auto vy = m.require("y", kCoordinate)) y = number(c, *vy, kCoordinate, kIsCoordinate);
   if (with_heading)
     if (const auto vh = m.get("heading")) *heading = number(c, *vh, "a number (rad)", kAny);
   if (!x || !y) return std::nullopt;
@@ -55,14 +55,14 @@ void read_formation(Checker& c, TroopContext& ctx, const Value& v, TroopSpec* t,
   // spacing: required for a named shape, rejected for custom.
   double spacing = 0;
   const auto vsp = m.get("spacing");
-  const std::string spacing_expect = kPositive + " (m)";
+  const std::string spacing_expect = kLength;
   if (custom && vsp) {
     c.error(*vsp, "not allowed with shape custom (the slots give the geometry)");
   } else if (!custom && !shape.empty() && !vsp) {
     m.require("spacing", spacing_expect + ", the distance between neighbours");
     ok = false;
   } else if (vsp) {
-    if (const auto d = number(c, *vsp, spacing_expect, kIsPositive))
+    if (const auto d = number(c, *vsp, spacing_expect, kIsLength))
       spacing = *d;
     else
       ok = false;
@@ -93,8 +93,7 @@ void read_formation(Checker& c, TroopContext& ctx, const Value& v, TroopSpec* t,
           continue;
         }
         std::optional<double> l, psi;
-        if (const auto vl = ms.require("l", kPositive + " (m)"))
-          l = number(c, *vl, kPositive + " (m)", kIsPositive);
+        if (const auto vl = ms.require("l", kLength)) l = number(c, *vl, kLength, kIsLength);
         if (const auto vp = ms.require("psi", "a number (rad)"))
           psi = number(c, *vp, "a number (rad)", kAny);
         if (l && psi)
@@ -134,11 +133,13 @@ void read_troop(Checker& c, TroopContext& ctx, const Value& v, TroopSpec* t) {
   const MapReader m(c, v, {"id", "robots", "start", "target", "cruise_speed", "formation"},
                     "a troop map");
   if (!m.ok()) return;
+  // Ids from 1: 0 stands for "none" in the messages (GroupInfo's plan_against)
+  // and for the coordinator in --kill and --stall.
   constexpr std::uint64_t kIdMax = std::numeric_limits<std::uint32_t>::max();
-  const std::string id_expect = "an integer >= 0";
+  const std::string id_expect = "an integer in [1, " + std::to_string(kIdMax) + "]";
 
   if (const auto vid = m.require("id", id_expect + ", unique among troops")) {
-    if (const auto id = integer(c, *vid, id_expect, 0, kIdMax)) {
+    if (const auto id = integer(c, *vid, id_expect, 1, kIdMax)) {
       t->id = static_cast<TroopId>(*id);
       const auto [it, fresh] =
           ctx.troop_ids.try_emplace(*id, FirstSeen{vid->path, vid->mark.line + 1});
@@ -149,17 +150,21 @@ void read_troop(Checker& c, TroopContext& ctx, const Value& v, TroopSpec* t) {
   }
 
   bool robots_known = false, ids_ok = false;
-  if (const auto vr = m.require("robots", "a non-empty list of robot ids (integers >= 0)")) {
+  if (const auto vr = m.require("robots", "a non-empty list of robot ids (integers >= 1)")) {
     if (!vr->node.IsSequence() || vr->node.size() == 0) {
-      c.error(*vr, "expected a non-empty list of robot ids (integers >= 0), got " +
+      c.error(*vr, "expected a non-empty list of robot ids (integers >= 1), got " +
                        (vr->node.IsSequence() ? std::string("an empty list") : describe(vr->node)));
+    } else if (vr->node.size() > kMaxTroopRobots) {
+      c.error(*vr, "expected at most " + std::to_string(kMaxTroopRobots) +
+                       " robots in a troop (the wire's bound), got " +
+                       std::to_string(vr->node.size()));
     } else {
       robots_known = true;
       ids_ok = true;
       std::size_t k = 0;
       for (const auto& item : vr->node) {
         const Value vi{item, item.Mark(), index_path(vr->path, k++)};
-        const auto id = integer(c, vi, id_expect, 0, kIdMax);
+        const auto id = integer(c, vi, id_expect, 1, kIdMax);
         t->robots.push_back(id ? static_cast<RobotId>(*id) : 0);
         if (!id) {
           ids_ok = false;

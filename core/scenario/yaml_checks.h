@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario/scenario_bounds.h"
 #include "scenario/scenario_loader.h"
 
 namespace shoal::scenario_yaml {
@@ -102,6 +103,13 @@ inline const std::string kPositive = "a number > 0";
 inline const auto kIsPositive = [](double x) { return x > 0; };
 inline const auto kNonNegative = [](double x) { return x >= 0; };
 inline const auto kAny = [](double) { return true; };
+/// A length or size (m) within the arena bound (scenario_bounds.h).
+inline const std::string kLength = "a number in (0, " + num(kArenaBound) + "] (m)";
+inline const auto kIsLength = [](double x) { return x > 0 && x <= kArenaBound; };
+/// A coordinate (m) within the arena bound.
+inline const std::string kCoordinate =
+    "a number in [-" + num(kArenaBound) + ", " + num(kArenaBound) + "] (m)";
+inline const auto kIsCoordinate = [](double x) { return x >= -kArenaBound && x <= kArenaBound; };
 
 /// Optional key: number satisfying ok into *out (left unchanged otherwise).
 /// Returns true when the value is usable (absent or valid).

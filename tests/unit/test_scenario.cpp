@@ -162,8 +162,8 @@ sensing: {ray_range: 0.2, d_avoid: 0.01}
 energy: {p_idle: 0, k_m: 0, e0: 100}
 method: {arrive_radius: 0.05, arrive_speed: 0.002, final_gain: 1, r_proximity: 0.2}
 troops:
-  - id: 0
-    robots: [0, 1, 2]
+  - id: 1
+    robots: [1, 2, 3]
     start: {x: -1, y: 0, heading: 0}
     target: {x: 1, y: 0}
     cruise_speed: +0.1e0
@@ -203,7 +203,7 @@ troops:
   EXPECT_DOUBLE_EQ(s.method.r_proximity, 0.2);
   ASSERT_EQ(s.troops.size(), 1u);
   const TroopSpec& t = s.troops[0];
-  EXPECT_EQ(t.id, 0u);
+  EXPECT_EQ(t.id, 1u);
   EXPECT_DOUBLE_EQ(t.cruise_speed, 0.1);
   EXPECT_EQ(t.formation.shape, "custom");
   ASSERT_EQ(t.formation.slots.size(), 2u);
@@ -398,7 +398,7 @@ colour: blue
   } catch (const ScenarioInvalid& e) {
     const auto& errors = e.errors();
     ASSERT_EQ(errors.size(), 4u) << joined(errors);
-    EXPECT_EQ(errors[0].format(), "t.yaml:2:5: dt: expected a number > 0 (s), got -1");
+    EXPECT_EQ(errors[0].format(), "t.yaml:2:5: dt: expected a number in [0.001, 1] (s), got -1");
     EXPECT_EQ(errors[1].format(),
               "t.yaml:8:19: troops[0].cruise_speed: expected a number > 0 and <= v_max (m/s), "
               "got 'fast'");
@@ -445,7 +445,8 @@ TEST(ScenarioLoader, FormationRequiredForSeveralRobots) {
 TEST(ScenarioLoader, StringWhereNumberExpected) {
   const auto e = only_error(with("spacing: 0.12", "spacing: wide"));
   EXPECT_EQ(e.format(),
-            "t.yaml:8:40: troops[0].formation.spacing: expected a number > 0 (m), got 'wide'");
+            "t.yaml:8:40: troops[0].formation.spacing: expected a number in (0, 1000] (m), got "
+            "'wide'");
   const auto quoted = only_error(with("cruise_speed: 0.08", "cruise_speed: \"0.08\""));
   EXPECT_EQ(quoted.key, "troops[0].cruise_speed");
   EXPECT_CONTAINS(quoted.message, "got the string \"0.08\"");
@@ -481,11 +482,12 @@ TEST(ScenarioLoader, ListWhereMapExpected) {
 
 TEST(ScenarioLoader, NonIntegerIds) {
   const auto e = only_error(with("id: 1", "id: 1.5"));
-  EXPECT_EQ(e.format(), "t.yaml:3:9: troops[0].id: expected an integer >= 0, got 1.5");
+  EXPECT_EQ(e.format(),
+            "t.yaml:3:9: troops[0].id: expected an integer in [1, 4294967295], got 1.5");
   const auto r = only_error(with("[1, 2, 3]", "[1, two, 3]"));
   EXPECT_EQ(r.key, "troops[0].robots[1]");
   EXPECT_EQ(r.column, 17);
-  EXPECT_CONTAINS(r.message, "expected an integer >= 0, got 'two'");
+  EXPECT_CONTAINS(r.message, "expected an integer in [1, 4294967295], got 'two'");
   EXPECT_EQ(only_error(with("[1, 2, 3]", "[1, -2, 3]")).key, "troops[0].robots[1]");
   EXPECT_CONTAINS(only_error(with("id: 1", "id: 4294967296")).message, "out of range");
   EXPECT_CONTAINS(only_error(with("id: 1", "id: 99999999999999999999999")).message, "out of range");

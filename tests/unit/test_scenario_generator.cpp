@@ -267,7 +267,7 @@ TEST(ScenarioGeneratorErrors, UnknownAndMissingKeys) {
                             "      formation: {shape: wedge, spacing: 0.12}\n"));
   EXPECT_EQ(missing.key, "generate[0].lanes.length");
   EXPECT_EQ(missing.line, 4);
-  EXPECT_CONTAINS(missing.message, "missing required key: expected a number > 0 (m)");
+  EXPECT_CONTAINS(missing.message, "missing required key: expected a number in (0, 1000] (m)");
   const auto kind = only_error("name: g\ngenerate:\n  - circle: {count: 2}\n");
   EXPECT_EQ(kind.key, "generate[0].circle");
   EXPECT_CONTAINS(kind.message, "unknown key; expected one of: lanes, head_on_pairs");
@@ -281,7 +281,7 @@ TEST(ScenarioGeneratorErrors, BadNumbersAreLocated) {
       "name: g\ngenerate:\n  - head_on_pairs: {pairs: 2, size: 3, gap: -1, cruise_speed: 0.08, "
       "formation: {shape: wedge, spacing: 0.12}}\n");
   EXPECT_EQ(gap.key, "generate[0].head_on_pairs.gap");
-  EXPECT_EQ(gap.message, "expected a number > 0 (m), got -1");
+  EXPECT_EQ(gap.message, "expected a number in (0, 1000] (m), got -1");
   const auto origin = only_error(lanes_with(kGood + "      origin: {x: 1}\n"));
   EXPECT_EQ(origin.key, "generate[0].lanes.origin.y");
   EXPECT_CONTAINS(origin.message, "missing required key");
