@@ -9,6 +9,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "cli_checks.h"
 #include "run_id.h"
 
 #include <chrono>
@@ -98,7 +99,8 @@ void add_discovery_options(CLI::App& app, DdsOptions& dds) {
          "simple (default): multicast announcements; server: a Fast DDS Discovery Server")
       ->check(CLI::IsMember({"simple", "server"}));
   app.add_option("--discovery-address", dds.discovery_address,
-                 "the Discovery Server's IPv4:PORT (default 127.0.0.1:11811+domain)");
+                 "the Discovery Server's IPv4:PORT (default 127.0.0.1:11811+domain)")
+      ->check(cli::ipv4_port());
 }
 
 void add_monitoring_options(CLI::App& app, DdsOptions& dds) {

@@ -6,11 +6,13 @@
 #include <fstream>
 #include <iostream>
 
+#include "cli_checks.h"
 #include "participant.h"
 #include "paths.h"
 #include "process_setup.h"
 #include "run_command.h"
 #include "run_id.h"
+#include "scenario/scenario_bounds.h"
 #include "scenario/scenario_loader.h"
 
 namespace fs = std::filesystem;
@@ -89,23 +91,24 @@ CLI::App* add_compose_command(CLI::App& app, ComposeOptions& o) {
   c->add_option("--out", o.out, "folder for compose.yaml and run/")->required();
   c->add_flag("--agent-per-troop", o.agent_per_troop, "one agent service per troop");
   c->add_option("--robots-per-agent", o.robots_per_agent, "robots hosted per agent service")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::integer_in(1, kMaxTroopRobots, "robots per agent service"));
   c->add_option("--discovery", o.discovery,
                 "simple (multicast, default) or server (a fast-discovery-server service)")
       ->check(CLI::IsMember({"simple", "server"}));
   c->add_option("--transport", o.transport,
                 "udp (default: deploy/profiles/udp.xml) or shm (one IPC and network namespace)")
       ->check(CLI::IsMember({"udp", "shm"}));
-  c->add_option("--image", o.image, "image of every service (default localhost/shoal:latest)");
+  c->add_option("--image", o.image, "image of every service (default localhost/shoal:latest)")
+      ->check(cli::non_empty("an image name"));
   c->add_option("--mode", o.mode, "lockstep (default) or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   c->add_option("--domain", o.domain, "DDS domain id (default $SHOAL_DOMAIN, else the scenario's)")
-      ->check(CLI::Range(0, 232));
+      ->check(cli::domain_id());
   add_run_option(*c, o.run, "default: one of its own");
   c->add_option("--ready-timeout", o.ready_timeout_s, "seconds to wait for every process")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::wait_seconds());
   c->add_option("--loss-timeout", o.loss_timeout_s, "seconds of silence before a robot is lost")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::wait_seconds());
   return c;
 }
 

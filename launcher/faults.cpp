@@ -1,5 +1,8 @@
 #include "faults.h"
 
+#include "scenario/scenario_bounds.h"
+
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -12,11 +15,15 @@ std::string number(double x) {
   return b;
 }
 
-/// All of t as a non-negative decimal number, or throws.
+/// Seconds at most: one day, the longest run (core/scenario/scenario_bounds.h).
+constexpr double kMaxSeconds = kMaxTimeLimit;
+
+/// All of t as a finite decimal number in [0, kMaxSeconds], or throws (inf and
+/// nan included: a stall for ever is a kill).
 double non_negative(const std::string& t) {
   std::size_t used = 0;
   const double v = std::stod(t, &used);
-  if (used != t.size() || !(v >= 0)) throw std::invalid_argument(t);
+  if (used != t.size() || !(v >= 0) || !std::isfinite(v)) throw std::invalid_argument(t);
   return v;
 }
 
@@ -27,7 +34,7 @@ Fault parse_fault(const std::string& text, bool stall, const Scenario& s, bool c
   Fault f;
   const std::string flag = stall ? "--stall" : "--kill";
   const std::string form = stall ? "ROBOT@SECONDS:DURATION or coordinator@SECONDS:DURATION, "
-                                   "e.g. 4@3.5:2"
+                                   "DURATION in (0, 86400] s, e.g. 4@3.5:2"
                                  : "ROBOT@SECONDS or coordinator@SECONDS, e.g. 4@3.5";
   const std::string where = flag + " " + text + ": ";
   try {
@@ -47,7 +54,7 @@ Fault parse_fault(const std::string& text, bool stall, const Scenario& s, bool c
       if (colon == std::string::npos) throw std::invalid_argument(text);
       f.for_s = non_negative(when.substr(colon + 1));
       when = when.substr(0, colon);
-      if (f.for_s <= 0) throw std::invalid_argument(text);
+      if (f.for_s <= 0 || f.for_s > kMaxSeconds) throw std::invalid_argument(text);
     }
     f.at_s = non_negative(when);
   } catch (const std::logic_error&) {

@@ -1,21 +1,29 @@
 // shoal: the launcher — run, validate, list, report.
 #include <CLI/CLI.hpp>
 
-#include <charconv>
 #include <cstdint>
 #include <fstream>
 #include <iostream>
+#include <limits>
 
+#include "cli_checks.h"
 #include "compose_command.h"
 #include "monitor_command.h"
 #include "paths.h"
 #include "process_setup.h"
 #include "run_command.h"
+#include "scenario/scenario_bounds.h"
 #include "scenario/scenario_loader.h"
 #include "summary.h"
 #include "sweep_command.h"
 
 namespace {
+
+constexpr std::uint64_t kMaxSeed = std::numeric_limits<std::uint64_t>::max();
+// Bounds that catch a typo: far more threads than a machine has cores, far
+// more DDS runs than a sweep's sample needs.
+constexpr std::uint64_t kMaxJobs = 1024;
+constexpr std::uint64_t kMaxConfirm = 1000;
 
 int validate(const std::vector<std::string>& files) {
   int rc = 0;
@@ -61,19 +69,20 @@ int main(int argc, char** argv) {
                   "scenario file or built-in name (default: paper-head-on)");
   auto* mode = run->add_option("--mode", ro.mode, "lockstep (default) or realtime")
                    ->check(CLI::IsMember({"lockstep", "realtime"}));
-  auto* rate = run->add_option("--rate", ro.rate_hz, "realtime tick rate (Hz, default 20)")
-                   ->check(CLI::PositiveNumber);
+  auto* rate =
+      run->add_option("--rate", ro.rate_hz, "realtime tick rate (Hz, default 20)")
+          ->check(shoal::cli::number_in(0, shoal::cli::kMaxRateHz, true, "a tick rate", "Hz"));
   run->add_option("--out", ro.out, "run folder (default runs/<scenario>-<timestamp>)");
   run->add_option("--domain", ro.domain,
                   "DDS domain id (default $SHOAL_DOMAIN, else the scenario's)")
-      ->check(CLI::Range(0, 232));
+      ->check(shoal::cli::domain_id());
   run->add_option("--robots-per-agent", ro.robots_per_agent, "robots hosted per agent process")
-      ->check(CLI::PositiveNumber);
+      ->check(shoal::cli::integer_in(1, shoal::kMaxTroopRobots, "robots per agent process"));
   run->add_flag("--agent-per-troop", ro.agent_per_troop, "one agent process per troop");
   run->add_option("--ready-timeout", ro.ready_timeout_s,
                   "seconds to wait for every process to start (default 60, plus 1 per agent "
                   "process beyond 20)")
-      ->check(CLI::PositiveNumber);
+      ->check(shoal::cli::wait_seconds());
   shoal::add_run_option(*run, ro.run, "default: one of its own");
   run->add_option("--discovery", ro.discovery,
                   "simple, server (a Fast DDS Discovery Server for the run) or auto (default: "
@@ -96,23 +105,16 @@ int main(int argc, char** argv) {
   auto* delay = run->add_option("--tracking-delay", ro.tracking_delays,
                                 "ROBOT=TICKS: delay that robot's pose");
   run->add_option("--loss-timeout", ro.loss_timeout_s, "seconds of silence before a robot is lost")
-      ->check(CLI::PositiveNumber);
+      ->check(shoal::cli::wait_seconds());
   run->add_option("--profile", ro.profile, "Fast DDS XML profiles file")->check(CLI::ExistingFile);
-  run->add_option("--log-level", ro.log_level, "log level of the child processes");
+  run->add_option("--log-level", ro.log_level, "log level of the child processes")
+      ->check(shoal::cli::log_level());
   run->add_flag("--quiet,-q", ro.quiet, "print nothing but errors");
   run->add_option("--strategy", ro.strategy, "lorenz (default), none or keep-right")
       ->check(CLI::IsMember({"lorenz", "none", "keep-right"}));
   run->add_option("--seed", ro.seed,
                   "overrides the scenario's seed (random_troops are drawn again from it)")
-      ->check(CLI::Validator(  // CLI11 itself takes -1 and 2^64 for 2^64 - 1
-          [](std::string& v) {
-            std::uint64_t n = 0;
-            const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
-            return !v.empty() && ec == std::errc() && end == v.data() + v.size()
-                       ? std::string()
-                       : "expected an integer in [0, 2^64 - 1], got " + v;
-          },
-          ""));
+      ->check(shoal::cli::integer_in(0, kMaxSeed, "a seed"));
   run->add_flag("--no-coordinator", ro.no_coordinator,
                 "never start shoal-coordinator: the leaders arbitrate by themselves");
   run->add_flag("--in-process", ro.in_process,
@@ -140,11 +142,14 @@ int main(int argc, char** argv) {
       "seeded sample confirmed through DDS processes");
   sweep->add_option("--out", so.out_dir,
                     "folder for sweep.md and sweep.json (default bench/results)");
-  sweep->add_option("--jobs", so.jobs, "threads (default: one per core)");
-  sweep->add_option("--confirm", so.confirm, "cells re-run through DDS processes (default 9)");
+  sweep->add_option("--jobs", so.jobs, "threads (default: one per core)")
+      ->check(shoal::cli::integer_in(1, kMaxJobs, "threads"));
+  sweep->add_option("--confirm", so.confirm, "cells re-run through DDS processes (default 9)")
+      ->check(shoal::cli::integer_in(0, kMaxConfirm, "cells to confirm"));
   sweep->add_option("--domain", so.domain, "DDS domain of the confirmation runs")
-      ->check(CLI::Range(0, 232));
-  sweep->add_option("--seed", so.seed, "seed of the confirmation sample (default 42)");
+      ->check(shoal::cli::domain_id());
+  sweep->add_option("--seed", so.seed, "seed of the confirmation sample (default 42)")
+      ->check(shoal::cli::integer_in(0, kMaxSeed, "a seed"));
   sweep->add_flag("--quick", so.quick, "90-degree steps and one speed ratio: a smoke test");
   sweep->add_option("--only", so.only,
                     "regex on cell names (e.g. 'a90-r2.0-6x6-lorenz'): run only those cells, "

@@ -26,6 +26,7 @@
 #include "scenario/scenario_loader.h"
 #include "shm_ports.h"
 #include "summary.h"
+#include "tracking_delay.h"
 #include "wire_limits.h"
 #include "wiring.h"
 #include "world/recording.h"
@@ -239,6 +240,7 @@ int run_scenario(const RunOptions& o) {
     for (const auto& k : o.stalls)
       faults.push_back(parse_fault(k, true, s, coordinator_runs, why_not));
     losses = run::parse_losses(o.losses, s);
+    run::parse_tracking_delays(o.tracking_delays, &s);
     domain = resolve_domain(o.domain, s.domain);
   } catch (const ScenarioInvalid& e) {
     std::cerr << e.what() << "\n";

@@ -77,6 +77,14 @@ int run_sweep(const SweepOptions& o) {
               << "sweep-a90-r2.0-6x6-lorenz)\n";
     return 2;
   }
+  // The sample is drawn from the two-troop cells: asking for more could never end.
+  const auto pairs = static_cast<std::size_t>(
+      std::count_if(cells.begin(), cells.end(), [](const Cell& c) { return c.troops == 2; }));
+  if (!filter && o.confirm > pairs) {
+    std::cerr << "shoal sweep: --confirm " << o.confirm << ": expected at most " << pairs
+              << ", the two-troop cells this sweep runs\n";
+    return 2;
+  }
   if (!o.scenarios.empty()) {
     fs::create_directories(o.scenarios);
     for (const Cell& c : cells) std::ofstream(fs::path(o.scenarios) / (c.name + ".yaml")) << c.yaml;

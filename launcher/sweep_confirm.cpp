@@ -40,7 +40,10 @@ Confirmations confirm_over_dds(const std::vector<Cell>& cells, const SweepOption
           pool_cells.push_back(i);
       if (!pool_cells.empty()) sample.push_back(pool_cells[rng() % pool_cells.size()]);
     }
-  while (sample.size() < o.confirm) {
+  std::size_t eligible = 0;  // cells that may be drawn: the loop below ends
+  for (const Cell& c : cells)
+    eligible += c.troops == 2 && c.status == Status::run && c.error.empty();
+  while (sample.size() < std::min<std::size_t>(o.confirm, eligible)) {
     const std::size_t i = rng() % cells.size();
     if (cells[i].troops == 2 && cells[i].status == Status::run && cells[i].error.empty() &&
         std::find(sample.begin(), sample.end(), i) == sample.end())

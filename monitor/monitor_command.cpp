@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "cli_checks.h"
 #include "monitor_node.h"
 #include "process_setup.h"
 #include "render.h"
@@ -109,21 +110,22 @@ CLI::App* add_monitor_command(CLI::App& app, MonitorOptions& o) {
       "a live view of the swarms on a domain: troops, topic rates, loop latency, "
       "participants (it writes nothing, the runs go on as without it)");
   m->add_option("--domain", o.domain, "DDS domain id (default $SHOAL_DOMAIN, else 42)")
-      ->check(CLI::Range(0, 232));
+      ->check(cli::domain_id());
   add_run_option(*m, o.run, "default: every run on the domain, each in its own block");
   m->add_flag("--once", o.once,
               "wait for a running run, watch one window of traffic, print it and exit");
   m->add_flag("--json", o.json, "with --once: print one JSON document (docs/monitor.md)");
   m->add_option("--window", o.window_s, "seconds the rates and latency are taken over (default 1)")
-      ->check(CLI::Range(0.1, 60.0));
+      ->check(cli::number_in(0.1, 60, false, "a number of seconds", ""));
   m->add_option("--timeout", o.timeout_s,
                 "with --once: seconds to wait for a running run (default 30)")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::wait_seconds());
   m->add_option("--prometheus", o.prometheus_port,
                 "serve the Prometheus text format on http://0.0.0.0:PORT/metrics")
-      ->check(CLI::Range(1, 65535));
+      ->check(cli::integer_in(1, 65535, "a TCP port"));
   m->add_option("--profile", o.profile, "Fast DDS XML profiles file")->check(CLI::ExistingFile);
-  m->add_option("--log-level", o.log_level, "log level (default $SHOAL_LOG_LEVEL, else warn)");
+  m->add_option("--log-level", o.log_level, "log level (default $SHOAL_LOG_LEVEL, else warn)")
+      ->check(cli::log_level());
   add_discovery_options(*m, o.dds);
   return m;
 }

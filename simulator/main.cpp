@@ -2,10 +2,12 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "cli_checks.h"
 #include "process_setup.h"
 #include "run_id.h"
 #include "scenario/scenario_loader.h"
 #include "sim_node.h"
+#include "tracking_delay.h"
 #include "wire_limits.h"
 
 int main(int argc, char** argv) {
@@ -21,19 +23,21 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--out", o.out_dir, "run folder for report.json, recording.csv, trajectories.svg");
   app.add_option("--domain", domain, "DDS domain id (default $SHOAL_DOMAIN, else the scenario's)")
-      ->check(CLI::Range(0, 232));
+      ->check(shoal::cli::domain_id());
   app.add_option("--mode", mode, "lockstep (default) or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
-  app.add_option("--rate", o.rate_hz, "realtime tick rate (Hz)")->check(CLI::PositiveNumber);
+  app.add_option("--rate", o.rate_hz, "realtime tick rate (Hz)")
+      ->check(shoal::cli::number_in(0, shoal::cli::kMaxRateHz, true, "a tick rate", "Hz"));
   app.add_option("--ready-timeout", o.ready_timeout_s, "seconds to wait for every agent")
-      ->check(CLI::PositiveNumber);
+      ->check(shoal::cli::wait_seconds());
   app.add_option("--loss-timeout", o.loss_timeout_s, "seconds of silence before a robot is lost")
-      ->check(CLI::PositiveNumber);
+      ->check(shoal::cli::wait_seconds());
   app.add_option("--tracking-delay", delays, "ROBOT=TICKS: report ROBOT's pose TICKS ticks late");
   shoal::add_run_option(app, o.run_id, "default: one of its own");
   app.add_option("--mark-at", o.marks_s,
                  "SECONDS: print 'mark: SECONDS' once the run's clock reaches it (repeatable)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(shoal::cli::number_in(0, shoal::cli::kMaxWaitSeconds, false,
+                                    "seconds on the run's clock", ""));
   app.add_option("--lose", losses,
                  "ROBOT@TICK: declare ROBOT lost at tick TICK (before that tick's RunStatus) "
                  "and hear its commands no more (repeatable)");
@@ -43,24 +47,14 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   shoal::add_discovery_options(app, o.dds);
   shoal::add_monitoring_options(app, o.dds);
-  app.add_option("--log-level", log_level,
-                 "trace|debug|info|warn|error (default $SHOAL_LOG_LEVEL)");
+  app.add_option("--log-level", log_level, "trace|debug|info|warn|error (default $SHOAL_LOG_LEVEL)")
+      ->check(shoal::cli::log_level());
   try {
     app.parse(argc, argv);
-    for (const auto& d : delays) {
-      const auto eq = d.find('=');
-      std::size_t used_a = 0, used_b = 0;
-      if (eq == std::string::npos)
-        throw CLI::ValidationError("--tracking-delay", d + ": expected ROBOT=TICKS");
-      try {
-        const unsigned long robot = std::stoul(d.substr(0, eq), &used_a);
-        const unsigned long ticks = std::stoul(d.substr(eq + 1), &used_b);
-        if (used_a != eq || used_b != d.size() - eq - 1 || ticks > 60)
-          throw std::invalid_argument(d);
-        o.tracking_delay[static_cast<shoal::RobotId>(robot)] = static_cast<unsigned>(ticks);
-      } catch (const std::logic_error&) {
-        throw CLI::ValidationError("--tracking-delay", d + ": expected ROBOT=TICKS, TICKS <= 60");
-      }
+    try {
+      o.tracking_delay = shoal::run::parse_tracking_delays(delays, nullptr);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError(e.what());
     }
   } catch (const CLI::ParseError& e) {
     return shoal::usage_exit(app, e);
