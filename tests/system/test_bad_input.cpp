@@ -1,13 +1,17 @@
-// Bad input: rejected before anything starts, with file:line:col: key: what was expected, exit 2.
+// Bad input, refused before anything starts with exit 2: scenarios with
+// file:line:col: key: what was expected, and option values naming the option.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 #include <utility>
 
+#include "command.h"
 #include "run_support.h"
 
+using shoal::test::run_command;
 using shoal::test::shoal_cmd;
 using shoal::test::write_temp_file;
 
@@ -74,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"ZeroSpeed", "cruise_speed: 0.08", "cruise_speed: 0",
              R"(7:19: troops\[0\]\.cruise_speed: expected a number > 0)"},
         Case{"NegativeSize", "spacing: 0.12", "spacing: -0.12",
-             R"(8:\d+: troops\[0\]\.formation\.spacing: expected a number > 0)"},
+             R"(8:\d+: troops\[0\]\.formation\.spacing: expected a number in \(0, 1000\])"},
         Case{"DuplicateRobot", "robots: [1, 2, 3]", "robots: [1, 2, 2]",
              R"(4:\d+: troops\[0\]\.robots\[2\]: duplicate robot id 2)"},
         Case{"DuplicateTroop", "    formation: {shape: wedge, spacing: 0.12}\n",
@@ -84,7 +88,16 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"TargetEqualsStart", "target: {x: 1, y: 0}", "target: {x: 0, y: 0}",
              R"(6:\d+: troops\[0\]\.target: expected a target at least 1 mm from start)"},
         Case{"OverlappingSlots", "spacing: 0.12", "spacing: 0.05",
-             R"(8:\d+: troops\[0\]\.formation\.spacing: .*overlap)"}),
+             R"(8:\d+: troops\[0\]\.formation\.spacing: .*overlap)"},
+        // Physical ranges (docs/scenario.md "Ranges").
+        Case{"TickTooShort", "name: probe\n", "name: probe\ndt: 1e-300\n",
+             R"(2:5: dt: expected a number in \[0\.001, 1\] \(s\), got 1e-300)"},
+        Case{"RunTooLong", "name: probe\n", "name: probe\ntime_limit: 1e300\n",
+             R"(2:13: time_limit: expected a number in \(0, 86400\] \(s\))"},
+        Case{"TargetOutsideTheArena", "target: {x: 1, y: 0}", "target: {x: 1e308, y: 0}",
+             R"(6:17: troops\[0\]\.target\.x: expected a number in \[-1000, 1000\] \(m\))"},
+        Case{"FasterThanTheRobot", "cruise_speed: 0.08", "cruise_speed: 3",
+             R"(7:19: troops\[0\]\.cruise_speed: .*<= v_max = 0\.129 m/s)"}),
     [](const auto& p) { return std::string(p.param.name); });
 
 TEST(BadInput, UnknownFlagPrintsUsageAndExitsTwo) {
@@ -193,5 +206,175 @@ TEST(BadInput, RunFolderThatIsAFileIsRefused) {
   EXPECT_NE(r.output.find("--out " + file), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("expected a folder path"), std::string::npos) << r.output;
 }
+
+struct BadOption {
+  const char* name;
+  std::vector<std::string> argv;  // argv[0]: a program in SHOAL_BINARY_DIR
+  std::string says;               // the message names the option and value, and what was expected
+};
+
+void PrintTo(const BadOption& b, std::ostream* os) {
+  *os << b.name;
+}
+
+class BadOptions : public ::testing::TestWithParam<BadOption> {};
+
+TEST_P(BadOptions, AreRefusedNamingTheOptionAndExitTwo) {
+  const BadOption& b = GetParam();
+  std::vector<std::string> argv = b.argv;
+  argv[0] = std::string(SHOAL_BINARY_DIR) + "/" + argv[0];
+  const std::string out =
+      (std::filesystem::temp_directory_path() / ("shoal-bad-option-" + std::to_string(::getpid())))
+          .string();
+  if (b.argv[0] == "shoal" && b.argv.size() > 1 && b.argv[1] == "run") {
+    argv.insert(argv.end(), {"--out", out});
+    if (std::find(argv.begin(), argv.end(), "--domain") == argv.end())
+      argv.insert(argv.end(), {"--domain", "1"});  // never 0 or 42, should it start
+  }
+  const auto r = run_command(argv);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(b.says), std::string::npos) << "expected: " << b.says << "\n" << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "a run started";  // refused before anything starts
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, BadOptions,
+    ::testing::Values(
+        // shoal run
+        BadOption{"RunRateHuge",
+                  {"shoal", "run", "one-troop", "--mode", "realtime", "--rate", "1e9"},
+                  "--rate: expected a tick rate in (0, 1000] Hz, got 1e9"},
+        BadOption{"RunRateText",
+                  {"shoal", "run", "one-troop", "--rate", "fast"},
+                  "--rate: expected a tick rate in (0, 1000] Hz, got fast"},
+        BadOption{"RunLossTimeoutHuge",
+                  {"shoal", "run", "one-troop", "--loss-timeout", "1e300"},
+                  "--loss-timeout: expected a number of seconds in (0, 86400], got 1e300"},
+        BadOption{"RunReadyTimeoutInf",
+                  {"shoal", "run", "one-troop", "--ready-timeout", "inf"},
+                  "--ready-timeout: expected a number of seconds in (0, 86400], got inf"},
+        BadOption{"RunReadyTimeoutNan",
+                  {"shoal", "run", "one-troop", "--ready-timeout", "nan"},
+                  "--ready-timeout: expected a number of seconds in (0, 86400], got nan"},
+        BadOption{"RunRobotsPerAgentZero",
+                  {"shoal", "run", "one-troop", "--robots-per-agent", "0"},
+                  "--robots-per-agent: expected robots per agent process, an integer in [1, 64], "
+                  "got 0"},
+        BadOption{"RunSeedNegative",
+                  {"shoal", "run", "one-troop", "--seed", "-1"},
+                  "--seed: expected a seed, an integer in [0, 18446744073709551615], got -1"},
+        BadOption{"RunSeedTooLarge",
+                  {"shoal", "run", "one-troop", "--seed", "18446744073709551616"},
+                  "--seed: expected a seed"},
+        BadOption{"RunDomainTooHigh",
+                  {"shoal", "run", "--domain", "233", "one-troop"},
+                  "--domain: expected a DDS domain id, an integer in [0, 232], got 233"},
+        BadOption{
+            "RunLogLevel",
+            {"shoal", "run", "one-troop", "--log-level", "loud"},
+            "--log-level: expected trace, debug, info, warn, error, critical or off, got loud"},
+        BadOption{"RunKillMalformed",
+                  {"shoal", "run", "one-troop", "--kill", "4"},
+                  "--kill 4: expected ROBOT@SECONDS"},
+        BadOption{"RunKillUnknownRobot",
+                  {"shoal", "run", "one-troop", "--kill", "99@3"},
+                  "--kill: robot 99 is not in scenario one-troop"},
+        BadOption{"RunKillPastTheLimit",
+                  {"shoal", "run", "one-troop", "--kill", "4@1e300"},
+                  "--kill 4@1e300: at 1e+300 s, not before scenario one-troop's time limit"},
+        BadOption{"RunStallForEver",
+                  {"shoal", "run", "one-troop", "--stall", "4@3:inf"},
+                  "--stall 4@3:inf: expected ROBOT@SECONDS:DURATION"},
+        BadOption{"RunLoseUnknownRobot",
+                  {"shoal", "run", "one-troop", "--lose", "99@10"},
+                  "--lose 99@10: "},
+        BadOption{"RunLosePastTheLimit",
+                  {"shoal", "run", "one-troop", "--lose", "4@1000000"},
+                  "--lose 4@1000000: "},
+        BadOption{"RunTrackingDelayMalformed",
+                  {"shoal", "run", "one-troop", "--tracking-delay", "4:2"},
+                  "--tracking-delay 4:2: expected ROBOT=TICKS"},
+        BadOption{"RunTrackingDelayTooLong",
+                  {"shoal", "run", "one-troop", "--tracking-delay", "4=61"},
+                  "--tracking-delay 4=61: expected ROBOT=TICKS, ROBOT a robot id (>= 1) and TICKS "
+                  "an integer in [0, 60]"},
+        BadOption{"RunTrackingDelayUnknownRobot",
+                  {"shoal", "run", "one-troop", "--tracking-delay", "99=2"},
+                  "--tracking-delay 99=2: robot 99 is not in scenario one-troop"},
+        BadOption{"CoordinatorDiscoveryAddress",
+                  {"shoal-coordinator", "--discovery-address", "localhost"},
+                  "--discovery-address: expected IPv4:PORT (e.g. 10.42.7.10:11818, PORT in [1, "
+                  "65535]), got localhost"},
+        // shoal sweep, monitor, compose
+        BadOption{"SweepJobsZero",
+                  {"shoal", "sweep", "--jobs", "0"},
+                  "--jobs: expected threads, an integer in [1, 1024], got 0"},
+        BadOption{"SweepConfirmMoreThanCells",
+                  {"shoal", "sweep", "--quick", "--confirm", "999"},
+                  "--confirm 999: expected at most "},
+        BadOption{"SweepSeedText",
+                  {"shoal", "sweep", "--seed", "x"},
+                  "--seed: expected a seed, an integer in [0, 18446744073709551615], got x"},
+        BadOption{"SweepDomain",
+                  {"shoal", "sweep", "--domain", "-3"},
+                  "--domain: expected a DDS domain id, an integer in [0, 232], got -3"},
+        BadOption{"MonitorWindowNegative",
+                  {"shoal", "monitor", "--window", "-1"},
+                  "--window: expected a number of seconds in [0.1, 60], got -1"},
+        BadOption{"MonitorTimeoutInf",
+                  {"shoal", "monitor", "--once", "--timeout", "inf"},
+                  "--timeout: expected a number of seconds in (0, 86400], got inf"},
+        BadOption{"MonitorPrometheusPort",
+                  {"shoal", "monitor", "--prometheus", "70000"},
+                  "--prometheus: expected a TCP port, an integer in [1, 65535], got 70000"},
+        BadOption{"ComposeRobotsPerAgent",
+                  {"shoal", "compose", "one-troop", "--out", "/tmp/x", "--robots-per-agent", "0"},
+                  "--robots-per-agent: expected robots per agent service, an integer in [1, 64], "
+                  "got 0"},
+        BadOption{"ComposeLossTimeout",
+                  {"shoal", "compose", "one-troop", "--out", "/tmp/x", "--loss-timeout", "-2"},
+                  "--loss-timeout: expected a number of seconds in (0, 86400], got -2"},
+        BadOption{"ComposeImageEmpty",
+                  {"shoal", "compose", "one-troop", "--out", "/tmp/x", "--image", ""},
+                  "--image: expected an image name, got an empty value"},
+        BadOption{"ComposeDomain",
+                  {"shoal", "compose", "one-troop", "--out", "/tmp/x", "--domain", "233"},
+                  "--domain: expected a DDS domain id, an integer in [0, 232], got 233"},
+        // the processes
+        BadOption{"AgentRobotZero",
+                  {"shoal-agent", "--robot", "0"},
+                  "--robot: expected a robot id, an integer in [1, 4294967295], got 0"},
+        BadOption{"AgentRobotsOneBad",
+                  {"shoal-agent", "--robots", "1,x,3"},
+                  "--robots: expected a robot id, an integer in [1, 4294967295], got x"},
+        BadOption{"AgentScenarioWaitInf",
+                  {"shoal-agent", "--robot", "1", "--scenario-wait", "inf"},
+                  "--scenario-wait: expected a number of seconds in (0, 86400], got inf"},
+        BadOption{"AgentTroopAgents",
+                  {"shoal-agent", "--robot", "1", "--troop-agents", "65"},
+                  "--troop-agents: expected agent processes, an integer in [0, 64], got 65"},
+        BadOption{"AgentDomain",
+                  {"shoal-agent", "--robot", "1", "--domain", "233"},
+                  "--domain: expected a DDS domain id, an integer in [0, 232], got 233"},
+        BadOption{"SimRateZero",
+                  {"shoal-sim", "--scenario", "/dev/null", "--rate", "0"},
+                  "--rate: expected a tick rate in (0, 1000] Hz, got 0"},
+        BadOption{"SimMarkAtNegative",
+                  {"shoal-sim", "--scenario", "/dev/null", "--mark-at", "-1"},
+                  "--mark-at: expected seconds on the run's clock in [0, 86400], got -1"},
+        BadOption{"SimTrackingDelay",
+                  {"shoal-sim", "--scenario", "/dev/null", "--tracking-delay", "0=2"},
+                  "--tracking-delay 0=2: expected ROBOT=TICKS"},
+        BadOption{
+            "SimLogLevel",
+            {"shoal-sim", "--scenario", "/dev/null", "--log-level", "chatty"},
+            "--log-level: expected trace, debug, info, warn, error, critical or off, got chatty"},
+        BadOption{"CoordinatorIdleTimeout",
+                  {"shoal-coordinator", "--idle-timeout", "0"},
+                  "--idle-timeout: expected a number of seconds in (0, 86400], got 0"},
+        BadOption{"CoordinatorRunAgents",
+                  {"shoal-coordinator", "--run-agents", "-1"},
+                  "--run-agents: expected agent processes, an integer in [0, 4096], got -1"}),
+    [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace
