@@ -31,6 +31,7 @@
 #include "scenario/scenario_loader.h"
 #include "shm_ports.h"
 #include "summary.h"
+#include "tracking_delay.h"
 #include "wire_limits.h"
 #include "wiring.h"
 #include "world/recording.h"
@@ -265,6 +266,7 @@ int run_scenario(const RunOptions& o) {
     if (const auto e = watchdog_range_error(given, s.command_watchdog, o.loss_timeout_s);
         !e.empty())
       throw std::invalid_argument(e);
+    run::parse_tracking_delays(o.tracking_delays, &s);
     domain = resolve_domain(o.domain, s.domain);
   } catch (const ScenarioInvalid& e) {
     std::cerr << e.what() << "\n";
