@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace shoal {
 namespace {
@@ -182,16 +183,19 @@ std::vector<Vec2> astar(const Vec2& start, const Vec2& goal, const Field& f,
     return std::pair<int, int>{static_cast<int>(std::lround((q.x() - lo.x()) / p.cell)),
                                static_cast<int>(std::lround((q.y() - lo.y()) / p.cell))};
   };
-  const auto [si, sj] = cell_of(start);
-  const auto [gi, gj] = cell_of(goal);
+  const std::pair<int, int> start_cell = cell_of(start), goal_cell = cell_of(goal);
+  const auto [si, sj] = start_cell;
+  const auto [gi, gj] = goal_cell;
   const auto index = [nx](int i, int j) { return static_cast<std::size_t>(j) * nx + i; };
   const std::size_t n = static_cast<std::size_t>(nx) * ny;
   std::vector<double> cost(n, kInf);
   std::vector<std::int64_t> from(n, -1);
   std::vector<signed char> state(n, 0);  // 0 unknown, 1 free, -1 blocked
+  // Cells, not the bindings: clang 14 (the fuzz build) cannot capture a binding.
   const auto free_cell = [&](int i, int j) {
     signed char& s = state[index(i, j)];
-    if (s == 0) s = (i == si && j == sj) || (i == gi && j == gj) || f.clear(centre(i, j)) ? 1 : -1;
+    const std::pair<int, int> c{i, j};
+    if (s == 0) s = c == start_cell || c == goal_cell || f.clear(centre(i, j)) ? 1 : -1;
     return s == 1;
   };
   // A cell's crowding, once: up to eight neighbours relax into it.
