@@ -5,7 +5,13 @@ target_include_directories(shoal_child_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(shoal_child_process PRIVATE shoal::warnings)
 add_library(shoal::child_process ALIAS shoal_child_process)
 
-add_executable(shoal main.cpp run_command.cpp faults.cpp paths.cpp summary.cpp
+# What `shoal report` reads and prints, without DDS (tests/fuzz feeds it bytes).
+add_library(shoal_report_reader STATIC report_reader.cpp summary.cpp)
+target_include_directories(shoal_report_reader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shoal_report_reader PUBLIC nlohmann_json::nlohmann_json
+                      PRIVATE shoal::warnings)
+
+add_executable(shoal main.cpp run_command.cpp faults.cpp paths.cpp
                priority_check.cpp sweep_command.cpp sweep_many.cpp compose_command.cpp)
-target_link_libraries(shoal PRIVATE shoal::comm shoal::monitor shoal::child_process CLI11::CLI11
+target_link_libraries(shoal PRIVATE shoal_report_reader shoal::comm shoal::monitor shoal::child_process CLI11::CLI11
                       nlohmann_json::nlohmann_json yaml-cpp shoal::warnings)

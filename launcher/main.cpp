@@ -10,9 +10,9 @@
 #include "monitor_command.h"
 #include "paths.h"
 #include "process_setup.h"
+#include "report_reader.h"
 #include "run_command.h"
 #include "scenario/scenario_loader.h"
-#include "summary.h"
 #include "sweep_command.h"
 
 namespace {
@@ -39,14 +39,7 @@ int report(const std::string& dir) {
     std::cerr << "shoal report: no report.json in " << dir << "\n";
     return 2;
   }
-  try {
-    const auto r = nlohmann::json::parse(f);
-    shoal::print_summary(std::cout, r);
-    return shoal::report_succeeded(r) ? 0 : 1;
-  } catch (const std::exception& e) {
-    std::cerr << "shoal report: " << dir << "/report.json: " << e.what() << "\n";
-    return 2;
-  }
+  return shoal::read_report(f, dir + "/report.json", std::cout, std::cerr);
 }
 
 }  // namespace
