@@ -30,4 +30,10 @@ function(shoal_idl_target name idl)
   target_include_directories(${name} SYSTEM PUBLIC ${out})
   target_link_libraries(${name} PUBLIC fastrtps fastcdr)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # Fast DDS 2.9's types/TypesBase.h template operator== makes Fast CDR's
+  # Endianness comparisons ambiguous under C++20's reversed operators for
+  # clang (the fuzz build); the generated code is C++11, so it is compiled as 17.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set_target_properties(${name} PROPERTIES CXX_STANDARD 17)
+  endif()
 endfunction()

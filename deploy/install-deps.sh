@@ -24,6 +24,8 @@ packages=(
   # iptables for netavark, policy.json) and both compose tools
   podman runc iptables golang-github-containers-common mmdebstrap
   podman-compose docker-compose
+  # tests/fuzz: libFuzzer and clang's sanitizer runtimes (build-fuzz), ccache for its builds
+  clang-14 libclang-rt-14-dev ccache
 )
 
 missing=()
