@@ -30,6 +30,7 @@
 #include "scenario/random_troops.h"
 #include "scenario/scenario_generator.h"
 #include "scenario/yaml_checks.h"
+#include "scenario/yaml_documents.h"
 
 namespace shoal {
 
@@ -688,17 +689,17 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       "a map with at least the keys name and troops (see docs/scenario.md)";
   Scenario s;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.empty() || docs.front().IsNull()) {
+    const scenario_yaml::Documents docs = scenario_yaml::load_documents(text);
+    if (docs.first.IsNull()) {
       c.error(origin, "", "empty scenario: expected " + top_expect);
-    } else if (!docs.front().IsMap()) {
+    } else if (!docs.first.IsMap()) {
       c.error(origin, "",
-              "expected " + top_expect + " at the top level, got " + describe(docs.front()));
+              "expected " + top_expect + " at the top level, got " + describe(docs.first));
     } else {
-      read_scenario(c, docs.front(), &s);
+      read_scenario(c, docs.first, &s);
     }
-    for (std::size_t i = 1; i < docs.size(); ++i)
-      c.error(docs[i].Mark(), "", "expected a single YAML document, got another one here");
+    for (const YAML::Mark& m : docs.others)
+      c.error(m, "", "expected a single YAML document, got another one here");
   } catch (const YAML::Exception& e) {
     c.error(e.mark, "", "YAML syntax error: " + e.msg);
   }
