@@ -1,7 +1,11 @@
 #include "summary.h"
 
+#include <cstdint>
 #include <cstdio>
+#include <limits>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace shoal {
 namespace {
@@ -13,6 +17,24 @@ std::string num(const nlohmann::json& v, const char* fmt) {
   return buf;
 }
 
+// obj[key] as a T, or an error naming it: nlohmann's get<unsigned>() of 1e30
+// is a float cast out of range, undefined behaviour (found by tests/fuzz
+// fuzz_report), and of -1 a wrap to 4294967295.
+template <class T>
+T whole(const nlohmann::json& obj, const char* key, const std::string& where) {
+  const nlohmann::json& v = obj.at(key);
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    if (std::in_range<T>(u)) return static_cast<T>(u);
+  } else if (v.is_number_integer()) {
+    const auto i = v.get<std::int64_t>();
+    if (std::in_range<T>(i)) return static_cast<T>(i);
+  }
+  throw std::invalid_argument(where + key + ": expected a whole number from " +
+                              std::to_string(std::numeric_limits<T>::min()) + " to " +
+                              std::to_string(std::numeric_limits<T>::max()) + ", got " + v.dump());
+}
+
 }  // namespace
 
 void print_summary(std::ostream& out, const nlohmann::json& r) {
@@ -20,15 +42,18 @@ void print_summary(std::ostream& out, const nlohmann::json& r) {
   std::snprintf(line, sizeof line, "%6s %6s %-9s %-8s %9s %8s %9s %6s %6s\n", "robot", "troop",
                 "role", "arrived", "arrival", "path", "energy", "avoid", "lost");
   out << line;
+  std::size_t i = 0;
   for (const auto& b : r.at("robots")) {
+    const std::string where = "robots[" + std::to_string(i++) + "].";
     std::snprintf(
-        line, sizeof line, "%6u %6u %-9s %-8s %9s %8s %9s %6llu %6s\n", b.at("id").get<unsigned>(),
-        b.at("troop").get<unsigned>(), b.at("role").get<std::string>().c_str(),
-        b.at("arrived").get<bool>() ? "yes" : "NO", num(b.at("arrival_time"), "%.2fs").c_str(),
-        num(b.at("path_length"), "%.3fm").c_str(), num(b.at("energy"), "%.2fJ").c_str(),
-        b.at("avoidance_ticks").get<unsigned long long>(),
+        line, sizeof line, "%6u %6u %-9s %-8s %9s %8s %9s %6llu %6s\n",
+        whole<unsigned>(b, "id", where), whole<unsigned>(b, "troop", where),
+        b.at("role").get<std::string>().c_str(), b.at("arrived").get<bool>() ? "yes" : "NO",
+        num(b.at("arrival_time"), "%.2fs").c_str(), num(b.at("path_length"), "%.3fm").c_str(),
+        num(b.at("energy"), "%.2fJ").c_str(),
+        whole<unsigned long long>(b, "avoidance_ticks", where),
         b.at("lost").get<bool>()
-            ? ("@" + std::to_string(b.at("lost_tick").get<unsigned long long>())).c_str()
+            ? ("@" + std::to_string(whole<unsigned long long>(b, "lost_tick", where))).c_str()
             : "-");
     out << line;
   }
@@ -69,7 +94,7 @@ void print_summary(std::ostream& out, const nlohmann::json& r) {
 
 bool report_succeeded(const nlohmann::json& r) {
   const auto& s = r.at("summary");
-  return s.at("all_arrived").get<bool>() && s.at("collisions").get<long long>() == 0;
+  return s.at("all_arrived").get<bool>() && whole<long long>(s, "collisions", "summary.") == 0;
 }
 
 }  // namespace shoal
