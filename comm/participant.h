@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "guarded_type_support.h"
 #include "shoalPubSubTypes.h"
 #include "wakeup.h"
 
@@ -77,7 +78,7 @@ struct TopicType;
 #define SHOAL_TOPIC_TYPE(M)                                \
   template <>                                              \
   struct TopicType<msg::M> {                               \
-    using Support = msg::M##PubSubType;                    \
+    using Support = GuardedSupport<msg::M##PubSubType>;    \
     static constexpr const char* name = "shoal::msg::" #M; \
   }
 SHOAL_TOPIC_TYPE(RobotState);

@@ -3,6 +3,7 @@
 # derived from its pid (tests/support/test_domain.h), so tests run in parallel.
 add_executable(shoal_comm_tests test_partitions.cpp test_wire_validation.cpp test_shm_ports.cpp
                                 test_agent_report.cpp test_participant_identity.cpp
+                                test_malformed_sample.cpp
                                 shm_cleanup.cpp)
 target_link_libraries(shoal_comm_tests PRIVATE shoal::comm shoal::warnings GTest::gtest_main)
 target_include_directories(shoal_comm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
