@@ -4,7 +4,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo $(if $(CI),-DSHOAL_WERROR=ON,)
 SCENARIO ?=
 
-.PHONY: all deps configure build demo test test-unit bench format clean
+.PHONY: all deps configure build demo test test-unit test-sanitize bench fuzz format clean
 
 all: build
 
@@ -32,8 +32,26 @@ test-unit: build
 bench: build
 	@bench/run.sh $(BUILD) bench/results
 
+# The unit and comm tests built with ASan + UBSan in $(BUILD)-sanitize: only
+# their targets are built (docs/fuzzing.md). Any report fails the test.
+SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:strict_init_order=1:detect_stack_use_after_return=1 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+
+test-sanitize: deps
+	@cmake -S . -B $(BUILD)-sanitize $(CMAKE_FLAGS) -DSHOAL_SANITIZE=ON -DSHOAL_BUILD_BENCH=OFF >/dev/null
+	@cmake --build $(BUILD)-sanitize -j$(JOBS) --target shoal_unit_tests shoal_comm_tests \
+		shoal_monitor_unit_tests
+	@cd $(BUILD)-sanitize && $(SANITIZE_ENV) ctest --output-on-failure -j$(JOBS) -L 'unit|comm' \
+		--timeout 600
+
+# Every libFuzzer target for FUZZ_SECONDS (600) each, in $(BUILD)-fuzz (clang);
+# writes bench/results/fuzz.md.
+FUZZ_SECONDS ?= 600
+fuzz: deps
+	@tests/fuzz/run.sh $(BUILD)-fuzz $(FUZZ_SECONDS) bench/results/fuzz.md
+
 format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.h')
 
 clean:
-	@rm -rf $(BUILD)
+	@rm -rf $(BUILD) $(BUILD)-sanitize $(BUILD)-fuzz

@@ -1,12 +1,27 @@
 # The libFuzzer targets (SHOAL_FUZZ=ON, clang; cmake/ShoalSanitizers.cmake sets
-# the flags): tests/fuzz/smoke.sh and tests/fuzz/run.sh configure build-fuzz and
-# build only these, so only what they call is compiled: shoal_core, the
-# generated types, the four comm files with from_msg in them, and the report reader.
+# the flags): tests/fuzz/fuzz_build.sh configures build-fuzz and builds only
+# these, so only what they call is compiled. shoal_fuzz_core: the 16 of core's
+# sources the linker picks from shoal_core for them (not hull.cpp and its
+# CGAL, the slowest to compile), so that make test's fuzz build stays short. A
+# change to core that needs another one fails fuzz_build's link: add it here.
+set(fuzz_core_sources
+    control/drive.cpp control/flocking.cpp control/sbc.cpp formation/formation.cpp
+    method/arbitration.cpp method/claim.cpp method/lorenz.cpp method/risk.cpp
+    method/troop_plan.cpp scenario/random_troops.cpp scenario/scenario.cpp
+    scenario/scenario_generator.cpp scenario/scenario_loader.cpp scenario/yaml_checks.cpp
+    scenario/yaml_documents.cpp world/recording.cpp)
+list(TRANSFORM fuzz_core_sources PREPEND ${PROJECT_SOURCE_DIR}/core/)
+add_library(shoal_fuzz_core STATIC ${fuzz_core_sources})
+target_include_directories(shoal_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(shoal_fuzz_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                      PRIVATE yaml-cpp shoal::warnings)
+
+# The four comm files with a from_msg in them.
 add_library(shoal_fuzz_wire STATIC ${PROJECT_SOURCE_DIR}/comm/convert.cpp
             ${PROJECT_SOURCE_DIR}/comm/run_protocol.cpp ${PROJECT_SOURCE_DIR}/comm/run_id.cpp
             ${PROJECT_SOURCE_DIR}/comm/agent_report.cpp)
 target_include_directories(shoal_fuzz_wire PUBLIC ${PROJECT_SOURCE_DIR}/comm)
-target_link_libraries(shoal_fuzz_wire PUBLIC shoal::core shoal::idl spdlog::spdlog
+target_link_libraries(shoal_fuzz_wire PUBLIC shoal_fuzz_core shoal::idl spdlog::spdlog
                       PRIVATE shoal::warnings)
 
 foreach(target fuzz_scenario fuzz_wire fuzz_report)
@@ -15,7 +30,7 @@ foreach(target fuzz_scenario fuzz_wire fuzz_report)
   target_link_libraries(${target} PRIVATE shoal::warnings)
   target_compile_definitions(${target} PRIVATE SHOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
-target_link_libraries(fuzz_scenario PRIVATE shoal::core)
+target_link_libraries(fuzz_scenario PRIVATE shoal_fuzz_core)
 target_link_libraries(fuzz_wire PRIVATE shoal_fuzz_wire)
 target_link_libraries(fuzz_report PRIVATE shoal_report_reader)
 
