@@ -34,7 +34,10 @@ bench: build
 
 # The unit and comm tests built with ASan + UBSan in $(BUILD)-sanitize: only
 # their targets are built (docs/fuzzing.md). Any report fails the test.
-SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:strict_init_order=1:detect_stack_use_after_return=1 \
+# new_delete_type_mismatch=0: Debian's libfastrtps itself deletes the
+# StatisticsWriterImpl its RTPSWriter made with a mismatched sized delete, in
+# every participant's teardown; ASan has no suppression file entry for it.
+SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:strict_init_order=1:detect_stack_use_after_return=1:new_delete_type_mismatch=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 test-sanitize: deps

@@ -96,10 +96,10 @@ TEST(MalformedSample, ABooleanByteOf2IsDroppedAndTheNextSampleArrives) {
   s.tick = 1;
   std::vector<std::uint8_t> bad = bytes_of(to_msg(s));
   bad.at(bad.size() - 2) = 2;  // `arrived`, the second last byte: neither false nor true
-  ASSERT_EQ(writer->write(&bad), ReturnCode_t::RETCODE_OK);
+  ASSERT_TRUE(writer->write(&bad));
   s.tick = 2;
   std::vector<std::uint8_t> good = bytes_of(to_msg(s));
-  ASSERT_EQ(writer->write(&good), ReturnCode_t::RETCODE_OK);
+  ASSERT_TRUE(writer->write(&good));
 
   // Reliable and in order: once tick 2 is taken, tick 1 has been dealt with.
   ASSERT_TRUE(test::wait_for([&] { return states.drain() >= 1; }, 5000ms));
