@@ -20,14 +20,16 @@ packages=(
   nftables  # tests/hosts: a lossy LAN drops UDP with an nft numgen rule (netem is not here)
   # tests/interop: a Cyclone DDS reader of a run (a second DDS implementation)
   cyclonedds-dev cyclonedds-tools
-  openssl  # tests/interop/make_stranger_keys.sh: the secure stranger's keystore
   strace dpkg-dev  # tests/install watches the installed programs; cpack -G DEB uses dpkg-shlibdeps
   # tests/containers: the offline image (podman, runc for Debian's podman 4.3,
   # iptables for netavark, policy.json) and both compose tools
   podman runc iptables golang-github-containers-common mmdebstrap
   podman-compose docker-compose
-  # shoal keys: the DDS-Security keystore is made with the openssl command-line tool
+  # shoal keys and tests/interop/make_stranger_keys.sh: DDS-Security keystores are
+  # made with the openssl command-line tool
   openssl
+  # tests/fuzz: libFuzzer and clang's sanitizer runtimes (build-fuzz), ccache for its builds
+  clang-14 libclang-rt-14-dev ccache
 )
 
 missing=()
