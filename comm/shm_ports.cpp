@@ -2,14 +2,17 @@
 
 #include <fcntl.h>
 #include <semaphore.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <regex>
 #include <set>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "mapped_files.h"
@@ -66,9 +69,26 @@ struct Candidate {
   std::optional<FileId> mutex;
 };
 
-bool has_lock_file(const fs::path& dir, const std::string& name) {
+// A listener holds an flock on its port's "_el" (exclusive) or "_sl"
+// (shared) file for as long as it lives: a lock file nobody holds is a
+// killed listener's. Opened read-only, never created (`fastdds shm clean`
+// opens it for appending, which recreates one a listener just removed).
+bool lock_held(const fs::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
+  ::close(fd);  // releases the lock just taken, if any
+  return held;
+}
+
+bool has_live_listener(const fs::path& dir, const std::string& name) {
+  return lock_held(dir / (name + "_el")) || lock_held(dir / (name + "_sl"));
+}
+
+void remove_lock_files(const fs::path& dir, const std::string& name) {
   std::error_code ec;
-  return fs::exists(dir / (name + "_el"), ec) || fs::exists(dir / (name + "_sl"), ec);
+  fs::remove(dir / (name + "_el"), ec);
+  fs::remove(dir / (name + "_sl"), ec);
 }
 
 // In use: a live process maps the segment (a writer has it open; a listener
@@ -97,7 +117,7 @@ std::size_t remove_closed_shm_ports(int domain, const std::string& dir_name) {
   for (int port = first; port < first + 250; ++port) {
     const std::string name = "fastrtps_port" + std::to_string(port);
     const auto segment = file_id(dir / name);
-    if (!segment || has_lock_file(dir, name)) continue;
+    if (!segment || has_live_listener(dir, name)) continue;
     candidates.push_back({name, *segment, file_id(dir / ("sem." + name + "_mutex"))});
   }
   if (candidates.empty()) return 0;
@@ -119,12 +139,41 @@ std::size_t remove_closed_shm_ports(int domain, const std::string& dir_name) {
   if (!now.complete()) return 0;
   std::size_t removed = 0;
   for (const auto& c : unused) {
-    if (in_use(c, now) || has_lock_file(dir, c.name) || file_id(dir / c.name) != c.segment)
+    if (in_use(c, now) || has_live_listener(dir, c.name) || file_id(dir / c.name) != c.segment)
       continue;
     std::error_code ec;
     if (!fs::remove(dir / c.name, ec)) continue;
+    remove_lock_files(dir, c.name);
     if (c.mutex && file_id(dir / ("sem." + c.name + "_mutex")) == c.mutex)
       fs::remove(dir / ("sem." + c.name + "_mutex"), ec);
+    ++removed;
+  }
+  return removed;
+}
+
+std::size_t remove_dead_shm_segments(const std::string& dir_name) {
+  const fs::path dir(dir_name);
+  static const std::regex segment_name("fastrtps_[0-9a-f]{16}");
+  std::vector<std::pair<std::string, FileId>> dead;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!std::regex_match(name, segment_name)) continue;
+    // A segment's owner holds the flock on its "_el" file for life.
+    if (!fs::exists(dir / (name + "_el"), ec) || lock_held(dir / (name + "_el"))) continue;
+    if (const auto id = file_id(e.path())) dead.emplace_back(name, *id);
+  }
+  if (dead.empty()) return 0;
+  std::set<FileId> ids;
+  for (const auto& d : dead) ids.insert(d.second);
+  const MappedFiles maps = MappedFiles::scan(dir, ids);
+  if (!maps.complete()) return 0;
+  std::size_t removed = 0;
+  for (const auto& [name, id] : dead) {
+    // Another process may still read a dead writer's segment (its samples).
+    if (maps.mapped(id) || lock_held(dir / (name + "_el")) || file_id(dir / name) != id) continue;
+    if (!fs::remove(dir / name, ec)) continue;
+    fs::remove(dir / (name + "_el"), ec);
     ++removed;
   }
   return removed;

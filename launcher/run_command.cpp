@@ -467,9 +467,9 @@ int run_scenario(const RunOptions& o) {
   }
   if (discovery_server) discovery_server->terminate(2.0);
   // kill -9 leaves Fast DDS shared-memory files behind; remove those of dead
-  // processes, then the closed ports of this run's domain (shm_ports.h).
-  if (std::system("fastdds shm clean >/dev/null 2>&1") != 0)
-    std::cerr << "shoal run: 'fastdds shm clean' failed; /dev/shm may hold stale segments\n";
+  // processes, then the closed ports of this run's domain (shm_ports.h),
+  // sparing whatever a live process of any run or program still uses.
+  remove_dead_shm_segments();
   remove_closed_shm_ports(static_cast<int>(domain));
   {
     std::vector<ProcessExit> exits;

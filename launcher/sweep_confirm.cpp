@@ -78,8 +78,6 @@ Confirmations confirm_over_dds(const std::vector<Cell>& cells, const SweepOption
               << std::flush;
   }
   fs::remove_all(tmp);
-  if (std::system("fastdds shm clean >/dev/null 2>&1") != 0) {
-  }
   return {confirmations, all_equal};
 }
 

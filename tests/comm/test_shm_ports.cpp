@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <semaphore.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -21,6 +22,15 @@ void touch(const fs::path& p) {
   std::ofstream(p) << "x";
 }
 
+// A lock file as a live listener holds it (an flock, for this process's life
+// or until closed).
+int held_lock(const fs::path& p, int how) {
+  touch(p);
+  const int fd = ::open(p.c_str(), O_RDONLY);
+  EXPECT_EQ(::flock(fd, how | LOCK_NB), 0) << p;
+  return fd;
+}
+
 void port_files(const fs::path& dir, int port) {
   touch(dir / ("fastrtps_port" + std::to_string(port)));
   touch(dir / ("sem.fastrtps_port" + std::to_string(port) + "_mutex"));
@@ -30,15 +40,18 @@ TEST(ShmPorts, ClosedPortsOfTheDomainGoLiveOnesAndOtherDomainsStay) {
   const fs::path dir = fs::temp_directory_path() / ("shoal-shm-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   // Domain 3: ports 8150..8399. 8150 and 8399 (the range's ends) and 8160 are
-  // closed; 8161 has a listener's _el lock, 8162 an _sl one; 8149 and 8400
-  // are domains 2 and 4's.
-  for (int port : {8149, 8150, 8160, 8161, 8162, 8399, 8400}) port_files(dir, port);
-  touch(dir / "fastrtps_port8161_el");
-  touch(dir / "fastrtps_port8162_sl");
+  // closed; 8161 has a live listener's _el lock, 8162 an _sl one; 8164's
+  // listener was killed (its lock file is held by nobody); 8149 and 8400 are
+  // domains 2 and 4's.
+  for (int port : {8149, 8150, 8160, 8161, 8162, 8164, 8399, 8400}) port_files(dir, port);
+  const int el = held_lock(dir / "fastrtps_port8161_el", LOCK_EX);
+  const int sl = held_lock(dir / "fastrtps_port8162_sl", LOCK_SH);
+  touch(dir / "fastrtps_port8164_el");
   touch(dir / "fastrtps_port8163");          // a segment whose mutex has gone
   touch(dir / "fastrtps_0123456789abcdef");  // a data segment: not a port
-  EXPECT_EQ(shoal::remove_closed_shm_ports(3, dir.string()), 4u);
-  for (int port : {8150, 8160, 8399}) {
+  EXPECT_EQ(shoal::remove_closed_shm_ports(3, dir.string()), 5u);
+  EXPECT_FALSE(fs::exists(dir / "fastrtps_port8164_el"));
+  for (int port : {8150, 8160, 8164, 8399}) {
     EXPECT_FALSE(fs::exists(dir / ("fastrtps_port" + std::to_string(port)))) << port;
     EXPECT_FALSE(fs::exists(dir / ("sem.fastrtps_port" + std::to_string(port) + "_mutex"))) << port;
   }
@@ -51,6 +64,28 @@ TEST(ShmPorts, ClosedPortsOfTheDomainGoLiveOnesAndOtherDomainsStay) {
   EXPECT_TRUE(fs::exists(dir / "fastrtps_port8162_sl"));
   EXPECT_TRUE(fs::exists(dir / "fastrtps_0123456789abcdef"));
   EXPECT_EQ(shoal::remove_closed_shm_ports(3, dir.string()), 0u);
+  ::close(el);
+  ::close(sl);
+  fs::remove_all(dir);
+}
+
+TEST(ShmPorts, DeadProcessesDataSegmentsGoLiveOnesStay) {
+  const fs::path dir = fs::temp_directory_path() / ("shoal-seg-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  touch(dir / "fastrtps_00000000000000aa");  // a killed participant's: its lock held by nobody
+  touch(dir / "fastrtps_00000000000000aa_el");
+  touch(dir / "fastrtps_00000000000000bb");  // a live one's
+  const int live = held_lock(dir / "fastrtps_00000000000000bb_el", LOCK_EX);
+  touch(dir / "fastrtps_00000000000000cc");  // no lock file at all: not Fast DDS's to judge
+  touch(dir / "fastrtps_port8150");          // a port: remove_closed_shm_ports's
+  touch(dir / "fastrtps_port8150_el");
+  EXPECT_EQ(shoal::remove_dead_shm_segments(dir.string()), 1u);
+  EXPECT_FALSE(fs::exists(dir / "fastrtps_00000000000000aa"));
+  EXPECT_FALSE(fs::exists(dir / "fastrtps_00000000000000aa_el"));
+  for (const char* f : {"fastrtps_00000000000000bb", "fastrtps_00000000000000bb_el",
+                        "fastrtps_00000000000000cc", "fastrtps_port8150", "fastrtps_port8150_el"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  ::close(live);
   fs::remove_all(dir);
 }
 
