@@ -795,13 +795,14 @@ TEST(RunProtocol, TamperedTextThrows) {
 TEST(RunProtocol, OversizedTextIsRefused) {
   // A valid scenario padded with a YAML comment to one character beyond the
   // bound of ScenarioText::text (60000). fixed_string would cut it silently,
-  // so the sender refuses it, with the sizes in the message.
+  // so the sender refuses it, with the sizes in the message (and the loader
+  // refuses such a file before it gets there: the two bounds are one).
   std::string text = read_text_file(one_troop_path());
   text += "# ";
   text.append(60001 - text.size() - 1, 'x');
   text += "\n";
   ASSERT_EQ(text.size(), 60001u);
-  ASSERT_NO_THROW(parse_scenario(text, "padded"));
+  EXPECT_THROW(parse_scenario(text, "padded"), ScenarioInvalid);
   try {
     run::make_scenario_text("padded", text, run::Mode::lockstep, 20, "run-1");
     ADD_FAILURE() << "an oversized text was accepted";

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -104,6 +105,19 @@ std::string report_difference(const nlohmann::json& a, const nlohmann::json& b) 
     std::string op = patch[i].dump();
     if (op.size() > 300) op = op.substr(0, 300) + "...";
     out += "\n  " + op;
+  }
+  return out;
+}
+
+std::set<std::string> shm_files_of(int domain) {
+  std::set<std::string> out;
+  const int first = 7400 + 250 * domain;
+  for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
+    const std::string name = e.path().filename().string();
+    const auto at = name.find("fastrtps_port");
+    if (at == std::string::npos) continue;
+    const int port = std::atoi(name.c_str() + at + 13);
+    if (port >= first && port < first + 250) out.insert(name);
   }
   return out;
 }

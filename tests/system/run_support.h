@@ -1,6 +1,7 @@
 #pragma once
 // Launches `shoal` as a user would and reads what it leaves in the run folder.
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,5 +34,9 @@ std::string report_difference(const nlohmann::json& a, const nlohmann::json& b);
 /// Empty when two run folders' recording.csv are byte-identical; else the
 /// first line where they part.
 std::string recording_difference(const std::string& dir_a, const std::string& dir_b);
+
+/// Fast DDS's shared-memory port files of DDS domain `domain` (ports 7400 +
+/// 250 * domain on): /dev/shm is the machine's, other tests' files come and go.
+std::set<std::string> shm_files_of(int domain);
 
 }  // namespace shoal::test

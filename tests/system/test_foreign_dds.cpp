@@ -29,6 +29,7 @@
 namespace {
 
 using shoal::test::read_file;
+using shoal::test::shm_files_of;
 using shoal::test::shoal_run;
 using shoal::test::source_path;
 
@@ -73,21 +74,6 @@ std::string drain_stdout(shoal::ChildProcess& p) {
   ssize_t n;
   while ((n = ::read(p.stdout_fd(), buf, sizeof buf)) > 0)
     out.append(buf, static_cast<std::size_t>(n));
-  return out;
-}
-
-// Fast DDS's shared-memory files of this test's domain (ports 7400 + 250 *
-// domain on): /dev/shm is the machine's, other tests' files come and go.
-std::set<std::string> shm_files_of(int domain) {
-  std::set<std::string> out;
-  const int first = 7400 + 250 * domain;
-  for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
-    const std::string name = e.path().filename().string();
-    const auto at = name.find("fastrtps_port");
-    if (at == std::string::npos) continue;
-    const int port = std::atoi(name.c_str() + at + 13);
-    if (port >= first && port < first + 250) out.insert(name);
-  }
   return out;
 }
 

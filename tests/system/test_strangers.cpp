@@ -46,6 +46,7 @@ using shoal::ChildProcess;
 using shoal::test::read_file;
 using shoal::test::report_difference;
 using shoal::test::RunResult;
+using shoal::test::shm_files_of;
 using shoal::test::shoal_run;
 using shoal::test::source_path;
 
@@ -56,20 +57,6 @@ json said(ChildProcess& p) {
   while ((n = ::read(p.stdout_fd(), buf, sizeof buf)) > 0)
     out.append(buf, static_cast<std::size_t>(n));
   return json::parse(out, nullptr, false);
-}
-
-// Fast DDS's port files of this test's domain.
-std::set<std::string> shm_files_of(int domain) {
-  std::set<std::string> out;
-  const int first = 7400 + 250 * domain;
-  for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
-    const std::string name = e.path().filename().string();
-    const auto at = name.find("fastrtps_port");
-    if (at == std::string::npos) continue;
-    const int port = std::atoi(name.c_str() + at + 13);
-    if (port >= first && port < first + 250) out.insert(name);
-  }
-  return out;
 }
 
 // Subscribers of the plain Fast DDS program, one at a time, each for about

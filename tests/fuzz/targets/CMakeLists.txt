@@ -2,16 +2,17 @@
 # the flags): tests/fuzz/fuzz_build.sh configures build-fuzz and builds only
 # these, so only what they call is compiled. shoal_fuzz_core: the 16 of core's
 # sources the linker picks from shoal_core for them (not hull.cpp and its
-# CGAL, the slowest to compile), so that make test's fuzz build stays short. A
-# change to core that needs another one fails fuzz_build's link: add it here.
+# CGAL, the slowest to compile), so that make test's fuzz build stays short:
+# every file of core/scenario (the loader is spread over them), and the few
+# others listed. A change to core that needs another one fails fuzz_build's
+# link: add it here.
 set(fuzz_core_sources
     control/drive.cpp control/flocking.cpp control/sbc.cpp formation/formation.cpp
     method/arbitration.cpp method/claim.cpp method/lorenz.cpp method/risk.cpp
-    method/troop_plan.cpp scenario/random_troops.cpp scenario/scenario.cpp
-    scenario/scenario_generator.cpp scenario/scenario_loader.cpp scenario/yaml_checks.cpp
-    scenario/yaml_documents.cpp world/recording.cpp)
+    method/troop_plan.cpp world/recording.cpp)
 list(TRANSFORM fuzz_core_sources PREPEND ${PROJECT_SOURCE_DIR}/core/)
-add_library(shoal_fuzz_core STATIC ${fuzz_core_sources})
+file(GLOB fuzz_scenario_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/scenario/*.cpp)
+add_library(shoal_fuzz_core STATIC ${fuzz_core_sources} ${fuzz_scenario_sources})
 target_include_directories(shoal_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(shoal_fuzz_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp shoal::warnings)
