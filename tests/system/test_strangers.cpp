@@ -12,9 +12,11 @@
 // The lockstep report is the stranger-free run's, the realtime run arrives
 // with no collision, no stranger dies, each hears what it is owed, and the
 // secure pair hears nothing of Shoal.
-// The runs use Shoal's UDP profile: on the default one (shared memory between
-// processes of a host) both runs lost agents at start-up beside the coming
-// and going programs, 3 times in 3 here (docs/interop.md "Sharing a domain").
+// The runs use the default profile (shared memory between processes of a
+// host): there both runs lost agents at start-up, 3 times in 3, while every
+// run's end still ran `fastdds shm clean`, which cut live processes of the
+// other run and of the strangers off their peers (docs/interop.md "Sharing a
+// domain").
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -109,14 +111,12 @@ TEST(Strangers, TwoRunsBesideEveryKindOfStrangerAreTheRunsWithoutThem) {
   std::atomic<bool> stop_churn{false};
   auto churned = std::async(std::launch::async, [&] { return churn(domain, dir, stop_churn); });
 
-  const std::string udp = source_path("deploy/profiles/udp.xml");
   auto lockstep = std::async(std::launch::async, [&] {
-    return shoal_run(
-        {source_path("scenarios/paper-head-on.yaml"), "--run", lockstep_run, "--profile", udp});
+    return shoal_run({source_path("scenarios/paper-head-on.yaml"), "--run", lockstep_run});
   });
   auto realtime = std::async(std::launch::async, [&] {
     return shoal_run({source_path("scenarios/one-troop.yaml"), "--mode", "realtime", "--rate", "20",
-                      "--run", realtime_run, "--profile", udp});
+                      "--run", realtime_run});
   });
   const RunResult ls = lockstep.get(), rt = realtime.get();
   stop_churn = true;
