@@ -5,10 +5,11 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <regex>
 #include <set>
 #include <string>
 #include <system_error>
@@ -85,6 +86,16 @@ bool has_live_listener(const fs::path& dir, const std::string& name) {
   return lock_held(dir / (name + "_el")) || lock_held(dir / (name + "_sl"));
 }
 
+// A participant's data segment: "fastrtps_" and 16 hex digits (no std::regex:
+// GCC 12 warns inside <regex> under ASan, and CI builds with -Werror).
+bool is_segment_name(const std::string& name) {
+  const std::string prefix = "fastrtps_";
+  if (name.size() != prefix.size() + 16 || name.compare(0, prefix.size(), prefix) != 0)
+    return false;
+  return std::all_of(name.begin() + static_cast<long>(prefix.size()), name.end(),
+                     [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)) != 0; });
+}
+
 void remove_lock_files(const fs::path& dir, const std::string& name) {
   std::error_code ec;
   fs::remove(dir / (name + "_el"), ec);
@@ -153,12 +164,11 @@ std::size_t remove_closed_shm_ports(int domain, const std::string& dir_name) {
 
 std::size_t remove_dead_shm_segments(const std::string& dir_name) {
   const fs::path dir(dir_name);
-  static const std::regex segment_name("fastrtps_[0-9a-f]{16}");
   std::vector<std::pair<std::string, FileId>> dead;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (!std::regex_match(name, segment_name)) continue;
+    if (!is_segment_name(name)) continue;
     // A segment's owner holds the flock on its "_el" file for life.
     if (!fs::exists(dir / (name + "_el"), ec) || lock_held(dir / (name + "_el"))) continue;
     if (const auto id = file_id(e.path())) dead.emplace_back(name, *id);
