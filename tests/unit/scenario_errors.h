@@ -35,6 +35,17 @@ inline ScenarioError only_error(const std::string& yaml) {
   return errors.empty() ? ScenarioError{} : errors.front();
 }
 
+/// `base` with the first occurrence of `from` replaced by `to` (a failure when
+/// `from` is not in it): how a test breaks one value of a valid scenario.
+inline std::string replaced_once(std::string base, const std::string& from, const std::string& to) {
+  const auto at = base.find(from);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "'" << from << "' not in the base scenario";
+    return base;
+  }
+  return base.replace(at, from.size(), to);
+}
+
 inline bool contains(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
 }

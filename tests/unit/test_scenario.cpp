@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "formation/formation.h"
@@ -32,12 +33,7 @@ troops:
 
 /// kBase with the first occurrence of `from` replaced by `to`.
 std::string with(const std::string& from, const std::string& to, std::string base = kBase) {
-  const auto at = base.find(from);
-  if (at == std::string::npos) {
-    ADD_FAILURE() << "'" << from << "' not in the base scenario";
-    return base;
-  }
-  return base.replace(at, from.size(), to);
+  return test::replaced_once(std::move(base), from, to);
 }
 
 using test::contains;

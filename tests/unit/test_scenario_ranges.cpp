@@ -29,13 +29,7 @@ troops:
 )";
 
 std::string with(const std::string& from, const std::string& to) {
-  std::string s = kBase;
-  const auto at = s.find(from);
-  if (at == std::string::npos) {
-    ADD_FAILURE() << "'" << from << "' not in the base scenario";
-    return s;
-  }
-  return s.replace(at, from.size(), to);
+  return test::replaced_once(kBase, from, to);
 }
 
 struct Range {
