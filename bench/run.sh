@@ -30,7 +30,10 @@ done
 
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/shoal-bench.XXXXXX")"
 cleanup() {
-  fastdds shm clean >/dev/null 2>&1 || true
+  # Never `fastdds shm clean`: it cuts live processes of other runs off their peers.
+  local domains=()
+  [[ -n "${D0:-}" ]] && for d in $(seq "$D0" $((D0 + 4))); do domains+=(--domain "$d"); done
+  "$BIN/shoal" shm-clean --quiet "${domains[@]}" || true
   if [[ "${SHOAL_BENCH_KEEP:-0}" == 1 ]]; then
     echo "bench: run folders kept in $WORK"
   else

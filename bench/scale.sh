@@ -21,7 +21,8 @@ for exe in shoal shoal-bench-bare; do
 done
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/shoal-scale.XXXXXX")"
 cleanup() {
-  fastdds shm clean >/dev/null 2>&1 || true
+  # Never `fastdds shm clean`: it cuts live processes of other runs off their peers.
+  "$BIN/shoal" shm-clean --quiet || true
   [[ "${SHOAL_BENCH_KEEP:-0}" == 1 ]] && echo "scale: run folders kept in $WORK" || rm -rf "$WORK"
 }
 trap cleanup EXIT

@@ -13,7 +13,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/dirs.sh"
 REPEAT="${SHOAL_BENCH_REPEAT:-2}"
 [[ -x "$BIN/shoal" ]] || { echo "bench: $BIN/shoal is missing: build first" >&2; exit 2; }
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/shoal-bench-security.XXXXXX")"
-trap 'fastdds shm clean >/dev/null 2>&1 || true; rm -rf "$WORK"' EXIT
+trap '"$BIN/shoal" shm-clean --quiet || true; rm -rf "$WORK"' EXIT
 # A domain of its own above the tests' [1, 200] and run.sh's [201, 230].
 DOMAIN=$((231 + ($$ % 2)))
 cd "$ROOT"

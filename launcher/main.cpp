@@ -16,6 +16,7 @@
 #include "run_command.h"
 #include "scenario/scenario_bounds.h"
 #include "scenario/scenario_loader.h"
+#include "shm_clean_command.h"
 #include "sweep_command.h"
 
 namespace {
@@ -172,6 +173,9 @@ int main(int argc, char** argv) {
   shoal::ComposeOptions co;
   auto* compose = shoal::add_compose_command(app, co);
 
+  shoal::ShmCleanOptions sco;
+  auto* shm_clean = shoal::add_shm_clean_command(app, sco);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -192,6 +196,7 @@ int main(int argc, char** argv) {
     if (*rep) return report(dir);
     if (*compose) return shoal::compose_scenario(co);
     if (*monitor) return shoal::run_monitor(mo);
+    if (*shm_clean) return shoal::shm_clean_command(sco);
   } catch (const std::exception& e) {
     std::cerr << "shoal " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
     return 2;

@@ -340,6 +340,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"ComposeDomain",
                   {"shoal", "compose", "one-troop", "--out", "/tmp/x", "--domain", "233"},
                   "--domain: expected a DDS domain id, an integer in [0, 232], got 233"},
+        BadOption{"ShmCleanDomain",
+                  {"shoal", "shm-clean", "--domain", "233"},
+                  "--domain: expected a DDS domain id, an integer in [0, 232], got 233"},
         // the processes
         BadOption{"AgentRobotZero",
                   {"shoal-agent", "--robot", "0"},
