@@ -67,22 +67,14 @@ double wreck_keep(const Scenario& s) {
   return wreck_keep(s.drive);
 }
 
-std::vector<Pose2> goals_given_losses(const Scenario& s, const TroopSpec& t,
-                                      const std::vector<RobotState>& troop) {
-  return goals_given_losses(s, goal_poses(s, t), troop);
-}
-
 std::vector<Pose2> goals_given_losses(const Scenario& s, const std::vector<Pose2>& own,
-                                      const std::vector<RobotState>& troop) {
-  // Nothing lost, nothing handed over (handed_goals keeps every goal).
-  if (troop.size() != own.size() ||
-      std::none_of(troop.begin(), troop.end(), [](const RobotState& r) { return r.lost; }))
-    return own;
-  std::vector<Vec2> goals;
-  for (const Pose2& g : own) goals.push_back(g.position());
-  std::vector<Pose2> out;
-  for (std::size_t j : handed_goals(goals, troop, wreck_keep(s))) out.push_back(own[j]);
-  return out;
+                                      const std::vector<RobotState>& troop,
+                                      const std::vector<std::pair<RobotId, Vec2>>& wrecks) {
+  // Nothing lost, nothing moved (goals_given_wrecks keeps every goal).
+  if (troop.size() != own.size() || wrecks.empty()) return own;
+  std::vector<Vec2> at;
+  for (const auto& w : wrecks) at.push_back(w.second);
+  return goals_given_wrecks(own, troop, at, s.drive);
 }
 
 double pass_keep(const Scenario& s) {
@@ -145,7 +137,8 @@ Pose2 TroopMotion::goal_of(std::size_t i) const {
 }
 
 Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const LocalInfo& plan) {
-  goals_ = goals_given_losses(scenario_, own_goals_, obs.troop);
+  const auto wrecks = wrecks_in(obs);
+  goals_ = goals_given_losses(scenario_, own_goals_, obs.troop, wrecks);
   const RobotState& me = obs.troop[index_];
   const LocalInfo& p = plan;
   const RobotId self = troop_->robots[index_];
@@ -159,7 +152,6 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
         if (i < obs.troop.size() && !obs.troop[i].lost) anchor = i;
       }
     }
-  const auto wrecks = wrecks_in(obs);
   if (p.maneuver == Maneuver::park) return drive_park(me, p.peer, wrecks);
   const Role role = mine ? mine->role : (index_ == anchor ? Role::route : Role::slot);
   const auto slot_or_route = [&]() -> Twist {

@@ -22,15 +22,14 @@ inline constexpr double kDetourMargin = 0.03;
 /// it sees ahead, but it never turns on the spot nor reverses: nose to a
 /// robot that never moves, it would stand there for good.
 double wreck_keep(const Scenario& s);
-/// The troop's goals once its losses are known (`troop`: its states, in its
-/// robot order), by index: each robot's own, or a lost troop-mate's handed
-/// over because a wreck blocks its own (world/goal_handover, as the World
-/// judges arrival).
-std::vector<Pose2> goals_given_losses(const Scenario& s, const TroopSpec& t,
-                                      const std::vector<RobotState>& troop);
-/// The same from the troop's own goals (goal_poses), which do not change.
+/// The troop's goals once the run's losses are known (`troop`: its states, in
+/// its robot order; `wrecks`: every lost robot of the run, where it stands):
+/// each robot's own, a lost troop-mate's handed over, or its own moved off a
+/// wreck that blocks it (world/goal_handover, as the World judges arrival).
+/// `own`: the troop's own goals (goal_poses), which do not change.
 std::vector<Pose2> goals_given_losses(const Scenario& s, const std::vector<Pose2>& own,
-                                      const std::vector<RobotState>& troop);
+                                      const std::vector<RobotState>& troop,
+                                      const std::vector<std::pair<RobotId, Vec2>>& wrecks);
 /// The robots lost by the observation's tick, where they stand: RunStatus's,
 /// and the own troop's lost robots in any case.
 std::vector<std::pair<RobotId, Vec2>> wrecks_in(const Observation& obs);
@@ -96,6 +95,9 @@ class TroopMotion {
   /// The leader's way from where it stands, as it drives it now: to its
   /// make-way spot, else way_on.
   std::vector<Vec2> way_ahead(const RobotState& me) const;
+  /// The troop's goals at this tick, in its robot order (goals_given_losses;
+  /// set by execute).
+  const std::vector<Pose2>& goals() const { return goals_.empty() ? own_goals_ : goals_; }
   /// The leader's way to its goal from where it stands: its detour's rest, or straight.
   std::vector<Vec2> way_on(const RobotState& me) const;
 
@@ -112,7 +114,7 @@ class TroopMotion {
   std::vector<Vec2> standing_points(const std::vector<const GroupInfo*>& parked) const;
   /// m from the leader's centre its detours keep round its formation.
   double detour_reach(const GroupInfo& own) const;
-  /// Robot i's goal at this tick (goal_given_losses, set by execute).
+  /// Robot i's goal at this tick (goals_given_losses, set by execute).
   Pose2 goal_of(std::size_t i) const;
   Twist drive_route(const RobotState& st, double speed_cap, double shift);
   Twist drive_park(const RobotState& st, TroopId parked,

@@ -202,7 +202,8 @@ GroupInfo TroopBrain::group_info(const Observation& obs, const Twist& u, const L
   g.plan_speed_cap = cluster_.choice().speed_cap;
   g.plan_spot = cluster_.choice().spot;
   if (cluster_.arbiter()) g.orders = cluster_.arbiter()->orders().current();
-  g.claim = troop_claim(scenario_, *troop_, obs.troop, p, motion_.way_ahead(me), obs.tick);
+  g.claim = troop_claim(scenario_, *troop_, obs.troop, motion_.goals(), p, motion_.way_ahead(me),
+                        obs.tick);
   return g;
 }
 

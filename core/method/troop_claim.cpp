@@ -146,7 +146,8 @@ ClaimBox nominal_claim_reach(const GroupInfo& g, const ClaimParams& p) {
 }
 
 Claim troop_claim(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
-                  const LocalInfo& plan, const std::vector<Vec2>& route_ahead, Tick k) {
+                  const std::vector<Pose2>& goals, const LocalInfo& plan,
+                  const std::vector<Vec2>& route_ahead, Tick k) {
   const ClaimParams p = claim_params(s);
   std::vector<Vec2> live;
   bool all_arrived = true;
@@ -213,11 +214,10 @@ Claim troop_claim(const Scenario& s, const TroopSpec& t, const std::vector<Robot
     // Arriving within the horizon, the robots leave the formation for their
     // goals: the entries from the last slice on hold those too.
     if (arrives && c.entries.size() >= 2) {
-      std::vector<Vec2> goals;
-      const std::vector<Pose2> handed = goals_given_losses(s, t, troop);
-      for (std::size_t i = 0; i < troop.size(); ++i)
-        if (!troop[i].lost) goals.push_back(handed[i].position());
-      const Region at_goals = octagon_around(goals, p.inflate());
+      std::vector<Vec2> live_goals;
+      for (std::size_t i = 0; i < troop.size() && i < goals.size(); ++i)
+        if (!troop[i].lost) live_goals.push_back(goals[i].position());
+      const Region at_goals = octagon_around(live_goals, p.inflate());
       for (std::size_t e = c.entries.size() - 2; e < c.entries.size(); ++e) {
         std::vector<Vec2> both(c.entries[e].region.begin(), c.entries[e].region.end());
         both.insert(both.end(), at_goals.begin(), at_goals.end());

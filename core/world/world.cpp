@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 
@@ -148,19 +149,23 @@ void World::mark_lost(std::size_t i) {
   if (states_[i].lost) return;
   states_[i].lost = true;
   tallies_[i].lost_tick = tick_;
-  // The troop's robots in setup order (its robot order).
-  std::vector<std::size_t> members;
-  std::vector<Vec2> goals;
-  std::vector<RobotState> troop;
-  for (std::size_t j = 0; j < setups_.size(); ++j)
-    if (setups_[j].troop == setups_[i].troop) {
-      members.push_back(j);
-      goals.push_back(own_goals_[j].position());
-      troop.push_back(states_[j]);
+  // A wreck can block any troop's goals (one troop's start is often another's
+  // target): every troop's goals, in its robot order, given all the wrecks.
+  std::vector<Vec2> wrecks;
+  for (const RobotState& st : states_)
+    if (st.lost) wrecks.push_back(st.pose.position());
+  std::map<TroopId, std::vector<std::size_t>> troops;
+  for (std::size_t j = 0; j < setups_.size(); ++j) troops[setups_[j].troop].push_back(j);
+  for (const auto& [troop, members] : troops) {
+    std::vector<Pose2> own;
+    std::vector<RobotState> states;
+    for (std::size_t j : members) {
+      own.push_back(own_goals_[j]);
+      states.push_back(states_[j]);
     }
-  const auto handed = handed_goals(goals, troop, wreck_keep(cfg_.drive));
-  for (std::size_t m = 0; m < members.size(); ++m)
-    setups_[members[m]].goal = own_goals_[members[handed[m]]];
+    const auto goals = goals_given_wrecks(own, states, wrecks, cfg_.drive);
+    for (std::size_t m = 0; m < members.size(); ++m) setups_[members[m]].goal = goals[m];
+  }
 }
 
 void World::step() {

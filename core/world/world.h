@@ -66,8 +66,9 @@ class World {
   void set_command(std::size_t i, const WheelCommand& c);
   const WheelCommand& command(std::size_t i) const { return commands_[i]; }
   /// Declares robot i lost: it stops where it is and stays as an obstacle. A
-  /// troop-mate whose goal it now blocks takes a lost robot's goal over
-  /// (handed_goals): setups() then hold the goals the robots arrive at.
+  /// robot of any troop whose goal it now blocks takes a lost troop-mate's
+  /// goal over, or has its goal moved off the wreck (goals_given_wrecks):
+  /// setups() then hold the goals the robots arrive at.
   void mark_lost(std::size_t i);
   /// Step k -> k+1 with every robot's held command.
   void step();
