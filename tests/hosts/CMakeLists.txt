@@ -2,7 +2,7 @@
 # hand in them, and a tshark capture of the run's discovery. Needs root (ip
 # netns), nft (lossy links) and tshark. RUN_SERIAL: fourteen processes and a
 # capture; two cores.
-add_library(shoal_hosts_support STATIC host_lan.cpp udp_loss.cpp hand_run.cpp lossy_run.cpp
+add_library(shoal_hosts_support STATIC host_lan.cpp udp_loss.cpp hand_run.cpp lan_run.cpp lossy_run.cpp
             ${PROJECT_SOURCE_DIR}/launcher/priority_check.cpp)
 target_include_directories(shoal_hosts_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/launcher)

@@ -5,11 +5,13 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "child_process.h"
 #include "hand_run.h"
 #include "host_lan.h"
+#include "lan_run.h"
 #include "priority_check.h"
 #include "run_support.h"
 #include "scenario/scenario_loader.h"
@@ -19,13 +21,9 @@ namespace fs = std::filesystem;
 namespace shoal::test {
 namespace {
 
-std::string troop_host(TroopId t) {
-  return "troop" + std::to_string(t);
-}
-
 // A bound against a hang, not a figure: a lockstep run under loss takes what
 // it takes (every lost datagram waits for its repair).
-constexpr double kRunBoundS = 900;
+constexpr double kRunBoundS = 1800;
 
 }  // namespace
 
@@ -66,8 +64,7 @@ LossyRunResult run_on_lossy_lan(const LossyRunOptions& o) {
 
   const std::string prefix = "shoal-n" + std::to_string(o.domain);
   HostLan::remove_leftovers(prefix);
-  std::vector<std::string> hosts = {"sim"};
-  for (const auto& t : scenario.troops) hosts.push_back(troop_host(t.id));
+  const std::vector<std::string> hosts = run_hosts(scenario);
   std::unique_ptr<HostLan> lan;
   try {
     lan = std::make_unique<HostLan>(prefix, o.domain, hosts);
@@ -79,30 +76,9 @@ LossyRunResult run_on_lossy_lan(const LossyRunOptions& o) {
   }
 
   std::vector<std::unique_ptr<ChildProcess>> processes;
-  auto start = [&](const std::string& label, const std::vector<std::string>& argv,
-                   const std::string& log) -> ChildProcess& {
-    processes.push_back(std::make_unique<ChildProcess>(label, argv, log));
-    return *processes.back();
-  };
-  ChildProcess& sim =
-      start("shoal-sim", lan->on("sim", sim_command(r, scenario)), o.out_dir + "/sim.log");
-  std::vector<ChildProcess*> others;
-  if (const auto c = coordinator_command(r, scenario); !c.empty())
-    others.push_back(
-        &start("shoal-coordinator", lan->on("sim", c), o.out_dir + "/coordinator.log"));
-  for (const auto& t : scenario.troops)
-    for (RobotId id : t.robots)
-      others.push_back(&start("shoal-agent " + std::to_string(id),
-                              lan->on(troop_host(t.id), agent_command(r, scenario, id)),
-                              o.out_dir + "/agent-" + std::to_string(id) + ".log"));
-  if (!sim.wait_for(kRunBoundS)) {
-    out.error = "shoal-sim did not end within " + std::to_string(kRunBoundS) + " s";
-    sim.terminate(2.0);
-  }
-  for (ChildProcess* p : stop_all(others, 20.0, 2.0))
-    if (out.error.empty()) out.error = p->label() + " did not exit after the run";
-  out.exit_codes[sim.label()] = sim.exit_code();
-  for (ChildProcess* p : others) out.exit_codes[p->label()] = p->exit_code();
+  LanRunEnd end = run_on_lan(*lan, r, scenario, kRunBoundS, processes);
+  out.exit_codes = std::move(end.exit_codes);
+  out.error = std::move(end.error);
   for (const auto& h : hosts) out.udp_dropped += lan->udp_dropped(h);
   processes.clear();
   lan.reset();

@@ -10,10 +10,12 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "child_process.h"
 #include "hand_run.h"
 #include "host_lan.h"
+#include "lan_run.h"
 #include "priority_check.h"
 #include "run_support.h"
 #include "scenario/scenario_loader.h"
@@ -27,10 +29,6 @@ using namespace shoal;
 using namespace shoal::test;
 
 namespace {
-
-std::string troop_host(TroopId t) {
-  return "troop" + std::to_string(t);
-}
 
 /// This domain's Fast DDS files in /dev/shm: the shared-memory ports
 /// 7400 + 250 * domain .. + 249 (comm/shm_ports.h), segment and mutex.
@@ -63,10 +61,8 @@ class SwarmAcrossHosts : public ::testing::Test {
     scenario_file_ = source_path("scenarios/four-way.yaml");
     scenario_ = load_scenario_file(scenario_file_);
     ASSERT_GT(scenario_.troops.size(), 2u) << "a coordinator runs only for more than two troops";
-    std::vector<std::string> hosts = {"sim"};
-    for (const auto& t : scenario_.troops) hosts.push_back(troop_host(t.id));
     try {
-      lan_ = std::make_unique<HostLan>(prefix_, domain_, hosts);
+      lan_ = std::make_unique<HostLan>(prefix_, domain_, run_hosts(scenario_));
     } catch (const std::exception& e) {
       FAIL() << "cannot make the LAN of namespaces: " << e.what();
     }
@@ -119,27 +115,10 @@ class SwarmAcrossHosts : public ::testing::Test {
       discovery_server =
           &start("fast-discovery-server", lan_->on("sim", discovery_server_command(r)),
                  out.dir + "/discovery-server.log");
-    ChildProcess& sim =
-        start("shoal-sim", lan_->on("sim", sim_command(r, scenario_)), out.dir + "/sim.log");
-    std::vector<ChildProcess*> others;
-    if (const auto c = coordinator_command(r, scenario_); !c.empty())
-      others.push_back(
-          &start("shoal-coordinator", lan_->on("sim", c), out.dir + "/coordinator.log"));
-    for (const auto& t : scenario_.troops)
-      for (RobotId id : t.robots)
-        others.push_back(&start("shoal-agent " + std::to_string(id),
-                                lan_->on(troop_host(t.id), agent_command(r, scenario_, id)),
-                                out.dir + "/agent-" + std::to_string(id) + ".log"));
-
     // A bound against a hang, not a figure: a lockstep run takes what it takes.
-    if (!sim.wait_for(600.0)) {
-      ADD_FAILURE() << "shoal-sim did not end; see " << out.dir << "/sim.log";
-      sim.terminate(2.0);
-    }
-    for (ChildProcess* p : stop_all(others, 20.0, 2.0))
-      ADD_FAILURE() << p->label() << " did not exit after the run; see " << out.dir;
-    out.exit_codes[sim.label()] = sim.exit_code();
-    for (ChildProcess* p : others) out.exit_codes[p->label()] = p->exit_code();
+    LanRunEnd end = run_on_lan(*lan_, r, scenario_, 600.0, processes_);
+    EXPECT_EQ(end.error, "");
+    out.exit_codes = std::move(end.exit_codes);
     if (discovery_server) {
       out.server_outlived_run = !discovery_server->poll();
       discovery_server->terminate(2.0);
