@@ -19,12 +19,14 @@ import time
 BIN, WORK, OUT, D0, COMMAND = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5]
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # Bounds against a hang, not figures: a lockstep run under 40 % loss is slow.
-ROW_TIMEOUT_S = int(os.environ.get("SHOAL_FAULTS_ROW_TIMEOUT", "900"))
+ROW_TIMEOUT_S = int(os.environ.get("SHOAL_FAULTS_ROW_TIMEOUT", "1800"))
 LOSS_TIMEOUT_S = os.environ.get("SHOAL_FAULTS_LOSS_TIMEOUT", "10")
-# Lockstep under packet loss makes 1 to 3 ticks a second on a loaded two-core machine
-# (every lost last datagram of a tick waits for a heartbeat): those rows run the
-# scenario's first seconds, and compare with the in-process run of the same.
-LOSSY_LOCKSTEP_S = os.environ.get("SHOAL_FAULTS_LOSSY_LOCKSTEP_S", "10")
+# Lockstep under packet loss is slow: every lost last datagram of a tick waits for
+# its repair (20 % loss: about 7 ticks a second on a quiet two-core machine, 40 %:
+# about 2; a few times less on a loaded one). The rows run the whole scenario
+# unless SHOAL_FAULTS_LOSSY_LOCKSTEP_S gives a shorter time limit; each compares
+# with the in-process run of exactly what ran.
+LOSSY_LOCKSTEP_S = os.environ.get("SHOAL_FAULTS_LOSSY_LOCKSTEP_S", "")
 # The folder of an interrupted run of this matrix (SHOAL_BENCH_KEEP=1 kept it): rows
 # found there with their row.json are taken as they are, not run again.
 REUSE = os.environ.get("SHOAL_FAULTS_REUSE")
@@ -152,7 +154,7 @@ def run(i, r):
             cmd = [f"{BIN}/shoal-test-lossy-run", "--scenario",
                    f"{ROOT}/scenarios/{r['scenario']}.yaml", "--out", d, "--domain", str(domain),
                    "--mode", r["mode"], "--loss", str(r["loss"]), "--loss-timeout", "30"]
-            if r["mode"] == "lockstep":
+            if r["mode"] == "lockstep" and LOSSY_LOCKSTEP_S:
                 cmd += ["--time-limit", LOSSY_LOCKSTEP_S]
                 r["scenario"] += f" (first {LOSSY_LOCKSTEP_S} s)"
         else:

@@ -17,7 +17,10 @@ source "$(dirname "${BASH_SOURCE[0]}")/dirs.sh"
 [[ -x "$BIN/shoal" ]] || { echo "faults: $BIN/shoal is missing: build first" >&2; exit 2; }
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/shoal-faults.XXXXXX")"
 cleanup() {
-  fastdds shm clean >/dev/null 2>&1 || true
+  # Never `fastdds shm clean`: it cuts live processes of other runs off their peers.
+  local domains=()
+  [[ -n "${F0:-}" ]] && domains=(--domain "$F0" --domain $((F0 + 1)))
+  "$BIN/shoal" shm-clean --quiet "${domains[@]}" || true
   [[ "${SHOAL_BENCH_KEEP:-0}" == 1 ]] && echo "faults: run folders kept in $WORK" || rm -rf "$WORK"
 }
 trap cleanup EXIT
