@@ -102,6 +102,7 @@ std::optional<Twist> TroopMotion::wait_for_mate(const Observation& obs,
   const double err = wrap_pi(std::atan2(along.y(), along.x()) - me.pose.theta);
   if (std::abs(err) > kMateWayTurned) return std::nullopt;
   const double keep = 2 * scenario_.drive.body_radius + kSuccessMargin;
+  const auto wrecks = wrecks_in(obs);
   bool in_way = false, coming = false;
   for (std::size_t i = 0; i < obs.troop.size(); ++i) {
     if (i == index_ || obs.troop[i].lost) continue;
@@ -111,8 +112,17 @@ std::optional<Twist> TroopMotion::wait_for_mate(const Observation& obs,
     for (std::size_t j = 0; j + 1 < way.size(); ++j)
       if (distance_to_segment(q, way[j], way[j + 1]) < keep) on_way = true;
     if (!on_way) continue;
-    in_way = true;
     const Vec2 slot = slot_point(me.pose, slot_relative(axles_, index_, i, scenario_.sbc.d));
+    // A follower whose slot a wreck blocks waits beside the wreck for the
+    // leader to move the slot on (go_round): waiting for it, the leader would
+    // wait for good (four-way, troop 4's leader lost at tick 125: its
+    // successor and a follower so, to the time limit, and troop 2 behind them).
+    // It passes it, as one abeam.
+    if (std::any_of(wrecks.begin(), wrecks.end(), [&](const auto& w) {
+          return (w.second - slot).norm() < wreck_keep(scenario_);
+        }))
+      continue;
+    in_way = true;
     if ((control_point(obs.troop[i].pose, scenario_.sbc.d) - slot).norm() > kInSlot) coming = true;
   }
   if (!in_way) return std::nullopt;

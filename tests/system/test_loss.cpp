@@ -1,6 +1,8 @@
 // kill -9 of one follower's agent: the run ends, that robot is lost, the others arrive.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "run_support.h"
 
 TEST(Loss, KillNineOfOneFollowerIsReportedLostAndTheOthersArrive) {
@@ -156,6 +158,45 @@ TEST(Loss, AMateWhoseGoalAWreckBlocksArrivesAtTheLostRobotsGoal) {
       EXPECT_DOUBLE_EQ(b["goal"]["x"].get<double>(), 0.8) << b.dump();  // 501's goal
       EXPECT_DOUBLE_EQ(b["goal"]["y"].get<double>(), 1.3856) << b.dump();
     }
+}
+
+// Troop 2's leader lost a second in, near its start, which is troop 4's
+// target: the wreck stands 12 cm from both of troop 4's follower goals, and
+// troop 4 has no lost robot whose goal they could take. They waited beside
+// the wreck to the time limit (9 of 11 home). A goal another troop's wreck
+// blocks moves off it; the World judges arrival there.
+TEST(Loss, AGoalAnotherTroopsWreckBlocksMovesOffItAndIsReached) {
+  const auto r = shoal::test::shoal_run(
+      {shoal::test::source_path("scenarios/four-way.yaml"), "--lose", "201@20", "--in-process"});
+  ASSERT_FALSE(r.report.is_null()) << r.output;
+  expect_survivors_arrive(r);
+  const double keep = 2 * 0.037 + 2 * 0.0265 + 0.02;  // wreck_keep of the e-puck
+  double wx = 0, wy = 0;
+  for (const auto& b : r.report["robots"])
+    if (b["id"] == 201) {
+      wx = b["final_pose"]["x"].get<double>();
+      wy = b["final_pose"]["y"].get<double>();
+    }
+  int moved = 0;
+  for (const auto& b : r.report["robots"])
+    if (b["troop"] == 4) {
+      const double gx = b["goal"]["x"].get<double>(), gy = b["goal"]["y"].get<double>();
+      EXPECT_GE(std::hypot(gx - wx, gy - wy), keep) << b.dump();
+      if (b["id"] != 401) moved += std::abs(gy + 1.38) > 1e-6;  // their own: y = -1.38
+    }
+  EXPECT_EQ(moved, 2);
+}
+
+// Troop 4's leader lost at tick 125: its successor's way on passed a follower
+// waiting beside the wreck for its slot, which the wreck blocked, to move on;
+// the successor waited for that follower to come into its slot. Both waited
+// to the time limit, and troop 2, which yields to troop 4, with them (6 of 11
+// home). A leader does not wait for a follower whose slot a wreck blocks.
+TEST(Loss, ALeaderDoesNotWaitForAFollowerWhoseSlotAWreckBlocks) {
+  const auto r = shoal::test::shoal_run(
+      {shoal::test::source_path("scenarios/four-way.yaml"), "--lose", "401@125", "--in-process"});
+  ASSERT_FALSE(r.report.is_null()) << r.output;
+  expect_survivors_arrive(r);
 }
 
 // A real kill -9 of troop 3's leader's agent (one process per robot) while
