@@ -42,10 +42,17 @@ std::string scratch() {
   return d;
 }
 
-// One run: its report, what each intruder saw, and its capture file.
+// What a `shoal monitor --once --json` beside a run printed, and its exit code.
+struct Watched {
+  int exit_code = -1;
+  json document;  ///< null unless it printed one
+};
+
+// One run: its report, what each intruder and monitor saw, and its capture file.
 struct Observed {
   RunResult run;
   std::map<std::string, json> intruders;
+  std::map<std::string, Watched> monitors;
   std::string capture;
 };
 
@@ -55,7 +62,8 @@ struct Intruder {
 };
 
 Observed run_beside(const std::string& run_id, const std::vector<std::string>& run_args,
-                    const std::vector<Intruder>& intruders) {
+                    const std::vector<Intruder>& intruders,
+                    const std::vector<Intruder>& monitors = {}) {
   Observed o;
   const std::string udp = source_path("deploy/profiles/udp.xml");
   const int domain = test_domain_id();
@@ -80,6 +88,31 @@ Observed run_beside(const std::string& run_id, const std::vector<std::string>& r
     running.push_back(std::make_unique<ChildProcess>(
         i.name, argv, scratch() + "/" + run_id + "-" + i.name + ".log"));
   }
+  // A monitor waits for the run to be running, watches a second, prints its
+  // JSON document to its own file and exits (docs/monitor.md).
+  std::vector<std::unique_ptr<ChildProcess>> watching;
+  for (const Intruder& m : monitors) {
+    std::vector<std::string> argv = {"/bin/sh",
+                                     "-c",
+                                     "out=$1; shift; exec \"$@\" > \"$out\"",
+                                     "sh",
+                                     scratch() + "/" + run_id + "-" + m.name + ".json",
+                                     bin("shoal"),
+                                     "monitor",
+                                     "--once",
+                                     "--json",
+                                     "--domain",
+                                     std::to_string(domain),
+                                     "--run",
+                                     run_id,
+                                     "--profile",
+                                     udp,
+                                     "--timeout",
+                                     "60"};
+    argv.insert(argv.end(), m.args.begin(), m.args.end());
+    watching.push_back(std::make_unique<ChildProcess>(
+        m.name, argv, scratch() + "/" + run_id + "-" + m.name + ".log"));
+  }
   // One agent per troop: the same report as one per robot, and a secure start
   // of 2 agents, not 7 (run_secure.h: secure agents start 3 s apart).
   std::vector<std::string> args = {"paper-head-on", "--agent-per-troop", "--run",
@@ -87,6 +120,14 @@ Observed run_beside(const std::string& run_id, const std::vector<std::string>& r
   args.insert(args.end(), run_args.begin(), run_args.end());
   o.run = shoal_run(args);
   for (auto& p : running) p->terminate(10.0);
+  for (std::size_t i = 0; i < monitors.size(); ++i) {
+    // Done long since when it saw the run; one that did not waits out its timeout.
+    if (!watching[i]->wait_for(70.0)) watching[i]->terminate(5.0);
+    Watched& w = o.monitors[monitors[i].name];
+    w.exit_code = watching[i]->exit_code();
+    const std::string text = read_file(scratch() + "/" + run_id + "-" + monitors[i].name + ".json");
+    if (!text.empty()) w.document = json::parse(text, nullptr, false);
+  }
   EXPECT_EQ(capture.stop(), 0) << "see " << o.capture << ".log";
   for (const Intruder& i : intruders) {
     const std::string file = scratch() + "/" + run_id + "-" + i.name + ".json";
@@ -136,7 +177,8 @@ class SecureRun : public ::testing::Test {
          {"other-ca", {"--robot", "5", "--troop", "1", "--secure", other, "--identity", "robot-3"}},
          {"troop-1-prober",
           {"--mode", "partition", "--own-troop", "1", "--troop", "2", "--secure", keys_,
-           "--identity", "robot-1"}}}));
+           "--identity", "robot-1"}}},
+        {{"secure-monitor", {"--secure", keys_}}, {"plain-monitor", {}}}));
   }
   static void TearDownTestSuite() {
     delete reference_;
@@ -221,6 +263,26 @@ TEST_F(SecureRun, TheWireCarriesNoPayloadWhenSecure) {
   EXPECT_EQ(occurrences(secure, "cruise_speed"), 0u);
   // The secure capture is not empty: it holds the run, encrypted.
   EXPECT_GT(occurrences(secure, "RTPS"), 1000u);
+}
+
+// The monitor's read-only identity reads the secure run as an unsecured
+// monitor reads an unsecured one: its troops, and its topics at their rates.
+// A monitor without an identity sees no run at all.
+TEST_F(SecureRun, TheMonitorsIdentityReadsTheSecureRunAndNoOtherMonitorDoes) {
+  const Watched& m = secure_->monitors.at("secure-monitor");
+  ASSERT_EQ(m.exit_code, 0) << m.document.dump();
+  ASSERT_TRUE(m.document.is_object()) << "no JSON document from shoal monitor --secure";
+  ASSERT_EQ(m.document["runs"].size(), 1u) << m.document.dump();
+  const json& run = m.document["runs"][0];
+  EXPECT_EQ(run["troops"].size(), 2u) << run.dump();
+  bool states = false;
+  for (const json& t : run["topics"])
+    if (t["topic"] == "shoal/robot_state" && t.value("rate_hz", 0.0) > 0) states = true;
+  EXPECT_TRUE(states) << run["topics"].dump();
+  const Watched& plain = secure_->monitors.at("plain-monitor");
+  EXPECT_NE(plain.exit_code, 0) << plain.document.dump();
+  EXPECT_FALSE(plain.document.is_object() && !plain.document["runs"].empty())
+      << plain.document.dump();
 }
 
 }  // namespace
