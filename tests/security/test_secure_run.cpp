@@ -73,46 +73,26 @@ Observed run_beside(const std::string& run_id, const std::vector<std::string>& r
   WireCapture capture({}, "any", o.capture,
                       "udp and udp[2:2] >= " + std::to_string(base) + " and udp[2:2] < " +
                           std::to_string(base + 250));
-  std::vector<std::unique_ptr<ChildProcess>> running;
-  for (const Intruder& i : intruders) {
-    std::vector<std::string> argv = {bin("shoal-test-intruder"),
-                                     "--domain",
-                                     std::to_string(domain),
-                                     "--run",
-                                     run_id,
-                                     "--profile",
-                                     udp,
-                                     "--out",
-                                     scratch() + "/" + run_id + "-" + i.name + ".json"};
-    argv.insert(argv.end(), i.args.begin(), i.args.end());
-    running.push_back(std::make_unique<ChildProcess>(
-        i.name, argv, scratch() + "/" + run_id + "-" + i.name + ".log"));
-  }
+  const auto file = [&](const std::string& name, const char* ext) {
+    return scratch() + "/" + run_id + "-" + name + ext;
+  };
+  const std::vector<std::string> on_run = {
+      "--domain", std::to_string(domain), "--run", run_id, "--profile", udp};
+  const auto start = [&](std::vector<std::unique_ptr<ChildProcess>>& into, const Intruder& who,
+                         std::vector<std::string> argv) {
+    argv.insert(argv.end(), on_run.begin(), on_run.end());
+    argv.insert(argv.end(), who.args.begin(), who.args.end());
+    into.push_back(std::make_unique<ChildProcess>(who.name, argv, file(who.name, ".log")));
+  };
+  std::vector<std::unique_ptr<ChildProcess>> running, watching;
+  for (const Intruder& i : intruders)
+    start(running, i, {bin("shoal-test-intruder"), "--out", file(i.name, ".json")});
   // A monitor waits for the run to be running, watches a second, prints its
-  // JSON document to its own file and exits (docs/monitor.md).
-  std::vector<std::unique_ptr<ChildProcess>> watching;
-  for (const Intruder& m : monitors) {
-    std::vector<std::string> argv = {"/bin/sh",
-                                     "-c",
-                                     "out=$1; shift; exec \"$@\" > \"$out\"",
-                                     "sh",
-                                     scratch() + "/" + run_id + "-" + m.name + ".json",
-                                     bin("shoal"),
-                                     "monitor",
-                                     "--once",
-                                     "--json",
-                                     "--domain",
-                                     std::to_string(domain),
-                                     "--run",
-                                     run_id,
-                                     "--profile",
-                                     udp,
-                                     "--timeout",
-                                     "60"};
-    argv.insert(argv.end(), m.args.begin(), m.args.end());
-    watching.push_back(std::make_unique<ChildProcess>(
-        m.name, argv, scratch() + "/" + run_id + "-" + m.name + ".log"));
-  }
+  // JSON document (docs/monitor.md) to its own file and exits.
+  for (const Intruder& m : monitors)
+    start(watching, m,
+          {"/bin/sh", "-c", "out=$1; shift; exec \"$@\" > \"$out\"", "sh", file(m.name, ".json"),
+           bin("shoal"), "monitor", "--once", "--json", "--timeout", "60"});
   // One agent per troop: the same report as one per robot, and a secure start
   // of 2 agents, not 7 (run_secure.h: secure agents start 3 s apart).
   std::vector<std::string> args = {"paper-head-on", "--agent-per-troop", "--run",
@@ -125,13 +105,13 @@ Observed run_beside(const std::string& run_id, const std::vector<std::string>& r
     if (!watching[i]->wait_for(70.0)) watching[i]->terminate(5.0);
     Watched& w = o.monitors[monitors[i].name];
     w.exit_code = watching[i]->exit_code();
-    const std::string text = read_file(scratch() + "/" + run_id + "-" + monitors[i].name + ".json");
+    const std::string text = read_file(file(monitors[i].name, ".json"));
     if (!text.empty()) w.document = json::parse(text, nullptr, false);
   }
   EXPECT_EQ(capture.stop(), 0) << "see " << o.capture << ".log";
   for (const Intruder& i : intruders) {
-    const std::string file = scratch() + "/" + run_id + "-" + i.name + ".json";
-    o.intruders[i.name] = fs::exists(file) ? json::parse(read_file(file)) : json();
+    const std::string out = file(i.name, ".json");
+    o.intruders[i.name] = fs::exists(out) ? json::parse(read_file(out)) : json();
   }
   return o;
 }
