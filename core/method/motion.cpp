@@ -332,7 +332,10 @@ Twist TroopMotion::drive_bypass(const RobotState& st, const SubLeaderPlan& sp,
     const bool fresh = bypass_for_ != split_tick || !bypass_;
     const double at = fresh ? 0.0 : bypass_->s();
     bypass_ = PathFollower(lobe_way(b, sp.apogee), scenario_.frenet);
-    bypass_->reset(fresh ? bypass_->path().project(st.pose.position(), 0, 0.1) : at);
+    // A robot that takes a lobe over from a lost sub-leader (a plan of a
+    // later tick than the split) is somewhere along its path, not at its start.
+    const double window = plan.tick > split_tick ? -1.0 : 0.1;
+    bypass_->reset(fresh ? bypass_->path().project(st.pose.position(), 0, window) : at);
     bypass_for_ = split_tick;
     bypass_spot_ = sp.apogee;
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "method/lobe_succession.h"
 #include "method/lobe_yield.h"
 #include "method/lorenz.h"
 #include "method/motion.h"
@@ -194,8 +195,9 @@ void PairDecision::answer(LocalInfo& p, const Observation& obs, const GroupInfo&
     p.maneuver = Maneuver::none;
     bypass_around_ = 0;
   }
-  const Corridor c = corridor_of(peer, r);
+  const Corridor c = corridor_against(scenario_, peer);
   if (p.mode == TroopMode::bifurcation) {
+    hand_over_lost_subleaders(p, obs.troop, scenario_);
     // The spot moves on no faster than the lobe drives on to it.
     const double v_push = troop_->cruise_speed;
     for (SubLeaderPlan& sp : p.subleaders) {

@@ -7,6 +7,7 @@
 #include "control/drive.h"
 #include "control/flocking.h"
 #include "geometry/angle.h"
+#include "method/lobe_succession.h"
 #include "method/lorenz.h"
 
 namespace shoal {
@@ -63,7 +64,7 @@ BypassCandidate plan_troop_bypass(const Scenario& s, const TroopSpec& t,
                                   double alpha, const BypassSettings& settings) {
   BypassCandidate out;
   const double r = s.drive.body_radius;
-  const Corridor c = corridor_of(p, r);
+  const Corridor c = corridor_against(s, p);
   // f runs along P's line, the way N heads: sign(v_N . v_P) v_P; N heads as
   // its leader, the first robot not lost.
   const double n_heading = live_leader(troop).pose.theta;
