@@ -241,6 +241,12 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
       if (ref >= obs.troop.size() || obs.troop[ref].lost) return slot_or_route();
       on_route_ = false;
       const double theta_f = std::atan2(p.forward.y(), p.forward.x());
+      if (!wrecks.empty()) {
+        const double bearing = theta_f + mine->psi_d;
+        const Vec2 to =
+            obs.troop[ref].pose.position() + mine->l_d * Vec2(std::cos(bearing), std::sin(bearing));
+        if (const auto round = flock_round_wrecks(me, to, wrecks)) return *round;
+      }
       return flock_command(obs.troop[ref].pose, obs.troop[ref].applied, me.pose, mine->l_d,
                            mine->psi_d, theta_f, scenario_.sbc, scenario_.drive);
     }

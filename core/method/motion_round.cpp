@@ -73,6 +73,36 @@ std::optional<Twist> TroopMotion::round_obstacles(
   return go_round(st, slot, {*lead}, keep);
 }
 
+// A lobe is shaped before a loss: a robot flocking behind its sub-leader
+// whose flock point passes over a troop-mate lost in the lobe would stand
+// nose to the wreck for good, so it goes round it. A flock point on the wreck
+// itself (closer than pass_keep: no robot can stand there) is taken at the
+// nearest point clear of it. Waiting beside the wreck where it stands, as a
+// follower waits for a slot on a wreck, it stayed behind in the priority
+// troop's way while the lobe waited with its point there (paper-oblique-6x6,
+// robot 1 lost at tick 125: 2 stood 0.08 m nose to nose with P's last robot
+// for good). A point merely near a wreck is waited for beside it.
+std::optional<Twist> TroopMotion::flock_round_wrecks(
+    const RobotState& st, Vec2 to, const std::vector<std::pair<RobotId, Vec2>>& wrecks) const {
+  const double keep = wreck_keep(scenario_);
+  std::vector<Vec2> at;
+  bool moved = false;
+  for (const auto& w : wrecks) {
+    at.push_back(w.second);
+    const Vec2 off = to - w.second;
+    if (off.norm() >= pass_keep(scenario_)) continue;
+    const Vec2 dir = off.norm() > 1e-9 ? Vec2(off.normalized())
+                                       : Vec2((st.pose.position() - w.second).normalized());
+    to = w.second + (keep + kViaReached) * dir;
+    moved = true;
+  }
+  if (auto round = go_round(st, to, at, keep)) return round;
+  if (!moved) return std::nullopt;
+  const double left = (to - st.pose.position()).norm();
+  if (left < kViaReached) return Twist{};
+  return drive_at(st, to, std::min(troop_->cruise_speed, scenario_.method.final_gain * left));
+}
+
 // A follower ahead of the leader, less than 2 r + 2 cm off the first
 // kMateWayReach metres of its way: a troop that turned back has it in front.
 // The leader waits for it to come round (the anchor goes first for every
