@@ -19,7 +19,9 @@ const RobotState* state_of(const std::vector<RobotState>& troop, RobotId id) {
 Corridor corridor_against(const Scenario& s, const GroupInfo& p) {
   Corridor c = corridor_of(p, s.drive.body_radius);
   const TroopSpec* t = s.troop(p.troop);
-  if (!t || t->robots.empty() || p.leader == t->robots.front()) return c;
+  // An arrived troop is gone round where it stands: it has no way on.
+  if (!t || t->robots.empty() || p.leader == t->robots.front() || p.mode == TroopMode::arrived)
+    return c;
   const Vec2 way = p.target - p.centroid;
   if (way.norm() < 1e-9) return c;
   // The same corridor, turned onto the way: its extents measured anew.

@@ -13,7 +13,7 @@ namespace shoal {
 /// head.
 
 /// P's corridor as a bypass is planned against it. A troop led by its first
-/// robot: corridor_of. One led by a successor runs along its way, from its
+/// robot, or arrived: corridor_of. One led by a successor runs along its way, from its
 /// centroid to its target: the successor sets off round its predecessor's
 /// wreck, and its heading then swings far off the way the troop goes on.
 Corridor corridor_against(const Scenario& s, const GroupInfo& p);

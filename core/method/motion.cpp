@@ -245,7 +245,12 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
         const double bearing = theta_f + mine->psi_d;
         const Vec2 to =
             obs.troop[ref].pose.position() + mine->l_d * Vec2(std::cos(bearing), std::sin(bearing));
-        if (const auto round = flock_round_wrecks(me, to, wrecks)) return *round;
+        // Behind a lobe's sub-leader: out the way the lobe leaves P's corridor.
+        std::optional<Vec2> outward;
+        for (const SubLeaderPlan& sp : p.subleaders)
+          if (sp.robot == mine->ref)
+            outward = static_cast<double>(sp.side) * Vec2(-p.forward.y(), p.forward.x());
+        if (const auto round = flock_round_wrecks(me, to, wrecks, outward)) return *round;
       }
       return flock_command(obs.troop[ref].pose, obs.troop[ref].applied, me.pose, mine->l_d,
                            mine->psi_d, theta_f, scenario_.sbc, scenario_.drive);

@@ -131,10 +131,11 @@ class TroopMotion {
                                        const LocalInfo& plan, const std::vector<Vec2>& mates_first,
                                        const std::optional<Vec2>& lead) const;
   /// A flocker's way to its flock point `to` round the wrecks (wreck_keep),
-  /// a point on a wreck taken at the nearest point clear of it (nullopt:
-  /// none on the way, flock on).
-  std::optional<Twist> flock_round_wrecks(
-      const RobotState& st, Vec2 to, const std::vector<std::pair<RobotId, Vec2>>& wrecks) const;
+  /// a point on a wreck moved off it along `outward` (a unit vector; none:
+  /// to the nearest point clear of it). nullopt: none on the way, flock on.
+  std::optional<Twist> flock_round_wrecks(const RobotState& st, Vec2 to,
+                                          const std::vector<std::pair<RobotId, Vec2>>& wrecks,
+                                          const std::optional<Vec2>& outward) const;
   /// As the anchor, heading within kMateWayTurned of its way: when one of its
   /// followers is ahead of it, within 2 r + kSuccessMargin of the first
   /// kMateWayReach m of that way, the twist it waits with: standing, or, when

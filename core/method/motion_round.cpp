@@ -76,24 +76,31 @@ std::optional<Twist> TroopMotion::round_obstacles(
 // A lobe is shaped before a loss: a robot flocking behind its sub-leader
 // whose flock point passes over a troop-mate lost in the lobe would stand
 // nose to the wreck for good, so it goes round it. A flock point on the wreck
-// itself (closer than pass_keep: no robot can stand there) is taken at the
-// nearest point clear of it. Waiting beside the wreck where it stands, as a
-// follower waits for a slot on a wreck, it stayed behind in the priority
-// troop's way while the lobe waited with its point there (paper-oblique-6x6,
-// robot 1 lost at tick 125: 2 stood 0.08 m nose to nose with P's last robot
-// for good). A point merely near a wreck is waited for beside it.
+// itself (closer than pass_keep: no robot can stand there) is moved off it
+// along `outward`, the way the lobe leaves P's corridor, to wreck_keep (with
+// no outward, to the nearest point that far). Waiting beside the wreck where
+// it stands, as a follower waits for a slot on a wreck, it stayed behind in
+// the priority troop's way while the lobe waited with its point there
+// (paper-oblique-6x6, robot 1 lost at tick 125: 2 stood 0.08 m nose to nose
+// with P's last robot for good); moved to the nearest point clear, it stood
+// there in P's way when the wreck lay on P's side of it (paper-oblique 1@175).
+// A point merely near a wreck is waited for beside it.
 std::optional<Twist> TroopMotion::flock_round_wrecks(
-    const RobotState& st, Vec2 to, const std::vector<std::pair<RobotId, Vec2>>& wrecks) const {
+    const RobotState& st, Vec2 to, const std::vector<std::pair<RobotId, Vec2>>& wrecks,
+    const std::optional<Vec2>& outward) const {
   const double keep = wreck_keep(scenario_);
+  const double clear = keep + kViaReached;
   std::vector<Vec2> at;
   bool moved = false;
   for (const auto& w : wrecks) {
     at.push_back(w.second);
     const Vec2 off = to - w.second;
     if (off.norm() >= pass_keep(scenario_)) continue;
-    const Vec2 dir = off.norm() > 1e-9 ? Vec2(off.normalized())
-                                       : Vec2((st.pose.position() - w.second).normalized());
-    to = w.second + (keep + kViaReached) * dir;
+    Vec2 dir = off.norm() > 1e-9 ? Vec2(off.normalized())
+                                 : Vec2((st.pose.position() - w.second).normalized());
+    // Never toward P's corridor: mirrored onto the side the lobe leaves it by.
+    if (outward && dir.dot(*outward) < 0) dir -= 2 * dir.dot(*outward) * *outward;
+    to = w.second + clear * dir;
     moved = true;
   }
   if (auto round = go_round(st, to, at, keep)) return round;

@@ -9,6 +9,8 @@
 
 #include "control/flocking.h"
 #include "method/lobe_succession.h"
+#include "method/motion.h"
+#include "method/troop_brain.h"
 #include "scenario/scenario_loader.h"
 
 namespace shoal {
@@ -125,6 +127,53 @@ TEST(LobeSuccession, ASuccessorLedTroopsCorridorRunsAlongItsWayNotItsHeading) {
   EXPECT_NEAR(successor.speed, 0.1, 1e-12);
   // Its extents are measured across the way: 0.1 m each side, and a body.
   EXPECT_NEAR(successor.half_width, 0.1 + s.drive.body_radius, 1e-12);
+  // Arrived, it has no way on: gone round where it stands, as before.
+  g.mode = TroopMode::arrived;
+  const Corridor parked = corridor_against(s, g);
+  EXPECT_NEAR(std::atan2(parked.dir.y(), parked.dir.x()), 0.6, 1e-12);
+}
+
+// Robot 2 flocks 0.2 m behind sub-leader 1, which waits at its apogee; robot
+// 3, lost, stands on 2's flock point. Driven tick by tick (unicycle, dt), 2
+// never comes within two bodies and a margin of the wreck and stops beside
+// it, clear of it; with no wreck it ends on its flock point.
+Vec2 where_the_follower_stops(bool wreck_on_the_point, double* closest) {
+  const Scenario s = oblique();
+  const TroopSpec& t = s.troops.front();
+  LocalInfo p = one_lobe();
+  p.assignments[1].psi_d = M_PI;  // behind 1, against forward: the point (0.2, 0)
+  p.assignments[1].l_d = 0.2;
+  Observation obs;
+  obs.troop = {at(1, 0, 0), at(2, 0.45, 0.03), at(3, 0.2, 0.005, wreck_on_the_point),
+               at(4, 1.5, 1.5)};
+  for (RobotState& st : obs.troop) st.pose.theta = M_PI;
+  TroopMotion motion(s, t, 1);
+  *closest = 1e9;
+  for (Tick k = 1; k < 600; ++k) {
+    obs.tick = k;
+    p.tick = k - 1;
+    RobotState& me = obs.troop[1];
+    const Twist u = motion.execute(obs, 0, p);
+    me.pose.x += u.v * std::cos(me.pose.theta) * s.dt;
+    me.pose.y += u.v * std::sin(me.pose.theta) * s.dt;
+    me.pose.theta += u.w * s.dt;
+    me.applied = u;
+    if (wreck_on_the_point)
+      *closest = std::min(*closest, (me.pose.position() - obs.troop[2].pose.position()).norm());
+  }
+  return obs.troop[1].pose.position();
+}
+
+TEST(LobeSuccession, AFollowerOfALobeStopsBesideAMateLostOnItsFlockPoint) {
+  const Scenario s = oblique();
+  double closest = 0;
+  const Vec2 free = where_the_follower_stops(false, &closest);
+  // Flocks on to its point (its control point, d ahead of the axle, on it).
+  EXPECT_LT((free - Vec2(0.2, 0)).norm(), s.sbc.d + 0.01) << free.transpose();
+  const Vec2 beside = where_the_follower_stops(true, &closest);
+  const Vec2 wreck(0.2, 0.005);
+  EXPECT_GE(closest, pass_keep(s));
+  EXPECT_NEAR((beside - wreck).norm(), wreck_keep(s), 0.02) << beside.transpose();
 }
 
 }  // namespace
