@@ -241,6 +241,17 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
       if (ref >= obs.troop.size() || obs.troop[ref].lost) return slot_or_route();
       on_route_ = false;
       const double theta_f = std::atan2(p.forward.y(), p.forward.x());
+      if (!wrecks.empty()) {
+        const double bearing = theta_f + mine->psi_d;
+        const Vec2 to =
+            obs.troop[ref].pose.position() + mine->l_d * Vec2(std::cos(bearing), std::sin(bearing));
+        // Behind a lobe's sub-leader: out the way the lobe leaves P's corridor.
+        std::optional<Vec2> outward;
+        for (const SubLeaderPlan& sp : p.subleaders)
+          if (sp.robot == mine->ref)
+            outward = static_cast<double>(sp.side) * Vec2(-p.forward.y(), p.forward.x());
+        if (const auto round = flock_round_wrecks(me, to, wrecks, outward)) return *round;
+      }
       return flock_command(obs.troop[ref].pose, obs.troop[ref].applied, me.pose, mine->l_d,
                            mine->psi_d, theta_f, scenario_.sbc, scenario_.drive);
     }
@@ -332,7 +343,10 @@ Twist TroopMotion::drive_bypass(const RobotState& st, const SubLeaderPlan& sp,
     const bool fresh = bypass_for_ != split_tick || !bypass_;
     const double at = fresh ? 0.0 : bypass_->s();
     bypass_ = PathFollower(lobe_way(b, sp.apogee), scenario_.frenet);
-    bypass_->reset(fresh ? bypass_->path().project(st.pose.position(), 0, 0.1) : at);
+    // A robot that takes a lobe over from a lost sub-leader (a plan of a
+    // later tick than the split) is somewhere along its path, not at its start.
+    const double window = plan.tick > split_tick ? -1.0 : 0.1;
+    bypass_->reset(fresh ? bypass_->path().project(st.pose.position(), 0, window) : at);
     bypass_for_ = split_tick;
     bypass_spot_ = sp.apogee;
   }
