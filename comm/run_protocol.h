@@ -29,6 +29,11 @@ ReceivedScenario from_msg(const msg::ScenarioText& m);
 msg::ScenarioText make_scenario_text(const std::string& name, const std::string& text, Mode mode,
                                      double rate_hz, const std::string& run_id);
 
+/// s: how often a coordinator with nothing new to answer sends its last
+/// CoordinatorTick again, so that the simulator hears it is alive; well inside
+/// any half loss timeout a run uses (simulator/coordinator_silence.h).
+inline constexpr double kCoordinatorBeaconSeconds = 0.2;
+
 /// `--lose ROBOT@TICK`: the simulator (or the in-process runner) declares
 /// robot ROBOT lost at tick TICK, as it declares a robot whose command does
 /// not come (World::mark_lost, stamped TICK), but before RunStatus(TICK) goes

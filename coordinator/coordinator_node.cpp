@@ -156,6 +156,8 @@ bool CoordinatorNode::try_step() {
   done.stamp(*next_);
   done.arbitrations(static_cast<std::uint32_t>(arbiter_->current().size()));
   tick_out_->write(done);
+  last_answer_ = done;
+  last_answer_at_ = Clock::now();
   samples_.erase(samples_.begin(), std::next(it));
   ++*next_;
   return true;
@@ -177,6 +179,13 @@ int CoordinatorNode::run() {
     bool progressed = false;
     while (try_step()) progressed = true;
     const auto now = Clock::now();
+    // Nothing new to answer: its last answer again, so that the simulator
+    // hears it is alive (simulator/coordinator_silence.h).
+    if (last_answer_ &&
+        now - last_answer_at_ > std::chrono::duration<double>(run::kCoordinatorBeaconSeconds)) {
+      tick_out_->write(*last_answer_);
+      last_answer_at_ = now;
+    }
     if (progressed) {
       last_data = now;
       stepped_once = true;

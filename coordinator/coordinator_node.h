@@ -1,5 +1,6 @@
 #pragma once
 #include <atomic>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <optional>
@@ -69,7 +70,9 @@ class CoordinatorNode {
   std::map<RobotId, Tick> lost_at_;
   std::set<RobotId> silent_;  ///< robots lost for silence (published_at)
   Tick status_tick_ = 0;
-  std::optional<Tick> next_;  ///< the tick of samples it arbitrates next
+  std::optional<Tick> next_;                         ///< the tick of samples it arbitrates next
+  std::optional<msg::CoordinatorTick> last_answer_;  ///< sent again while it waits
+  std::chrono::steady_clock::time_point last_answer_at_;
   run::Phase phase_ = run::Phase::waiting;
 };
 

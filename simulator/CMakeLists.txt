@@ -1,5 +1,5 @@
 # The simulator's parts that need no DDS, unit-tested on their own.
-add_library(shoal_sim_parts STATIC command_watchdog.cpp)
+add_library(shoal_sim_parts STATIC command_watchdog.cpp coordinator_silence.cpp)
 target_include_directories(shoal_sim_parts INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shoal_sim_parts PUBLIC shoal::core nlohmann_json::nlohmann_json
                       PRIVATE shoal::warnings)

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "agent_report.h"
+#include "coordinator_silence.h"
 #include "method/arbitration.h"
 #include "topics.h"
 #include "wire_limits.h"
@@ -201,33 +202,39 @@ msg::RunStatus SimNode::status_of_tick() const {
   return st;
 }
 
-// A coordinator that has not answered the samples of k - 1 for half the loss
-// timeout is lost from tick k on: RunStatus(k) again says so, and the leaders
-// waiting on it go on with their own fallback (before any robot is lost).
+// The coordinator is lost from tick k on when it falls silent for half the
+// loss timeout (coordinator_silence.h): RunStatus(k) again says so, and the
+// leaders waiting on it go on with their own fallback (before any robot is lost).
 void SimNode::check_coordinator() {
   if (!coordinator_tick_in_) return;
   coordinator_tick_in_->take([&](const msg::CoordinatorTick& m) {
+    coordinator_heard_ = Clock::now();
     if (!coordinator_stamp_ || m.stamp() > *coordinator_stamp_) {
       coordinator_stamp_ = m.stamp();
-      coordinator_heard_ = Clock::now();
+      coordinator_answered_ = coordinator_heard_;
     }
   });
   const Tick k = world_.tick();
-  if (coordinator_ != 1 || k == 0) return;
-  if (coordinator_stamp_ && *coordinator_stamp_ + 1 >= k) return;
+  if (coordinator_ != 1) return;
+  CoordinatorSilence c;
+  c.tick = k;
+  c.answered = coordinator_stamp_;
+  c.answered_at = coordinator_answered_;
+  c.heard_at = coordinator_heard_;
+  c.limit_s = opt_.loss_timeout_s / 2;
   // Silence counts from when the oldest unanswered stamp s became answerable:
   // tick s + 1 went out once every leader had published its GroupInfo of s.
   // Counted from the last answer instead, one slow tick of the swarm (a loaded
   // machine) would make a live coordinator look lost.
   const Tick unanswered = coordinator_stamp_ ? *coordinator_stamp_ + 1 : 0;
-  auto due = coordinator_heard_;
   if (auto at = published_at_.find(unanswered + 1); at != published_at_.end())
-    due = std::max(due, at->second);
-  if (Clock::now() - due < seconds(opt_.loss_timeout_s / 2)) return;
+    c.answerable_at = at->second;
+  if (!coordinator_silent(c, Clock::now())) return;
   coordinator_ = 2;
   coordinator_lost_ = k;
-  spdlog::warn("coordinator lost at tick {}: no answer for tick {} within {} s", k, k - 1,
-               opt_.loss_timeout_s / 2);
+  spdlog::warn("coordinator lost at tick {}: silent for {} s (newest answer: {})", k,
+               opt_.loss_timeout_s / 2,
+               coordinator_stamp_ ? "tick " + std::to_string(*coordinator_stamp_) : "none");
   recorder_.coordinator_lost(k);
   status_out_->write(status_of_tick());
 }
@@ -398,7 +405,7 @@ int SimNode::run() {
   }
   std::printf("ready: %zu robots in %zu processes\n", world_.states().size(), processes_.size());
   std::fflush(stdout);
-  started_ = last_progress_ = coordinator_heard_ = Clock::now();
+  started_ = last_progress_ = coordinator_heard_ = coordinator_answered_ = Clock::now();
   if (opt_.coordinator) coordinator_ = 1;
   const auto period = seconds(1.0 / opt_.rate_hz);
   const Tick limit = static_cast<Tick>(scenario_.time_limit / scenario_.dt);

@@ -102,11 +102,12 @@ class SimNode {
   std::shared_ptr<Reader<msg::Arbitration>> arbitration_in_;
   std::shared_ptr<Reader<msg::CoordinatorTick>> coordinator_tick_in_;
   // The coordinator (when one takes part): live until it falls silent for half
-  // the robots' loss timeout while the run waits on its answer.
+  // the robots' loss timeout (coordinator_silence.h).
   std::uint8_t coordinator_ = 0;  ///< 0 none, 1 live, 2 lost
   std::optional<Tick> coordinator_stamp_;
   Tick coordinator_lost_ = 0;
-  std::chrono::steady_clock::time_point coordinator_heard_;
+  std::chrono::steady_clock::time_point coordinator_answered_;  ///< its newest stamp came
+  std::chrono::steady_clock::time_point coordinator_heard_;     ///< any sample of it came
 
   std::map<std::size_t, WheelCommand> pending_;  ///< newest command per robot index
   std::map<std::size_t, std::chrono::steady_clock::time_point> last_heard_;
