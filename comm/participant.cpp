@@ -206,8 +206,12 @@ Participant::Participant(const DdsOptions& o) {
   if (o.discovery == Discovery::server)
     use_discovery_server(qos, o.discovery_address.empty() ? default_discovery_address(o.domain)
                                                           : o.discovery_address);
-  if (!o.keystore.empty()) set_security_properties(qos, o.keystore, o.identity);
-  p_ = f->create_participant(o.domain, qos);
+  if (!o.keystore.empty()) {
+    set_security_properties(qos, o.keystore, o.identity);
+    handshakes_ = std::make_unique<HandshakeWatch>();
+  }
+  // The listener takes participant events only (discovery, authentication).
+  p_ = f->create_participant(o.domain, qos, handshakes_.get(), StatusMask::none());
   if (!p_ && !o.keystore.empty())
     throw DdsError("cannot create a participant on domain " + std::to_string(o.domain) + ": " +
                    secure_participant_refused(o.keystore, o.identity));

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "guarded_type_support.h"
+#include "handshake_watch.h"
 #include "shoalPubSubTypes.h"
 #include "wakeup.h"
 
@@ -190,6 +191,11 @@ class Participant {
   /// The GUID prefix, as monitoring tools print it.
   std::string guid() const;
   eprosima::fastdds::dds::DomainParticipant* raw() const { return p_; }
+  /// Secure: the peers whose handshake is dead (handshake_watch.h), by GUID
+  /// prefix; unsecured: none.
+  std::vector<std::string> dead_handshakes() const {
+    return handshakes_ ? handshakes_->dead(kHandshakeDeadAfterSeconds) : std::vector<std::string>{};
+  }
 
   /// A writer on `topic` in `partition`, with the QoS of the XML data_writer
   /// profile named `profile`.
@@ -233,6 +239,7 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher(const std::string& partition);
   eprosima::fastdds::dds::Subscriber* subscriber(const std::string& partition);
 
+  std::unique_ptr<HandshakeWatch> handshakes_;  ///< secure only; outlives p_
   eprosima::fastdds::dds::DomainParticipant* p_ = nullptr;
   bool statistics_ = false;  ///< it has statistics writers (--statistics or the profile's property)
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;

@@ -1,0 +1,49 @@
+#include "handshake_watch.h"
+
+#include <sstream>
+
+namespace shoal {
+
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+
+std::string prefix(const rtps::GUID_t& g) {
+  std::ostringstream o;
+  o << g.guidPrefix;
+  return o.str();
+}
+
+}  // namespace
+
+// A secure participant is reported here when its announcement arrives, before
+// any handshake; it is reported again (CHANGED) once authenticated, and
+// REMOVED or DROPPED when it goes.
+void HandshakeWatch::on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                              rtps::ParticipantDiscoveryInfo&& info) {
+  using S = rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+  const std::string who = prefix(info.info.m_guid);
+  std::lock_guard lk(m_);
+  if (info.status == S::DISCOVERED_PARTICIPANT)
+    pending_.try_emplace(who, Clock::now());
+  else if (info.status == S::REMOVED_PARTICIPANT || info.status == S::DROPPED_PARTICIPANT)
+    pending_.erase(who);
+}
+
+void HandshakeWatch::onParticipantAuthentication(eprosima::fastdds::dds::DomainParticipant*,
+                                                 rtps::ParticipantAuthenticationInfo&& info) {
+  std::lock_guard lk(m_);
+  pending_.erase(prefix(info.guid));
+}
+
+std::vector<std::string> HandshakeWatch::dead(double after_s) const {
+  const auto before = Clock::now() - std::chrono::duration_cast<Clock::duration>(
+                                         std::chrono::duration<double>(after_s));
+  std::vector<std::string> out;
+  std::lock_guard lk(m_);
+  for (const auto& [who, since] : pending_)
+    if (since < before) out.push_back(who);
+  return out;
+}
+
+}  // namespace shoal

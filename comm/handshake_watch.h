@@ -1,0 +1,45 @@
+#pragma once
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+
+#include <chrono>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace shoal {
+
+/// How long a secure participant waits for a DDS-Security handshake with a
+/// participant it has discovered before it takes that handshake for dead. On
+/// this 2-core machine under load every handshake of a run that completed did
+/// so within 2 s of discovery; one not done after 60 s never was.
+inline constexpr double kHandshakeDeadAfterSeconds = 8.0;
+
+/// The participant listener of a secure participant: which discovered
+/// participants it has not authenticated yet, and since when.
+///
+/// Why: Debian's Fast DDS 2.9.1 can leave the PKI-DH handshake between two
+/// participants that discover each other at the same moment unfinished for
+/// good (neither side ever reports it authorized, and nothing retries it
+/// once its messages are dropped). The process with such a peer never wires
+/// up; the only way to start that handshake again is a new participant
+/// (docs/security.md).
+class HandshakeWatch : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+  void onParticipantAuthentication(
+      eprosima::fastdds::dds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+
+  /// The GUID prefixes of the participants discovered more than `after_s`
+  /// ago and still not authenticated.
+  std::vector<std::string> dead(double after_s) const;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  mutable std::mutex m_;
+  std::map<std::string, Clock::time_point> pending_;  ///< by GUID prefix: discovered at
+};
+
+}  // namespace shoal
