@@ -29,6 +29,7 @@ std::optional<run::ReceivedScenario> wait_for_scenario(Reader<msg::ScenarioText>
       }
     });
     if (!runs.empty() && !w.run.empty()) break;
+    if (runs.empty() && w.give_up && w.give_up()) return std::nullopt;
     if (!runs.empty() && !settling) {
       settling = true;
       deadline = after(w.settle_s);

@@ -20,7 +20,8 @@ std::size_t global_writers_from_start(const Scenario& s,
 }
 
 std::vector<std::string> wait_matched(const std::vector<MatchCheck>& checks, Wakeup& wake,
-                                      double timeout_s, const std::atomic<bool>& stop) {
+                                      double timeout_s, const std::atomic<bool>& stop,
+                                      const std::function<bool()>& give_up) {
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(timeout_s));
@@ -28,7 +29,8 @@ std::vector<std::string> wait_matched(const std::vector<MatchCheck>& checks, Wak
     std::vector<std::string> failing;
     for (const auto& c : checks)
       if (!c.holds()) failing.push_back(c.what);
-    if (failing.empty() || stop || Clock::now() > deadline) return failing;
+    if (failing.empty() || stop || Clock::now() > deadline || (give_up && give_up()))
+      return failing;
     wake.wait_until(std::min(deadline, Clock::now() + std::chrono::milliseconds(100)));
   }
 }

@@ -51,7 +51,8 @@ MatchCheck at_least(std::string what, const Endpoint* endpoint, std::size_t n) {
 }
 
 /// Waits, waking on `wake` and every 100 ms, until every check holds, the
-/// deadline passes or `stop` is set. Returns the checks that still fail.
+/// deadline passes, `stop` is set or `give_up` (when given) holds. Returns the
+/// checks that still fail.
 ///
 /// Why: a reliable reader drops samples from a writer it has not matched, and
 /// volatile samples written before a match are never resent; with a hundred
@@ -59,6 +60,7 @@ MatchCheck at_least(std::string what, const Endpoint* endpoint, std::size_t n) {
 /// Scenario came. A process says Ready only once wired, so that the lockstep
 /// loss timeout measures a robot's silence, not discovery.
 std::vector<std::string> wait_matched(const std::vector<MatchCheck>& checks, Wakeup& wake,
-                                      double timeout_s, const std::atomic<bool>& stop);
+                                      double timeout_s, const std::atomic<bool>& stop,
+                                      const std::function<bool()>& give_up = {});
 
 }  // namespace shoal
