@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <random>
 
 #include "agent_report.h"
 #include "method/input_book.h"
@@ -41,11 +42,52 @@ struct AgentNode::TroopLink {
 AgentNode::AgentNode(AgentOptions o) : opt_(std::move(o)) {
   if (opt_.robots.empty())
     throw AgentUsageError("no robot to host: give --robot ID or --robots LIST");
+  join_domain();
+}
+
+void AgentNode::join_domain() {
   DdsOptions d = opt_.dds;
   if (d.name.empty()) d.name = agent_participant_name(opt_.robots);
   part_ = std::make_unique<Participant>(d);
+  ++joins_;
   scenario_in_ = part_->reader<msg::ScenarioText>(tp::kScenario, tp::scenario_partition(opt_.run),
                                                   "run_reader", &wake_);
+}
+
+bool AgentNode::rejoin_needed() const {
+  return joins_ < kMaxJoins && !part_->dead_handshakes().empty();
+}
+
+// Everything this process made goes with the participant, and the peers drop
+// it; the new participant's handshakes start afresh, after the others'.
+void AgentNode::rejoin() {
+  std::string peers;
+  for (const auto& p : part_->dead_handshakes()) peers += (peers.empty() ? "" : ", ") + p;
+  spdlog::warn(
+      "the DDS-Security handshake with participant(s) {} is not done {} s after discovery "
+      "(Fast DDS 2.9.1 leaves it so for good): joining with a new participant ({} of {})",
+      peers, kHandshakeDeadAfterSeconds, joins_ + 1, kMaxJoins);
+  troops_.clear();
+  robots_.clear();
+  groups_in_.reset();
+  group_out_.reset();
+  command_out_.reset();
+  arbitration_in_.reset();
+  coordinator_tick_in_.reset();
+  arbitration_out_.reset();
+  ready_out_.reset();
+  report_out_.reset();
+  status_in_.reset();
+  scenario_in_.reset();
+  scenario_.reset();
+  parts_.reset();
+  part_.reset();
+  std::mt19937 rng{std::random_device{}()};
+  const double wait_s = std::uniform_real_distribution<double>(0, kRejoinJitterSeconds)(rng);
+  const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(wait_s));
+  while (!stop_ && Clock::now() < until) wake_.wait_until(until);
+  join_domain();
 }
 
 AgentNode::~AgentNode() {
@@ -60,9 +102,12 @@ AgentNode::~AgentNode() {
 }
 
 void AgentNode::receive_scenario() {
-  scenario_ =
-      wait_for_scenario(*scenario_in_, wake_,
-                        {opt_.scenario_wait_s, static_cast<int>(opt_.dds.domain), opt_.run}, stop_);
+  ScenarioWait w;
+  w.wait_s = opt_.scenario_wait_s;
+  w.domain = static_cast<int>(opt_.dds.domain);
+  w.run = opt_.run;
+  w.give_up = [this] { return rejoin_needed(); };
+  scenario_ = wait_for_scenario(*scenario_in_, wake_, w, stop_);
   if (!scenario_) return;
   parts_.emplace(scenario_->run_id);
   status_in_ =
@@ -157,8 +202,12 @@ std::vector<MatchCheck> AgentNode::wiring() const {
   return checks;
 }
 
-void AgentNode::publish_ready() {
-  const auto failing = wait_matched(wiring(), wake_, opt_.scenario_wait_s, stop_);
+// False when a dead handshake keeps it from being wired: then it joins again.
+bool AgentNode::publish_ready() {
+  bool dead_handshake = false;
+  const auto failing = wait_matched(wiring(), wake_, opt_.scenario_wait_s, stop_,
+                                    [&] { return dead_handshake = rejoin_needed(); });
+  if (dead_handshake && !stop_) return false;
   if (!failing.empty()) {
     std::string list;
     for (const auto& f : failing) list += (list.empty() ? "" : ", ") + f;
@@ -171,6 +220,7 @@ void AgentNode::publish_ready() {
   m.role("agent");
   for (RobotId id : opt_.robots) m.robots().push_back(id);
   ready_out_->write(m);
+  return true;
 }
 
 // The simulator waits for this (bounded) before it writes the report; the
@@ -286,10 +336,15 @@ bool AgentNode::try_step(Robot& r) {
 }
 
 int AgentNode::run() {
-  receive_scenario();
-  if (stop_) return 0;
-  build_robots();
-  publish_ready();
+  for (;;) {
+    receive_scenario();
+    if (stop_) return 0;
+    if (scenario_) {
+      build_robots();
+      if (publish_ready()) break;
+    }
+    rejoin();
+  }
   auto last_data = Clock::now();
   bool stepped_once = false;
   while (!stop_) {

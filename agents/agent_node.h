@@ -26,6 +26,15 @@ struct AgentOptions {
   std::string run;              ///< the run to join; empty: the only one on the domain
 };
 
+/// How many participants a secure agent makes at most: one, and a new one
+/// each time a DDS-Security handshake with a peer died before it was wired
+/// (handshake_watch.h); the last one waits its full time and says Ready anyway.
+inline constexpr int kMaxJoins = 4;
+/// A new participant waits up to this long (uniformly drawn) before it is
+/// made: both ends of a dead handshake make one, and must not meet at the
+/// same moment again.
+inline constexpr double kRejoinJitterSeconds = 3.0;
+
 /// Thrown for a problem the user caused (wrong robot id, scenario mismatch).
 class AgentUsageError : public std::runtime_error {
  public:
@@ -51,11 +60,14 @@ class AgentNode {
  private:
   struct Robot;
   struct TroopLink;
+  void join_domain();
+  bool rejoin_needed() const;
+  void rejoin();
   void receive_scenario();
   void build_robots();
   void make_global_writers();
   std::vector<MatchCheck> wiring() const;
-  void publish_ready();
+  bool publish_ready();
   void send_report();
   void drain();
   bool try_step(Robot& r);
@@ -64,6 +76,7 @@ class AgentNode {
   Wakeup wake_;
   std::atomic<bool> stop_{false};
   std::unique_ptr<Participant> part_;
+  int joins_ = 0;                               ///< participants made so far (rejoin_needed)
   std::optional<topics::RunPartitions> parts_;  ///< the joined run's, once its Scenario is in
   std::shared_ptr<Reader<msg::ScenarioText>> scenario_in_;
   std::shared_ptr<Reader<msg::RunStatus>> status_in_;
