@@ -15,7 +15,6 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
-#include <thread>
 
 #include "child_process.h"
 #include "command_watchdog.h"
@@ -329,8 +328,6 @@ int run_scenario(const RunOptions& o) {
   std::vector<std::unique_ptr<ChildProcess>> agents;
   std::map<RobotId, ChildProcess*> host_of;
   for (const PlannedProcess& p : plan.agents) {
-    if (o.secure_on && !agents.empty())  // run_secure.h: Fast DDS 2.9 loses secure matches
-      std::this_thread::sleep_for(std::chrono::duration<double>(kSecureStartGapSeconds));
     agents.push_back(start(p));
     for (RobotId id : p.robots) host_of[id] = agents.back().get();
   }

@@ -12,14 +12,9 @@ namespace shoal {
 /// to every process of `plan` and `--identity NAME` to its agents. Returns
 /// empty, or what is wrong (a keystore lacking one of the run's identities, a
 /// Discovery Server, which Shoal does not secure, or openssl failing).
-/// How long apart `shoal run --secure` starts the agents. Fast DDS 2.9.1
-/// (Debian's) loses endpoint matches when secure participants start
-/// together: with the 7 agents of paper-head-on started at once, or 1 s
-/// apart, on a loaded 2-core machine, some agents' endpoints made after the
-/// Scenario came never matched the simulator's (no error logged) and the run
-/// could not start; 4 s apart, every run started. Unsecured runs start at once.
-inline constexpr double kSecureStartGapSeconds = 3.0;
-
+/// The agents of a secure run start at once, like an unsecured run's: an
+/// agent whose DDS-Security handshake with a peer dies joins again with a new
+/// participant (comm/handshake_watch.h, docs/security.md).
 std::string secure_plan(RunPlan& plan, const Scenario& s, const RunOptions& o,
                         const std::string& run_dir);
 
