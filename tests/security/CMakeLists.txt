@@ -26,3 +26,11 @@ target_link_libraries(shoal_security_tests PRIVATE shoal_system_support shoal::c
 add_dependencies(shoal_security_tests shoal-test-intruder shoal shoal-sim shoal-agent)
 add_test(NAME security.runs COMMAND shoal_security_tests)
 set_tests_properties(security.runs PROPERTIES LABELS security TIMEOUT 600)
+
+# Seven secure agents started at once (every agent of a run joins).
+add_executable(shoal_secure_start_tests test_secure_start.cpp)
+target_link_libraries(shoal_secure_start_tests PRIVATE shoal_system_support GTest::gtest_main
+                      shoal::warnings)
+add_dependencies(shoal_secure_start_tests shoal shoal-sim shoal-agent)
+add_test(NAME security.start COMMAND shoal_secure_start_tests)
+set_tests_properties(security.start PROPERTIES LABELS security TIMEOUT 300)

@@ -80,8 +80,8 @@ Observed run_beside(const std::string& run_id, const std::vector<std::string>& r
     running.push_back(std::make_unique<ChildProcess>(
         i.name, argv, scratch() + "/" + run_id + "-" + i.name + ".log"));
   }
-  // One agent per troop: the same report as one per robot, and a secure start
-  // of 2 agents, not 7 (run_secure.h: secure agents start 3 s apart).
+  // One agent per troop: the same report as one per robot, in a shorter run
+  // (seven agents started at once: test_secure_start.cpp).
   std::vector<std::string> args = {"paper-head-on", "--agent-per-troop", "--run",
                                    run_id,          "--profile",         udp};
   args.insert(args.end(), run_args.begin(), run_args.end());
