@@ -24,7 +24,9 @@ void HandshakeWatch::on_participant_discovery(eprosima::fastdds::dds::DomainPart
   using S = rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
   const std::string who = prefix(info.info.m_guid);
   std::lock_guard lk(m_);
-  if (info.status == S::DISCOVERED_PARTICIPANT)
+  // A participant without an identity token (an unsecured one) is never
+  // handshaken with: it is not waited for.
+  if (info.status == S::DISCOVERED_PARTICIPANT && !info.info.identity_token_.class_id().empty())
     pending_.try_emplace(who, Clock::now());
   else if (info.status == S::REMOVED_PARTICIPANT || info.status == S::DROPPED_PARTICIPANT)
     pending_.erase(who);

@@ -12,7 +12,7 @@ namespace shoal {
 /// How long a secure participant waits for a DDS-Security handshake with a
 /// participant it has discovered before it takes that handshake for dead. On
 /// this 2-core machine under load every handshake of a run that completed did
-/// so within 2 s of discovery; one not done after 60 s never was.
+/// so within 1.3 s of discovery; one not done after 60 s never was.
 inline constexpr double kHandshakeDeadAfterSeconds = 8.0;
 
 /// The participant listener of a secure participant: which discovered
@@ -20,10 +20,10 @@ inline constexpr double kHandshakeDeadAfterSeconds = 8.0;
 ///
 /// Why: Debian's Fast DDS 2.9.1 can leave the PKI-DH handshake between two
 /// participants that discover each other at the same moment unfinished for
-/// good (neither side ever reports it authorized, and nothing retries it
-/// once its messages are dropped). The process with such a peer never wires
-/// up; the only way to start that handshake again is a new participant
-/// (docs/security.md).
+/// good (neither side ever reports it authorized or refused). A process with
+/// such a peer never wires up, and Fast DDS 2.9.1 has no way to start a
+/// handshake again but a new participant (docs/security.md). A peer refused
+/// (another CA) or unsecured is not waited for.
 class HandshakeWatch : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
