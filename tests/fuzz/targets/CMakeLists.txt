@@ -1,6 +1,6 @@
 # The libFuzzer targets (SHOAL_FUZZ=ON, clang; cmake/ShoalSanitizers.cmake sets
 # the flags): tests/fuzz/fuzz_build.sh configures build-fuzz and builds only
-# these, so only what they call is compiled. shoal_fuzz_core: the 16 of core's
+# these, so only what they call is compiled. shoal_fuzz_core: those of core's
 # sources the linker picks from shoal_core for them (not hull.cpp and its
 # CGAL, the slowest to compile), so that make test's fuzz build stays short:
 # every file of core/scenario (the loader is spread over them), and the few
@@ -8,8 +8,8 @@
 # link: add it here.
 set(fuzz_core_sources
     control/drive.cpp control/flocking.cpp control/sbc.cpp formation/formation.cpp
-    method/arbitration.cpp method/claim.cpp method/lorenz.cpp method/risk.cpp
-    method/troop_plan.cpp world/recording.cpp)
+    method/arbitration.cpp method/claim.cpp method/lobe_succession.cpp method/lorenz.cpp
+    method/risk.cpp method/troop_plan.cpp world/recording.cpp)
 list(TRANSFORM fuzz_core_sources PREPEND ${PROJECT_SOURCE_DIR}/core/)
 file(GLOB fuzz_scenario_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/scenario/*.cpp)
 add_library(shoal_fuzz_core STATIC ${fuzz_core_sources} ${fuzz_scenario_sources})
