@@ -91,8 +91,8 @@ md = ["# The cost of DDS-Security",
       f"alternated, {repeat} of each; medians. Shared-memory transport between the processes",
       "(the default profile); one machine, loaded by others (1/5/15-min load at the end: "
       + os.environ["BENCH_LOAD"] + ").",
-      "Secure start-up holds the launcher's 3 s between agent starts (6 gaps for 7 agents,",
-      "launcher/run_secure.h: a Fast DDS 2.9.1 matching race), so it is not discovery alone.",
+      "Every agent starts at once; secure start-up includes the rejoins of agents whose",
+      "DDS-Security handshake Fast DDS 2.9.1 left dead (8 s each, comm/handshake_watch.h).",
       "",
       "| what | unit | unsecured | secure | secure / unsecured |",
       "|---|---|---:|---:|---:|"]
