@@ -157,7 +157,7 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
   const auto slot_or_route = [&]() -> Twist {
     if (index_ == anchor) {
       if (formation_radius_)
-        if (const auto wait = wait_for_mate(obs, me)) return *wait;
+        if (const auto wait = wait_for_mate(obs, me, wrecks)) return *wait;
       return drive_route(me, p.speed_cap, p.route_shift);
     }
     on_route_ = false;
@@ -406,20 +406,6 @@ Twist TroopMotion::drive_home(const RobotState& st, double v) const {
 Twist TroopMotion::drive_at(const RobotState& st, const Vec2& point, double v) const {
   const double err =
       wrap_pi(std::atan2(point.y() - st.pose.y, point.x() - st.pose.x) - st.pose.theta);
-  return {std::max(scenario_.drive.v_min, v * std::cos(err)), 4.0 * err};
-}
-
-// A robot that turns round drives an arc of the tightest radius forward:
-// turned toward the obstacle it goes round, that arc takes it into it
-// (eight-random seed 32 at 12 troops: a follower 0.103 m off a parked robot
-// on its right turned right for an aim behind it, to 0.081 m).
-Twist TroopMotion::drive_round(const RobotState& st, const Vec2& point, double v,
-                               const Vec2& obstacle) const {
-  double err = wrap_pi(std::atan2(point.y() - st.pose.y, point.x() - st.pose.x) - st.pose.theta);
-  const Vec2 h = st.pose.heading();
-  const Vec2 to = obstacle - st.pose.position();
-  const double obstacle_side = h.x() * to.y() - h.y() * to.x();  // > 0: on the left
-  if (std::abs(err) > M_PI / 2 && err * obstacle_side > 0) err -= std::copysign(2 * M_PI, err);
   return {std::max(scenario_.drive.v_min, v * std::cos(err)), 4.0 * err};
 }
 

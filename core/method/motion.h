@@ -141,7 +141,9 @@ class TroopMotion {
   /// kMateWayReach m of that way, the twist it waits with: standing, or, when
   /// every such follower stands in its slot, first a turn about its inner
   /// wheel toward the way. nullopt: no mate in the way.
-  std::optional<Twist> wait_for_mate(const Observation& obs, const RobotState& me) const;
+  /// `wrecks`: wrecks_in(obs), as execute has them.
+  std::optional<Twist> wait_for_mate(const Observation& obs, const RobotState& me,
+                                     const std::vector<std::pair<RobotId, Vec2>>& wrecks) const;
   /// Straight at the robot's own goal on forward arcs, at most v; stops well
   /// inside the arrival radius, or inside it with the goal off its nose.
   Twist drive_home(const RobotState& st, double v) const;

@@ -126,8 +126,9 @@ std::optional<Twist> TroopMotion::flock_round_wrecks(
 // way. It does not turn for a follower on its way to its slot: turning moves
 // it toward that follower's way round it (eight-random seed 12 at 8 troops:
 // 7 mm inside 2 r).
-std::optional<Twist> TroopMotion::wait_for_mate(const Observation& obs,
-                                                const RobotState& me) const {
+std::optional<Twist> TroopMotion::wait_for_mate(
+    const Observation& obs, const RobotState& me,
+    const std::vector<std::pair<RobotId, Vec2>>& wrecks) const {
   const std::vector<Vec2> way = way_until(way_ahead(me), kMateWayReach);
   // Its heading on: the first step of its way that is not on the spot.
   std::size_t first = 1;
@@ -139,7 +140,6 @@ std::optional<Twist> TroopMotion::wait_for_mate(const Observation& obs,
   const double err = wrap_pi(std::atan2(along.y(), along.x()) - me.pose.theta);
   if (std::abs(err) > kMateWayTurned) return std::nullopt;
   const double keep = 2 * scenario_.drive.body_radius + kSuccessMargin;
-  const auto wrecks = wrecks_in(obs);
   bool in_way = false, coming = false;
   for (std::size_t i = 0; i < obs.troop.size(); ++i) {
     if (i == index_ || obs.troop[i].lost) continue;
@@ -215,6 +215,20 @@ std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slo
     return drive_round(st, clear_of(points, w + keep * ahead, keep), speed, w);
   }
   return drive_at(st, w + (side > 0 ? -keep : keep) * left, speed);
+}
+
+// A robot that turns round drives an arc of the tightest radius forward:
+// turned toward the obstacle it goes round, that arc takes it into it
+// (eight-random seed 32 at 12 troops: a follower 0.103 m off a parked robot
+// on its right turned right for an aim behind it, to 0.081 m).
+Twist TroopMotion::drive_round(const RobotState& st, const Vec2& point, double v,
+                               const Vec2& obstacle) const {
+  double err = wrap_pi(std::atan2(point.y() - st.pose.y, point.x() - st.pose.x) - st.pose.theta);
+  const Vec2 h = st.pose.heading();
+  const Vec2 to = obstacle - st.pose.position();
+  const double obstacle_side = h.x() * to.y() - h.y() * to.x();  // > 0: on the left
+  if (std::abs(err) > M_PI / 2 && err * obstacle_side > 0) err -= std::copysign(2 * M_PI, err);
+  return {std::max(scenario_.drive.v_min, v * std::cos(err)), 4.0 * err};
 }
 
 }  // namespace shoal
