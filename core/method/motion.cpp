@@ -11,6 +11,7 @@
 #include "control/sbc.h"
 #include "geometry/angle.h"
 #include "geometry/clear_path.h"
+#include "method/bypass_lane.h"
 #include "method/lobe_yield.h"
 #include "method/lorenz.h"
 #include "method/risk.h"
@@ -342,7 +343,8 @@ Twist TroopMotion::drive_bypass(const RobotState& st, const SubLeaderPlan& sp,
         rebuild_bypass(sp.origin, plan.forward, sp.side, plan.sigma, sp.k, sp.i_start, sp.i_end);
     const bool fresh = bypass_for_ != split_tick || !bypass_;
     const double at = fresh ? 0.0 : bypass_->s();
-    bypass_ = PathFollower(lobe_way(b, sp.apogee), scenario_.frenet);
+    const double lane = lane_length(sp.apogee, plan.forward, troop_->target);
+    bypass_ = PathFollower(bypass_way(b, sp.apogee, plan.forward, lane), scenario_.frenet);
     // A robot that takes a lobe over from a lost sub-leader (a plan of a
     // later tick than the split) is somewhere along its path, not at its start.
     const double window = plan.tick > split_tick ? -1.0 : 0.1;
@@ -351,7 +353,7 @@ Twist TroopMotion::drive_bypass(const RobotState& st, const SubLeaderPlan& sp,
     bypass_spot_ = sp.apogee;
   }
   const double remaining = bypass_->remaining();
-  // Hold at the apogee (the path's end) until the troop's leader calls unification.
+  // Hold at the lane's end until the troop's leader calls unification.
   if (remaining < kStopDistance) return {};
   const double v =
       std::min(sp.speed, scenario_.method.final_gain * remaining + scenario_.drive.v_min);

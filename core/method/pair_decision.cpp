@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "method/bypass_lane.h"
 #include "method/lobe_succession.h"
 #include "method/lobe_yield.h"
 #include "method/lorenz.h"
@@ -209,9 +210,12 @@ void PairDecision::answer(LocalInfo& p, const Observation& obs, const GroupInfo&
       if (in_way) sp.apogee = pushed_on(b, sp.apogee, v_push * scenario_.dt, kMaxLobePush);
       const Polyline path = lobe_way(b, sp.apogee);
       const double remaining = path.length() - path.project(obs.troop[i].pose.position());
-      const bool overtaken = sector_of(p.alpha) == Sector::same_direction;
-      sp.speed = synchronised_speed(scenario_, remaining, b.max_curvature(), c, sp.apogee,
-                                    overtaken ? troop_->cruise_speed : scenario_.drive.v_min);
+      // Never slower than cruise: a lobe early at its apogee drives on along
+      // its lane (method/bypass_lane.h) rather than standing there.
+      const double ceiling = lobe_speed_ceiling(path, path.length() - remaining, scenario_.drive);
+      sp.speed = remaining > kLaneReached
+                     ? synchronised_speed(remaining, ceiling, c, sp.apogee, troop_->cruise_speed)
+                     : lane_speed(troop_->cruise_speed, c.speed * c.dir, p.forward);
       if (in_way) sp.speed = std::max(sp.speed, v_push);
     }
     return;
@@ -229,8 +233,7 @@ void PairDecision::answer(LocalInfo& p, const Observation& obs, const GroupInfo&
   // Yield and follow were latched at the decision; only a bypass is planned
   // anew every tick until it starts.
   if (p.maneuver == Maneuver::none || p.maneuver == Maneuver::pending) {
-    BypassSettings settings;
-    settings.overtaken = sector_of(p.alpha) == Sector::same_direction;
+    const BypassSettings settings;
     const BypassCandidate cand =
         plan_troop_bypass(scenario_, *troop_, obs.troop, peer, p.alpha, settings);
     p.sigma = cand.sigma;

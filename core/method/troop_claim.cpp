@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/polyline.h"
+#include "method/bypass_lane.h"
 #include "method/lorenz.h"
 #include "method/motion.h"
 #include "method/troop_plan.h"
@@ -175,16 +176,19 @@ Claim troop_claim(const Scenario& s, const TroopSpec& t, const std::vector<Robot
       const Bypass b =
           rebuild_bypass(sp.origin, plan.forward, sp.side, plan.sigma, sp.k, sp.i_start, sp.i_end);
       if (b.points.empty()) continue;
-      // The way on from the path point nearest the sub-leader, thinned to at
-      // most kLobeCorners corners (the lobe is sampled every millimetre or so).
+      // The way on (its lane included) from the path point nearest the
+      // sub-leader, thinned to at most kLobeCorners corners (the lobe is
+      // sampled every millimetre or so).
+      const std::vector<Vec2> whole =
+          bypass_way(b, sp.apogee, plan.forward, lane_length(sp.apogee, plan.forward, t.target))
+              .points();
       const Vec2 here = lead->pose.position();
-      const std::size_t near = nearest_index(b.points, here);
+      const std::size_t near = nearest_index(whole, here);
       MovingPart m;
       m.way.push_back(here);
-      const std::size_t stride = std::max<std::size_t>(1, (b.points.size() - near) / kLobeCorners);
-      for (std::size_t i = near + stride; i < b.points.size(); i += stride)
-        m.way.push_back(b.points[i]);
-      if ((m.way.back() - b.points.back()).norm() > 0) m.way.push_back(b.points.back());
+      const std::size_t stride = std::max<std::size_t>(1, (whole.size() - near) / kLobeCorners);
+      for (std::size_t i = near + stride; i < whole.size(); i += stride) m.way.push_back(whole[i]);
+      if ((m.way.back() - whole.back()).norm() > 0) m.way.push_back(whole.back());
       m.speed = sp.speed;
       for (std::size_t i = 0; i < troop.size(); ++i) {
         if (troop[i].lost || taken[i]) continue;

@@ -7,6 +7,7 @@
 #include "control/drive.h"
 #include "control/flocking.h"
 #include "geometry/angle.h"
+#include "method/bypass_lane.h"
 #include "method/lobe_succession.h"
 #include "method/lorenz.h"
 
@@ -50,9 +51,8 @@ Corridor corridor_of(const GroupInfo& p, double body_radius) {
   return c;
 }
 
-double synchronised_speed(const Scenario& s, double remaining_arc, double max_curvature,
-                          const Corridor& c, const Vec2& apogee, double floor) {
-  const double ceiling = 0.8 * speed_ceiling(max_curvature, s.drive);
+double synchronised_speed(double remaining_arc, double ceiling, const Corridor& c,
+                          const Vec2& apogee, double floor) {
   const double gap = c.dir.dot(apogee) - c.front;
   if (c.speed < 1e-6 || gap <= 0) return ceiling;
   const double time_left = gap / c.speed;
@@ -116,14 +116,15 @@ BypassCandidate plan_troop_bypass(const Scenario& s, const TroopSpec& t,
     sp.i_start = static_cast<std::uint32_t>(b.i_start);
     sp.i_end = static_cast<std::uint32_t>(b.i_end);
     sp.apogee = b.apogee;
-    const double floor = settings.overtaken ? t.cruise_speed : s.drive.v_min;
-    const double kmax = b.points.size() >= 2 ? b.max_curvature() : 0.0;
-    sp.speed =
-        synchronised_speed(s, b.points.size() >= 2 ? b.length() : 0.0, kmax, c, b.apogee, floor);
-    out.subleaders.push_back(sp);
-    const double planned = std::min(t.cruise_speed, 0.8 * speed_ceiling(kmax, s.drive));
     const double length = b.points.size() >= 2 ? b.length() : 0.0;
-    out.time_needed = std::max(out.time_needed, length / std::max(planned, 1e-6));
+    // Never slower than cruise (method/bypass_lane.h): early, it drives on along its lane.
+    const double ceiling =
+        b.points.size() >= 2 ? lobe_speed_ceiling(b.path(), 0, s.drive) : t.cruise_speed;
+    sp.speed = synchronised_speed(length, ceiling, c, b.apogee, t.cruise_speed);
+    out.subleaders.push_back(sp);
+    if (b.points.size() >= 2)
+      out.time_needed =
+          std::max(out.time_needed, lobe_drive_time(b.path(), t.cruise_speed, s.drive));
     const double gap = c.dir.dot(b.apogee) - c.front;
     out.time_left = std::min(
         out.time_left, c.speed > 1e-6 ? gap / c.speed : std::numeric_limits<double>::infinity());

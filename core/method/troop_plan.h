@@ -38,19 +38,19 @@ struct BypassCandidate {
 };
 
 struct BypassSettings {
-  double margin = 2.0;     ///< s added to the time needed
-  bool overtaken = false;  ///< same direction, P behind: sub-leaders keep at least cruise speed
+  double margin = 2.0;  ///< s added to the time needed
 };
 
 BypassCandidate plan_troop_bypass(const Scenario& s, const TroopSpec& t,
                                   const std::vector<RobotState>& troop, const GroupInfo& p,
                                   double alpha, const BypassSettings& settings);
 
-/// The synchronised speed of a sub-leader (section 6 "Temporal synchronisation"):
-/// remaining arc over the time before P's front reaches its apogee station,
-/// clamped to [floor, 0.8 V_m(kappa)].
-double synchronised_speed(const Scenario& s, double remaining_arc, double max_curvature,
-                          const Corridor& c, const Vec2& apogee, double floor);
+/// The synchronised speed of a sub-leader (docs/method.md "Temporal
+/// synchronisation"): remaining arc over the time before P's front reaches its
+/// apogee station, clamped to [floor, ceiling] (the floor is its cruise speed:
+/// early, it drives on along its lane; the ceiling is lobe_speed_ceiling's).
+double synchronised_speed(double remaining_arc, double ceiling, const Corridor& c,
+                          const Vec2& apogee, double floor);
 
 /// The speed ceiling of a troop that yields at a crossing: it stops short of
 /// P's corridor (plus clearance) along its own route; -1 when it is clear of

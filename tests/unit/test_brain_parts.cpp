@@ -594,7 +594,8 @@ TEST(BrainParts, AStrayRobotSteersAloneForItsSlot) {
   reunion.unify(p, obs, 0, *rules);
   EXPECT_EQ(p.mode, TroopMode::unification);
   ASSERT_EQ(p.assignments.size(), t.robots.size());
-  EXPECT_DOUBLE_EQ(p.speed_cap, 0.5 * t.cruise_speed);  // the leader waits for the others
+  // Reunion at full speed: the leader is not slowed for the others.
+  EXPECT_DOUBLE_EQ(p.speed_cap, t.cruise_speed);
   for (const Assignment& a : p.assignments) {
     if (a.robot == t.robots.front()) {
       EXPECT_EQ(a.role, Role::route);

@@ -13,6 +13,7 @@
 #include "control/drive.h"
 #include "control/flocking.h"
 #include "geometry/angle.h"
+#include "method/bypass_lane.h"
 #include "method/lorenz.h"
 #include "method/risk.h"
 #include "method/troop_plan.h"
@@ -261,18 +262,16 @@ TEST(TroopPlan, ForwardIsMinusVpHeadOnAndPlusVpSameDirection) {
   {
     // Same direction, P behind N and faster: f = +v_P.
     const GroupInfo p = priority_troop_at({-1.5, 0.0}, 0.0, 0.1);
-    BypassSettings overtaken;
-    overtaken.overtaken = true;
-    const BypassCandidate c = plan_troop_bypass(s, t, troop, p, 0.0, overtaken);
+    const BypassCandidate c = plan_troop_bypass(s, t, troop, p, 0.0, {});
     const Vec2 vp = corridor_of(p, s.drive.body_radius).dir;
     EXPECT_NEAR((c.forward - vp).norm(), 0, 1e-12);
     EXPECT_DOUBLE_EQ(c.sigma, sigma_of_alpha(0.0));
-    // Overtaken sub-leaders keep at least the troop's cruise speed, as far as
-    // the path's ceiling 0.8 V_m(kappa) allows.
+    // Sub-leaders keep at least the troop's cruise speed, as far as the
+    // path's ceiling allows (an early one drives on along its lane).
     for (const SubLeaderPlan& sp : c.subleaders) {
       const Bypass b =
           rebuild_bypass(sp.origin, c.forward, sp.side, c.sigma, sp.k, sp.i_start, sp.i_end);
-      const double ceiling = 0.8 * speed_ceiling(b.max_curvature(), s.drive);
+      const double ceiling = lobe_speed_ceiling(b.path(), 0, s.drive);
       EXPECT_GE(sp.speed, std::min(t.cruise_speed, ceiling) - 1e-12);
       EXPECT_LE(sp.speed, ceiling + 1e-12);
     }
@@ -320,11 +319,11 @@ TEST(TroopPlan, StartNowOnlyWhenPIsClose) {
   EXPECT_GT(far.time_left, far.time_needed + 2.0);
   EXPECT_GT(far.time_needed, 0);
   const BypassCandidate close =
-      plan_troop_bypass(s, t, troop, priority_troop_at({1.0, 0.0}, kPi, 0.1), kPi, {});
+      plan_troop_bypass(s, t, troop, priority_troop_at({0.8, 0.0}, kPi, 0.1), kPi, {});
   EXPECT_TRUE(close.start_now);
   EXPECT_LE(close.time_left, close.time_needed + 2.0);
   // time_left is the gap from P's front to the nearest apogee station, at P's speed.
-  EXPECT_NEAR(far.time_left - close.time_left, 19.0 / 0.1, 1e-6);
+  EXPECT_NEAR(far.time_left - close.time_left, 19.2 / 0.1, 1e-6);
   // A larger margin starts earlier: the switch is time_left <= time_needed + margin.
   BypassSettings wide;
   wide.margin = far.time_left - far.time_needed + 0.1;
@@ -417,25 +416,21 @@ TEST(TroopPlan, SynchronisedSpeedIsArcOverTimeLeftClamped) {
   c.speed = 0.1;
   c.front = 0.0;
   const Vec2 apogee(1.0, 0.3);  // 1 m ahead of P's front: 10 s left
-  const double kappa = 10;
-  const double ceiling = 0.8 * speed_ceiling(kappa, s.drive);
-  ASSERT_NEAR(ceiling, 0.8 * 0.129 / (1 + 0.0265 * 10), 1e-12);
-  EXPECT_NEAR(synchronised_speed(s, 0.4, kappa, c, apogee, 0.02), 0.04, 1e-12);
+  const double ceiling = 0.1;
+  EXPECT_NEAR(synchronised_speed(0.4, ceiling, c, apogee, 0.02), 0.04, 1e-12);
   // Too little arc: the floor.
-  EXPECT_DOUBLE_EQ(synchronised_speed(s, 0.05, kappa, c, apogee, 0.02), 0.02);
-  // Too much arc: the ceiling 0.8 V_m(kappa).
-  EXPECT_DOUBLE_EQ(synchronised_speed(s, 2.0, kappa, c, apogee, 0.02), ceiling);
+  EXPECT_DOUBLE_EQ(synchronised_speed(0.05, ceiling, c, apogee, 0.02), 0.02);
+  // Too much arc: the ceiling.
+  EXPECT_DOUBLE_EQ(synchronised_speed(2.0, ceiling, c, apogee, 0.02), ceiling);
   // A floor above the ceiling never lifts the speed above the ceiling.
-  EXPECT_DOUBLE_EQ(synchronised_speed(s, 0.05, kappa, c, apogee, 0.5), ceiling);
-  // A higher curvature lowers the ceiling.
-  EXPECT_LT(synchronised_speed(s, 2.0, 30, c, apogee, 0.02), ceiling);
+  EXPECT_DOUBLE_EQ(synchronised_speed(0.05, ceiling, c, apogee, 0.5), ceiling);
   // P already at or past the apogee's station, or standing still: full (ceiling) speed.
   Corridor past = c;
   past.front = 1.0;
-  EXPECT_DOUBLE_EQ(synchronised_speed(s, 0.4, kappa, past, apogee, 0.02), ceiling);
+  EXPECT_DOUBLE_EQ(synchronised_speed(0.4, ceiling, past, apogee, 0.02), ceiling);
   Corridor still = c;
   still.speed = 0;
-  EXPECT_DOUBLE_EQ(synchronised_speed(s, 0.4, kappa, still, apogee, 0.02), ceiling);
+  EXPECT_DOUBLE_EQ(synchronised_speed(0.4, ceiling, still, apogee, 0.02), ceiling);
 }
 
 TEST(TroopPlan, YieldSpeedCapFallsToZeroApproachingTheCorridor) {
