@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <sstream>
+
+#include "world/svg_scale_bar.h"
+#include "world/svg_time_ticks.h"
 
 namespace shoal {
 namespace {
@@ -12,6 +16,26 @@ const char* troop_colour(std::size_t i) {
   static const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
                                    "#9467bd", "#8c564b", "#e377c2", "#17becf"};
   return kColours[i % (sizeof kColours / sizeof *kColours)];
+}
+
+// Which robots' time ticks carry labels: one per troop, so that the picture
+// stays readable — the troop's leader, or its first robot if the World has no
+// robot of that id.
+std::vector<bool> time_labelled(const Scenario& s, const World& w) {
+  std::vector<bool> out(w.setups().size(), false);
+  for (const TroopSpec& t : s.troops) {
+    std::optional<std::size_t> pick;
+    for (std::size_t i = 0; i < w.setups().size(); ++i) {
+      if (w.setups()[i].troop != t.id) continue;
+      if (!t.robots.empty() && w.setups()[i].id == t.robots.front()) {
+        pick = i;
+        break;
+      }
+      if (!pick) pick = i;
+    }
+    if (pick) out[*pick] = true;
+  }
+  return out;
 }
 
 }  // namespace
@@ -33,18 +57,20 @@ std::string trajectory_svg(const Scenario& s, const World& w,
   x0 -= margin, y0 -= margin, x1 += margin, y1 += margin;
   const double scale = 800.0 / std::max(x1 - x0, y1 - y0);
   const double width = (x1 - x0) * scale, height = (y1 - y0) * scale;
-  // SVG's y axis points down; the world's up.
-  auto X = [&](double x) { return (x - x0) * scale; };
-  auto Y = [&](double y) { return (y1 - y) * scale; };
+  const SvgFrame frame{x0, y1, scale};
+  auto X = [&](double x) { return frame.x(x); };
+  auto Y = [&](double y) { return frame.y(y); };
 
   std::ostringstream o;
   o.precision(6);
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\""
-    << height + 30 << "\" viewBox=\"0 0 " << width << " " << height + 30 << "\">\n";
+  const double full = height + 30 + kScaleBarBand;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << full
+    << "\" viewBox=\"0 0 " << width << " " << full << "\">\n";
   o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   o << "<text x=\"8\" y=\"" << height + 20 << "\" font-family=\"sans-serif\" font-size=\"14\">"
     << s.name << " — " << w.setups().size() << " robots, " << w.tick() << " ticks, 1 m = " << scale
     << " px</text>\n";
+  o << svg_scale_bar(scale, width, height + 30);
   const auto colour_of = [&](TroopId t) {
     std::size_t index = 0;
     for (std::size_t i = 0; i < s.troops.size(); ++i)
@@ -89,6 +115,13 @@ std::string trajectory_svg(const Scenario& s, const World& w,
         << "\" fill=\"black\" opacity=\"0.6\"/>\n";
     }
     o << "</g>\n";
+  }
+  // Over every path, so that no robot's dots hide under another's line.
+  const auto labelled = time_labelled(s, w);
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const auto& setup = w.setups()[i];
+    o << svg_time_ticks(frame, s.dt, poses[i], colour_of(setup.troop), setup.id, setup.troop,
+                        labelled[i]);
   }
   for (const SvgMark& m : marks) {
     const double x = X(m.at.x()), y = Y(m.at.y());
