@@ -102,6 +102,9 @@ TEST(PaperPicture, HeadOnMarksTheSplitBothApogeesAndTheReunion) {
   EXPECT_EQ(count("split"), 1);
   EXPECT_EQ(count("apogee"), 2);
   EXPECT_EQ(count("reunion"), 1);
+  // A dot every 100 ticks (5 s at dt 0.05) on each robot's path, ticks 0..N, and one scale bar.
+  EXPECT_EQ(count("time-tick"), 7 * (r.report["summary"]["ticks"].get<long>() / 100));
+  EXPECT_EQ(count("scale-bar"), 1);
 }
 
 TEST(Strategies, NoneAndKeepRightAreRecordedAndRun) {
