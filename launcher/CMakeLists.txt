@@ -11,11 +11,18 @@ target_include_directories(shoal_report_reader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(shoal_report_reader PUBLIC nlohmann_json::nlohmann_json
                       PRIVATE shoal::warnings)
 
+# What a meeting cost each troop against its solo run: pure, unit-tested.
+add_library(shoal_troop_cost STATIC troop_cost.cpp)
+target_include_directories(shoal_troop_cost PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shoal_troop_cost PUBLIC shoal::core nlohmann_json::nlohmann_json
+                      PRIVATE shoal::warnings)
+add_library(shoal::troop_cost ALIAS shoal_troop_cost)
+
 add_executable(shoal main.cpp run_command.cpp faults.cpp exit_record.cpp paths.cpp
                priority_check.cpp sweep_command.cpp sweep_cell.cpp sweep_confirm.cpp
                sweep_tables.cpp sweep_many.cpp compose_command.cpp
                keys_command.cpp keys_openssl.cpp keys_plan.cpp keys_xml.cpp run_secure.cpp
                shm_clean_command.cpp)
-target_link_libraries(shoal PRIVATE shoal_report_reader shoal::comm shoal::monitor
+target_link_libraries(shoal PRIVATE shoal_report_reader shoal::troop_cost shoal::comm shoal::monitor
                       shoal::child_process shoal::sim_parts CLI11::CLI11
                       nlohmann_json::nlohmann_json yaml-cpp shoal::warnings)

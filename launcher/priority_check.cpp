@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "in_process.h"
+#include "troop_cost.h"
 
 namespace shoal {
 namespace {
@@ -68,8 +69,14 @@ SoloRun run_alone(const Scenario& s, TroopId troop) {
   return {alone.report(), alone.recorder().recording().text()};
 }
 
-void add_priority_figures(nlohmann::json& report, const Scenario& s,
-                          const std::string& recording_csv) {
+SoloRuns run_each_alone(const Scenario& s) {
+  SoloRuns out;
+  for (const TroopSpec& t : s.troops) out.emplace(t.id, run_alone(s, t.id));
+  return out;
+}
+
+void add_priority_figures(nlohmann::json& report, const std::string& recording_csv,
+                          const SoloRuns& solos) {
   auto& summary = report["summary"];
   summary["priority_troop"] = nullptr;
   summary["priority_deviation"] = nullptr;
@@ -77,8 +84,9 @@ void add_priority_figures(nlohmann::json& report, const Scenario& s,
   const auto troop = first_priority_troop(report);
   if (!troop) return;
   summary["priority_troop"] = *troop;
-
-  const SoloRun alone = run_alone(s, *troop);
+  const auto solo = solos.find(*troop);
+  if (solo == solos.end()) return;
+  const SoloRun& alone = solo->second;
   const nlohmann::json& solo_report = alone.report;
 
   const Trails with = read_trails(recording_csv, *troop);
@@ -98,6 +106,12 @@ void add_priority_figures(nlohmann::json& report, const Scenario& s,
   const auto a = troop_arrival(report.at("robots"), *troop);
   const auto b = troop_arrival(solo_report.at("robots"), *troop);
   if (a && b) summary["priority_delay"] = *a - *b;
+}
+
+void add_solo_figures(nlohmann::json& report, const Scenario& s, const std::string& recording_csv) {
+  const SoloRuns solos = run_each_alone(s);
+  add_priority_figures(report, recording_csv, solos);
+  add_troop_costs(report, s, recording_csv, solos);
 }
 
 }  // namespace shoal

@@ -96,9 +96,10 @@ std::string scenario_text_for_run(std::string text, const RunOptions& o) {
   return text;
 }
 
-// Adds the priority troop's deviation and delay (its solo run) and rewrites report.json.
+// Adds the priority troop's deviation and delay and every troop's cost (from
+// each troop's solo run) and rewrites report.json.
 void finish_report(nlohmann::json& report, const Scenario& s, const std::string& dir) {
-  add_priority_figures(report, s, read_text_file(dir + "/recording.csv"));
+  add_solo_figures(report, s, read_text_file(dir + "/recording.csv"));
   std::ofstream(dir + "/report.json") << report.dump(2) << "\n";
 }
 

@@ -175,7 +175,7 @@ void run_cell(Cell& c) {
     run.run();
     c.report = run.report();
     c.recording_digest = fnv1a64_hex(run.recorder().recording().text());
-    if (c.troops == 2) add_priority_figures(c.report, s, run.recorder().recording().text());
+    if (c.troops == 2) add_solo_figures(c.report, s, run.recorder().recording().text());
     const auto& sm = c.report["summary"];
     c.deadlock = deadlocked(run);
     c.success = c.troops == 2 ? sm["all_arrived"].get<bool>() && sm["collisions"].get<long>() == 0

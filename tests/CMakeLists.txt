@@ -7,6 +7,7 @@ include(GoogleTest)
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(shoal_unit_tests ${unit_sources})
 target_link_libraries(shoal_unit_tests PRIVATE shoal::core shoal::sim_parts shoal::coordinator_parts
+                      shoal::troop_cost
                       shoal::warnings GTest::gtest_main)
 target_compile_definitions(shoal_unit_tests PRIVATE
   SHOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -145,12 +145,17 @@ TEST_F(ContainerRun, FourWayInOneContainerPerProcessEqualsInProcess) {
   const auto in_containers = nlohmann::json::parse(read_file(report_file));
   const RunResult in_process = shoal_run({"four-way", "--in-process"});
   ASSERT_FALSE(in_process.report.is_null()) << in_process.output;
-  // `shoal run` adds the priority troop's figures after the run, from its
-  // recording (priority_check.h); no launcher runs in the containers, so the
-  // simulator's report has none. The recording they come from is compared whole.
+  // `shoal run` adds the priority troop's figures and each troop's cost after
+  // the run, from its recording and the troops' solo runs (priority_check.h,
+  // troop_cost.h); no launcher runs in the containers, so the simulator's
+  // report has none. The recording they come from is compared whole.
   nlohmann::json expected = in_process.report;
-  for (const char* k : {"priority_troop", "priority_deviation", "priority_delay"})
+  for (const char* k :
+       {"priority_troop", "priority_deviation", "priority_delay", "max_delay", "max_turn_back"})
     expected["summary"].erase(k);
+  for (auto& t : expected["troops"])
+    for (const char* k : {"delay", "extra_path", "max_turn_back"}) t.erase(k);
+  for (auto& r : expected["robots"]) r.erase("extra_path");
   EXPECT_EQ(report_difference(expected, in_containers), "");
   EXPECT_EQ(recording_difference(in_process.dir, dir_ + "/run"), "");
   std::cout << "recording_digest in containers " << in_containers.value("recording_digest", "")

@@ -86,7 +86,7 @@ LossyRunResult run_on_lossy_lan(const LossyRunOptions& o) {
   if (fs::exists(o.out_dir + "/report.json")) {
     out.report = nlohmann::json::parse(read_file(o.out_dir + "/report.json"));
     // What `shoal run` adds once the simulator is done (launcher/run_command.cpp).
-    add_priority_figures(out.report, scenario, read_file(o.out_dir + "/recording.csv"));
+    add_solo_figures(out.report, scenario, read_file(o.out_dir + "/recording.csv"));
     std::ofstream(o.out_dir + "/report.json") << out.report.dump(2) << "\n";
   } else if (out.error.empty()) {
     out.error = "no report.json in " + o.out_dir;

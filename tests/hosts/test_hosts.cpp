@@ -130,7 +130,7 @@ class SwarmAcrossHosts : public ::testing::Test {
     if (fs::exists(out.dir + "/report.json")) {
       out.report = nlohmann::json::parse(read_file(out.dir + "/report.json"));
       // What `shoal run` adds once the simulator is done (launcher/run_command.cpp).
-      add_priority_figures(out.report, scenario_, read_file(out.dir + "/recording.csv"));
+      add_solo_figures(out.report, scenario_, read_file(out.dir + "/recording.csv"));
     }
     return out;
   }

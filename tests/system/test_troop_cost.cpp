@@ -1,0 +1,46 @@
+// Issue 18: what the meeting cost each troop, in the report of a real run
+// (the launcher's in-process path, which a DDS run shares: run_command).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "run_support.h"
+
+using shoal::test::shoal_run;
+using shoal::test::source_path;
+
+namespace {
+
+TEST(TroopCost, HeadOnThePriorityTroopLosesNothingAndTheOtherPaysForItsBypass) {
+  const auto r = shoal_run({source_path("scenarios/paper-head-on.yaml"), "--in-process"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto& s = r.report["summary"];
+  ASSERT_FALSE(s["priority_troop"].is_null());
+  const long priority = s["priority_troop"].get<long>();
+  double largest = 0;
+  for (const auto& t : r.report["troops"]) {
+    ASSERT_TRUE(t.contains("delay") && t.contains("extra_path") && t.contains("max_turn_back"))
+        << t.dump();
+    const double delay = t["delay"].get<double>();
+    const double turn = t["max_turn_back"].get<double>();
+    EXPECT_GE(turn, 0.0);
+    EXPECT_LE(turn, 180.0);
+    largest = std::max(largest, delay);
+    if (t["id"].get<long>() == priority) {
+      // It never changes its behaviour: not a tick late, not a step off its way.
+      EXPECT_EQ(delay, 0.0);
+      EXPECT_EQ(t["extra_path"].get<double>(), 0.0);
+      EXPECT_EQ(turn, 0.0);
+    } else {
+      EXPECT_GT(delay, 0.0);
+      EXPECT_GT(t["extra_path"].get<double>(), 0.0);
+      EXPECT_GT(turn, 0.0);  // it split: its lobes leave the route's heading
+    }
+  }
+  EXPECT_EQ(s["max_delay"].get<double>(), largest);
+  for (const auto& rb : r.report["robots"]) EXPECT_TRUE(rb["extra_path"].is_number()) << rb.dump();
+  EXPECT_GE(s["max_turn_back"].get<double>(), 0.0);
+  EXPECT_LE(s["max_turn_back"].get<double>(), 180.0);
+}
+
+}  // namespace
