@@ -15,6 +15,7 @@
 #include "priority_check.h"
 #include "scenario/scenario_loader.h"
 #include "sweep_many.h"
+#include "troop_cost.h"
 #include "world/recording.h"
 
 using nlohmann::json;
@@ -141,13 +142,18 @@ bool deadlocked(const InProcessRun& run) {
 
 // The longest of a scenario's troops' times alone: each troop run by itself
 // (priority_check's run_alone), its makespan; nullopt when one does not arrive.
-std::optional<double> longest_solo(const Scenario& s) {
-  double longest = 0;
+// Each troop's robots alone go to `kept`, for the troop costs (a thousand
+// solo scenarios' whole reports and recordings would not fit in memory).
+std::optional<double> longest_solo(const Scenario& s, SoloRuns& kept) {
+  std::optional<double> longest = 0.0;
   for (const TroopSpec& t : s.troops) {
     const json report = run_alone(s, t.id).report;
+    kept[t.id].report = {{"robots", report.at("robots")}};
     const json& makespan = report.at("summary").at("makespan");
-    if (makespan.is_null()) return std::nullopt;
-    longest = std::max(longest, makespan.get<double>());
+    if (makespan.is_null())
+      longest.reset();
+    else if (longest)
+      longest = std::max(*longest, makespan.get<double>());
   }
   return longest;
 }
@@ -164,7 +170,7 @@ bool many_success(const json& summary, const Scenario& s, bool deadlock) {
 
 }  // namespace
 
-void run_cell(Cell& c) {
+void run_cell(Cell& c, const SoloRuns* solos) {
   try {
     const Scenario s = parse_scenario(c.yaml, c.name);
     c.rejected = s.random_rejected.value_or(0);
@@ -175,7 +181,10 @@ void run_cell(Cell& c) {
     run.run();
     c.report = run.report();
     c.recording_digest = fnv1a64_hex(run.recorder().recording().text());
-    if (c.troops == 2) add_solo_figures(c.report, s, run.recorder().recording().text());
+    if (c.troops == 2)
+      add_solo_figures(c.report, s, run.recorder().recording().text());
+    else if (solos)
+      add_troop_costs(c.report, s, run.recorder().recording().text(), *solos);
     const auto& sm = c.report["summary"];
     c.deadlock = deadlocked(run);
     c.success = c.troops == 2 ? sm["all_arrived"].get<bool>() && sm["collisions"].get<long>() == 0
@@ -191,7 +200,7 @@ SoloKey solo_key(const Cell& c) {
 
 void run_solo(Solo& solo) {
   try {
-    solo.longest = longest_solo(parse_scenario(solo.yaml, solo.name));
+    solo.longest = longest_solo(parse_scenario(solo.yaml, solo.name), solo.runs);
   } catch (const std::exception& e) {
     solo.error = e.what();
   }

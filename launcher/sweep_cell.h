@@ -10,6 +10,7 @@
 
 #include "method/lorenz.h"
 #include "scenario/scenario.h"
+#include "solo_run.h"
 
 namespace shoal::sweep {
 
@@ -46,8 +47,11 @@ std::string fmt(double v, int prec = 4);
 
 /// A two-troop cell's name and YAML from its angle, ratio, sizes and strategy.
 void build_cell(Cell& c);
-/// Runs the cell in-process and fills in its results (or its error).
-void run_cell(Cell& c);
+/// Runs the cell in-process and fills in its results (or its error). A
+/// two-troop cell runs its troops alone for the priority figures and troop
+/// costs; a many-troop cell takes its troops' solo reports from `solos` for
+/// the costs (none without them).
+void run_cell(Cell& c, const SoloRuns* solos = nullptr);
 
 // The troops of a many-troop cell alone (longest_solo), shared by the cells
 // that draw the same troops and run them with the same strategy.
@@ -57,6 +61,7 @@ struct Solo {
   std::string name, yaml;  // of one of those cells
   std::optional<double> longest;
   std::string error;
+  SoloRuns runs;  // each troop's report, reduced to its robots (no recording)
 };
 void run_solo(Solo& solo);
 

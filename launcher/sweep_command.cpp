@@ -18,6 +18,7 @@
 
 #include "sweep_cell.h"
 #include "sweep_confirm.h"
+#include "sweep_cost.h"
 #include "sweep_many.h"
 #include "sweep_tables.h"
 
@@ -90,11 +91,12 @@ int run_sweep(const SweepOptions& o) {
     for (const Cell& c : cells) std::ofstream(fs::path(o.scenarios) / (c.name + ".yaml")) << c.yaml;
   }
   // The many-troop cells' troops alone, once per seed, troop count and
-  // strategy (the coordinator has nothing to do for one troop): run in the same
-  // pool as the cells, before them.
+  // strategy (the coordinator has nothing to do for one troop): run on the
+  // same threads as the cells, all before them, since a cell's troop costs
+  // take its troops' solo reports.
   std::map<SoloKey, Solo> solos;
   for (const Cell& c : cells)
-    if (c.troops != 2) solos.try_emplace(solo_key(c), Solo{c.name, c.yaml, std::nullopt, {}});
+    if (c.troops != 2) solos.try_emplace(solo_key(c), Solo{c.name, c.yaml, std::nullopt, {}, {}});
   std::vector<Solo*> solo_list;
   for (auto& [key, solo] : solos) solo_list.push_back(&solo);
 
@@ -103,26 +105,28 @@ int run_sweep(const SweepOptions& o) {
   if (!solo_list.empty()) std::cout << " and " << solo_list.size() << " solo scenarios";
   std::cout << " on " << jobs << " thread(s)\n" << std::flush;
   const auto t0 = std::chrono::steady_clock::now();
-  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<std::size_t> done{0};
   std::mutex print;
-  std::vector<std::thread> pool;
-  const std::size_t tasks = solo_list.size() + cells.size();
-  for (unsigned j = 0; j < jobs; ++j)
-    pool.emplace_back([&] {
-      for (std::size_t i; (i = next++) < tasks;) {
-        if (i < solo_list.size()) {
-          run_solo(*solo_list[i]);
-          continue;
-        }
-        run_cell(cells[i - solo_list.size()]);
-        const std::size_t n = ++done;
-        if (n % 24 == 0 || n == cells.size()) {
-          std::lock_guard lk(print);
-          std::cout << "  " << n << "/" << cells.size() << " cells\n" << std::flush;
-        }
-      }
-    });
-  for (auto& t : pool) t.join();
+  // Runs task(i) for every i below n over `jobs` threads, and waits for them.
+  auto on_pool = [&](std::size_t n, const auto& task) {
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> pool;
+    for (unsigned j = 0; j < jobs; ++j)
+      pool.emplace_back([&] {
+        for (std::size_t i; (i = next++) < n;) task(i);
+      });
+    for (auto& t : pool) t.join();
+  };
+  on_pool(solo_list.size(), [&](std::size_t i) { run_solo(*solo_list[i]); });
+  on_pool(cells.size(), [&](std::size_t i) {
+    Cell& c = cells[i];
+    run_cell(c, c.troops == 2 ? nullptr : &solos.at(solo_key(c)).runs);
+    const std::size_t n = ++done;
+    if (n % 24 == 0 || n == cells.size()) {
+      std::lock_guard lk(print);
+      std::cout << "  " << n << "/" << cells.size() << " cells\n" << std::flush;
+    }
+  });
   for (Cell& c : cells)
     if (c.troops != 2) {
       const Solo& solo = solos.at(solo_key(c));
@@ -138,8 +142,12 @@ int run_sweep(const SweepOptions& o) {
       all_ok = all_ok && (c.status != Status::run || (c.error.empty() && c.success));
     }
     std::cout << cells.size() << " cell(s) in " << fmt(seconds, 1) << " s\n";
-    // The many-troop table of the cells run (printed, not written).
-    std::cout << many_troops_markdown(many_results(cells));
+    // The non-priority troop's costs and the many-troop table of the cells run
+    // (printed, not written).
+    nlohmann::json costs;
+    for (Strategy st : {Strategy::lorenz, Strategy::none, Strategy::keep_right})
+      costs[to_string(st)]["non_priority"] = non_priority_rows(cells, st, ratios);
+    std::cout << non_priority_markdown(costs) << many_troops_markdown(many_results(cells));
     return all_ok ? 0 : 1;  // 1: some cell that ran failed or could not run
   }
   const Confirmations confirmed = confirm_over_dds(cells, o);

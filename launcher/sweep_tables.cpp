@@ -11,6 +11,8 @@
 #include <string>
 #include <utility>
 
+#include "sweep_cost.h"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -40,6 +42,9 @@ void print_cell(std::ostream& os, const Cell& c) {
      << "/" << c.report["robots"].size() << ", collisions " << sm["collisions"]
      << ", min inter-troop " << sm["min_distance_inter_troop"] << ", makespan " << sm["makespan"];
   if (c.troops == 2) os << ", priority deviation " << sm["priority_deviation"];
+  if (const auto np = non_priority_cost(c))
+    os << ", troop " << np->troop << " delay " << (np->delay ? fmt(*np->delay, 2) : "-")
+       << ", turn-back " << fmt(np->max_turn_back, 1);
   if (c.troops != 2) {
     const auto ratio = makespan_over_solo(c);
     os << ", rejected draws " << c.rejected << ", makespan / longest solo "
@@ -131,7 +136,8 @@ void write_tables(const std::vector<Cell>& cells, const json& confirmations, con
         {"no_meeting", no_meeting},
         {"degenerate_start", degenerate},
         {"conflicting_targets", conflicting},
-        {"errors", errors}};
+        {"errors", errors},
+        {"non_priority", non_priority_rows(cells, st, ratios)}};
   }
   for (const Cell& c : cells) {
     json j{{"name", c.name},
@@ -156,9 +162,15 @@ void write_tables(const std::vector<Cell>& cells, const json& confirmations, con
       j["deadlock"] = c.deadlock;
       // (A const json's operator[] on a missing key is undefined: many-troop
       // cells have no priority deviation.)
-      for (const char* k : {"collisions", "arrived", "min_distance_inter_troop", "makespan",
-                            "priority_deviation", "claim_violations", "ticks"})
+      for (const char* k :
+           {"collisions", "arrived", "min_distance_inter_troop", "makespan", "priority_deviation",
+            "claim_violations", "ticks", "max_delay", "max_turn_back"})
         if (sm.contains(k)) j[k] = sm[k];
+      if (const auto np = non_priority_cost(c))
+        j["non_priority"] = {{"troop", np->troop},
+                             {"delay", np->delay ? json(*np->delay) : json(nullptr)},
+                             {"extra_path", np->extra_path ? json(*np->extra_path) : json(nullptr)},
+                             {"max_turn_back", np->max_turn_back}};
       if (c.troops != 2) {
         const auto ratio = makespan_over_solo(c);
         j["makespan_over_solo"] = ratio ? json(*ratio) : json(nullptr);
@@ -221,6 +233,7 @@ void write_tables(const std::vector<Cell>& cells, const json& confirmations, con
        << fmt(p["max_priority_deviation"].get<double>(), 4) << " | " << p["no_meeting"] << " | "
        << p["degenerate_start"] << " | " << p["conflicting_targets"] << " |\n";
   }
+  md << non_priority_markdown(per);
   md << "\n## lorenz by angle\n\nOne mark per cell: `ok` success, `C` collision, `A` not all "
         "arrived, `D` deadlock, `-` no meeting, degenerate start or conflicting targets.\n\n| "
         "angle |";
