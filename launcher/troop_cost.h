@@ -23,7 +23,7 @@ namespace shoal {
 ///   phase to the next phase that is neither bifurcation nor unification (to
 ///   the end of the recording when none comes); ticks standing still count,
 ///   lost robots' do not; a single lobe is a bypass too; 0 for a troop
-///   that never enters bifurcation (one that yields or follows);
+///   that never enters bifurcation (one that yields);
 /// - `summary.max_delay` (null when no troop has a delay), `summary.max_turn_back`.
 void add_troop_costs(nlohmann::json& report, const Scenario& s, const std::string& recording_csv,
                      const SoloRuns& solos);
