@@ -87,6 +87,11 @@ json non_priority_rows(const std::vector<Cell>& cells, Strategy st,
 }
 
 std::string non_priority_markdown(const json& strategies) {
+  bool any = false;
+  for (const auto& [st, p] : strategies.items())
+    for (const auto& r : p.value("non_priority", json::array()))
+      any = any || r["cells"].get<std::size_t>() > 0;
+  if (!any) return "";  // no two-troop cell ran
   std::ostringstream md;
   md << "\n## What the bypass costs the non-priority troop\n\n"
      << "Against the same troop run alone in-process (`shoal run` adds these figures to every "

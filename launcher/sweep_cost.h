@@ -33,7 +33,8 @@ nlohmann::json non_priority_rows(const std::vector<Cell>& cells, Strategy st,
                                  const std::vector<double>& ratios);
 
 /// The sweep.md section: rows of every strategy (sweep.json's
-/// strategies[st].non_priority) but those with no cell.
+/// strategies[st].non_priority) but those with no cell; empty when no
+/// two-troop cell ran.
 std::string non_priority_markdown(const nlohmann::json& strategies);
 
 }  // namespace shoal::sweep
