@@ -14,6 +14,7 @@
 #include "method/bypass_lane.h"
 #include "method/lobe_yield.h"
 #include "method/lorenz.h"
+#include "method/reunion.h"
 #include "method/risk.h"
 #include "method/troop_brain.h"
 #include "method/troop_plan.h"
@@ -212,6 +213,11 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
     }
     const Vec2 to = slot_point(ref.pose, slot);
     if (const auto round = round_obstacles(me, to, wrecks, p, first(to), lead)) return *round;
+    if (p.mode == TroopMode::unification && mine && role != Role::route)
+      if (const auto aim = reunion_aim(me.pose.position(), to, route_direction(*troop_)))
+        return drive_at(
+            me, aim->point,
+            aim->slot_behind ? kAbreastSpeedShare * troop_->cruise_speed : scenario_.drive.v_max);
     return sbc_command(ref.pose, ref.applied, me.pose, slot, scenario_.sbc, scenario_.drive);
   };
   switch (role) {

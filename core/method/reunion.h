@@ -45,4 +45,27 @@ class Reunion {
   std::map<RobotId, Memo> memo_;
 };
 
+/// rad: the most a reuniting robot heads off its troop's route.
+inline constexpr double kMaxReunionTurn = 1.0471975511965976;  // 60 degrees
+/// Of its cruise speed, how fast a robot whose slot is behind it drives: its
+/// slot catches it up.
+inline constexpr double kAbreastSpeedShare = 0.5;
+
+/// Where a reuniting robot at `at` steers for its slot at `slot`, when not
+/// straight at it: turned more than kMaxReunionTurn off the troop's route
+/// (unit `route`), or round, it would drive against its troop and across its
+/// troop-mates' ways. It closes the slot's lateral offset along a line
+/// kMaxReunionTurn off the route instead, and when the slot is behind it,
+/// slowly (kAbreastSpeedShare), so that the slot comes up to it. nullopt when
+/// the slot lies within kMaxReunionTurn of the route ahead (the formation
+/// law steers for it).
+struct ReunionAim {
+  Vec2 point = Vec2::Zero();
+  bool slot_behind = false;
+};
+std::optional<ReunionAim> reunion_aim(const Vec2& at, const Vec2& slot, const Vec2& route);
+
+/// The unit direction of the troop's straight route, start to target.
+Vec2 route_direction(const TroopSpec& t);
+
 }  // namespace shoal

@@ -1,4 +1,4 @@
-// Issue 18: what the meeting cost each troop, in the report of a real run
+// What the meeting cost each troop, in the report of a real run
 // (the launcher's in-process path, which a DDS run shares: run_command).
 #include <gtest/gtest.h>
 
@@ -41,6 +41,26 @@ TEST(TroopCost, HeadOnThePriorityTroopLosesNothingAndTheOtherPaysForItsBypass) {
   for (const auto& rb : r.report["robots"]) EXPECT_TRUE(rb["extra_path"].is_number()) << rb.dump();
   EXPECT_GE(s["max_turn_back"].get<double>(), 0.0);
   EXPECT_LE(s["max_turn_back"].get<double>(), 180.0);
+}
+
+// The paper's head-on meetings: the troop that goes round arrives a few
+// seconds after its solo time (it drives on along its lanes past the apogees
+// rather than standing there, and reunites at cruise speed), and none of its
+// robots turns back against its route.
+TEST(TroopCost, TheHeadOnBypassCostsSecondsNotHalfAMinute) {
+  struct Case {
+    const char* scenario;
+    double max_delay;
+  };
+  for (const Case& c :
+       {Case{"scenarios/paper-head-on.yaml", 5.0}, Case{"scenarios/paper-head-on-6x6.yaml", 9.0}}) {
+    const auto r = shoal_run({source_path(c.scenario), "--in-process"});
+    ASSERT_EQ(r.exit_code, 0) << c.scenario << r.output;
+    const auto& s = r.report["summary"];
+    EXPECT_EQ(s["collisions"].get<long>(), 0) << c.scenario;
+    EXPECT_LE(s["max_delay"].get<double>(), c.max_delay) << c.scenario;
+    EXPECT_LE(s["max_turn_back"].get<double>(), 100.0) << c.scenario;
+  }
 }
 
 }  // namespace
