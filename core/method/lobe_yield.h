@@ -7,7 +7,7 @@
 
 namespace shoal {
 
-/// A lobe that waits at its apogee for the priority troop P must not stand in
+/// A lobe that waits at its apogee (or its lane's end) for the priority troop P must not stand in
 /// P's way (docs/method.md "A lobe in the way moves on"). Its apogee was
 /// placed clear of P's corridor as P went at the split; a wreck P goes round,
 /// or a successor's new heading, can turn P's way into it since. Robots cannot
