@@ -113,6 +113,8 @@ int main(int argc, char** argv) {
       ->check(shoal::cli::integer_in(0, kMaxSeed, "a seed"));
   run->add_flag("--no-coordinator", ro.no_coordinator,
                 "never start shoal-coordinator: the leaders arbitrate by themselves");
+  run->add_flag("--no-catch-up", ro.no_catch_up,
+                "catch_up: false: no troop exceeds its cruise speed to make up time it lost");
   run->add_flag("--in-process", ro.in_process,
                 "step the World and every robot's brain in this process, without DDS (and "
                 "the coordinator's Arbiter, when one would run); lockstep only")
@@ -153,6 +155,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--seed", so.seed, "seed of the confirmation sample (default 42)")
       ->check(shoal::cli::integer_in(0, kMaxSeed, "a seed"));
   sweep->add_flag("--quick", so.quick, "90-degree steps and one speed ratio: a smoke test");
+  sweep->add_flag("--no-catch-up", so.no_catch_up,
+                  "catch_up: false in every cell: the cost of giving way, not made up");
   sweep->add_option("--only", so.only,
                     "regex on cell names (e.g. 'a90-r2.0-6x6-lorenz'): run only those cells, "
                     "print one line each, write no tables; exit 1 if one of them fails");

@@ -89,10 +89,11 @@ std::string with_top_level(const std::string& text, const std::string& key,
   return text + (text.empty() || text.back() == '\n' ? "" : "\n") + key + ": " + value + "\n";
 }
 
-// The scenario text as run: with --strategy or --seed, the file's key replaced.
+// The scenario text as run: with --strategy, --seed or --no-catch-up, the file's key replaced.
 std::string scenario_text_for_run(std::string text, const RunOptions& o) {
   if (!o.strategy.empty()) text = with_top_level(text, "strategy", o.strategy);
   if (o.seed) text = with_top_level(text, "seed", std::to_string(*o.seed));
+  if (o.no_catch_up) text = with_top_level(text, "catch_up", "false");
   return text;
 }
 

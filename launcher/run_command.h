@@ -30,6 +30,7 @@ struct RunOptions {
   std::string strategy;               ///< overrides the scenario's strategy when set
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed (re-draws random_troops)
   bool no_coordinator = false;        ///< never start shoal-coordinator (the leaders' fallback)
+  bool no_catch_up = false;           ///< `catch_up: false`: no troop exceeds its cruise speed
   bool statistics = false;            ///< every process publishes Fast DDS statistics
   /// simple, server (a Fast DDS Discovery Server started for the run), or
   /// auto: server from kServerFromProcesses agent processes on.

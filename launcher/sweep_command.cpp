@@ -86,6 +86,9 @@ int run_sweep(const SweepOptions& o) {
               << ", the two-troop cells this sweep runs\n";
     return 2;
   }
+  // Every troop at its cruise speed: the cost of giving way, not made up.
+  if (o.no_catch_up)
+    for (Cell& c : cells) c.yaml += "catch_up: false\n";
   if (!o.scenarios.empty()) {
     fs::create_directories(o.scenarios);
     for (const Cell& c : cells) std::ofstream(fs::path(o.scenarios) / (c.name + ".yaml")) << c.yaml;

@@ -10,6 +10,7 @@ struct SweepOptions {
   int domain = -1;                        ///< first DDS domain of the confirmation runs
   std::uint64_t seed = 42;                ///< picks the confirmation sample
   bool quick = false;                     ///< 90-degree steps and one ratio: a smoke test
+  bool no_catch_up = false;               ///< `catch_up: false` in every cell
   std::string only;       ///< ECMAScript regex on cell names: run just those, print a line each
   std::string scenarios;  ///< when set, write each cell's scenario YAML into this folder
 };

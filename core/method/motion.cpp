@@ -12,6 +12,7 @@
 #include "geometry/angle.h"
 #include "geometry/clear_path.h"
 #include "method/bypass_lane.h"
+#include "method/catch_up.h"
 #include "method/lobe_yield.h"
 #include "method/lorenz.h"
 #include "method/reunion.h"
@@ -160,7 +161,10 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
     if (index_ == anchor) {
       if (formation_radius_)
         if (const auto wait = wait_for_mate(obs, me, wrecks)) return *wait;
-      return drive_route(me, p.speed_cap, p.route_shift);
+      return drive_route(
+          me, p.speed_cap, p.route_shift,
+          route_speed(scenario_, *troop_, me.pose.position(), obs.tick, p,
+                      way_clear_to_catch_up(obs.groups_prev, *troop_, me.pose.position())));
     }
     on_route_ = false;
     const RobotState& ref = obs.troop[anchor];
@@ -266,7 +270,8 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
   return {};
 }
 
-Twist TroopMotion::drive_route(const RobotState& st, double speed_cap, double shift) {
+Twist TroopMotion::drive_route(const RobotState& st, double speed_cap, double shift,
+                               double cruise) {
   const Pose2 goal = goal_of(index_);
   // On its goal already (a leader elected there): no route to build.
   if (std::hypot(goal.x - st.pose.x, goal.y - st.pose.y) < kStopDistance) return {};
@@ -322,7 +327,7 @@ Twist TroopMotion::drive_route(const RobotState& st, double speed_cap, double sh
     on_route_ = true;
   }
   const double dist = std::hypot(goal.x - st.pose.x, goal.y - st.pose.y);
-  double v = std::min(troop_->cruise_speed, scenario_.method.final_gain * dist);
+  double v = std::min(cruise, scenario_.method.final_gain * dist);
   if (speed_cap >= 0) v = std::min(v, speed_cap);
   // Pushed past its goal (local avoidance around a troop waiting there), a
   // leader would follow the route's end on and on: it turns back to the goal.

@@ -116,7 +116,9 @@ class TroopMotion {
   double detour_reach(const GroupInfo& own) const;
   /// Robot i's goal at this tick (goals_given_losses, set by execute).
   Pose2 goal_of(std::size_t i) const;
-  Twist drive_route(const RobotState& st, double speed_cap, double shift);
+  /// The leader on its route at up to `cruise` (route_speed: its cruise
+  /// speed, or faster catching up).
+  Twist drive_route(const RobotState& st, double speed_cap, double shift, double cruise);
   Twist drive_park(const RobotState& st, TroopId parked,
                    const std::vector<std::pair<RobotId, Vec2>>& wrecks);
   /// A follower's way to its slot round what stands on it, each of `points`

@@ -148,7 +148,7 @@ ClaimBox nominal_claim_reach(const GroupInfo& g, const ClaimParams& p) {
 
 Claim troop_claim(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
                   const std::vector<Pose2>& goals, const LocalInfo& plan,
-                  const std::vector<Vec2>& route_ahead, Tick k) {
+                  const std::vector<Vec2>& route_ahead, Tick k, double route_speed) {
   const ClaimParams p = claim_params(s);
   std::vector<Vec2> live;
   bool all_arrived = true;
@@ -211,7 +211,7 @@ Claim troop_claim(const Scenario& s, const TroopSpec& t, const std::vector<Robot
     MovingPart m;
     m.centres = live;
     m.way = route_ahead;
-    m.speed = plan.speed_cap > 0 ? std::min(t.cruise_speed, plan.speed_cap) : t.cruise_speed;
+    m.speed = plan.speed_cap > 0 ? std::min(route_speed, plan.speed_cap) : route_speed;
     const bool arrives = way_length(m.way) <= m.speed * p.dt * static_cast<double>(p.horizon);
     parts.push_back(std::move(m));
     Claim c = moving_claim(parts, k, p);

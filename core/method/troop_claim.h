@@ -67,11 +67,12 @@ ClaimBox nominal_claim_reach(const GroupInfo& g, const ClaimParams& p);
 /// at rest (stopped_claim) when it has arrived or is halted (a speed cap of
 /// 0); split, a part per lobe along its sub-leader's Lorenz path at the
 /// synchronised speed; otherwise the whole troop along `route_ahead` (the
-/// leader's way to its goal, its own position first) at its cruise speed or
-/// its cap. Lost robots are obstacles, not part of the claim. `goals`: the
-/// troop's goals given the losses (goals_given_losses), in its robot order.
+/// leader's way to its goal, its own position first) at `route_speed` (the
+/// speed its leader drives its route at: method/catch_up.h) or its cap. Lost
+/// robots are obstacles, not part of the claim. `goals`: the troop's goals
+/// given the losses (goals_given_losses), in its robot order.
 Claim troop_claim(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
                   const std::vector<Pose2>& goals, const LocalInfo& plan,
-                  const std::vector<Vec2>& route_ahead, Tick k);
+                  const std::vector<Vec2>& route_ahead, Tick k, double route_speed);
 
 }  // namespace shoal

@@ -68,6 +68,10 @@ struct Scenario {
   /// Realtime: a robot whose newest command is older than this (s) is stopped
   /// by the simulator; within (0, the loss timeout), checked where both are known.
   double command_watchdog = 0.25;
+  /// A troop late from giving way may exceed its cruise speed, back on its
+  /// route, to make the time up (method/catch_up.h). `catch_up: false`, or
+  /// `shoal run --no-catch-up`, keeps every troop at its cruise speed.
+  bool catch_up = true;
   std::uint32_t domain =
       kDefaultDomain;  ///< DDS domain id (overridable by --domain / SHOAL_DOMAIN)
   std::uint64_t seed = 1;

@@ -58,11 +58,11 @@ using namespace scenario_yaml;
 
 void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
   const Value top{root, root.Mark(), ""};
-  const MapReader m(
-      c, top,
-      {"name", "dt", "time_limit", "command_watchdog", "domain", "seed", "strategy", "coordinator",
-       "robot", "control", "sensing", "energy", "method", "troops", "random_troops", "generate"},
-      "a scenario map");
+  const MapReader m(c, top,
+                    {"name", "dt", "time_limit", "command_watchdog", "catch_up", "domain", "seed",
+                     "strategy", "coordinator", "robot", "control", "sensing", "energy", "method",
+                     "troops", "random_troops", "generate"},
+                    "a scenario map");
   if (!m.ok()) return;
 
   read_name(c, m, s);
@@ -89,6 +89,14 @@ void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
       c.error(*vc, "expected one of auto, on, off, got " + describe(vc->node));
     else
       s->coordinator = *mode;
+  }
+
+  if (const auto vc = m.get("catch_up")) {
+    const std::string v = vc->node.IsScalar() ? vc->node.Scalar() : "";
+    if (v == "true" || v == "false")
+      s->catch_up = v == "true";
+    else
+      c.error(*vc, "expected true or false, got " + describe(vc->node));
   }
 
   TroopContext ctx;

@@ -44,9 +44,10 @@ TEST(TroopCost, HeadOnThePriorityTroopLosesNothingAndTheOtherPaysForItsBypass) {
 }
 
 // The paper's head-on meetings: the troop that goes round arrives a few
-// seconds after its solo time (it drives on along its lanes past the apogees
-// rather than standing there, and reunites at cruise speed), and none of its
-// robots turns back against its route.
+// seconds after its solo time even at its cruise speed throughout
+// (--no-catch-up): it drives on along its lanes past the apogees rather than
+// standing there, and reunites at cruise speed. None of its robots turns back
+// against its route. Catching up (the default) it arrives sooner still.
 TEST(TroopCost, TheHeadOnBypassCostsSecondsNotHalfAMinute) {
   struct Case {
     const char* scenario;
@@ -54,12 +55,19 @@ TEST(TroopCost, TheHeadOnBypassCostsSecondsNotHalfAMinute) {
   };
   for (const Case& c :
        {Case{"scenarios/paper-head-on.yaml", 5.0}, Case{"scenarios/paper-head-on-6x6.yaml", 9.0}}) {
-    const auto r = shoal_run({source_path(c.scenario), "--in-process"});
-    ASSERT_EQ(r.exit_code, 0) << c.scenario << r.output;
-    const auto& s = r.report["summary"];
-    EXPECT_EQ(s["collisions"].get<long>(), 0) << c.scenario;
-    EXPECT_LE(s["max_delay"].get<double>(), c.max_delay) << c.scenario;
-    EXPECT_LE(s["max_turn_back"].get<double>(), 100.0) << c.scenario;
+    const auto off = shoal_run({source_path(c.scenario), "--in-process", "--no-catch-up"});
+    const auto on = shoal_run({source_path(c.scenario), "--in-process"});
+    ASSERT_EQ(off.exit_code, 0) << c.scenario << off.output;
+    ASSERT_EQ(on.exit_code, 0) << c.scenario << on.output;
+    for (const auto* r : {&off, &on}) {
+      const auto& s = r->report["summary"];
+      EXPECT_EQ(s["collisions"].get<long>(), 0) << c.scenario;
+      EXPECT_LE(s["max_turn_back"].get<double>(), 100.0) << c.scenario;
+      EXPECT_EQ(s["priority_deviation"].get<double>(), 0.0) << c.scenario;
+    }
+    const double late = off.report["summary"]["max_delay"].get<double>();
+    EXPECT_LE(late, c.max_delay) << c.scenario;
+    EXPECT_LT(on.report["summary"]["max_delay"].get<double>(), late) << c.scenario;
   }
 }
 

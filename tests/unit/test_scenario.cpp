@@ -511,10 +511,11 @@ TEST(ScenarioLoader, EmptyValuesAreRejected) {
 
 TEST(ScenarioLoader, UnknownKeysAtEveryLevel) {
   const auto top = only_error(with("name: t\n", "name: t\nspeed: 1\n"));
-  EXPECT_EQ(top.format(),
-            "t.yaml:2:1: speed: unknown key; expected one of: name, dt, time_limit, "
-            "command_watchdog, domain, seed, strategy, coordinator, robot, control, sensing, "
-            "energy, method, troops, random_troops, generate");
+  EXPECT_EQ(
+      top.format(),
+      "t.yaml:2:1: speed: unknown key; expected one of: name, dt, time_limit, "
+      "command_watchdog, catch_up, domain, seed, strategy, coordinator, robot, control, sensing, "
+      "energy, method, troops, random_troops, generate");
   const auto troop = only_error(with("    cruise_speed", "    colour: red\n    cruise_speed"));
   EXPECT_EQ(troop.key, "troops[0].colour");
   EXPECT_EQ(troop.line, 7);
