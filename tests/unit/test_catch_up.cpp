@@ -49,8 +49,8 @@ TEST(CatchUp, ALateTroopBackOnItsRouteDrivesFasterUpToItsShareOfVmax) {
 }
 
 TEST(CatchUp, OnlyBackOnItsRouteWithNoRiskAWayClearAndTheScenarioAllowingIt) {
-  const TroopSpec& t = one_troop(true).troops.front();
   const Scenario on = one_troop(true), off = one_troop(false);
+  const TroopSpec& t = on.troops.front();
   const Vec2 at(0.5, 0);
   EXPECT_DOUBLE_EQ(route_speed(off, t, at, 300, reaching(), true), t.cruise_speed);
   EXPECT_DOUBLE_EQ(route_speed(on, t, at, 300, reaching(), false), t.cruise_speed);
@@ -65,7 +65,8 @@ TEST(CatchUp, OnlyBackOnItsRouteWithNoRiskAWayClearAndTheScenarioAllowingIt) {
 }
 
 TEST(CatchUp, TheWayIsClearWhenNoTroopIsAheadNearIt) {
-  const TroopSpec& t = one_troop(true).troops.front();
+  const Scenario s = one_troop(true);
+  const TroopSpec& t = s.troops.front();
   GroupInfo g;
   g.hull_radius = 0.15;
   g.centroid = {1.2, 0.5};  // ahead, beside the way

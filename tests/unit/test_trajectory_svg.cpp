@@ -4,6 +4,7 @@
 // of the picture's width, below the drawing; a picture whose tags nest.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <map>
 #include <regex>
 #include <set>
@@ -58,14 +59,21 @@ long count(const std::string& svg, const std::string& what) {
 }
 
 // Every element closes, and closes in the order it opened ("" when so).
+// Scanned by hand: std::regex recurses once per character of a tag, and a
+// path's d attribute of thousands of characters overflows the stack (under
+// AddressSanitizer's larger frames).
 std::string nesting_error(const std::string& svg) {
-  static const std::regex tag("<(/?)([a-zA-Z]+)[^>]*?(/?)>");
   std::vector<std::string> open;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), tag); it != std::sregex_iterator();
-       ++it) {
-    const std::string name = (*it)[2];
-    if ((*it)[3] == "/") continue;  // <circle .../>
-    if ((*it)[1] != "/") {
+  for (std::size_t at = svg.find('<'); at != std::string::npos; at = svg.find('<', at + 1)) {
+    const std::size_t end = svg.find('>', at);
+    if (end == std::string::npos) return "a tag never ends";
+    const bool closing = at + 1 < end && svg[at + 1] == '/';
+    std::size_t name_end = at + (closing ? 2 : 1);
+    while (name_end < end && std::isalpha(static_cast<unsigned char>(svg[name_end]))) ++name_end;
+    const std::string name = svg.substr(at + (closing ? 2 : 1), name_end - at - (closing ? 2 : 1));
+    if (name.empty()) continue;         // <?xml ...?>, <!-- ... -->
+    if (svg[end - 1] == '/') continue;  // <circle .../>
+    if (!closing) {
       open.push_back(name);
       continue;
     }
