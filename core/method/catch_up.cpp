@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "geometry/polyline.h"
-#include "method/reunion.h"
 
 namespace shoal {
 
@@ -25,6 +24,11 @@ double route_speed(const Scenario& s, const TroopSpec& t, const Vec2& leader, Ti
   const double time_for_rest = left / cruise - late;
   if (time_for_rest <= left / fastest) return fastest;
   return std::clamp(left / time_for_rest, cruise, fastest);
+}
+
+double route_speed(const Scenario& s, const TroopSpec& t, const Vec2& leader, Tick k,
+                   const LocalInfo& plan, const std::vector<GroupInfo>& others) {
+  return route_speed(s, t, leader, k, plan, way_clear_to_catch_up(others, t, leader));
 }
 
 bool way_clear_to_catch_up(const std::vector<GroupInfo>& others, const TroopSpec& t,

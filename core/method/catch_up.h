@@ -42,4 +42,9 @@ inline constexpr double kCatchUpKeep = 1.0;
 bool way_clear_to_catch_up(const std::vector<GroupInfo>& others, const TroopSpec& t,
                            const Vec2& leader);
 
+/// route_speed with the way judged from the other leaders' GroupInfo: what
+/// the leader drives at and what its claim is planned at, from one rule.
+double route_speed(const Scenario& s, const TroopSpec& t, const Vec2& leader, Tick k,
+                   const LocalInfo& plan, const std::vector<GroupInfo>& others);
+
 }  // namespace shoal

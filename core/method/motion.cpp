@@ -163,8 +163,7 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
         if (const auto wait = wait_for_mate(obs, me, wrecks)) return *wait;
       return drive_route(
           me, p.speed_cap, p.route_shift,
-          route_speed(scenario_, *troop_, me.pose.position(), obs.tick, p,
-                      way_clear_to_catch_up(obs.groups_prev, *troop_, me.pose.position())));
+          route_speed(scenario_, *troop_, me.pose.position(), obs.tick, p, obs.groups_prev));
     }
     on_route_ = false;
     const RobotState& ref = obs.troop[anchor];
@@ -219,9 +218,7 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
     if (const auto round = round_obstacles(me, to, wrecks, p, first(to), lead)) return *round;
     if (p.mode == TroopMode::unification && mine && role != Role::route)
       if (const auto aim = reunion_aim(me.pose.position(), to, route_direction(*troop_)))
-        return drive_at(
-            me, aim->point,
-            aim->slot_behind ? kAbreastSpeedShare * troop_->cruise_speed : scenario_.drive.v_max);
+        return drive_at(me, aim->point, aim->speed(troop_->cruise_speed, scenario_.drive.v_max));
     return sbc_command(ref.pose, ref.applied, me.pose, slot, scenario_.sbc, scenario_.drive);
   };
   switch (role) {

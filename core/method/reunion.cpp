@@ -160,11 +160,6 @@ void Reunion::route_round_parked(LocalInfo& p, const Observation& obs, const std
   }
 }
 
-Vec2 route_direction(const TroopSpec& t) {
-  const double h = route_heading(t);
-  return {std::cos(h), std::sin(h)};
-}
-
 std::optional<ReunionAim> reunion_aim(const Vec2& at, const Vec2& slot, const Vec2& route) {
   const Vec2 to = slot - at;
   const double ahead = route.dot(to);

@@ -62,10 +62,12 @@ inline constexpr double kAbreastSpeedShare = 0.5;
 struct ReunionAim {
   Vec2 point = Vec2::Zero();
   bool slot_behind = false;
+  /// How fast it drives there: up to v_max closing on a slot ahead, slowly
+  /// (kAbreastSpeedShare of cruise) waiting for one behind.
+  double speed(double cruise, double v_max) const {
+    return slot_behind ? kAbreastSpeedShare * cruise : v_max;
+  }
 };
 std::optional<ReunionAim> reunion_aim(const Vec2& at, const Vec2& slot, const Vec2& route);
-
-/// The unit direction of the troop's straight route, start to target.
-Vec2 route_direction(const TroopSpec& t);
 
 }  // namespace shoal

@@ -203,9 +203,8 @@ GroupInfo TroopBrain::group_info(const Observation& obs, const Twist& u, const L
   g.plan_speed_cap = cluster_.choice().speed_cap;
   g.plan_spot = cluster_.choice().spot;
   if (cluster_.arbiter()) g.orders = cluster_.arbiter()->orders().current();
-  const Vec2 at = me.pose.position();
-  const double speed = route_speed(scenario_, *troop_, at, obs.tick, p,
-                                   way_clear_to_catch_up(obs.groups_prev, *troop_, at));
+  const double speed =
+      route_speed(scenario_, *troop_, me.pose.position(), obs.tick, p, obs.groups_prev);
   g.claim = troop_claim(scenario_, *troop_, obs.troop, motion_.goals(), p, motion_.way_ahead(me),
                         obs.tick, speed);
   return g;

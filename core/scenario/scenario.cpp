@@ -74,6 +74,11 @@ double route_heading(const TroopSpec& t) {
   return std::atan2(r.y(), r.x());
 }
 
+Vec2 route_direction(const TroopSpec& t) {
+  const double h = route_heading(t);
+  return {std::cos(h), std::sin(h)};
+}
+
 const char* to_string(Strategy s) {
   switch (s) {
     case Strategy::lorenz:

@@ -106,5 +106,7 @@ Pose2 goal_pose(const Scenario& s, const TroopSpec& t, std::size_t index);
 std::vector<Pose2> goal_poses(const Scenario& s, const TroopSpec& t);
 /// Heading of the troop's straight route, start to target.
 double route_heading(const TroopSpec& t);
+/// The unit direction of that route.
+Vec2 route_direction(const TroopSpec& t);
 
 }  // namespace shoal
