@@ -34,9 +34,11 @@ TEST(Statistics, AMonitorReadsEveryTopicAndKnowsEveryProcess) {
                              {std::string(SHOAL_BINARY_DIR) + "/shoal-test-statistics-reader",
                               std::to_string(shoal::test::test_domain_id())},
                              log, true);
-  const auto run = shoal_run({source_path("scenarios/paper-head-on.yaml"), "--statistics"});
+  const auto run =
+      shoal_run({source_path("scenarios/paper-same-direction-6x6.yaml"), "--statistics"});
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const auto alone = shoal_run({source_path("scenarios/paper-head-on.yaml"), "--in-process"});
+  const auto alone =
+      shoal_run({source_path("scenarios/paper-same-direction-6x6.yaml"), "--in-process"});
   EXPECT_EQ(run.report["recording_digest"], alone.report["recording_digest"])
       << "statistics changed the run";
 
