@@ -6,7 +6,6 @@
 
 #include <cctype>
 #include <map>
-#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -36,32 +35,64 @@ struct Dot {
   std::string title;
 };
 
+// The value of attribute `name` in the tag `tag` ("" when it has none).
+std::string attribute(const std::string& tag, const std::string& name) {
+  const std::string head = " " + name + "=\"";
+  const auto at = tag.find(head);
+  if (at == std::string::npos) return "";
+  const auto from = at + head.size();
+  return tag.substr(from, tag.find('"', from) - from);
+}
+
+// Every tag of `svg`, '<' to '>', that holds `marker`, in order. The tests
+// scan by hand rather than with std::regex: its compiler trips GCC 12's
+// maybe-uninitialized warning under the sanitizers, and its matcher recurses
+// once per character (a path's d attribute overflows the stack under ASan).
+std::vector<std::string> tags_with(const std::string& svg, const std::string& marker) {
+  std::vector<std::string> out;
+  for (auto at = svg.find(marker); at != std::string::npos; at = svg.find(marker, at + 1)) {
+    const auto open = svg.rfind('<', at);
+    const auto close = svg.find('>', at);
+    if (open == std::string::npos || close == std::string::npos) break;
+    out.push_back(svg.substr(open, close + 1 - open));
+    at = close;
+  }
+  return out;
+}
+
 // The dots of one robot's group of class time-ticks, in order.
 std::vector<Dot> dots_of(const std::string& svg, RobotId robot) {
   const std::string head = "data-robot=\"" + std::to_string(robot) + "\" fill=";
   const auto at = svg.find(head);
   if (at == std::string::npos) return {};
   const std::string group = svg.substr(at, svg.find("</g>", at) - at);
-  static const std::regex dot(
-      "<circle class=\"time-tick\" data-tick=\"(\\d+)\" cx=\"([^\"]+)\" cy=\"([^\"]+)\" "
-      "r=\"([^\"]+)\"><title>t = ([^<]*)</title></circle>");
+  const std::string tag_head = "<circle class=\"time-tick\" data-tick=\"";
+  const std::string title_head = "><title>t = ";
   std::vector<Dot> out;
-  for (auto it = std::sregex_iterator(group.begin(), group.end(), dot);
-       it != std::sregex_iterator(); ++it)
-    out.push_back({std::stol((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]),
-                   std::stod((*it)[4]), (*it)[5]});
+  for (auto from = group.find(tag_head); from != std::string::npos;
+       from = group.find(tag_head, from + 1)) {
+    const auto end = group.find('>', from);
+    const std::string tag = group.substr(from, end - from);
+    EXPECT_EQ(group.compare(end, title_head.size(), title_head), 0) << tag;
+    const auto title_at = end + title_head.size();
+    const auto title_end = group.find("</title></circle>", title_at);
+    EXPECT_NE(title_end, std::string::npos) << tag;
+    out.push_back({std::stol(attribute(tag, "data-tick")), std::stod(attribute(tag, "cx")),
+                   std::stod(attribute(tag, "cy")), std::stod(attribute(tag, "r")),
+                   group.substr(title_at, title_end - title_at)});
+  }
   return out;
 }
 
+// How many times `what` occurs in `svg`, not overlapping.
 long count(const std::string& svg, const std::string& what) {
-  const std::regex re(what);
-  return std::distance(std::sregex_iterator(svg.begin(), svg.end(), re), std::sregex_iterator());
+  long n = 0;
+  for (auto at = svg.find(what); at != std::string::npos; at = svg.find(what, at + what.size()))
+    ++n;
+  return n;
 }
 
 // Every element closes, and closes in the order it opened ("" when so).
-// Scanned by hand: std::regex recurses once per character of a tag, and a
-// path's d attribute of thousands of characters overflows the stack (under
-// AddressSanitizer's larger frames).
 std::string nesting_error(const std::string& svg) {
   std::vector<std::string> open;
   for (std::size_t at = svg.find('<'); at != std::string::npos; at = svg.find('<', at + 1)) {
@@ -163,24 +194,32 @@ TEST(TrajectorySvg, ScaleBarIsARoundFifthOfTheWidthBelowTheDrawing) {
   const Picture p;
   // 5 m wide: a fifth is 1 m, 160 px, from x = 8.
   EXPECT_EQ(count(p.svg, "<g class=\"scale-bar\" data-metres=\"1\""), 1);
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(p.svg, m,
-                                std::regex("class=\"scale-bar\"[^>]*>\\s*<path d=\"M8,"
-                                           "([^ ]+) V([^ ]+) H([^ ]+) V")));
-  EXPECT_NEAR(std::stod(m[3]) - 8, 160, 1e-6);
+  // The bar's path is "M8,y0 Vy1 Hx Vy0": it stands at y1 and runs to x.
+  const auto bar_at = p.svg.find("class=\"scale-bar\"");
+  ASSERT_NE(bar_at, std::string::npos);
+  const auto path_at = p.svg.find("<path d=\"", bar_at);
+  ASSERT_NE(path_at, std::string::npos);
+  const std::string bar_path =
+      attribute(p.svg.substr(path_at, p.svg.find('>', path_at) - path_at), "d");
+  ASSERT_EQ(bar_path.rfind("M8,", 0), 0u) << bar_path;
+  const auto v_at = bar_path.find(" V");
+  const auto h_at = bar_path.find(" H");
+  ASSERT_NE(v_at, std::string::npos) << bar_path;
+  ASSERT_NE(h_at, std::string::npos) << bar_path;
+  EXPECT_NEAR(std::stod(bar_path.substr(h_at + 2)) - 8, 160, 1e-6);
   EXPECT_EQ(count(p.svg, ">1 m</text>"), 1);
   EXPECT_EQ(count(p.svg, "class=\"time-legend\""), 1);
   EXPECT_EQ(count(p.svg, "dots every 5 s"), 1);
   // Below every dot and every start circle, and inside the picture.
-  const double bar_y = std::stod(m[2]);
+  const double bar_y = std::stod(bar_path.substr(v_at + 2));
   for (const auto& setup : p.w.setups())
     for (const Dot& d : dots_of(p.svg, setup.id)) EXPECT_LT(d.y, bar_y);
-  static const std::regex start("class=\"start\" cx=\"[^\"]+\" cy=\"([^\"]+)\"");
-  for (auto it = std::sregex_iterator(p.svg.begin(), p.svg.end(), start);
-       it != std::sregex_iterator(); ++it)
-    EXPECT_LT(std::stod((*it)[1]), bar_y);
-  ASSERT_TRUE(std::regex_search(p.svg, m, std::regex("height=\"([^\"]+)\"")));
-  EXPECT_LT(bar_y, std::stod(m[1]));
+  const auto starts = tags_with(p.svg, "class=\"start\"");
+  EXPECT_FALSE(starts.empty());
+  for (const std::string& start : starts) EXPECT_LT(std::stod(attribute(start, "cy")), bar_y);
+  const auto svg_tag = tags_with(p.svg, "<svg ");
+  ASSERT_EQ(svg_tag.size(), 1u);
+  EXPECT_LT(bar_y, std::stod(attribute(svg_tag[0], "height")));
 }
 
 TEST(TrajectorySvg, ScaleBarOfPaperHeadOnIsHalfAMetre) {
@@ -203,8 +242,9 @@ TEST(TrajectorySvg, RoundLengthIsTheNearestOneTwoOrFive) {
 TEST(TrajectorySvg, TagsNest) {
   const Picture p;
   EXPECT_EQ(nesting_error(p.svg), "");
-  EXPECT_EQ(count(p.svg, "<g[ >]"), count(p.svg, "</g>"));
-  EXPECT_GT(count(p.svg, "<g[ >]"), 14);  // a robot group and a time-ticks group per robot
+  const long groups = count(p.svg, "<g ") + count(p.svg, "<g>");
+  EXPECT_EQ(groups, count(p.svg, "</g>"));
+  EXPECT_GT(groups, 14);  // a robot group and a time-ticks group per robot
   // The checker finds what it is for.
   EXPECT_NE(nesting_error("<svg><g><circle/></svg>"), "");
   EXPECT_NE(nesting_error("<svg><g></g>"), "");
