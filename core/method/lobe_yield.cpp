@@ -37,6 +37,19 @@ bool lobe_holds_up(const GroupInfo& p, const std::vector<Pose2>& lobe, const Dri
   return false;
 }
 
+bool lobe_in_corridor(const GroupInfo& p, const Corridor& c, const std::vector<Pose2>& lobe,
+                      const DriveLimits& d) {
+  std::vector<Vec2> theirs;
+  for (const Posture& h : p.hull) theirs.push_back(h.pose.position());
+  if (theirs.empty()) theirs.push_back(p.leader_pose.position());
+  const double ahead = 2 * kLobeLookahead * d.v_max;
+  const double keep = 2 * d.body_radius + kLobeMargin;
+  for (const Vec2& from : theirs)
+    for (const Pose2& mine : lobe)
+      if (distance_to_segment(mine.position(), from, from + ahead * c.dir) < keep) return true;
+  return false;
+}
+
 Vec2 pushed_on(const Bypass& b, const Vec2& spot, double step, double max_push) {
   if (b.points.empty()) return spot;
   const Vec2 end = b.points.back();

@@ -4,6 +4,7 @@
 #include "control/drive.h"
 #include "method/lorenz.h"
 #include "method/messages.h"
+#include "method/troop_plan.h"
 
 namespace shoal {
 
@@ -27,6 +28,18 @@ inline constexpr double kLobeLookahead = 1.5;
 /// `p`): some robot of P heads at one of them, passing closer than 2 r + 2 cm
 /// within kLobeLookahead s of driving straight on at v_max.
 bool lobe_holds_up(const GroupInfo& p, const std::vector<Pose2>& lobe, const DriveLimits& d);
+
+/// Whether a lobe at `lobe`, on its lane or waiting, stands in the way of
+/// P (its GroupInfo `p`) as P goes now, along its corridor `c`: some robot of
+/// it passes closer than 2 r + 2 cm to the line of one of P's robots within
+/// twice kLobeLookahead s of driving on at v_max. The lane was laid clear of
+/// P's corridor as it was at the split; P's way can move into it since (a
+/// successor's formation hangs off another robot, a wreck is gone round),
+/// and the lobe must be out of it before P comes up, not only once a robot
+/// of P heads at it (lobe_holds_up): within a few centimetres of each other
+/// two troops can no longer commit a move (method/commitment.h).
+bool lobe_in_corridor(const GroupInfo& p, const Corridor& c, const std::vector<Pose2>& lobe,
+                      const DriveLimits& d);
 
 /// The lobe's waiting spot pushed `step` m further on along its path's last
 /// direction (at an apogee of the lobe, outward: away from P's corridor), at

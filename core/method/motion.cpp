@@ -246,7 +246,9 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
       return slot_or_route();
     case Role::flock: {
       const std::size_t ref = robot_index(*troop_, mine->ref);
-      if (ref >= obs.troop.size() || obs.troop[ref].lost) return slot_or_route();
+      // A set leader that has arrived is gone home: its flockers go for theirs.
+      if (ref >= obs.troop.size() || obs.troop[ref].lost || obs.troop[ref].arrived)
+        return slot_or_route();
       on_route_ = false;
       const double theta_f = std::atan2(p.forward.y(), p.forward.x());
       if (!wrecks.empty()) {
@@ -351,18 +353,34 @@ Twist TroopMotion::drive_bypass(const RobotState& st, const SubLeaderPlan& sp,
         rebuild_bypass(sp.origin, plan.forward, sp.side, plan.sigma, sp.k, sp.i_start, sp.i_end);
     const bool fresh = bypass_for_ != split_tick || !bypass_;
     const double at = fresh ? 0.0 : bypass_->s();
+    const double lobe_end = fresh ? 0.0 : lobe_way(b, bypass_spot_).length();
     const double lane = lane_length(sp.apogee, plan.forward, troop_->target);
     bypass_ = PathFollower(bypass_way(b, sp.apogee, plan.forward, lane), scenario_.frenet);
     // A robot that takes a lobe over from a lost sub-leader (a plan of a
     // later tick than the split) is somewhere along its path, not at its start.
     const double window = plan.tick > split_tick ? -1.0 : 0.1;
-    bypass_->reset(fresh ? bypass_->path().project(st.pose.position(), 0, window) : at);
+    if (fresh)
+      bypass_->reset(bypass_->path().project(st.pose.position(), 0, window));
+    else
+      // Its spot pushed on past the apogee, the lane moves out with it: a robot
+      // already past the old apogee goes on from where it stands on the new
+      // way (kept at its arc length, one at the old lane's end counted as at
+      // the new one's, and held in P's way for good).
+      bypass_->reset(at < lobe_end ? at : bypass_->path().project(st.pose.position(), lobe_end));
     bypass_for_ = split_tick;
     bypass_spot_ = sp.apogee;
   }
   const double remaining = bypass_->remaining();
-  // Hold at the lane's end until the troop's leader calls unification.
-  if (remaining < kStopDistance) return {};
+  // Hold at the lane's end until the troop's leader calls unification; a
+  // lane moved out since (its spot pushed on) is driven to first.
+  if (remaining < kStopDistance) {
+    const Vec2 end = bypass_->path().points().back();
+    if ((end - st.pose.position()).norm() < kViaReached) return {};
+    return drive_at(
+        st, end,
+        std::min(sp.speed, scenario_.method.final_gain * (end - st.pose.position()).norm() +
+                               scenario_.drive.v_min));
+  }
   const double v =
       std::min(sp.speed, scenario_.method.final_gain * remaining + scenario_.drive.v_min);
   Twist u = bypass_->step(st.pose, std::min(v, sp.speed), scenario_.dt);

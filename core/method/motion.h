@@ -122,9 +122,12 @@ class TroopMotion {
   Twist drive_park(const RobotState& st, TroopId parked,
                    const std::vector<std::pair<RobotId, Vec2>>& wrecks);
   /// A follower's way to its slot round what stands on it, each of `points`
-  /// kept `keep` (centre to centre) (nullopt: none on it).
+  /// kept `keep` (centre to centre) (nullopt: none on it). With `outward` (a
+  /// unit vector) it passes each on that side, else on the side of its way
+  /// away from it.
   std::optional<Twist> go_round(const RobotState& st, const Vec2& slot,
-                                const std::vector<Vec2>& points, double keep) const;
+                                const std::vector<Vec2>& points, double keep,
+                                const std::optional<Vec2>& outward = std::nullopt) const;
   /// go_round the wrecks (wreck_keep), else the plan's standing robots and
   /// the troop-mates that go first (standing_keep), else the anchor at `lead`
   /// (less, if the slot lies nearer it).

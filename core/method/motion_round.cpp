@@ -103,7 +103,7 @@ std::optional<Twist> TroopMotion::flock_round_wrecks(
     to = w.second + clear * dir;
     moved = true;
   }
-  if (auto round = go_round(st, to, at, keep)) return round;
+  if (auto round = go_round(st, to, at, keep, outward)) return round;
   if (!moved) return std::nullopt;
   const double left = (to - st.pose.position()).norm();
   if (left < kViaReached) return Twist{};
@@ -172,7 +172,8 @@ std::optional<Twist> TroopMotion::wait_for_mate(
 }
 
 std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slot,
-                                           const std::vector<Vec2>& points, double keep) const {
+                                           const std::vector<Vec2>& points, double keep,
+                                           const std::optional<Vec2>& outward) const {
   const Vec2 from = st.pose.position();
   const Vec2 way = slot - from;
   const double len2 = way.squaredNorm();
@@ -200,7 +201,14 @@ std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slo
   }
   const Vec2 u = way.normalized();
   const Vec2 left(-u.y(), u.x());
-  const double side = u.x() * (w - from).y() - u.y() * (w - from).x();  // > 0: w on the left
+  // > 0: w on the left (passed on its right). A lobe's flocker passes a
+  // wreck on the side its lobe leaves P's corridor by: the side of its way
+  // away from the wreck follows the flock point as it moves, and flipped
+  // with it, circling beside the wreck (paper-head-on, the leader lost before
+  // the split: the rear follower circled, then passed on P's side and met
+  // P's robot going round the same wreck nose to nose).
+  const double side =
+      outward ? -left.dot(*outward) : u.x() * (w - from).y() - u.y() * (w - from).x();
   const double speed =
       std::min(troop_->cruise_speed, scenario_.method.final_gain * std::sqrt(len2));
   if (out.norm() < keep + kViaReached) {

@@ -206,7 +206,11 @@ void PairDecision::answer(LocalInfo& p, const Observation& obs, const GroupInfo&
       if (i >= obs.troop.size() || obs.troop[i].lost) continue;
       const Bypass b =
           rebuild_bypass(sp.origin, p.forward, sp.side, p.sigma, sp.k, sp.i_start, sp.i_end);
-      const bool in_way = lobe_holds_up(peer, lobe_poses(obs, p, sp.robot), scenario_.drive);
+      const std::vector<Pose2> lobe = lobe_poses(obs, p, sp.robot);
+      const Polyline way = lobe_way(b, sp.apogee);
+      const bool on_lane = way.length() - way.project(obs.troop[i].pose.position()) <= kLaneReached;
+      const bool in_way = lobe_holds_up(peer, lobe, scenario_.drive) ||
+                          (on_lane && lobe_in_corridor(peer, c, lobe, scenario_.drive));
       if (in_way) sp.apogee = pushed_on(b, sp.apogee, v_push * scenario_.dt, kMaxLobePush);
       const Polyline path = lobe_way(b, sp.apogee);
       const double remaining = path.length() - path.project(obs.troop[i].pose.position());

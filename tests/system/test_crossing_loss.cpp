@@ -48,3 +48,29 @@ TEST(CrossingLoss, ALobeWhoseSubLeaderIsLostGoesOnBehindTheNextOfItsRobots) {
 TEST(CrossingLoss, AFollowerOfALobeGoesRoundATroopMateLostInIt) {
   expect_survivors_home("paper-oblique-6x6", "1@125");
 }
+
+// Troop 1's leader lost on the priority troop's line before the split: the
+// rear follower, on P's side of the wreck, chose its side of the wreck anew
+// each tick from its moving flock point, circled beside it, then passed it on
+// P's side and stood nose to nose with a robot of P going round the same
+// wreck (3 of 6 survivors home). It passes on the side its lobe leaves P's
+// corridor by.
+TEST(CrossingLoss, AFollowerPassesAWreckOnTheSideItsLobeLeavesBy) {
+  expect_survivors_home("paper-head-on", "1@125");
+}
+
+// The priority troop's leader lost before the meeting: the successor's
+// formation hangs off another robot, and P's way moved a row over, into the
+// lane laid clear of P's corridor as it was at the split. The two troops
+// closed to a few centimetres, where neither can commit a move (0 of 11
+// home). The lane moves out before P comes up.
+TEST(CrossingLoss, ALaneMovesOutOfThePriorityTroopsWayAsItGoesNow) {
+  expect_survivors_home("paper-oblique-6x6", "7@125");
+}
+
+// The priority troop's leader lost near its goal: in the reunion that
+// followed, a robot flocked behind a set leader that had arrived, and stood
+// 6 cm short of its own goal for good. It goes home instead.
+TEST(CrossingLoss, TheFlockersOfASetLeaderThatHasArrivedGoHome) {
+  expect_survivors_home("paper-oblique-6x6", "7@425");
+}

@@ -42,6 +42,26 @@ TEST(LobeYield, AnyRobotOfTheLobeCountsAndAnyRobotOfPsHull) {
   EXPECT_FALSE(lobe_holds_up(p, {{-0.5, 0.5, 0}}, d));
 }
 
+TEST(LobeYield, ALobeInThePriorityTroopsCorridorAheadOfItIsInItsWay) {
+  const DriveLimits d;
+  const double keep = 2 * d.body_radius + 0.02;
+  const double ahead = 2 * kLobeLookahead * d.v_max;
+  const GroupInfo p = p_heading_minus_x();
+  Corridor c;
+  c.dir = {-1, 0};  // P's way, whatever its robots' headings
+  // Beside the line of P's robot, within reach ahead: in the way, whichever
+  // way the lobe's robot heads (lobe_holds_up asks P's robot to head at it).
+  EXPECT_TRUE(lobe_in_corridor(p, c, {{-0.3, keep - 0.005, 0}}, d));
+  EXPECT_FALSE(lobe_holds_up(p, {{-0.3, keep - 0.005, 0}}, d));
+  EXPECT_FALSE(lobe_in_corridor(p, c, {{-0.3, keep + 0.005, 0}}, d));         // clear beside
+  EXPECT_FALSE(lobe_in_corridor(p, c, {{keep + 0.01, 0, 0}}, d));             // behind P
+  EXPECT_FALSE(lobe_in_corridor(p, c, {{-(ahead + keep + 0.01), 0, 0}}, d));  // far ahead
+  // Along P's way, not its robot's heading: a robot of P turned 0.3 rad off it.
+  GroupInfo turned = p;
+  turned.hull[0].pose.theta = M_PI - 0.3;
+  EXPECT_TRUE(lobe_in_corridor(turned, c, {{-0.3, 0.02, 0}}, d));
+}
+
 Bypass lobe_ending_down() {
   Bypass b;
   b.points = {{0, 0}, {0.1, -0.1}, {0.1, -0.2}};  // last leg heads -y: outward
