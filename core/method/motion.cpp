@@ -217,8 +217,10 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
     const Vec2 to = slot_point(ref.pose, slot);
     if (const auto round = round_obstacles(me, to, wrecks, p, first(to), lead)) return *round;
     if (p.mode == TroopMode::unification && mine && role != Role::route)
-      if (const auto aim = reunion_aim(me.pose.position(), to, route_direction(*troop_)))
-        return drive_at(me, aim->point, aim->speed(troop_->cruise_speed, scenario_.drive.v_max));
+      if (const auto aim = reunion_aim(me.pose.position(), to, route_direction(*troop_))) {
+        const double v = aim->speed(troop_->cruise_speed, scenario_.drive.v_max, ref.applied.v);
+        return v >= scenario_.drive.v_min ? drive_at(me, aim->point, v) : Twist{};
+      }
     return sbc_command(ref.pose, ref.applied, me.pose, slot, scenario_.sbc, scenario_.drive);
   };
   switch (role) {

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <vector>
@@ -47,8 +48,8 @@ class Reunion {
 
 /// rad: the most a reuniting robot heads off its troop's route.
 inline constexpr double kMaxReunionTurn = 1.0471975511965976;  // 60 degrees
-/// Of its cruise speed, how fast a robot whose slot is behind it drives: its
-/// slot catches it up.
+/// Of its cruise speed, or of its anchor's speed when that is lower, how
+/// fast a robot whose slot is behind it drives: its slot catches it up.
 inline constexpr double kAbreastSpeedShare = 0.5;
 
 /// Where a reuniting robot at `at` steers for its slot at `slot`, when not
@@ -63,9 +64,12 @@ struct ReunionAim {
   Vec2 point = Vec2::Zero();
   bool slot_behind = false;
   /// How fast it drives there: up to v_max closing on a slot ahead, slowly
-  /// (kAbreastSpeedShare of cruise) waiting for one behind.
-  double speed(double cruise, double v_max) const {
-    return slot_behind ? kAbreastSpeedShare * cruise : v_max;
+  /// waiting for one behind (kAbreastSpeedShare of cruise, or of the speed of
+  /// the anchor the slot hangs off, `anchor_speed`, when that is lower: a
+  /// robot that drove on at half cruise while its anchor stood, held up,
+  /// drove past its goal and on for good).
+  double speed(double cruise, double v_max, double anchor_speed) const {
+    return slot_behind ? kAbreastSpeedShare * std::clamp(anchor_speed, 0.0, cruise) : v_max;
   }
 };
 std::optional<ReunionAim> reunion_aim(const Vec2& at, const Vec2& slot, const Vec2& route);

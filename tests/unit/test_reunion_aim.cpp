@@ -45,4 +45,19 @@ TEST(ReunionAim, ASlotBehindIsWaitedForAheadNotTurnedBackTo) {
 }
 
 }  // namespace
+TEST(ReunionAim, ASlotBehindComesUpNoFasterThanItsAnchorDrives) {
+  const double cruise = 0.08, v_max = 0.129;
+  const auto behind = reunion_aim({0, 0}, {-0.3, 0.1}, {1, 0});
+  ASSERT_TRUE(behind);
+  EXPECT_DOUBLE_EQ(behind->speed(cruise, v_max, cruise), kAbreastSpeedShare * cruise);
+  EXPECT_DOUBLE_EQ(behind->speed(cruise, v_max, 0.04), kAbreastSpeedShare * 0.04);
+  // An anchor that stands (held up): the robot waits where it is rather than
+  // drive on ahead of its troop for good.
+  EXPECT_DOUBLE_EQ(behind->speed(cruise, v_max, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(behind->speed(cruise, v_max, 2 * cruise), kAbreastSpeedShare * cruise);
+  const auto across = reunion_aim({0, 0}, {0.05, -0.4}, {1, 0});
+  ASSERT_TRUE(across);
+  EXPECT_DOUBLE_EQ(across->speed(cruise, v_max, 0.0), v_max);  // a slot ahead is closed on
+}
+
 }  // namespace shoal
