@@ -38,6 +38,12 @@ double lane_length(const Vec2& spot, const Vec2& forward, const Vec2& target) {
   return std::clamp(to_target, 0.0, kMaxLane);
 }
 
+double bypass_speed(double cruise, const Vec2& p_velocity, const Vec2& forward,
+                    const DriveLimits& d) {
+  if (p_velocity.dot(forward) > 0) return cruise;
+  return std::max(cruise, kLobeSpeedShare * d.v_max);
+}
+
 double lane_speed(double cruise, const Vec2& p_velocity, const Vec2& forward) {
   const double along = p_velocity.dot(forward);
   if (along <= 0) return cruise;

@@ -37,6 +37,19 @@ double lane_speed(double cruise, const Vec2& p_velocity, const Vec2& forward);
 /// with it (the bearing is taken in the world frame), so the followers need
 /// its speed and some room to close their errors, not more.
 inline constexpr double kLobeSpeedShare = 0.8;
+/// The speed a troop drives its bypass at (its lobes and lanes; the curvature
+/// ahead can slow it, lobe_speed_ceiling): kLobeSpeedShare v_max, or its
+/// cruise speed when that is faster. The bypass is the troop's answer to the
+/// priority troop P, and the sooner it is driven the less it costs: a troop
+/// cruising at 0.05 m/s lost 6-13 s on a frontal bypass driven at its cruise
+/// speed, and loses -4 to 9 s at 0.8 v_max (the lobe arrives at its apogee
+/// early and drives on along its lane). Not when P comes up from behind (P's
+/// velocity `p_velocity` along unit `forward`, the lane's direction, is
+/// positive: the same-direction sector): there the troop must let P pass
+/// it, and it keeps its cruise speed (lane_speed slows it further).
+double bypass_speed(double cruise, const Vec2& p_velocity, const Vec2& forward,
+                    const DriveLimits& d);
+
 /// m: how far along its path a sub-leader looks for the curvature that
 /// bounds its speed (about 1.5 s of driving at v_max).
 inline constexpr double kLobeCurveLookahead = 0.2;

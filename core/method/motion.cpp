@@ -383,9 +383,10 @@ Twist TroopMotion::drive_bypass(const RobotState& st, const SubLeaderPlan& sp,
         std::min(sp.speed, scenario_.method.final_gain * (end - st.pose.position()).norm() +
                                scenario_.drive.v_min));
   }
-  const double v =
-      std::min(sp.speed, scenario_.method.final_gain * remaining + scenario_.drive.v_min);
-  Twist u = bypass_->step(st.pose, std::min(v, sp.speed), scenario_.dt);
+  const double ceiling = lobe_speed_ceiling(bypass_->path(), bypass_->s(), scenario_.drive);
+  const double v = std::min(
+      {sp.speed, ceiling, scenario_.method.final_gain * remaining + scenario_.drive.v_min});
+  Twist u = bypass_->step(st.pose, v, scenario_.dt);
   if (u.v < 0) u = {};
   return u;
 }

@@ -214,12 +214,14 @@ void PairDecision::answer(LocalInfo& p, const Observation& obs, const GroupInfo&
       if (in_way) sp.apogee = pushed_on(b, sp.apogee, v_push * scenario_.dt, kMaxLobePush);
       const Polyline path = lobe_way(b, sp.apogee);
       const double remaining = path.length() - path.project(obs.troop[i].pose.position());
-      // Never slower than cruise: a lobe early at its apogee drives on along
-      // its lane (method/bypass_lane.h) rather than standing there.
+      // Never slower than its bypass speed: a lobe early at its apogee drives
+      // on along its lane (method/bypass_lane.h) rather than standing there.
       const double ceiling = lobe_speed_ceiling(path, path.length() - remaining, scenario_.drive);
+      const double floor =
+          bypass_speed(troop_->cruise_speed, c.speed * c.dir, p.forward, scenario_.drive);
       sp.speed = remaining > kLaneReached
-                     ? synchronised_speed(remaining, ceiling, c, sp.apogee, troop_->cruise_speed)
-                     : lane_speed(troop_->cruise_speed, c.speed * c.dir, p.forward);
+                     ? synchronised_speed(remaining, ceiling, c, sp.apogee, floor)
+                     : lane_speed(floor, c.speed * c.dir, p.forward);
       if (in_way) sp.speed = std::max(sp.speed, v_push);
     }
     return;

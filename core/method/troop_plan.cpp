@@ -117,10 +117,12 @@ BypassCandidate plan_troop_bypass(const Scenario& s, const TroopSpec& t,
     sp.i_end = static_cast<std::uint32_t>(b.i_end);
     sp.apogee = b.apogee;
     const double length = b.points.size() >= 2 ? b.length() : 0.0;
-    // Never slower than cruise (method/bypass_lane.h): early, it drives on along its lane.
+    // Never slower than its bypass speed (method/bypass_lane.h): early, it
+    // drives on along its lane.
     const double ceiling =
         b.points.size() >= 2 ? lobe_speed_ceiling(b.path(), 0, s.drive) : t.cruise_speed;
-    sp.speed = synchronised_speed(length, ceiling, c, b.apogee, t.cruise_speed);
+    const double floor = bypass_speed(t.cruise_speed, c.speed * c.dir, out.forward, s.drive);
+    sp.speed = synchronised_speed(length, ceiling, c, b.apogee, floor);
     out.subleaders.push_back(sp);
     if (b.points.size() >= 2)
       out.time_needed =

@@ -73,6 +73,19 @@ TEST(BypassLane, SpeedIsCruiseUnlessPComesUpFromBehind) {
   EXPECT_DOUBLE_EQ(lane_speed(0.03, {0.1, 0}, f), 0.03);
 }
 
+TEST(BypassSpeed, IsTheLobeCeilingOrCruiseUnlessPComesUpFromBehind) {
+  const DriveLimits d;
+  const Vec2 f(1, 0);
+  const double ceiling = kLobeSpeedShare * d.v_max;
+  // A slow troop drives its bypass at the lobe's ceiling, head-on or across.
+  EXPECT_DOUBLE_EQ(bypass_speed(0.05, {-0.1, 0}, f, d), ceiling);
+  EXPECT_DOUBLE_EQ(bypass_speed(0.05, {0, 0.1}, f, d), ceiling);
+  // A troop cruising faster keeps its cruise speed.
+  EXPECT_DOUBLE_EQ(bypass_speed(0.12, {-0.1, 0}, f, d), 0.12);
+  // P comes up from behind: the troop must let it pass, and keeps its cruise.
+  EXPECT_DOUBLE_EQ(bypass_speed(0.05, {0.1, 0}, f, d), 0.05);
+}
+
 TEST(LobeSpeed, IsBoundedByTheCurvatureAheadNotTheLobesTightest) {
   const DriveLimits d;
   const Bypass b = head_on_lobe(+1);
