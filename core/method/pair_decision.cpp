@@ -10,6 +10,7 @@
 #include "method/risk.h"
 #include "method/troop_brain.h"
 #include "method/troop_plan.h"
+#include "method/way_separation.h"
 
 namespace shoal {
 namespace {
@@ -167,8 +168,12 @@ bool PairDecision::still_passed(const GroupInfo& own, const GroupInfo& peer) con
   const auto it = cleared_priority_.find(peer.troop);
   if (it == cleared_priority_.end()) return false;
   const bool own_was_priority = it->second == own.troop;
-  return priority_has_passed(own_was_priority ? own : peer, own_was_priority ? peer : own,
-                             risk_params(scenario_).clearance);
+  const GroupInfo& p = own_was_priority ? own : peer;
+  const GroupInfo& n = own_was_priority ? peer : own;
+  const double clearance = risk_params(scenario_).clearance;
+  // Released as the ways part, it stays so while they do (method/way_separation.h).
+  return priority_has_passed(p, n, clearance) ||
+         (in_formation(n.mode) && p.mode != TroopMode::arrived && ways_part(n, p, clearance));
 }
 
 void PairDecision::answer(LocalInfo& p, const Observation& obs, const GroupInfo& own,

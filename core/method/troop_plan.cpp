@@ -10,6 +10,7 @@
 #include "method/bypass_lane.h"
 #include "method/lobe_succession.h"
 #include "method/lorenz.h"
+#include "method/way_separation.h"
 
 namespace shoal {
 
@@ -354,6 +355,10 @@ bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, cons
     return parks_among(n, p, rp.clearance) ||
            (way_past_parked_clear(n, p, body_radius) && heads_for_target(n));
   if (!follows && priority_has_passed(p, n, rp.clearance)) return true;
+  // Released as the ways part (method/way_separation.h): a troop in
+  // formation that keeps clear of P all the way on need not wait for P to pass.
+  if (in_formation(n.mode) && p.mode != TroopMode::arrived && ways_part(n, p, rp.clearance))
+    return true;
   // "No risk now" alone would clear a troop halted for P only because it
   // stands still: moving on, it raises the same risk again.
   // (risk_cleared implies no risk as N moves now: a raised risk needs approaching circles.)

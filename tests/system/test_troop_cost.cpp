@@ -8,6 +8,7 @@
 
 using shoal::test::shoal_run;
 using shoal::test::source_path;
+using shoal::test::write_temp_file;
 
 namespace {
 
@@ -70,6 +71,45 @@ TEST(TroopCost, TheHeadOnBypassCostsSecondsNotHalfAMinute) {
     EXPECT_LE(late, c.max_delay) << c.scenario;
     EXPECT_LT(on.report["summary"]["max_delay"].get<double>(), late) << c.scenario;
   }
+}
+
+// Two troops meet at right angles at the same speed; troop 1 has priority
+// (a tie goes to the lower id) and troop 2 yields. It goes on as soon as
+// driving on keeps it clear of troop 1 all the way (method/way_separation),
+// not once troop 1's last robot has passed its front: 6.0 s late rather than
+// 7.95 s, with catching up off.
+TEST(TroopCost, AYieldingTroopGoesOnAsSoonAsTheWaysPart) {
+  const std::string path = write_temp_file("crossing.yaml", R"(name: crossing
+dt: 0.05
+time_limit: 90
+strategy: lorenz
+troops:
+  - id: 1
+    robots: [1, 2, 3]
+    start: {x: -1.12, y: 0, heading: 0}
+    target: {x: 1.58, y: 0}
+    cruise_speed: 0.1
+    formation: {shape: wedge, spacing: 0.12}
+  - id: 2
+    robots: [101, 102, 103, 104]
+    start: {x: 0.06, y: -1.08, heading: 1.5707963267948966}
+    target: {x: 0.06, y: 1.62}
+    cruise_speed: 0.1
+    formation: {shape: wedge, spacing: 0.12}
+)");
+  const auto r = shoal_run({path, "--in-process", "--no-catch-up"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto& s = r.report["summary"];
+  EXPECT_EQ(s["collisions"].get<long>(), 0);
+  EXPECT_EQ(s["priority_troop"].get<long>(), 1);
+  EXPECT_EQ(s["priority_deviation"].get<double>(), 0.0);
+  EXPECT_GE(s["min_distance_inter_troop"].get<double>(), 2 * 0.037 + 0.02);
+  EXPECT_LE(s["max_delay"].get<double>(), 7.0);
+  for (const auto& t : r.report["troops"])
+    if (t["id"].get<long>() == 2) {
+      ASSERT_GE(t["maneuvers"].size(), 2u) << t.dump();
+      EXPECT_EQ(t["maneuvers"][1]["maneuver"], "yield");
+    }
 }
 
 }  // namespace
