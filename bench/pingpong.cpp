@@ -1,5 +1,5 @@
 // shoal-bench-pingpong: the raw Fast DDS round trip that Shoal's control loop is
-// compared with (ARCHITECTURE.md "Tests and benchmarks").
+// compared with (docs/architecture.md "Tests and benchmarks").
 //
 // Two processes on their own domain, each a shoal::Participant with the same XML
 // profiles as Shoal. `ping` (the default role) re-executes itself as `--role pong`,

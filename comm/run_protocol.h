@@ -7,8 +7,8 @@
 #include "shoal.h"
 #include "world/robot_state.h"
 
-/// The run-level messages of the tick protocol (ARCHITECTURE.md "Ticks, start
-/// and loss"): the Scenario text the simulator publishes, Ready, RunStatus.
+/// The run-level messages of the tick protocol (docs/architecture.md
+/// "Start and loss"): the Scenario text the simulator publishes, Ready, RunStatus.
 namespace shoal::run {
 
 enum class Phase : std::uint8_t { waiting = 0, running = 1, finished = 2, failed = 3 };

@@ -3,7 +3,7 @@
 
 #include "scenario/scenario.h"
 
-/// Every topic and partition name of Shoal, in one place (ARCHITECTURE.md "DDS layout").
+/// Every topic and partition name of Shoal, in one place (docs/architecture.md "Topics and QoS").
 namespace shoal::topics {
 
 inline constexpr const char* kRobotState = "shoal/robot_state";

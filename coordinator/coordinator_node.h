@@ -25,7 +25,7 @@ struct CoordinatorOptions {
   std::string run;                 ///< the run to join; empty: the only one on the domain
 };
 
-/// shoal-coordinator (ARCHITECTURE.md "Processes"): reads every leader's
+/// shoal-coordinator (docs/architecture.md "Processes"): reads every leader's
 /// GroupInfo on shoal/<run>/global, runs the Arbiter on each tick's complete set of
 /// live troops' samples, and publishes, for that tick, one Arbitration per
 /// risk cluster of three or more troops. Restarted, it inherits the

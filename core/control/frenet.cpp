@@ -22,8 +22,8 @@ FrenetErrors PathFollower::errors(const Pose2& pose) const {
 }
 
 Twist PathFollower::step(const Pose2& pose, double v, double dt) {
-  // ALGORITHM.md section 2, evaluated at the current s_; the target then
-  // advances by s_dot dt, clamped to the path.
+  // The Frenet law (docs/algorithm.md "Path following"), evaluated at the current s_; the target
+  // then advances by s_dot dt, clamped to the path.
   const FrenetErrors e = errors(pose);
   const double kappa = path_.curvature(s_);
   const double tt = e.theta_tilde;

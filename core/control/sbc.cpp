@@ -17,10 +17,10 @@ Vec2 slot_point(const Pose2& leader, const Slot& slot) {
 
 Twist sbc_law(const Pose2& leader, const Twist& leader_u, const Pose2& follower, const Slot& slot,
               const SbcGains& g) {
-  // ALGORITHM.md section 1, non-singular form: with gamma = theta_i + psi -
-  // theta_j, (A, B) are the demanded radial and tangential speeds of the
-  // control point in the leader-to-follower frame, rotated into the follower's
-  // body frame: v_j = A cos gamma - B sin gamma, d w_j = A sin gamma + B cos gamma.
+  // The l-psi law (docs/algorithm.md "Formation law"), non-singular form: with gamma = theta_i +
+  // psi - theta_j, (A, B) are the demanded radial and tangential speeds of the control point in the
+  // leader-to-follower frame, rotated into the follower's body frame: v_j = A cos gamma - B sin
+  // gamma, d w_j = A sin gamma + B cos gamma.
   const Vec2 rel = control_point(follower, g.d) - leader.position();
   const double l = rel.norm();
   const double psi = wrap_pi(std::atan2(rel.y(), rel.x()) - leader.theta);

@@ -10,8 +10,8 @@
 namespace shoal {
 
 /// The tick-stamped inputs one robot has received, filed by tick, and the rule
-/// that says when it holds exactly what it needs for tick k (ARCHITECTURE.md
-/// "Ticks, start and loss"). The agent process and the in-process runner both
+/// that says when it holds exactly what it needs for tick k (docs/architecture.md
+/// "One tick"). The agent process and the in-process runner both
 /// use it, so both build the same Observation from the same samples.
 class InputBook {
  public:

@@ -8,7 +8,7 @@
 
 namespace shoal {
 
-/// The troop's phase (ALGORITHM.md sections 6 and 7).
+/// The troop's phase (docs/algorithm.md "Phases").
 enum class TroopMode : std::uint8_t {
   maintenance = 0,
   bifurcation = 1,
@@ -24,7 +24,7 @@ inline bool in_formation(TroopMode m) {
   return m == TroopMode::maintenance || m == TroopMode::reaching;
 }
 
-/// How a troop answers a conflict (ALGORITHM.md sections 5 and 6).
+/// How a troop answers a conflict (docs/algorithm.md "Phases", "Other sectors").
 enum class Maneuver : std::uint8_t {
   none = 0,        ///< no conflict, or the priority troop (it never changes)
   pending = 1,     ///< non-priority, frontal or overtaken: bypass planned, not started
@@ -84,7 +84,7 @@ struct Assignment {
   bool hold = false;
 };
 
-/// L_i: what a leader tells its own troop each tick (section 3): its pose and
+/// L_i: what a leader tells its own troop each tick: its pose and
 /// speeds, the troop's phase, and, while it avoids, the plan every robot
 /// executes at the next tick.
 struct LocalInfo {
@@ -99,7 +99,7 @@ struct LocalInfo {
   Maneuver maneuver = Maneuver::none;
   TroopId peer = 0;               ///< the troop it is in conflict with (risk)
   std::uint64_t epoch = 0;        ///< decision epoch: the tick it was taken + 1; 0 none
-  double f_self = 0, f_peer = 0;  ///< priority scores of the decision (section 5)
+  double f_self = 0, f_peer = 0;  ///< priority f of the decision (docs/algorithm.md "Priority")
   double alpha = 0;               ///< meeting angle (rad)
   double sigma = 0;               ///< Lorenz sigma(alpha)
   Vec2 forward = Vec2::UnitX();   ///< f of the bypass
@@ -137,7 +137,7 @@ struct RankedCluster {
   bool operator==(const RankedCluster&) const = default;
 };
 
-/// Lg_i: what a leader tells the other leaders each tick (section 3): the
+/// Lg_i: what a leader tells the other leaders each tick: the
 /// troop's progress and only its convex-hull postures.
 struct GroupInfo {
   TroopId troop = 0;

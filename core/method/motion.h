@@ -62,8 +62,8 @@ std::size_t robot_index(const TroopSpec& t, RobotId id);
 /// formation, placed at the target).
 double formation_radius(const Scenario& s, const TroopSpec& t);
 
-/// How one robot moves on its troop's plan (ALGORITHM.md sections 6 and 7,
-/// docs/algorithm.md "Route following"): the leader on its route (straight,
+/// How one robot moves on its troop's plan (docs/algorithm.md "Lorenz bypass",
+/// "Proximity sets and reunion", "Route following"): the leader on its route (straight,
 /// shifted, or a detour round a parked troop), followers in their slots or
 /// flocking, sub-leaders on their bypass paths, every robot of a parking troop
 /// on its own path, and each robot's drive home. Holds the paths it follows.

@@ -13,8 +13,8 @@ namespace shoal {
 struct Observation;
 class TroopMotion;
 
-/// The two-troop decision (ALGORITHM.md sections 4 to 6, docs/algorithm.md
-/// "Who decides" and "Risk"): a leader raises a risk against the first fresh
+/// The two-troop decision (docs/algorithm.md "Virtual circles and
+/// risk", "Priority", "Who decides" and "Risk"): a leader raises a risk against the first fresh
 /// peer sample, decides priority (or inherits the peer's decision), latches how
 /// the non-priority troop answers, clears the risk, and, as that troop, plans
 /// and paces its answer (bypass, yield, follow). Remembers the decisions that

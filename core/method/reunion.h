@@ -12,10 +12,10 @@ namespace shoal {
 
 struct Observation;
 
-/// Unification (ALGORITHM.md section 7): the leader splits its troop into
-/// proximity sets, gives each set a leader and each robot its role, routes
-/// sets round parked troops and holds those whose way to their slot crosses
-/// a moving troop's corridor. Remembers each robot's last way round.
+/// Unification (docs/algorithm.md "Proximity sets and reunion", "Unification"): the leader splits
+/// its troop into proximity sets, gives each set a leader and each robot its role, routes sets
+/// round parked troops and holds those whose way to their slot crosses a moving troop's corridor.
+/// Remembers each robot's last way round.
 class Reunion {
  public:
   Reunion(const Scenario& s, const TroopSpec& t);

@@ -1,6 +1,6 @@
-// Congestion risk between troops (ALGORITHM.md section 4) and the priority
-// group (section 5): virtual circles, their closest approach, the meeting angle
-// and the priority score.
+// Congestion risk between troops and the priority group (docs/algorithm.md
+// "Virtual circles and risk", "Priority"): virtual circles, their closest approach, the meeting
+// angle and the priority score.
 #include "method/risk.h"
 
 #include <algorithm>

@@ -18,7 +18,7 @@
 namespace shoal {
 
 /// Everything one robot's brain may use at tick k, every item tick-stamped
-/// (ARCHITECTURE.md "Ticks, start and loss"), so a lockstep run is a pure
+/// (docs/architecture.md "One tick"), so a lockstep run is a pure
 /// function of the scenario.
 struct Observation {
   Tick tick = 0;
@@ -64,7 +64,7 @@ struct Needs {
 /// k - 1 (the leader's LocalInfo; the leader its own), so a decision reaches
 /// the whole troop at the same tick. The troop's leader (the first robot not
 /// lost) also runs the troop's side of the method: risk, priority, the
-/// bypass, unification (ALGORITHM.md sections 4 to 7), and publishes the plan.
+/// bypass, unification (docs/algorithm.md "The laws"), and publishes the plan.
 /// The brain wires its parts: the strategy's rules, the two-troop decision,
 /// the cluster role, the troop's motion and its reunion.
 class TroopBrain {

@@ -52,7 +52,7 @@ Claim moving_claim(const std::vector<MovingPart>& parts, Tick k, const ClaimPara
 /// holds from its first tick to the end of the horizon).
 bool is_standing_claim(const Claim& c, const ClaimParams& p);
 
-/// A troop's nominal claim (section 5b): what it would claim going on at its
+/// A troop's nominal claim (docs/method.md "Claims"): what it would claim going on at its
 /// cruise speed straight from its leader to its target, from its GroupInfo
 /// alone (the hull holds every centre), so that every leader and the
 /// coordinator compute it alike. An arrived troop's is its hull at rest.

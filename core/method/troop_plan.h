@@ -8,7 +8,7 @@
 
 namespace shoal {
 
-/// P's swept corridor as N sees it (ALGORITHM.md section 6 "Geometry").
+/// P's swept corridor as N sees it (docs/algorithm.md "Bypass", "Corridor").
 struct Corridor {
   Vec2 centre = Vec2::Zero();  ///< P's hull centroid, on the centre line
   Vec2 dir = Vec2::UnitX();    ///< v_P / |v_P| (P's heading when it stands still)
@@ -18,13 +18,13 @@ struct Corridor {
 };
 Corridor corridor_of(const GroupInfo& p, double body_radius);
 
-/// The risk test's parameters for a scenario (section 3: the clearance is two
-/// body radii and a margin), the same for every leader and the coordinator.
+/// The risk test's parameters for a scenario (the clearance is two body radii
+/// and a margin), the same for every leader and the coordinator.
 RiskParams risk_params(const Scenario& s);
 
 /// A candidate bypass for the non-priority troop at this tick: sides from the
 /// robots' current positions, sub-leaders, their Lorenz paths, the assignment
-/// of every robot, and whether it is time to start (section 6 "When").
+/// of every robot, and whether it is time to start (docs/algorithm.md "Bypass", "When").
 struct BypassCandidate {
   Maneuver maneuver = Maneuver::split;  ///< split or one_lobe
   Vec2 forward = Vec2::UnitX();
@@ -138,8 +138,8 @@ bool parking_pair(const GroupInfo& a, const GroupInfo& b, double clearance);
 bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, const RiskParams& rp,
                       double body_radius, bool parks = true);
 
-/// How the non-priority troop n answers p (ALGORITHM.md section 6 "Sectors",
-/// and docs/algorithm.md): a function of the decision pair and the latched
+/// How the non-priority troop n answers p (docs/algorithm.md "Lorenz bypass"
+/// and "Other sectors"): a function of the decision pair and the latched
 /// angle alone, so both leaders know it. Crossing: yield. Same direction: yield
 /// when n converges on p's line and can still stop short of its corridor,
 /// else follow when n is behind p, else bypass (n is overtaken). Frontal: bypass.

@@ -6,11 +6,10 @@
 
 namespace shoal {
 
-/// Proximity sets (ALGORITHM.md section 7): robots whose proximity circles of
-/// radius r_p overlap (centre distance < 2 r_p) are in one set, transitively
-/// (union-find). Lost robots are left out. Returns, for each input robot, its
-/// set index (sets numbered by their first member's position in the input), or
-/// -1 for a lost robot.
+/// Proximity sets (docs/algorithm.md "Proximity sets and reunion"): robots whose proximity circles
+/// of radius r_p overlap (centre distance < 2 r_p) are in one set, transitively (union-find). Lost
+/// robots are left out. Returns, for each input robot, its set index (sets numbered by their first
+/// member's position in the input), or -1 for a lost robot.
 std::vector<int> proximity_sets(const std::vector<RobotState>& robots, double r_p);
 int set_count(const std::vector<int>& sets);
 

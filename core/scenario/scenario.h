@@ -27,7 +27,7 @@ struct TroopSpec {
   Formation formation;
 };
 
-/// Method parameters of ALGORITHM.md that a scenario may override.
+/// Method parameters (docs/algorithm.md) that a scenario may override.
 struct MethodParams {
   double arrive_radius = 0.03;  ///< m
   double arrive_speed = 0.001;  ///< m/s
@@ -35,7 +35,7 @@ struct MethodParams {
   double r_proximity = 0.12;    ///< m (unification, formation connectivity)
 };
 
-/// How troops answer a congestion risk (ALGORITHM.md sections 4 to 7).
+/// How troops answer a congestion risk (docs/algorithm.md "The laws").
 enum class Strategy : std::uint8_t {
   lorenz,      ///< the paper's method: priority troop, Lorenz bypass, reunification
   none,        ///< formation and local avoidance only
@@ -46,7 +46,7 @@ const char* to_string(Strategy s);
 std::optional<Strategy> parse_strategy(const std::string& name);
 
 /// Whether a run starts the coordinator process, which arbitrates risk
-/// clusters of more than two troops (ALGORITHM.md section 5).
+/// clusters of more than two troops (docs/method.md "Clusters and their order").
 enum class CoordinatorMode : std::uint8_t {
   automatic,  ///< "auto": only when the scenario has more than two troops
   on,         ///< always, even for two troops (to exercise it)

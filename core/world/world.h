@@ -44,7 +44,7 @@ struct WorldMetrics {
 };
 
 /// The simulator's kinematic world: exact unicycle bodies, proximity rays over a
-/// uniform grid, collision counting and the metrics of ALGORITHM.md section 10.
+/// uniform grid, collision counting and the metrics of the run report (docs/report.md).
 /// Pure and deterministic: the same commands give the same bits.
 class World {
  public:
