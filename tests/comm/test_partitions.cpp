@@ -1,4 +1,4 @@
-// Partition isolation over real Fast DDS (ARCHITECTURE.md "DDS layout"): a
+// Partition isolation over real Fast DDS (docs/architecture.md "Topics and QoS"): a
 // troop's partition is its local network, shoal/<run>/global is the leaders'
 // network, the simulator's wildcard subscriber shoal/<run>/troop/* hears every
 // troop of its run, and another run's partitions are another world.

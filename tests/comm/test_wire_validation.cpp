@@ -1,4 +1,4 @@
-// The wire boundary (ARCHITECTURE.md "Layers and the one rule", "Bad input"):
+// The wire boundary (docs/architecture.md "Layers", "Bad input"):
 // a sample with a non-finite number, an unknown robot, a robot in the wrong
 // troop, a negative ray, an oversized sequence or an out-of-range enum is
 // rejected by from_msg and counted, never acted on; valid samples pass through

@@ -1,4 +1,4 @@
-// Done-when 3: lockstep runs are a pure function of the scenario.
+// Lockstep runs are a pure function of the scenario.
 #include <gtest/gtest.h>
 
 #include "run_support.h"

@@ -1,4 +1,4 @@
-// Done-when 2: one troop of 7, one process per robot, over DDS.
+// One troop of 7, one process per robot, over DDS.
 #include <gtest/gtest.h>
 
 #include <filesystem>

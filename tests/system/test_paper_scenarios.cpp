@@ -1,4 +1,4 @@
-// Issue 3: the paper's three experiments, 3+4 and 6+6, over DDS processes in
+// The paper's three experiments, 3+4 and 6+6, over DDS processes in
 // lockstep with the Lorenz method, and the in-process runner's equality.
 #include <gtest/gtest.h>
 

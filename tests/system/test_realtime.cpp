@@ -1,4 +1,4 @@
-// Done-when 4: the same scenario in realtime mode at 20 Hz.
+// The same scenario in realtime mode at 20 Hz.
 #include <gtest/gtest.h>
 
 #include "run_support.h"

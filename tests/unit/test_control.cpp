@@ -1,6 +1,6 @@
 // Unit tests of core/control: exact unicycle integration, curvature-keeping
 // saturation, the SBC formation law, the Frenet path follower, local collision
-// avoidance and the energy model (ALGORITHM.md sections 0, 1, 2, 8, 9).
+// avoidance and the energy model (docs/algorithm.md "The laws").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -181,7 +181,7 @@ TEST(Drive, SpeedCeiling) {
 
 // ----------------------------------------------------------------- SBC
 
-// l and psi of ALGORITHM.md section 1: from the leader's axle to the
+// l and psi of the formation law (docs/algorithm.md "Formation law"): from the leader's axle to the
 // follower's control point, bearing from the leader's heading.
 Slot measure(const Pose2& leader, const Pose2& follower, double d) {
   const Vec2 r = control_point(follower, d) - leader.position();

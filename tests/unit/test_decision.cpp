@@ -1,4 +1,4 @@
-// The two-leader decision of ALGORITHM.md section 5, driven through real
+// The two-leader decision (docs/algorithm.md "Priority"), driven through real
 // TroopBrains stepping a World in-process: one brain per robot, the leader's
 // LocalInfo of tick k handed to its troop for k + 1, and each leader's
 // GroupInfo of tick k handed to the other leader for k + 1 unless a
@@ -165,8 +165,8 @@ bool same_plan(const LocalInfo& a, const LocalInfo& b) {
   return true;
 }
 
-/// The invariants of section 5 at every tick of a two-troop run. `priority` is
-/// the troop that must get priority.
+/// The priority invariants (docs/algorithm.md "Priority") at every tick of a two-troop run.
+/// `priority` is the troop that must get priority.
 void check_two_leader_run(const Harness& h, TroopId priority, TroopId other) {
   const auto& locals = h.locals();
   std::optional<LocalInfo> prev[2];

@@ -1,6 +1,6 @@
 // Unit tests of core/method/risk: virtual circles and the anticipative
-// congestion risk (ALGORITHM.md section 4), the meeting angle, and the priority
-// group (section 5).
+// congestion risk, the meeting angle, and the priority group (docs/algorithm.md
+// "Virtual circles and risk", "Priority").
 #include <gtest/gtest.h>
 
 #include <cmath>

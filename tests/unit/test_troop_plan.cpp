@@ -1,7 +1,8 @@
 // Unit tests of core/method/troop_plan: P's corridor, the non-priority troop's
 // bypass plan (sides, sub-leaders, assignments, f, when to start, clearance at
 // the apogee) and the speed laws of a synchronised sub-leader, a yielding troop
-// and a following troop (ALGORITHM.md section 6).
+// and a following troop (docs/algorithm.md "Lorenz bypass", "Bypass",
+// "Other sectors").
 #include <gtest/gtest.h>
 
 #include <algorithm>
