@@ -1,7 +1,8 @@
 # The paper's third experiment: an oblique meeting, alpha = 5 pi / 4. Troop 2
 # (6 robots, 0.10 m/s, heading east) has priority; troop 1 (6 robots,
 # 0.08 m/s) comes from the north-east heading south-west and avoids it as
-# ALGORITHM.md section 6 decides (a split, or one lobe). Schema: docs/scenario.md.
+# the Lorenz bypass decides (a split, or one lobe: docs/algorithm.md).
+# Schema: docs/scenario.md.
 name: paper-oblique-6x6
 dt: 0.05
 time_limit: 150
