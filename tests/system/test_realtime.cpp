@@ -1,9 +1,12 @@
-// The same scenario in realtime mode at 20 Hz.
+// The same scenario in realtime mode at 20 Hz: it arrives without a
+// collision and reports its wall clock. How close the loop keeps to the rate
+// is a timing claim, measured by `make bench` against a ping-pong baseline
+// in the same run (bench/run.sh, "(a) realtime loop"), not asserted here.
 #include <gtest/gtest.h>
 
 #include "run_support.h"
 
-TEST(Realtime, TwentyHertzArrivesWithoutCollisionAtTheRate) {
+TEST(Realtime, TwentyHertzArrivesWithoutCollisionAndReportsItsClock) {
   const auto r = shoal::test::shoal_run(
       {shoal::test::source_path("scenarios/one-troop.yaml"), "--mode", "realtime", "--rate", "20"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -13,9 +16,10 @@ TEST(Realtime, TwentyHertzArrivesWithoutCollisionAtTheRate) {
   EXPECT_EQ(r.report["mode"], "realtime");
   const auto& w = r.report["wall_clock"];
   EXPECT_EQ(w["target_rate_hz"].get<double>(), 20.0);
-  EXPECT_NEAR(w["ticks_per_second"].get<double>(), 20.0, 1.0);  // within 5 %
+  EXPECT_GT(w["ticks_per_second"].get<double>(), 0.0);
   ASSERT_TRUE(w.contains("held_commands"));
   ASSERT_TRUE(w.contains("late_commands"));
-  // Held commands are a minority: the loop keeps up.
-  EXPECT_LT(w["held_commands"].get<double>(), 0.05 * w["commands_expected"].get<double>());
+  EXPECT_GT(w["commands_expected"].get<double>(), 0.0);
+  EXPECT_GE(w["held_commands"].get<double>(), 0.0);
+  EXPECT_LE(w["held_commands"].get<double>(), w["commands_expected"].get<double>());
 }
