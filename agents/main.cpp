@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "agent_node.h"
-#include "keystore.h"
 #include "cli_checks.h"
+#include "keystore.h"
 #include "process_setup.h"
 #include "scenario/scenario_bounds.h"
 #include "scenario/scenario_loader.h"

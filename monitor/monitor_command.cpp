@@ -7,8 +7,8 @@
 #include <mutex>
 #include <thread>
 
-#include "keystore.h"
 #include "cli_checks.h"
+#include "keystore.h"
 #include "monitor_node.h"
 #include "process_setup.h"
 #include "render.h"

@@ -2,8 +2,8 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
-#include "keystore.h"
 #include "cli_checks.h"
+#include "keystore.h"
 #include "process_setup.h"
 #include "run_id.h"
 #include "scenario/scenario_loader.h"

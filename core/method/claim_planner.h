@@ -94,8 +94,8 @@ bool rests_in_way(const Claim& c, const PlanInput& in, const GroupInfo& own,
 /// (in.way's first point) shifted so; nullopt when no shift within reach is clear.
 std::optional<Vec2> make_way_spot(const PlanInput& in, const GroupInfo& own,
                                   const std::vector<const GroupInfo*>& above,
-                                  const std::vector<const GroupInfo*>& others,
-                                  const ClaimParams& p, WayPart part = WayPart::whole);
+                                  const std::vector<const GroupInfo*>& others, const ClaimParams& p,
+                                  WayPart part = WayPart::whole);
 
 /// The plan of a troop (`own`: its GroupInfo of k - 1) ranked below `above`
 /// (their samples of k - 1, rank 1 first): the fastest option whose claim
