@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
+#include "model/robot_state.h"
 #include "scenario/scenario.h"
 #include "shoal.h"
-#include "world/robot_state.h"
 
 /// The run-level messages of the tick protocol (docs/architecture.md
 /// "Start and loss"): the Scenario text the simulator publishes, Ready, RunStatus.

@@ -13,7 +13,7 @@
 #include <set>
 #include <vector>
 
-#include "world/robot_state.h"
+#include "model/robot_state.h"
 
 namespace shoal {
 

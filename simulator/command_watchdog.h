@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "world/robot_state.h"
+#include "model/robot_state.h"
 
 namespace shoal {
 

@@ -14,7 +14,7 @@
 #include <chrono>
 #include <optional>
 
-#include "world/robot_state.h"
+#include "model/robot_state.h"
 
 namespace shoal {
 

@@ -7,7 +7,7 @@
 #include <initializer_list>
 #include <vector>
 
-#include "world/robot_state.h"
+#include "model/robot_state.h"
 
 namespace shoal {
 

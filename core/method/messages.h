@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "method/claim.h"
-#include "world/robot_state.h"
+#include "model/robot_state.h"
 
 namespace shoal {
 

@@ -12,11 +12,11 @@
 #include "geometry/angle.h"
 #include "geometry/clear_path.h"
 #include "method/catch_up.h"
+#include "method/goal_handover.h"
 #include "method/reunion.h"
 #include "method/risk.h"
 #include "method/troop_brain.h"
 #include "method/troop_plan.h"
-#include "world/goal_handover.h"
 
 namespace shoal {
 namespace {

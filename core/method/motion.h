@@ -25,7 +25,7 @@ double wreck_keep(const Scenario& s);
 /// The troop's goals once the run's losses are known (`troop`: its states, in
 /// its robot order; `wrecks`: every lost robot of the run, where it stands):
 /// each robot's own, a lost troop-mate's handed over, or its own moved off a
-/// wreck that blocks it (world/goal_handover, as the World judges arrival).
+/// wreck that blocks it (method/goal_handover, as the World judges arrival).
 /// `own`: the troop's own goals (goal_poses), which do not change.
 std::vector<Pose2> goals_given_losses(const Scenario& s, const std::vector<Pose2>& own,
                                       const std::vector<RobotState>& troop,

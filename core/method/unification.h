@@ -2,7 +2,7 @@
 #include <optional>
 #include <vector>
 
-#include "world/robot_state.h"
+#include "model/robot_state.h"
 
 namespace shoal {
 

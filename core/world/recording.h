@@ -4,7 +4,7 @@
 #include <string_view>
 #include <vector>
 
-#include "world/robot_state.h"
+#include "model/robot_state.h"
 
 namespace shoal {
 

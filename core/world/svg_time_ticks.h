@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "geometry/pose.h"
-#include "world/robot_state.h"
+#include "model/robot_state.h"
 #include "world/svg_frame.h"
 
 namespace shoal {

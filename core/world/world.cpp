@@ -10,7 +10,7 @@
 
 #include "control/energy.h"
 #include "control/unicycle.h"
-#include "world/goal_handover.h"
+#include "method/goal_handover.h"
 
 namespace shoal {
 namespace {

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "world/robot_state.h"
+#include "model/robot_state.h"
 #include "world/spatial_grid.h"
 
 namespace shoal {

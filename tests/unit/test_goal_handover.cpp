@@ -1,4 +1,4 @@
-// Unit tests of core/world/goal_handover: a goal a wreck blocks is handed a
+// Unit tests of core/method/goal_handover: a goal a wreck blocks is handed a
 // lost troop-mate's goal, or moved off the wreck, and the World judges arrival
 // at the goal so given.
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "world/goal_handover.h"
+#include "method/goal_handover.h"
 #include "world/world.h"
 
 namespace shoal {

@@ -3,7 +3,7 @@
 
 #include "control/drive.h"
 #include "geometry/pose.h"
-#include "world/robot_state.h"
+#include "model/robot_state.h"
 
 namespace shoal {
 

@@ -1,4 +1,4 @@
-#include "world/goal_handover.h"
+#include "method/goal_handover.h"
 
 #include <algorithm>
 #include <cmath>
