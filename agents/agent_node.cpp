@@ -149,7 +149,7 @@ void AgentNode::build_robots() {
         part_->reader<msg::GroupInfo>(tp::kGroupInfo, parts_->global(), "info_reader", &wake_);
   command_out_ =
       part_->writer<msg::WheelCommand>(tp::kWheelCommand, parts_->actuation(), "command_writer");
-  if (s.troops.size() > 2) {
+  if (has_clusters(s)) {
     arbitration_in_ =
         part_->reader<msg::Arbitration>(tp::kArbitration, parts_->global(), "info_reader", &wake_);
     coordinator_tick_in_ = part_->reader<msg::CoordinatorTick>(
@@ -163,7 +163,7 @@ void AgentNode::build_robots() {
 void AgentNode::make_global_writers() {
   if (group_out_) return;
   group_out_ = part_->writer<msg::GroupInfo>(tp::kGroupInfo, parts_->global(), "info_writer");
-  if (scenario_->scenario.troops.size() > 2)
+  if (has_clusters(scenario_->scenario))
     arbitration_out_ =
         part_->writer<msg::Arbitration>(tp::kArbitration, parts_->global(), "info_writer");
 }

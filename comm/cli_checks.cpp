@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenario/scenario_bounds.h"
+
 namespace shoal::cli {
 namespace {
 
@@ -56,7 +58,7 @@ CLI::Validator integer_in(std::uint64_t lo, std::uint64_t hi, const std::string&
 }
 
 CLI::Validator domain_id() {
-  return integer_in(0, 232, "a DDS domain id");
+  return integer_in(0, kMaxDomainId, "a DDS domain id");
 }
 
 CLI::Validator log_level() {

@@ -25,7 +25,7 @@ CLI::Validator wait_seconds();
 /// The whole value an unsigned integer in [lo, hi]: no sign, no fraction, no
 /// trailing text (CLI11 alone takes -1 for 2^64 - 1).
 CLI::Validator integer_in(std::uint64_t lo, std::uint64_t hi, const std::string& what);
-/// A DDS domain id, [0, 232] (the ports of a higher one overflow UDP's).
+/// A DDS domain id, [0, kMaxDomainId] (core/scenario/scenario_bounds.h).
 CLI::Validator domain_id();
 /// A log level spdlog knows (trace, debug, info, warn, error, critical, off).
 CLI::Validator log_level();

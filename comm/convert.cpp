@@ -9,15 +9,6 @@
 
 namespace shoal {
 
-static_assert(wire::kMaxClaimEntries == kMaxClaimEntries &&
-                  wire::kMaxClaimVertices == kMaxClaimVertices,
-              "the claim bounds of idl/shoal.idl and core/method/claim.h");
-static_assert(wire::kMaxStanding == kMaxStanding,
-              "LocalInfo.standing's bound in idl/shoal.idl and core/method/messages.h");
-static_assert(wire::kMaxOrders == kMaxOrders && wire::kMaxClusterSize == kMaxClusterSize &&
-                  wire::kMaxClusterSize == wire::kMaxStandby + 2,
-              "GroupInfo.orders' bounds in idl/shoal.idl and core/method/messages.h");
-
 void RejectCounter::reject(const std::string& topic, const std::string& cause) {
   const std::string key = topic + ": " + cause;
   std::uint64_t n;

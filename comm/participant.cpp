@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "data_dirs.h"
+#include "scenario/scenario_bounds.h"
 #include "security.h"
 #include "shoalTypeObject.h"
 
@@ -50,8 +51,9 @@ std::uint32_t resolve_domain(int flag_value, std::uint32_t scenario_domain) {
   if (const char* env = std::getenv("SHOAL_DOMAIN"); env && *env) {
     char* end = nullptr;
     const long v = std::strtol(env, &end, 10);
-    if (*end != '\0' || v < 0 || v > 232)
-      throw DdsError(std::string("SHOAL_DOMAIN=") + env + ": expected an integer in [0, 232]");
+    if (*end != '\0' || v < 0 || v > kMaxDomainId)
+      throw DdsError(std::string("SHOAL_DOMAIN=") + env + ": expected an integer in [0, " +
+                     std::to_string(kMaxDomainId) + "]");
     return static_cast<std::uint32_t>(v);
   }
   return scenario_domain;
@@ -194,7 +196,9 @@ void disable_statistics(DomainParticipant* p) {
 }  // namespace
 
 Participant::Participant(const DdsOptions& o) {
-  if (o.domain > 232) throw DdsError("domain " + std::to_string(o.domain) + ": expected 0..232");
+  if (o.domain > kMaxDomainId)
+    throw DdsError("domain " + std::to_string(o.domain) + ": expected 0.." +
+                   std::to_string(kMaxDomainId));
   register_types_once();
   load_profiles(o.profile_file.empty() ? default_profile_file() : o.profile_file);
   auto* f = DomainParticipantFactory::get_instance();

@@ -66,7 +66,7 @@ void CoordinatorNode::publish_ready() {
   if (const std::size_t n = opt_.agents) {
     // With two troops (coordinator: on) neither the agents nor the simulator read
     // Arbitration, and only the simulator reads the ticks.
-    const std::size_t readers = scenario_->scenario.troops.size() > 2 ? n + 1 : 0;
+    const std::size_t readers = has_clusters(scenario_->scenario) ? n + 1 : 0;
     const auto failing =
         wait_matched({at_least("group info reader", groups_in_.get(), opt_.global_writers),
                       at_least("arbitration writer", arbitration_out_.get(), readers + 1),

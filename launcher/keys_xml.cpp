@@ -1,10 +1,13 @@
 #include "keys_xml.h"
 
+#include "scenario/scenario_bounds.h"
+
 namespace shoal::keys {
 namespace {
 
-// Every domain id Shoal accepts (0..232): a keystore is not tied to one.
-const char* kDomains = "<domains><id_range><min>0</min><max>232</max></id_range></domains>";
+// Every domain id Shoal accepts (0..kMaxDomainId): a keystore is not tied to one.
+const std::string kDomains = "<domains><id_range><min>0</min><max>" + std::to_string(kMaxDomainId) +
+                             "</max></id_range></domains>";
 
 std::string escaped(const std::string& s) {
   std::string out;

@@ -75,7 +75,7 @@ SimNode::SimNode(SimOptions o, Scenario s, std::string scenario_text)
       part_->reader<msg::LocalInfo>(tp::kLocalInfo, parts.any_troop(), "info_reader", &wake_);
   // Every leader's claim, for the report's claim checks.
   group_in_ = part_->reader<msg::GroupInfo>(tp::kGroupInfo, parts.global(), "info_reader", &wake_);
-  if (scenario_.troops.size() > 2)
+  if (has_clusters(scenario_))
     arbitration_in_ =
         part_->reader<msg::Arbitration>(tp::kArbitration, parts.global(), "info_reader", &wake_);
   if (opt_.coordinator)

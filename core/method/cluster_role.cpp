@@ -15,7 +15,7 @@ ClusterRole::ClusterRole(const Scenario& s, const TroopSpec& t) : scenario_(s), 
 // coordinator's rule, as its fallback), so they agree on every cluster's order.
 bool ClusterRole::obey(LocalInfo& p, const Observation& obs, const GroupInfo& own,
                        PairDecision& pair, TroopMotion& motion, const StrategyRules& rules) {
-  if (scenario_.troops.size() < 3 || !rules.arbitrates_clusters()) return false;
+  if (!has_clusters(scenario_) || !rules.arbitrates_clusters()) return false;
   const bool in_cluster = follow_order(p, obs, own, pair, motion);
   // The leader goes to its make-way spot only while that is its plan.
   const bool making_way = in_cluster && rank_ > 1 && choice_.option == PlanOption::make_way &&
@@ -25,7 +25,7 @@ bool ClusterRole::obey(LocalInfo& p, const Observation& obs, const GroupInfo& ow
 }
 
 void ClusterRole::take_over(const GroupInfo& echo, const StrategyRules& rules) {
-  if (scenario_.troops.size() < 3 || !rules.arbitrates_clusters()) return;
+  if (!has_clusters(scenario_) || !rules.arbitrates_clusters()) return;
   if (!arbiter_) arbiter_.emplace(claim_params(scenario_), arbiter_params(scenario_));
   arbiter_->take_over(echo.orders);
   rank_ = echo.plan_rank;

@@ -134,7 +134,7 @@ std::optional<Observation> InputBook::assemble(const TroopBrain& b, Tick k, bool
     // leader waits for its answer (until the simulator declares it lost).
     const bool answers = coordinator_ == Coordinator::live ||
                          (coordinator_ == Coordinator::lost && k < coordinator_lost_at_);
-    if (answers && s_.troops.size() > 2) {
+    if (answers && has_clusters(s_)) {
       const auto mark = coordinator_ticks_.find(k - 1);
       const auto it = arbitrations_.find(k - 1);
       const std::size_t held = it == arbitrations_.end() ? 0 : it->second.size();

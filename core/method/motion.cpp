@@ -117,7 +117,7 @@ TroopMotion::TroopMotion(const Scenario& s, const TroopSpec& t, std::size_t inde
       index_(index),
       axles_(formation_axles(t.formation, s.sbc.d)),
       own_goals_(goal_poses(s, t)) {
-  if (s.troops.size() > 2) formation_radius_ = formation_radius(s, t);
+  if (has_clusters(s)) formation_radius_ = formation_radius(s, t);
   // The farthest slot from robot i, as the troop's leader. A successor
   // leads a formation it is not at the head of: its followers' slots reach
   // farther from it than from the first leader (in a wedge of three, 0.24 m
@@ -425,7 +425,7 @@ std::vector<RobotId> TroopMotion::wrecks_on_way(const GroupInfo& own) const {
 void TroopMotion::go_round_parked(const Observation& obs, TroopMode mode, const GroupInfo* own,
                                   const StrategyRules& rules) {
   wrecks_ = wrecks_in(obs);
-  const bool troops = scenario_.troops.size() > 2 && rules.arbitrates_clusters();
+  const bool troops = has_clusters(scenario_) && rules.arbitrates_clusters();
   if (!own || (!troops && wrecks_.empty())) return;
   if (mode != TroopMode::maintenance && mode != TroopMode::reaching &&
       mode != TroopMode::unification)
@@ -535,7 +535,7 @@ void TroopMotion::end_detour(const Observation& obs, TroopMode mode, const Group
   const bool whole = mode == TroopMode::maintenance || mode == TroopMode::reaching ||
                      mode == TroopMode::unification;
   if (whole) {
-    if (scenario_.troops.size() > 2)
+    if (has_clusters(scenario_))
       for (const GroupInfo* g : standing_troops(obs, *own))
         if (!path_clear_of(*own, *g, pass_keep(scenario_))) return;
     if (!wrecks_on_way(*own).empty()) return;

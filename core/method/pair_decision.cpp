@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "control/clearance.h"
 #include "method/bypass_lane.h"
 #include "method/lobe_succession.h"
 #include "method/lobe_yield.h"
@@ -76,7 +77,7 @@ const GroupInfo* PairDecision::decide(LocalInfo& p, const Observation& obs, cons
       }
       // With more than two troops, the method meets every other troop through
       // the clusters' ranked plans (ClusterRole), two-troop meetings included.
-      if (scenario_.troops.size() > 2 && rules.arbitrates_clusters()) continue;
+      if (has_clusters(scenario_) && rules.arbitrates_clusters()) continue;
       // A decision the peer already obeys about us is inherited, not retaken.
       const bool echoed = g.decision_epoch > 0 && g.decision_peer == troop_->id &&
                           g.decision_epoch > cleared_epoch_;
@@ -179,10 +180,10 @@ bool PairDecision::still_passed(const GroupInfo& own, const GroupInfo& peer) con
 void PairDecision::answer(LocalInfo& p, const Observation& obs, const GroupInfo& own,
                           const GroupInfo& peer, TroopMotion& motion, const StrategyRules& rules) {
   const double r = scenario_.drive.body_radius;
-  const double clearance = 2 * r + 0.05;
+  const double clearance = shoal::clearance(r);
   if (rules.answers_alone(p, own, peer, r)) return;
   if (p.priority) return;  // the priority troop never changes its behaviour
-  if (peer.mode == TroopMode::arrived && scenario_.troops.size() > 2 && in_formation(p.mode) &&
+  if (peer.mode == TroopMode::arrived && has_clusters(scenario_) && in_formation(p.mode) &&
       (motion.detour_around() == peer.troop || way_past_parked_clear(own, peer, r) ||
        motion.plan_detour(own, peer))) {
     // Round a parked troop on a planned path, in formation (or straight on,
@@ -192,7 +193,7 @@ void PairDecision::answer(LocalInfo& p, const Observation& obs, const GroupInfo&
     p.speed_cap = -1;
     return;
   }
-  if (peer.mode == TroopMode::arrived && scenario_.troops.size() > 2 &&
+  if (peer.mode == TroopMode::arrived && has_clusters(scenario_) &&
       p.mode == TroopMode::bifurcation) {
     // The troop being gone round has parked: the lobes wait at their apogee
     // for it to pass, which it never will. The troop reunites and goes round

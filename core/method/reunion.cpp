@@ -77,7 +77,7 @@ void Reunion::unify(LocalInfo& p, const Observation& obs, std::size_t l0,
       p.assignments.push_back(a);
     }
   }
-  if (scenario_.troops.size() < 3 || !rules.arbitrates_clusters()) return;
+  if (!has_clusters(scenario_) || !rules.arbitrates_clusters()) return;
   route_round_parked(p, obs, sets, l0);
   hold_short_of(p, obs, l0);
 }

@@ -1,5 +1,7 @@
 #include "method/strategy.h"
 
+#include "control/clearance.h"
+
 namespace shoal {
 namespace {
 
@@ -36,7 +38,7 @@ class KeepRightRules final : public NoneRules {
  public:
   bool answers_alone(LocalInfo& p, const GroupInfo& own, const GroupInfo& peer,
                      double r) const override {
-    const double clearance = 2 * r + 0.05;
+    const double clearance = shoal::clearance(r);
     p.maneuver = Maneuver::keep_right;
     p.route_shift = -(own.hull_radius + peer.hull_radius + 2 * r + clearance) / 2;
     return true;

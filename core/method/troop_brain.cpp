@@ -82,7 +82,7 @@ Decision TroopBrain::step(const Observation& obs) {
     Commitment c = commitment(obs, speed);
     // Held: refused, or committed to standing when no speed above 0 cleared
     // the others (a troop its plan halts asks for 0 and is not held).
-    const bool halted = scenario_.troops.size() > 2 && plan_.speed_cap == 0;
+    const bool halted = has_clusters(scenario_) && plan_.speed_cap == 0;
     plan_.stand_still = c.hold || (c.speed == 0 && !halted);
     plan_.commit_speed = c.speed;
     d.local = plan_;
@@ -118,7 +118,7 @@ Commitment TroopBrain::commitment(const Observation& obs, double speed) const {
   // With more than two troops a troop its plan halts (waiting, or standing
   // where it made way) asks for nothing: the others pass it by its robots,
   // not by the reach of robots that will not move.
-  if (scenario_.troops.size() > 2 && plan_.speed_cap == 0) in.ask = 0;
+  if (has_clusters(scenario_) && plan_.speed_cap == 0) in.ask = 0;
   for (const RobotState& r : obs.troop) {
     if (r.lost) continue;
     in.poses.push_back(r.pose);
@@ -146,7 +146,7 @@ LocalInfo TroopBrain::coordinate(const Observation& obs, const Twist& applied) {
   // With more than two troops the followers learn what stands round them
   // from their leader (they hear no other troop).
   p.standing.clear();
-  if (scenario_.troops.size() > 2 && rules_->arbitrates_clusters())
+  if (has_clusters(scenario_) && rules_->arbitrates_clusters())
     p.standing = standing_near(obs.groups_prev, me.pose.position(), claim_params(scenario_));
   return p;
 }

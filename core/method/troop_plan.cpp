@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "control/clearance.h"
 #include "control/drive.h"
 #include "control/flocking.h"
 #include "geometry/angle.h"
@@ -26,7 +27,7 @@ const RobotState& live_leader(const std::vector<RobotState>& troop) {
 
 RiskParams risk_params(const Scenario& s) {
   RiskParams r;
-  r.clearance = 2 * s.drive.body_radius + 0.05;
+  r.clearance = clearance(s.drive.body_radius);
   return r;
 }
 
@@ -84,7 +85,7 @@ BypassCandidate plan_troop_bypass(const Scenario& s, const TroopSpec& t,
   const bool one_lobe = side_of[0].empty() || side_of[1].empty();
   out.maneuver = one_lobe ? Maneuver::one_lobe : Maneuver::split;
   const double theta_f = std::atan2(out.forward.y(), out.forward.x());
-  const double clearance = 2 * r + 0.05 + s.sbc.d;
+  const double clearance = shoal::clearance(r) + s.sbc.d;
   out.time_left = std::numeric_limits<double>::infinity();
   for (int side_index = 0; side_index < 2; ++side_index) {
     const auto& members = side_of[side_index];

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <random>
 
+#include "control/clearance.h"
 #include "formation/formation.h"
 
 namespace shoal {
@@ -93,7 +94,7 @@ double random_troop_radius(const RandomTroops& p, double body_radius) {
 }
 
 double random_start_target_gap(double body_radius) {
-  return 2 * body_radius + kRandomRobotClearance;
+  return clearance(body_radius);
 }
 
 std::optional<RandomTroopsDraw> generate_random_troops(const RandomTroops& p, const Scenario& s) {

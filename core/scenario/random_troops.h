@@ -25,7 +25,7 @@ struct RandomTroops {
 /// avoidance.
 inline constexpr double kRandomTroopGap = 0.5;
 /// Room kept between one troop's formation disc at its start and every other
-/// troop's at its target (m): 2 body radii + kRandomRobotClearance, the robots'
+/// troop's at its target (m): clearance(body_radius) (control/clearance.h), the robots'
 /// clearance. A troop still at its start (or waiting near it) then stands clear
 /// of where another troop parks, and a parked troop clear of where another
 /// starts: no body of the one within 2 body radii + 0.05 m of the other's
@@ -39,7 +39,6 @@ inline constexpr double kRandomTroopGap = 0.5;
 /// troops resting at the same time (all at tick 0, all parked at the end) out
 /// of each other's avoidance; a start and another troop's target are occupied
 /// at once only while one troop waits and the other has arrived.
-inline constexpr double kRandomRobotClearance = 0.05;
 double random_start_target_gap(double body_radius);
 /// Shortest route drawn (m), so that every troop travels far enough to meet others.
 inline constexpr double kRandomMinRoute = 1.5;

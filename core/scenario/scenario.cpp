@@ -117,6 +117,10 @@ std::optional<CoordinatorMode> parse_coordinator_mode(const std::string& name) {
   return std::nullopt;
 }
 
+bool has_clusters(const Scenario& s) {
+  return s.troops.size() > 2;
+}
+
 bool wants_coordinator(const Scenario& s) {
   switch (s.coordinator) {
     case CoordinatorMode::on:
@@ -126,9 +130,7 @@ bool wants_coordinator(const Scenario& s) {
     case CoordinatorMode::automatic:
       break;
   }
-  // Two troops settle priority between their leaders; a third one is where
-  // clusters, standby and re-arbitration begin.
-  return s.troops.size() > 2;
+  return has_clusters(s);
 }
 
 }  // namespace shoal

@@ -95,6 +95,11 @@ struct Scenario {
   std::vector<RobotId> all_robots() const;  ///< troop order, then robot order
 };
 
+/// Whether troops of s can form risk clusters: more than two troops. Two
+/// settle priority between their leaders; a third one is where clusters,
+/// standby, arbitration and the plans of docs/method.md begin.
+bool has_clusters(const Scenario& s);
+
 /// Whether a run of s starts a coordinator (`on`, or `auto` with more than two troops).
 bool wants_coordinator(const Scenario& s);
 

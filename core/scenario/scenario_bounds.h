@@ -4,7 +4,7 @@
 // with its place in the file instead of running for ever, and the wire's, so
 // that a scenario the processes could not carry is refused before it starts.
 // core knows nothing of DDS: comm checks its bounds against these
-// (comm/convert.cpp's static_asserts).
+// (comm/wire_limits.h's static_asserts).
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -32,6 +32,10 @@ inline constexpr double kArenaBound = 1000.0;
 /// The fastest wheel (m/s) a robot model may declare: two orders of magnitude
 /// above an e-puck's 0.129 m/s, so that a typo in units is caught.
 inline constexpr double kMaxWheelSpeed = 10.0;
+
+/// The highest DDS domain id a run may use: the RTPS ports of a higher one
+/// (7400 + 250 per domain, plus the participants' offsets) overflow UDP's 65535.
+inline constexpr std::uint32_t kMaxDomainId = 232;
 
 /// Robots in one troop at most: the wire bound of a troop's assignments and
 /// hull (shoal.idl), shared by troops written out, generated and drawn.

@@ -68,7 +68,8 @@ void read_scenario(Checker& c, const YAML::Node& root, Scenario* s) {
   read_name(c, m, s);
   read_clock(c, m, s);
   if (const auto vd = m.get("domain"))
-    if (const auto d = integer(c, *vd, "an integer in [0, 232]", 0, 232))
+    if (const auto d = integer(c, *vd, "an integer in [0, " + std::to_string(kMaxDomainId) + "]", 0,
+                               kMaxDomainId))
       s->domain = static_cast<std::uint32_t>(*d);
   if (const auto vs = m.get("seed"))
     if (const auto d =

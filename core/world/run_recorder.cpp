@@ -70,7 +70,7 @@ void RunRecorder::take_in(Tick through) {
 
 void RunRecorder::observe(const GroupInfo& g) {
   claims_.observe(g);
-  if (s_.troops.size() > 2) plans_[g.troop][g.tick] = {g.plan_rank, g.plan_option, g.plan_against};
+  if (has_clusters(s_)) plans_[g.troop][g.tick] = {g.plan_rank, g.plan_option, g.plan_against};
 }
 
 void RunRecorder::observe(const LocalInfo& l) {
@@ -181,7 +181,7 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
       for (const auto& [m, tick] : it->second)
         moves.push_back({{"maneuver", to_string(m)}, {"tick", tick}});
     t["maneuvers"] = moves;
-    if (s_.troops.size() > 2) {
+    if (has_clusters(s_)) {
       // Each change of rank, option or the troop it is held by, in tick order.
       json plans = json::array();
       std::optional<std::tuple<std::uint32_t, PlanOption, TroopId>> last;
@@ -202,7 +202,7 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
     t["bypasses"] = b == bypasses_.end() ? json::array() : b->second;
   }
   report["summary"]["held_ticks"] = held_ticks;
-  if (s_.troops.size() > 2) {
+  if (has_clusters(s_)) {
     // In the order of the samples they answer, then of cluster and epoch.
     std::vector<std::pair<Tick, const nlohmann::json*>> order;
     for (const auto& [key, first] : arbitrations_) order.emplace_back(first.first, &first.second);
