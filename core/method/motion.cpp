@@ -154,75 +154,10 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
     }
   if (p.maneuver == Maneuver::park) return drive_park(me, p.peer, wrecks);
   const Role role = mine ? mine->role : (index_ == anchor ? Role::route : Role::slot);
-  const auto slot_or_route = [&]() -> Twist {
-    if (index_ == anchor) {
-      if (formation_radius_)
-        if (const auto wait = wait_for_mate(obs, me, wrecks)) return *wait;
-      return drive_route(
-          me, p.speed_cap, p.route_shift,
-          route_speed(scenario_, *troop_, me.pose.position(), obs.tick, p, obs.groups_prev));
-    }
-    on_route_ = false;
-    const RobotState& ref = obs.troop[anchor];
-    std::optional<Vec2> lead;
-    if (formation_radius_ && !ref.lost) lead = ref.pose.position();
-    // The robots that go first: the followers of lower index that do not
-    // head along this robot's way to `to` (more than 60 degrees off it: they
-    // cross it or come against it), and the anchor (`lead`). Re-forming after
-    // a sharp turn, two robots whose ways cross, head-on or at right angles,
-    // would meet nose to nose and, unable to reverse or turn on the spot,
-    // stand so for good; the later one goes round the earlier (a strict
-    // order: no two wait on each other). A follower going the same way is
-    // followed, as before. The anchor goes first whatever its heading: a
-    // troop that turns back has its followers ahead of it, and it waits for
-    // them to come round it (wait_for_mate) rather than drive into them.
-    const auto first = [&](const Vec2& to) {
-      std::vector<Vec2> out;
-      const Vec2 way = to - me.pose.position();
-      for (std::size_t i = 0; i < obs.troop.size(); ++i) {
-        const Pose2& q = obs.troop[i].pose;
-        if (i == index_ || i == anchor || i > index_ || obs.troop[i].lost) continue;
-        const double along = std::cos(q.theta) * way.x() + std::sin(q.theta) * way.y();
-        if (along < kAlongMate * way.norm()) out.push_back(q.position());
-      }
-      return out;
-    };
-    // With more than two troops a troop that waits stands, every robot where
-    // its claim holds it (one disc each): a follower off its slot (a new
-    // leader's slots lie elsewhere) would walk into a way it keeps out of.
-    if (formation_radius_ && p.maneuver == Maneuver::yield && p.speed_cap == 0 && !ref.arrived)
-      return {};
-    const Slot slot = slot_relative(axles_, anchor, index_, scenario_.sbc.d);
-    // An arrived leader may stand turned (it stops short rather than circle its
-    // goal): the slots that are the followers' goals hang off its goal pose.
-    if (ref.arrived) {
-      // Near its goal a follower turned away from its leader's heading would
-      // stop with its control point on the slot and its axle up to 2 d off.
-      const Pose2 goal = goal_of(index_);
-      if (std::hypot(goal.x - me.pose.x, goal.y - me.pose.y) < kHomeRadius)
-        return drive_home(me, std::min(troop_->cruise_speed, kParkSpeed));
-      if (const auto round =
-              round_obstacles(me, goal.position(), wrecks, p, first(goal.position()), lead))
-        return *round;
-      // A goal handed over from a lost troop-mate is no slot of its own: straight at it.
-      const Pose2 own = own_goals_.at(index_);
-      if (goal.x != own.x || goal.y != own.y)
-        return drive_at(me, goal.position(), std::min(troop_->cruise_speed, kParkSpeed));
-      return sbc_command(own_goals_.at(anchor), Twist{}, me.pose, slot, scenario_.sbc,
-                         scenario_.drive);
-    }
-    const Vec2 to = slot_point(ref.pose, slot);
-    if (const auto round = round_obstacles(me, to, wrecks, p, first(to), lead)) return *round;
-    if (p.mode == TroopMode::unification && mine && role != Role::route)
-      if (const auto aim = reunion_aim(me.pose.position(), to, route_direction(*troop_))) {
-        const double v = aim->speed(troop_->cruise_speed, scenario_.drive.v_max, ref.applied.v);
-        return v >= scenario_.drive.v_min ? drive_at(me, aim->point, v) : Twist{};
-      }
-    return sbc_command(ref.pose, ref.applied, me.pose, slot, scenario_.sbc, scenario_.drive);
-  };
+  const Step step{obs, me, p, mine, role, anchor, wrecks};
   switch (role) {
     case Role::route:
-      return slot_or_route();
+      return slot_or_route(step);
     case Role::slot:
     case Role::set_lead:
       if (mine && mine->hold && index_ != anchor) {
@@ -235,37 +170,117 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
         on_route_ = false;
         return drive_at(me, *mine->via, troop_->cruise_speed);
       }
-      return slot_or_route();
+      return slot_or_route(step);
     case Role::bypass:
       for (const SubLeaderPlan& sp : p.subleaders)
         if (sp.robot == self) {
           on_route_ = false;
           return drive_bypass(me, sp, p);
         }
-      return slot_or_route();
-    case Role::flock: {
-      const std::size_t ref = robot_index(*troop_, mine->ref);
-      // A set leader that has arrived is gone home: its flockers go for theirs.
-      if (ref >= obs.troop.size() || obs.troop[ref].lost || obs.troop[ref].arrived)
-        return slot_or_route();
-      on_route_ = false;
-      const double theta_f = std::atan2(p.forward.y(), p.forward.x());
-      if (!wrecks.empty()) {
-        const double bearing = theta_f + mine->psi_d;
-        const Vec2 to =
-            obs.troop[ref].pose.position() + mine->l_d * Vec2(std::cos(bearing), std::sin(bearing));
-        // Behind a lobe's sub-leader: out the way the lobe leaves P's corridor.
-        std::optional<Vec2> outward;
-        for (const SubLeaderPlan& sp : p.subleaders)
-          if (sp.robot == mine->ref)
-            outward = static_cast<double>(sp.side) * Vec2(-p.forward.y(), p.forward.x());
-        if (const auto round = flock_round_wrecks(me, to, wrecks, outward)) return *round;
-      }
-      return flock_command(obs.troop[ref].pose, obs.troop[ref].applied, me.pose, mine->l_d,
-                           mine->psi_d, theta_f, scenario_.sbc, scenario_.drive);
-    }
+      return slot_or_route(step);
+    case Role::flock:
+      return drive_flock(step);
   }
   return {};
+}
+
+Twist TroopMotion::slot_or_route(const Step& s) {
+  if (index_ != s.anchor) {
+    on_route_ = false;
+    return drive_slot(s);
+  }
+  if (formation_radius_)
+    if (const auto wait = wait_for_mate(s.obs, s.me, s.wrecks)) return *wait;
+  return drive_route(
+      s.me, s.plan.speed_cap, s.plan.route_shift,
+      route_speed(scenario_, *troop_, s.me.pose.position(), s.obs.tick, s.plan, s.obs.groups_prev));
+}
+
+// The robots that go first: the followers of lower index that do not head
+// along this robot's way to `to` (more than 60 degrees off it: they cross it
+// or come against it), and the anchor (`lead`, in drive_slot). Re-forming
+// after a sharp turn, two robots whose ways cross, head-on or at right angles,
+// would meet nose to nose and, unable to reverse or turn on the spot, stand so
+// for good; the later one goes round the earlier (a strict order: no two wait
+// on each other). A follower going the same way is followed, as before. The
+// anchor goes first whatever its heading: a troop that turns back has its
+// followers ahead of it, and it waits for them to come round it
+// (wait_for_mate) rather than drive into them.
+std::vector<Vec2> TroopMotion::mates_going_first(const Step& s, const Vec2& to) const {
+  std::vector<Vec2> out;
+  const Vec2 way = to - s.me.pose.position();
+  for (std::size_t i = 0; i < s.obs.troop.size(); ++i) {
+    const Pose2& q = s.obs.troop[i].pose;
+    if (i == index_ || i == s.anchor || i > index_ || s.obs.troop[i].lost) continue;
+    const double along = std::cos(q.theta) * way.x() + std::sin(q.theta) * way.y();
+    if (along < kAlongMate * way.norm()) out.push_back(q.position());
+  }
+  return out;
+}
+
+Twist TroopMotion::drive_slot(const Step& s) {
+  const RobotState& me = s.me;
+  const LocalInfo& p = s.plan;
+  const RobotState& ref = s.obs.troop[s.anchor];
+  std::optional<Vec2> lead;
+  if (formation_radius_ && !ref.lost) lead = ref.pose.position();
+  // With more than two troops a troop that waits stands, every robot where
+  // its claim holds it (one disc each): a follower off its slot (a new
+  // leader's slots lie elsewhere) would walk into a way it keeps out of.
+  if (formation_radius_ && p.maneuver == Maneuver::yield && p.speed_cap == 0 && !ref.arrived)
+    return {};
+  const Slot slot = slot_relative(axles_, s.anchor, index_, scenario_.sbc.d);
+  // An arrived leader may stand turned (it stops short rather than circle its
+  // goal): the slots that are the followers' goals hang off its goal pose.
+  if (ref.arrived) {
+    // Near its goal a follower turned away from its leader's heading would
+    // stop with its control point on the slot and its axle up to 2 d off.
+    const Pose2 goal = goal_of(index_);
+    if (std::hypot(goal.x - me.pose.x, goal.y - me.pose.y) < kHomeRadius)
+      return drive_home(me, std::min(troop_->cruise_speed, kParkSpeed));
+    if (const auto round = round_obstacles(me, goal.position(), s.wrecks, p,
+                                           mates_going_first(s, goal.position()), lead))
+      return *round;
+    // A goal handed over from a lost troop-mate is no slot of its own: straight at it.
+    const Pose2 own = own_goals_.at(index_);
+    if (goal.x != own.x || goal.y != own.y)
+      return drive_at(me, goal.position(), std::min(troop_->cruise_speed, kParkSpeed));
+    return sbc_command(own_goals_.at(s.anchor), Twist{}, me.pose, slot, scenario_.sbc,
+                       scenario_.drive);
+  }
+  const Vec2 to = slot_point(ref.pose, slot);
+  if (const auto round = round_obstacles(me, to, s.wrecks, p, mates_going_first(s, to), lead))
+    return *round;
+  if (p.mode == TroopMode::unification && s.mine && s.role != Role::route)
+    if (const auto aim = reunion_aim(me.pose.position(), to, route_direction(*troop_))) {
+      const double v = aim->speed(troop_->cruise_speed, scenario_.drive.v_max, ref.applied.v);
+      return v >= scenario_.drive.v_min ? drive_at(me, aim->point, v) : Twist{};
+    }
+  return sbc_command(ref.pose, ref.applied, me.pose, slot, scenario_.sbc, scenario_.drive);
+}
+
+Twist TroopMotion::drive_flock(const Step& s) {
+  const Assignment& mine = *s.mine;
+  const LocalInfo& p = s.plan;
+  const std::size_t ref = robot_index(*troop_, mine.ref);
+  // A set leader that has arrived is gone home: its flockers go for theirs.
+  if (ref >= s.obs.troop.size() || s.obs.troop[ref].lost || s.obs.troop[ref].arrived)
+    return slot_or_route(s);
+  on_route_ = false;
+  const RobotState& lead = s.obs.troop[ref];
+  const double theta_f = std::atan2(p.forward.y(), p.forward.x());
+  if (!s.wrecks.empty()) {
+    const double bearing = theta_f + mine.psi_d;
+    const Vec2 to = lead.pose.position() + mine.l_d * Vec2(std::cos(bearing), std::sin(bearing));
+    // Behind a lobe's sub-leader: out the way the lobe leaves P's corridor.
+    std::optional<Vec2> outward;
+    for (const SubLeaderPlan& sp : p.subleaders)
+      if (sp.robot == mine.ref)
+        outward = static_cast<double>(sp.side) * Vec2(-p.forward.y(), p.forward.x());
+    if (const auto round = flock_round_wrecks(s.me, to, s.wrecks, outward)) return *round;
+  }
+  return flock_command(lead.pose, lead.applied, s.me.pose, mine.l_d, mine.psi_d, theta_f,
+                       scenario_.sbc, scenario_.drive);
 }
 
 Twist TroopMotion::drive_route(const RobotState& st, double speed_cap, double shift,

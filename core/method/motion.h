@@ -102,6 +102,24 @@ class TroopMotion {
   std::vector<Vec2> way_on(const RobotState& me) const;
 
  private:
+  /// What execute works out for the robot at this tick, for its steps below.
+  struct Step {
+    const Observation& obs;
+    const RobotState& me;
+    const LocalInfo& plan;
+    const Assignment* mine;  ///< its assignment in the plan (none: a plan without roles)
+    Role role;
+    std::size_t anchor;  ///< the robot on the route: every slot is relative to it
+    const std::vector<std::pair<RobotId, Vec2>>& wrecks;  ///< wrecks_in(obs)
+  };
+  /// The anchor on its route, every other robot to its slot (drive_slot).
+  Twist slot_or_route(const Step& s);
+  /// A follower to its slot behind the anchor, round what stands on its way.
+  Twist drive_slot(const Step& s);
+  /// The troop-mates a follower on its way to `to` goes round rather than follows.
+  std::vector<Vec2> mates_going_first(const Step& s, const Vec2& to) const;
+  /// A flocker behind the robot its assignment names (to its slot once that one is gone).
+  Twist drive_flock(const Step& s);
   std::vector<const GroupInfo*> standing_troops(const Observation& obs, const GroupInfo& own) const;
   /// The wrecks that the troop's hull, going straight on, would pass too close to.
   std::vector<RobotId> wrecks_on_way(const GroupInfo& own) const;
