@@ -9,7 +9,8 @@ namespace {
 // Axle offset of follower i (1-based) in the leader's frame (x forward, y left):
 // rank r = (i + 1) / 2, odd i on the left, even i on the right.
 Vec2 axle_offset(const std::string& shape, std::size_t i, double spacing) {
-  const double r = static_cast<double>((i + 1) / 2);
+  const std::size_t rank = (i + 1) / 2;  // whole ranks: 1, 1, 2, 2, ...
+  const double r = static_cast<double>(rank);
   const double side = (i % 2 == 1) ? 1.0 : -1.0;
   if (shape == "wedge") return {-r * spacing, side * r * spacing};
   if (shape == "line") return {0.0, side * r * spacing};

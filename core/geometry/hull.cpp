@@ -43,7 +43,7 @@ std::vector<std::size_t> convex_hull_indices(const std::vector<Vec2>& points) {
 Vec2 polygon_centroid(const std::vector<Vec2>& polygon) {
   if (polygon.empty()) return Vec2::Zero();
   // Shoelace formula relative to the first vertex (less cancellation).
-  const Vec2 o = polygon.front();
+  const Vec2& o = polygon.front();
   double twice_area = 0;
   Vec2 acc = Vec2::Zero();
   Vec2 lo = o, hi = o;

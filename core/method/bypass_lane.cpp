@@ -51,7 +51,7 @@ double lane_speed(double cruise, const Vec2& p_velocity, const Vec2& forward) {
 }
 
 Polyline bypass_way(const Bypass& b, const Vec2& spot, const Vec2& forward, double lane) {
-  const Polyline lobe = lobe_way(b, spot);
+  Polyline lobe = lobe_way(b, spot);
   std::vector<Vec2> q = lobe.points();
   if (q.size() < 2 || !(lane > 0)) return lobe;
   const Vec2 end = q.back();

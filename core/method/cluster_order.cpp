@@ -170,6 +170,7 @@ std::vector<TroopId> rank_cluster(const std::vector<const GroupInfo*>& members,
   sort_by_f(first, ap);
   sort_by_f(rest, ap);
   std::vector<TroopId> out;
+  out.reserve(members.size());
   for (const GroupInfo* g : first) out.push_back(g->troop);
   for (const GroupInfo* g : rest) out.push_back(g->troop);
   return out;
@@ -246,6 +247,7 @@ void ClusterOrders::update(Tick stamp, const std::vector<const GroupInfo*>& grou
       auto pos = r.order.begin();
       while (pos != r.order.end() && cannot_wait_in(*at.at(*pos), all, cp_)) ++pos;
       std::vector<TroopId> ins;
+      ins.reserve(urgent.size());
       for (const GroupInfo* g : urgent) ins.push_back(g->troop);
       r.order.insert(pos, ins.begin(), ins.end());
     }
@@ -324,6 +326,7 @@ bool Arbiter::update(Tick stamp, const std::vector<const GroupInfo*>& groups,
   for (TroopId t : live)
     if (!at.count(t)) return false;  // a sample for this tick is missing: hold
   std::vector<const GroupInfo*> now;
+  now.reserve(at.size());
   for (const auto& [t, g] : at) now.push_back(g);  // once each, even if `live` repeats one
   orders_.update(stamp, now);
   publish();

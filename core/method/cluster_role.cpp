@@ -42,6 +42,7 @@ bool ClusterRole::follow_order(LocalInfo& p, const Observation& obs, const Group
   for (const GroupInfo& g : obs.groups_prev) groups.push_back(&g);
   groups.push_back(&own);
   std::vector<TroopId> live;
+  live.reserve(groups.size());
   for (const GroupInfo* g : groups) live.push_back(g->troop);
   // A sample of k - 1 missing (realtime): the orders in force hold.
   const Tick stamp = obs.tick - 1;

@@ -178,7 +178,10 @@ Commitment commit_tick(const CommitInput& in, const GroupInfo* own,
     c.hold = true;
     c.speed = 0;
     Claim rest = claim_for(in.speed);
-    c.commit = !own || claim_within(rest, own->commit) ? std::move(rest) : own->commit;
+    if (!own || claim_within(rest, own->commit))
+      c.commit = std::move(rest);
+    else
+      c.commit = own->commit;
   }
   // The fastest speed (a ladder down from v_max, then standing) whose intent
   // meets none of the other troops' committed claims as they stand: the

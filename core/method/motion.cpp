@@ -73,6 +73,7 @@ std::vector<Pose2> goals_given_losses(const Scenario& s, const std::vector<Pose2
   // Nothing lost, nothing moved (goals_given_wrecks keeps every goal).
   if (troop.size() != own.size() || wrecks.empty()) return own;
   std::vector<Vec2> at;
+  at.reserve(wrecks.size());
   for (const auto& w : wrecks) at.push_back(w.second);
   return goals_given_wrecks(own, troop, at, s.drive);
 }

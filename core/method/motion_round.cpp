@@ -60,6 +60,7 @@ std::optional<Twist> TroopMotion::round_obstacles(
     const LocalInfo& plan, const std::vector<Vec2>& mates_first,
     const std::optional<Vec2>& lead) const {
   std::vector<Vec2> at;
+  at.reserve(wrecks.size());
   for (const auto& w : wrecks) at.push_back(w.second);
   if (auto round = go_round(st, slot, at, wreck_keep(scenario_))) return round;
   std::vector<Vec2> standing = plan.standing;

@@ -52,6 +52,7 @@ void check_geometry(Checker& c, const Scenario& s, const TroopSpec& t, const Val
                                       num((axles[i] - axles[j]).norm()) + " m apart, " + rule);
   } else if (!pairs.empty()) {
     std::vector<std::string> names;
+    names.reserve(pairs.size());
     for (const auto& [i, j] : pairs)
       names.push_back("robots " + robot(i) + " and " + robot(j) + " (" +
                       num((axles[i] - axles[j]).norm()) + " m)");
@@ -61,6 +62,7 @@ void check_geometry(Checker& c, const Scenario& s, const TroopSpec& t, const Val
   const auto lost = cut_off(axles, link);
   if (!lost.empty()) {
     std::vector<std::string> names;
+    names.reserve(lost.size());
     for (std::size_t i : lost) names.push_back(robot(i));
     c.error(slots_at.empty() ? shape_at : slots_list,
             "formation is not connected: robot" + std::string(lost.size() > 1 ? "s " : " ") +

@@ -51,7 +51,8 @@ double dist(P a, P b) {
 std::vector<P> wedge_axles(std::size_t robots, double spacing) {
   std::vector<P> out{{0, 0}};
   for (std::size_t i = 1; i < robots; ++i) {
-    const double r = static_cast<double>((i + 1) / 2);
+    const std::size_t rank = (i + 1) / 2;  // whole ranks, as in formation.cpp
+    const double r = static_cast<double>(rank);
     out.push_back({-r * spacing, (i % 2 == 1 ? 1.0 : -1.0) * r * spacing});
   }
   return out;
@@ -165,7 +166,7 @@ std::optional<RandomTroopsDraw> generate_random_troops(const RandomTroops& p, co
     TroopSpec t;
     t.id = static_cast<TroopId>(k + 1);
     for (std::size_t i = 1; i <= p.robots; ++i)
-      t.robots.push_back(static_cast<RobotId>(t.id * 100 + i));
+      t.robots.push_back(static_cast<RobotId>(std::size_t{t.id} * 100 + i));
     t.start = {d.start.x, d.start.y, std::atan2(d.target.y - d.start.y, d.target.x - d.start.x)};
     t.target = Vec2(d.target.x, d.target.y);
     t.cruise_speed = d.speed;

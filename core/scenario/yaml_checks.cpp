@@ -197,7 +197,7 @@ MapReader::MapReader(Checker& c, const Value& v, std::initializer_list<const cha
       c.error(k.Mark(), v.path, "expected a key name, got " + describe(k));
       continue;
     }
-    const std::string name = k.Scalar();
+    const std::string& name = k.Scalar();
     const std::string path = child_path(v.path, name);
     if (std::find(allowed_.begin(), allowed_.end(), name) == allowed_.end()) {
       c.error(k.Mark(), path, "unknown key; expected one of: " + join(allowed_, ", "));

@@ -105,6 +105,7 @@ std::vector<Pose2> goals_given_wrecks(const std::vector<Pose2>& own,
                                       const std::vector<RobotState>& troop,
                                       const std::vector<Vec2>& wrecks, const DriveLimits& d) {
   std::vector<bool> lost;
+  lost.reserve(troop.size());
   for (const RobotState& s : troop) lost.push_back(s.lost);
   return goals_given_wrecks(own, lost, wrecks, wreck_keep(d), goal_apart(d));
 }
