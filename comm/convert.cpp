@@ -87,6 +87,119 @@ class Check {
   std::string cause_;
 };
 
+// The fields that travel as they are, one core field and its wire twin a
+// line, written once for both directions: `copy` is to_wire or from_wire.
+// On a const message a getter returns a value, on a message being filled a
+// reference; the same holds for Vec2's x() and y().
+constexpr auto to_wire = [](const auto& core, auto&& wire) { wire = core; };
+constexpr auto from_wire = [](auto& core, const auto& wire) { core = wire; };
+
+template <class S, class M, class Copy>
+void robot_state_fields(S& s, M& m, Copy copy) {
+  copy(s.id, m.robot_id());
+  copy(s.troop, m.troop_id());
+  copy(s.tick, m.tick());
+  copy(s.energy, m.energy());
+  copy(s.arrived, m.arrived());
+  copy(s.lost, m.lost());
+}
+
+template <class W, class M, class Copy>
+void wheel_command_fields(W& w, M& m, Copy copy) {
+  copy(w.id, m.robot_id());
+  copy(w.tick, m.tick());
+  copy(w.wheels.left, m.v_left());
+  copy(w.wheels.right, m.v_right());
+  copy(w.avoiding, m.avoiding());
+}
+
+template <class P, class M, class Copy>
+void subleader_fields(P& p, M& m, Copy copy) {
+  copy(p.robot, m.robot_id());
+  copy(p.side, m.side());
+  copy(p.origin.x(), m.origin_x());
+  copy(p.origin.y(), m.origin_y());
+  copy(p.k, m.k());
+  copy(p.i_start, m.i_start());
+  copy(p.i_end, m.i_end());
+  copy(p.speed, m.speed());
+  copy(p.apogee.x(), m.apogee_x());
+  copy(p.apogee.y(), m.apogee_y());
+}
+
+// Not the role (an octet) nor the via point (optional, on the wire a flag).
+template <class A, class M, class Copy>
+void assignment_fields(A& a, M& m, Copy copy) {
+  copy(a.robot, m.robot_id());
+  copy(a.ref, m.ref_id());
+  copy(a.l_d, m.l_d());
+  copy(a.psi_d, m.psi_d());
+  copy(a.set, m.set_index());
+  copy(a.hold, m.hold());
+}
+
+// Not the mode and the maneuver (octets), the poses and the sequences.
+template <class L, class M, class Copy>
+void local_info_fields(L& l, M& m, Copy copy) {
+  copy(l.troop, m.troop_id());
+  copy(l.tick, m.tick());
+  copy(l.leader, m.leader_id());
+  copy(l.priority, m.priority());
+  copy(l.risk, m.risk());
+  copy(l.peer, m.peer());
+  copy(l.epoch, m.epoch());
+  copy(l.f_self, m.f_self());
+  copy(l.f_peer, m.f_peer());
+  copy(l.alpha, m.alpha());
+  copy(l.sigma, m.sigma());
+  copy(l.forward.x(), m.forward_x());
+  copy(l.forward.y(), m.forward_y());
+  copy(l.split_tick, m.split_tick());
+  copy(l.speed_cap, m.speed_cap());
+  copy(l.route_shift, m.route_shift());
+  copy(l.stand_still, m.stand_still());
+  copy(l.commit_speed, m.commit_speed());
+}
+
+// Not the mode and the plan option (octets), the poses, the hull, the orders
+// and the claims.
+template <class G, class M, class Copy>
+void group_info_fields(G& g, M& m, Copy copy) {
+  copy(g.troop, m.troop_id());
+  copy(g.tick, m.tick());
+  copy(g.leader, m.leader_id());
+  copy(g.target.x(), m.target_x());
+  copy(g.target.y(), m.target_y());
+  copy(g.initial_distance, m.initial_distance());
+  copy(g.remaining_distance, m.remaining_distance());
+  copy(g.energy, m.energy());
+  copy(g.cruise_speed, m.cruise_speed());
+  copy(g.size, m.size());
+  copy(g.centroid.x(), m.centroid_x());
+  copy(g.centroid.y(), m.centroid_y());
+  copy(g.hull_radius, m.hull_radius());
+  copy(g.decision_epoch, m.decision_epoch());
+  copy(g.decision_peer, m.decision_peer());
+  copy(g.decision_priority, m.decision_priority());
+  copy(g.plan_rank, m.plan_rank());
+  copy(g.plan_against, m.plan_against());
+  copy(g.plan_speed_cap, m.plan_speed_cap());
+  copy(g.plan_spot.x(), m.plan_spot().x());
+  copy(g.plan_spot.y(), m.plan_spot().y());
+  copy(g.intent_speed, m.intent_speed());
+}
+
+// Not the standby (a sequence).
+template <class A, class M, class Copy>
+void arbitration_fields(A& a, M& m, Copy copy) {
+  copy(a.cluster, m.cluster_id());
+  copy(a.epoch, m.epoch());
+  copy(a.tick, m.tick());
+  copy(a.priority, m.priority());
+  copy(a.active, m.active());
+  copy(a.follows, m.follows());
+}
+
 msg::Pose2 pose_msg(const Pose2& p) {
   msg::Pose2 m;
   m.x(p.x);
@@ -106,18 +219,22 @@ msg::Twist twist_msg(const Twist& t) {
 Twist twist_core(const msg::Twist& m) {
   return {m.v(), m.w()};
 }
+msg::Point2 point_msg(const Vec2& v) {
+  msg::Point2 m;
+  m.x(v.x());
+  m.y(v.y());
+  return m;
+}
+Vec2 point_core(const msg::Point2& m) {
+  return {m.x(), m.y()};
+}
 
 void claim_to_msg(const Claim& claim, std::vector<msg::ClaimEntry>& out) {
   for (const ClaimEntry& e : claim.entries) {
     msg::ClaimEntry me;
     me.from_tick(e.from);
     me.to_tick(e.to);
-    for (const Vec2& v : e.region) {
-      msg::Point2 mp;
-      mp.x(v.x());
-      mp.y(v.y());
-      me.region().push_back(mp);
-    }
+    for (const Vec2& v : e.region) me.region().push_back(point_msg(v));
     out.push_back(me);
   }
 }
@@ -133,7 +250,7 @@ Claim claim_from_msg(const std::vector<msg::ClaimEntry>& in, Check& c, const std
               field + " region longer than its bound");
     ClaimEntry e{me.from_tick(), me.to_tick(), {}};
     if (me.region().size() <= wire::kMaxClaimVertices)
-      for (const auto& v : me.region()) e.region.push_back({v.x(), v.y()});
+      for (const auto& v : me.region()) e.region.push_back(point_core(v));
     c.fail_if(!is_convex_region(e.region),
               field + " region not convex, counter-clockwise and finite");
     claim.entries.push_back(std::move(e));
@@ -141,19 +258,39 @@ Claim claim_from_msg(const std::vector<msg::ClaimEntry>& in, Check& c, const std
   return claim;
 }
 
+msg::SubLeaderPlan subleader_msg(const SubLeaderPlan& p) {
+  msg::SubLeaderPlan m;
+  subleader_fields(p, m, to_wire);
+  return m;
+}
+
+msg::Assignment assignment_msg(const Assignment& a) {
+  msg::Assignment m;
+  assignment_fields(a, m, to_wire);
+  m.role(static_cast<std::uint8_t>(a.role));
+  m.has_via(a.via.has_value());
+  m.via_x(a.via ? a.via->x() : 0.0);
+  m.via_y(a.via ? a.via->y() : 0.0);
+  return m;
+}
+
+msg::ClusterHead cluster_head_msg(const RankedCluster& c) {
+  msg::ClusterHead h;
+  h.cluster_id(c.cluster);
+  h.formed(c.formed);
+  h.last_conflict(c.last_conflict);
+  h.size(static_cast<std::uint32_t>(c.order.size()));
+  return h;
+}
+
 }  // namespace
 
 msg::RobotState to_msg(const RobotState& s) {
   msg::RobotState m;
-  m.robot_id(s.id);
-  m.troop_id(s.troop);
-  m.tick(s.tick);
+  robot_state_fields(s, m, to_wire);
   m.pose(pose_msg(s.pose));
   m.applied(twist_msg(s.applied));
-  m.energy(s.energy);
   for (std::size_t i = 0; i < s.rays.size(); ++i) m.rays()[i] = s.rays[i];
-  m.arrived(s.arrived);
-  m.lost(s.lost);
   return m;
 }
 
@@ -169,25 +306,16 @@ std::optional<RobotState> from_msg(const msg::RobotState& m, const WireContext& 
     c.fail_if(r < 0, "negative ray distance");
   }
   RobotState s;
-  s.id = m.robot_id();
-  s.troop = m.troop_id();
-  s.tick = m.tick();
+  robot_state_fields(s, m, from_wire);
   s.pose = pose_core(m.pose());
   s.applied = twist_core(m.applied());
-  s.energy = m.energy();
   for (std::size_t i = 0; i < s.rays.size(); ++i) s.rays[i] = m.rays()[i];
-  s.arrived = m.arrived();
-  s.lost = m.lost();
   return c.result(s);
 }
 
 msg::WheelCommand to_msg(const WheelCommand& c) {
   msg::WheelCommand m;
-  m.robot_id(c.id);
-  m.tick(c.tick);
-  m.v_left(c.wheels.left);
-  m.v_right(c.wheels.right);
-  m.avoiding(c.avoiding);
+  wheel_command_fields(c, m, to_wire);
   return m;
 }
 
@@ -197,71 +325,20 @@ std::optional<WheelCommand> from_msg(const msg::WheelCommand& m, const WireConte
   c.finite(m.v_left(), "v_left");
   c.finite(m.v_right(), "v_right");
   WheelCommand w;
-  w.id = m.robot_id();
-  w.tick = m.tick();
-  w.wheels = {m.v_left(), m.v_right()};
-  w.avoiding = m.avoiding();
+  wheel_command_fields(w, m, from_wire);
   return c.result(w);
 }
 
 msg::LocalInfo to_msg(const LocalInfo& l) {
   msg::LocalInfo m;
-  m.troop_id(l.troop);
-  m.tick(l.tick);
-  m.leader_id(l.leader);
+  local_info_fields(l, m, to_wire);
   m.leader_pose(pose_msg(l.leader_pose));
   m.leader_twist(twist_msg(l.leader_twist));
   m.mode(static_cast<std::uint8_t>(l.mode));
-  m.priority(l.priority);
-  m.risk(l.risk);
   m.maneuver(static_cast<std::uint8_t>(l.maneuver));
-  m.peer(l.peer);
-  m.epoch(l.epoch);
-  m.f_self(l.f_self);
-  m.f_peer(l.f_peer);
-  m.alpha(l.alpha);
-  m.sigma(l.sigma);
-  m.forward_x(l.forward.x());
-  m.forward_y(l.forward.y());
-  m.split_tick(l.split_tick);
-  m.speed_cap(l.speed_cap);
-  m.route_shift(l.route_shift);
-  for (const SubLeaderPlan& p : l.subleaders) {
-    msg::SubLeaderPlan mp;
-    mp.robot_id(p.robot);
-    mp.side(p.side);
-    mp.origin_x(p.origin.x());
-    mp.origin_y(p.origin.y());
-    mp.k(p.k);
-    mp.i_start(p.i_start);
-    mp.i_end(p.i_end);
-    mp.speed(p.speed);
-    mp.apogee_x(p.apogee.x());
-    mp.apogee_y(p.apogee.y());
-    m.subleaders().push_back(mp);
-  }
-  for (const Assignment& a : l.assignments) {
-    msg::Assignment ma;
-    ma.robot_id(a.robot);
-    ma.role(static_cast<std::uint8_t>(a.role));
-    ma.ref_id(a.ref);
-    ma.l_d(a.l_d);
-    ma.psi_d(a.psi_d);
-    ma.set_index(a.set);
-    ma.has_via(a.via.has_value());
-    ma.via_x(a.via ? a.via->x() : 0.0);
-    ma.via_y(a.via ? a.via->y() : 0.0);
-    ma.hold(a.hold);
-    m.assignments().push_back(ma);
-  }
-  for (const Vec2& v : l.standing) {
-    msg::Point2 mp;
-    mp.x(v.x());
-    mp.y(v.y());
-    m.standing().push_back(mp);
-  }
-  m.stand_still(l.stand_still);
-  m.commit_speed(l.commit_speed);
+  for (const SubLeaderPlan& p : l.subleaders) m.subleaders().push_back(subleader_msg(p));
+  for (const Assignment& a : l.assignments) m.assignments().push_back(assignment_msg(a));
+  for (const Vec2& v : l.standing) m.standing().push_back(point_msg(v));
   return m;
 }
 
@@ -289,14 +366,7 @@ std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ct
       c.fail_if(pt && pt->id != m.troop_id(), "subleader of another troop");
       c.fail_if(p.side() != 1 && p.side() != -1, "subleader side not +1 or -1");
       c.fail_if(p.i_end() < p.i_start(), "subleader path indices reversed");
-      l.subleaders.push_back({p.robot_id(),
-                              p.side(),
-                              {p.origin_x(), p.origin_y()},
-                              p.k(),
-                              p.i_start(),
-                              p.i_end(),
-                              p.speed(),
-                              {p.apogee_x(), p.apogee_y()}});
+      subleader_fields(l.subleaders.emplace_back(), p, from_wire);
     }
   if (m.assignments().size() <= wire::kMaxAssignments)
     for (const auto& a : m.assignments()) {
@@ -309,58 +379,33 @@ std::optional<LocalInfo> from_msg(const msg::LocalInfo& m, const WireContext& ct
         const TroopSpec* rt = c.robot(a.ref_id(), "assignment ref_id");
         c.fail_if(rt && rt->id != m.troop_id(), "assignment ref of another troop");
       }
-      std::optional<Vec2> via;
+      Assignment& as = l.assignments.emplace_back();
+      assignment_fields(as, a, from_wire);
+      as.role = static_cast<Role>(a.role() % kRoleCount);
       if (a.has_via()) {
         c.finite(a.via_x(), "assignment via_x");
         c.finite(a.via_y(), "assignment via_y");
-        via = Vec2(a.via_x(), a.via_y());
+        as.via = Vec2(a.via_x(), a.via_y());
       }
-      l.assignments.push_back({a.robot_id(), static_cast<Role>(a.role() % kRoleCount), a.ref_id(),
-                               a.l_d(), a.psi_d(), a.set_index(), via, a.hold()});
     }
   if (m.standing().size() <= wire::kMaxStanding)
     for (const auto& v : m.standing()) {
       c.finite(v.x(), "standing x");
       c.finite(v.y(), "standing y");
-      l.standing.push_back({v.x(), v.y()});
+      l.standing.push_back(point_core(v));
     }
-  l.stand_still = m.stand_still();
   c.finite(m.commit_speed(), "commit_speed");
-  l.commit_speed = m.commit_speed();
+  local_info_fields(l, m, from_wire);
   l.maneuver = static_cast<Maneuver>(m.maneuver() % kManeuverCount);
-  l.peer = m.peer();
-  l.epoch = m.epoch();
-  l.f_self = m.f_self();
-  l.f_peer = m.f_peer();
-  l.alpha = m.alpha();
-  l.sigma = m.sigma();
-  l.forward = {m.forward_x(), m.forward_y()};
-  l.split_tick = m.split_tick();
-  l.speed_cap = m.speed_cap();
-  l.route_shift = m.route_shift();
-  l.troop = m.troop_id();
-  l.tick = m.tick();
-  l.leader = m.leader_id();
   l.leader_pose = pose_core(m.leader_pose());
   l.leader_twist = twist_core(m.leader_twist());
   l.mode = static_cast<TroopMode>(m.mode());
-  l.priority = m.priority();
-  l.risk = m.risk();
   return c.result(l);
 }
 
 msg::GroupInfo to_msg(const GroupInfo& g) {
   msg::GroupInfo m;
-  m.troop_id(g.troop);
-  m.tick(g.tick);
-  m.leader_id(g.leader);
-  m.target_x(g.target.x());
-  m.target_y(g.target.y());
-  m.initial_distance(g.initial_distance);
-  m.remaining_distance(g.remaining_distance);
-  m.energy(g.energy);
-  m.cruise_speed(g.cruise_speed);
-  m.size(g.size);
+  group_info_fields(g, m, to_wire);
   m.leader_pose(pose_msg(g.leader_pose));
   m.leader_twist(twist_msg(g.leader_twist));
   for (const Posture& p : g.hull) {
@@ -369,36 +414,19 @@ msg::GroupInfo to_msg(const GroupInfo& g) {
     mp.pose(pose_msg(p.pose));
     m.hull().push_back(mp);
   }
-  m.centroid_x(g.centroid.x());
-  m.centroid_y(g.centroid.y());
-  m.hull_radius(g.hull_radius);
-  m.decision_epoch(g.decision_epoch);
-  m.decision_peer(g.decision_peer);
-  m.decision_priority(g.decision_priority);
   m.mode(static_cast<std::uint8_t>(g.mode));
-  m.plan_rank(g.plan_rank);
   m.plan_option(static_cast<std::uint8_t>(g.plan_option));
-  m.plan_against(g.plan_against);
-  m.plan_speed_cap(g.plan_speed_cap);
-  m.plan_spot().x(g.plan_spot.x());
-  m.plan_spot().y(g.plan_spot.y());
   // Past the bounds an echo is cut short: a successor then rebuilds the rest.
   for (const RankedCluster& c : g.orders) {
     if (m.orders().size() == kMaxOrders ||
         m.order_troops().size() + c.order.size() > kMaxClusterSize)
       break;
-    msg::ClusterHead h;
-    h.cluster_id(c.cluster);
-    h.formed(c.formed);
-    h.last_conflict(c.last_conflict);
-    h.size(static_cast<std::uint32_t>(c.order.size()));
-    m.orders().push_back(h);
+    m.orders().push_back(cluster_head_msg(c));
     m.order_troops().insert(m.order_troops().end(), c.order.begin(), c.order.end());
   }
   claim_to_msg(g.claim, m.claim());
   claim_to_msg(g.commit, m.commit());
   claim_to_msg(g.intent, m.intent());
-  m.intent_speed(g.intent_speed);
   return m;
 }
 
@@ -421,35 +449,18 @@ std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ct
       c.fail_if(pt && pt->id != m.troop_id(), "hull robot of another troop");
       g.hull.push_back({p.robot_id(), pose_core(p.pose())});
     }
-  g.troop = m.troop_id();
-  g.tick = m.tick();
-  g.leader = m.leader_id();
-  g.target = {m.target_x(), m.target_y()};
-  g.initial_distance = m.initial_distance();
-  g.remaining_distance = m.remaining_distance();
-  g.energy = m.energy();
-  g.cruise_speed = m.cruise_speed();
-  g.size = m.size();
+  group_info_fields(g, m, from_wire);
   g.leader_pose = pose_core(m.leader_pose());
   g.leader_twist = twist_core(m.leader_twist());
-  g.centroid = {m.centroid_x(), m.centroid_y()};
-  g.hull_radius = m.hull_radius();
-  g.decision_epoch = m.decision_epoch();
-  g.decision_peer = m.decision_peer();
-  g.decision_priority = m.decision_priority();
   c.fail_if(m.mode() >= kTroopModeCount, "mode out of range");
   g.mode = static_cast<TroopMode>(m.mode() % kTroopModeCount);
   c.fail_if(m.plan_option() >= kPlanOptionCount, "plan option out of range");
   g.plan_option = static_cast<PlanOption>(m.plan_option() % kPlanOptionCount);
   c.fail_if(m.plan_rank() > wire::kMaxStandby + 2, "plan rank past any cluster's size");
-  g.plan_rank = m.plan_rank();
   if (m.plan_against() != 0) c.troop(m.plan_against());
-  g.plan_against = m.plan_against();
   c.finite(m.plan_speed_cap(), "plan_speed_cap");
   c.finite(m.plan_spot().x(), "plan_spot");
   c.finite(m.plan_spot().y(), "plan_spot");
-  g.plan_speed_cap = m.plan_speed_cap();
-  g.plan_spot = {m.plan_spot().x(), m.plan_spot().y()};
   c.fail_if(m.orders().size() > wire::kMaxOrders, "orders longer than their bound");
   c.fail_if(m.order_troops().size() > wire::kMaxClusterSize, "order_troops longer than its bound");
   std::size_t next = 0;
@@ -476,21 +487,15 @@ std::optional<GroupInfo> from_msg(const msg::GroupInfo& m, const WireContext& ct
   g.intent = claim_from_msg(m.intent(), c, "intent");
   c.finite(m.intent_speed(), "intent_speed");
   c.fail_if(m.intent_speed() < 0, "intent_speed below 0");
-  g.intent_speed = m.intent_speed();
   return c.result(g);
 }
 
 msg::Arbitration to_msg(const Arbitration& a, Tick stamp, TroopId decided_by) {
   msg::Arbitration m;
+  arbitration_fields(a, m, to_wire);
   m.decided_by(decided_by);
-  m.cluster_id(a.cluster);
   m.stamp(stamp);
-  m.epoch(a.epoch);
-  m.tick(a.tick);
-  m.priority(a.priority);
-  m.active(a.active);
   for (TroopId t : a.standby) m.standby().push_back(t);
-  m.follows(a.follows);
   return m;
 }
 
@@ -508,12 +513,7 @@ std::optional<StampedArbitration> from_msg(const msg::Arbitration& m, const Wire
   out.stamp = m.stamp();
   out.decided_by = m.decided_by();
   Arbitration& a = out.arbitration;
-  a.cluster = m.cluster_id();
-  a.epoch = m.epoch();
-  a.tick = m.tick();
-  a.priority = m.priority();
-  a.active = m.active();
-  a.follows = m.follows();
+  arbitration_fields(a, m, from_wire);
   if (m.standby().size() <= wire::kMaxStandby)
     for (std::uint32_t t : m.standby()) {
       c.troop(t);

@@ -49,11 +49,15 @@ std::size_t Polyline::segment(double s) const {
   return static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(k, 0, last));
 }
 
-Vec2 Polyline::point(double s) const {
+Polyline::Place Polyline::place(double s) const {
   s = std::clamp(s, 0.0, length());
   const std::size_t k = segment(s);
   const double len = cum_[k + 1] - cum_[k];
-  const double t = std::clamp((s - cum_[k]) / len, 0.0, 1.0);
+  return {k, std::clamp((s - cum_[k]) / len, 0.0, 1.0)};
+}
+
+Vec2 Polyline::point(double s) const {
+  const auto [k, t] = place(s);
   return pts_[k] + t * (pts_[k + 1] - pts_[k]);
 }
 
@@ -65,10 +69,7 @@ double Polyline::heading(double s) const {
 
 double Polyline::curvature(double s) const {
   // Linear between the vertex curvatures of the segment holding s.
-  s = std::clamp(s, 0.0, length());
-  const std::size_t k = segment(s);
-  const double len = cum_[k + 1] - cum_[k];
-  const double t = std::clamp((s - cum_[k]) / len, 0.0, 1.0);
+  const auto [k, t] = place(s);
   return kappa_[k] + t * (kappa_[k + 1] - kappa_[k]);
 }
 

@@ -30,6 +30,13 @@ class Polyline {
 
  private:
   std::size_t segment(double s) const;
+  /// Where s (clamped to [0, length()]) falls: its segment k and the share t
+  /// in [0, 1] of that segment's length before it.
+  struct Place {
+    std::size_t k;
+    double t;
+  };
+  Place place(double s) const;
   std::vector<Vec2> pts_;
   std::vector<double> cum_;    ///< cumulative arc length at each point
   std::vector<double> kappa_;  ///< curvature at each point
