@@ -33,10 +33,6 @@ inline constexpr double kArenaBound = 1000.0;
 /// above an e-puck's 0.129 m/s, so that a typo in units is caught.
 inline constexpr double kMaxWheelSpeed = 10.0;
 
-/// The highest DDS domain id a run may use: the RTPS ports of a higher one
-/// (7400 + 250 per domain, plus the participants' offsets) overflow UDP's 65535.
-inline constexpr std::uint32_t kMaxDomainId = 232;
-
 /// Robots in one troop at most: the wire bound of a troop's assignments and
 /// hull (shoal.idl), shared by troops written out, generated and drawn.
 inline constexpr std::uint64_t kMaxTroopRobots = 64;
@@ -48,5 +44,9 @@ inline constexpr std::uint64_t kMaxScenarioRobots = 4096;
 inline constexpr std::size_t kMaxScenarioNameLength = 256;
 /// The simulator publishes the scenario file whole (wire::kMaxScenarioText).
 inline constexpr std::size_t kMaxScenarioBytes = 60000;
+
+/// The highest DDS domain id a run may use: the RTPS ports of a higher one
+/// (7400 + 250 per domain, plus the participants' offsets) overflow UDP's 65535.
+inline constexpr std::uint32_t kMaxDomainId = 232;
 
 }  // namespace shoal
