@@ -4,7 +4,7 @@
 // with its place in the file instead of running for ever, and the wire's, so
 // that a scenario the processes could not carry is refused before it starts.
 // core knows nothing of DDS: comm checks its bounds against these
-// (comm/convert.cpp's static_asserts).
+// (comm/wire_limits.h's static_asserts).
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -44,5 +44,9 @@ inline constexpr std::uint64_t kMaxScenarioRobots = 4096;
 inline constexpr std::size_t kMaxScenarioNameLength = 256;
 /// The simulator publishes the scenario file whole (wire::kMaxScenarioText).
 inline constexpr std::size_t kMaxScenarioBytes = 60000;
+
+/// The highest DDS domain id a run may use: the RTPS ports of a higher one
+/// (7400 + 250 per domain, plus the participants' offsets) overflow UDP's 65535.
+inline constexpr std::uint32_t kMaxDomainId = 232;
 
 }  // namespace shoal
