@@ -5,5 +5,5 @@ target_link_libraries(shoal_coordinator_parts PUBLIC shoal::core PRIVATE shoal::
 add_library(shoal::coordinator_parts ALIAS shoal_coordinator_parts)
 
 add_executable(shoal-coordinator main.cpp coordinator_node.cpp)
-target_link_libraries(shoal-coordinator PRIVATE shoal::comm shoal::coordinator_parts CLI11::CLI11
+target_link_libraries(shoal-coordinator PRIVATE shoal::node shoal::coordinator_parts
                       shoal::warnings)

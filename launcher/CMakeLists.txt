@@ -23,6 +23,6 @@ add_executable(shoal main.cpp run_command.cpp faults.cpp exit_record.cpp paths.c
                sweep_tables.cpp sweep_cost.cpp sweep_many.cpp compose_command.cpp
                keys_command.cpp keys_openssl.cpp keys_plan.cpp keys_xml.cpp run_secure.cpp
                shm_clean_command.cpp)
-target_link_libraries(shoal PRIVATE shoal_report_reader shoal::troop_cost shoal::comm shoal::monitor
+target_link_libraries(shoal PRIVATE shoal_report_reader shoal::troop_cost shoal::node shoal::monitor
                       shoal::child_process shoal::sim_parts CLI11::CLI11
                       nlohmann_json::nlohmann_json yaml-cpp shoal::warnings)

@@ -13,7 +13,7 @@ target_link_libraries(shoal_monitor_state PUBLIC nlohmann_json::nlohmann_json
 
 add_library(shoal_monitor STATIC monitor_node.cpp monitor_command.cpp)
 add_library(shoal::monitor ALIAS shoal_monitor)
-target_link_libraries(shoal_monitor PUBLIC shoal_monitor_state shoal::comm CLI11::CLI11
+target_link_libraries(shoal_monitor PUBLIC shoal_monitor_state shoal::node
                       PRIVATE PkgConfig::httplib shoal::warnings)
 
 if(SHOAL_BUILD_TESTS)

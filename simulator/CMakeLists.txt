@@ -6,4 +6,4 @@ target_link_libraries(shoal_sim_parts PUBLIC shoal::core nlohmann_json::nlohmann
 add_library(shoal::sim_parts ALIAS shoal_sim_parts)
 
 add_executable(shoal-sim main.cpp sim_node.cpp command_binding.cpp)
-target_link_libraries(shoal-sim PRIVATE shoal::comm shoal::sim_parts CLI11::CLI11 shoal::warnings)
+target_link_libraries(shoal-sim PRIVATE shoal::node shoal::sim_parts shoal::warnings)

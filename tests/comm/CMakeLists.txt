@@ -4,7 +4,7 @@
 add_executable(shoal_comm_tests test_partitions.cpp test_wire_validation.cpp test_shm_ports.cpp
                                 test_agent_report.cpp test_participant_identity.cpp
                                 test_foreign_shm_port.cpp test_malformed_sample.cpp shm_cleanup.cpp)
-target_link_libraries(shoal_comm_tests PRIVATE shoal::comm shoal::child_process shoal::warnings
+target_link_libraries(shoal_comm_tests PRIVATE shoal::node shoal::child_process shoal::warnings
                       nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(shoal_comm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(shoal_comm_tests PRIVATE SHOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

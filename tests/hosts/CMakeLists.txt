@@ -6,7 +6,7 @@ add_library(shoal_hosts_support STATIC host_lan.cpp udp_loss.cpp hand_run.cpp la
             ${PROJECT_SOURCE_DIR}/launcher/priority_check.cpp)
 target_include_directories(shoal_hosts_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/launcher)
-target_link_libraries(shoal_hosts_support PUBLIC shoal_system_support shoal::comm
+target_link_libraries(shoal_hosts_support PUBLIC shoal_system_support shoal::node
                       shoal::child_process shoal::troop_cost PRIVATE shoal::warnings)
 
 add_executable(shoal_hosts_tests test_hosts.cpp test_leftovers.cpp test_udp_loss.cpp

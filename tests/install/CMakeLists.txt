@@ -4,7 +4,7 @@
 find_program(SHOAL_STRACE_EXECUTABLE strace)
 add_executable(shoal_install_tests test_install.cpp test_deb_package.cpp traced_run.cpp
                installed_tree.cpp)
-target_link_libraries(shoal_install_tests PRIVATE shoal_system_support shoal::comm GTest::gtest_main
+target_link_libraries(shoal_install_tests PRIVATE shoal_system_support shoal::node GTest::gtest_main
                       shoal::warnings)
 target_include_directories(shoal_install_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Tests may name the trees: they check that the installed programs do not.

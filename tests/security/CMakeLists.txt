@@ -14,7 +14,7 @@ gtest_discover_tests(shoal_security_unit_tests PROPERTIES LABELS security
 
 # A participant beside a run: a hijacker, an outsider, a prober of partitions.
 add_executable(shoal-test-intruder intruder.cpp)
-target_link_libraries(shoal-test-intruder PRIVATE shoal::comm nlohmann_json::nlohmann_json
+target_link_libraries(shoal-test-intruder PRIVATE shoal::node nlohmann_json::nlohmann_json
                       shoal::warnings)
 
 # Two runs (unsecured, secure) with intruders and a tshark capture, shared by

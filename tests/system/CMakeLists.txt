@@ -55,10 +55,10 @@ gtest_discover_tests(shoal_monitor_tests PROPERTIES LABELS system RUN_SERIAL TRU
                      DISCOVERY_TIMEOUT 60)
 
 # Two runs and a dozen strangers on one domain (test_strangers.cpp): alone, as
-# the realtime test; it removes the closed ports its strangers leave (shoal::comm).
+# the realtime test; it removes the closed ports its strangers leave (shoal::node).
 add_executable(shoal_strangers_tests test_strangers.cpp)
 target_link_libraries(shoal_strangers_tests PRIVATE shoal_system_support shoal::child_process
-                      shoal::comm GTest::gtest_main shoal::warnings)
+                      shoal::node GTest::gtest_main shoal::warnings)
 add_dependencies(shoal_strangers_tests shoal-test-secure-stranger)
 gtest_discover_tests(shoal_strangers_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
                      DISCOVERY_TIMEOUT 60)
