@@ -36,7 +36,7 @@ DataDir data_dir(const std::string& kind) {
 
 std::string data_file(const std::string& kind, const std::string& name) {
   const DataDir d = data_dir(kind);
-  const std::string path = (fs::path(d.path) / name).string();
+  std::string path = (fs::path(d.path) / name).string();
   std::error_code ec;
   if (fs::is_regular_file(path, ec)) return path;
   std::string hint =

@@ -124,6 +124,7 @@ void InProcessRun::run() {
     for (const auto& l : locals) books.at(l.troop).add(l);
     if (many_troops) {
       std::vector<std::shared_ptr<const GroupInfo>> shared;
+      shared.reserve(groups.size());
       for (const auto& g : groups) shared.push_back(std::make_shared<const GroupInfo>(g));
       for (auto& [t, book] : books)
         for (const auto& g : shared) book.add(g);

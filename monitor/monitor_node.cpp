@@ -96,7 +96,8 @@ class DiscoveryListener : public DomainParticipantListener {
 class SampleListener : public DataReaderListener {
  public:
   using Take = std::function<void(DataReader*, Seconds)>;
-  SampleListener(Take take, std::function<Seconds()> now) : take_(std::move(take)), now_(now) {}
+  SampleListener(Take take, std::function<Seconds()> now)
+      : take_(std::move(take)), now_(std::move(now)) {}
   void on_data_available(DataReader* r) override { take_(r, now_()); }
 
  private:
@@ -108,7 +109,8 @@ namespace {
 
 // Takes every valid sample of type M waiting on r, counting and handing each.
 template <class M, class F>
-SampleListener::Take taker(MonitorState& state, std::string topic, std::string partition, F f) {
+SampleListener::Take taker(MonitorState& state, const std::string& topic,
+                           const std::string& partition, F f) {
   return [&state, topic, partition, f](DataReader* r, Seconds at) {
     M m;
     SampleInfo info;

@@ -52,7 +52,7 @@ Role role_of(const std::string& name) {
 
 std::string pid_of(const std::string& process) {
   const auto colon = process.rfind(':');
-  const std::string tail = colon == std::string::npos ? process : process.substr(colon + 1);
+  std::string tail = colon == std::string::npos ? process : process.substr(colon + 1);
   if (tail.empty() || tail.find_first_not_of("0123456789") != std::string::npos) return "";
   return tail;
 }

@@ -46,7 +46,16 @@ class Exposition {
   std::string text() const {
     std::string out;
     for (const auto& [name, m] : metrics_)
-      out += "# HELP " + name + " " + m.help + "\n# TYPE " + name + " " + m.type + "\n" + m.lines;
+      out.append("# HELP ")
+          .append(name)
+          .append(" ")
+          .append(m.help)
+          .append("\n# TYPE ")
+          .append(name)
+          .append(" ")
+          .append(m.type)
+          .append("\n")
+          .append(m.lines);
     return out;
   }
 
