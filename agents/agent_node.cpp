@@ -1,7 +1,6 @@
 #include "agent_node.h"
 
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -50,8 +49,7 @@ void AgentNode::join_domain() {
   if (d.name.empty()) d.name = agent_participant_name(opt_.robots);
   part_ = std::make_unique<Participant>(d);
   ++joins_;
-  scenario_in_ = part_->reader<msg::ScenarioText>(tp::kScenario, tp::scenario_partition(opt_.run),
-                                                  "run_reader", &wake_);
+  control_.listen(*part_, opt_.run, &wake_);
 }
 
 bool AgentNode::rejoin_needed() const {
@@ -75,10 +73,10 @@ void AgentNode::rejoin() {
   arbitration_in_.reset();
   coordinator_tick_in_.reset();
   arbitration_out_.reset();
-  ready_out_.reset();
+  control_.ready_out.reset();
   report_out_.reset();
-  status_in_.reset();
-  scenario_in_.reset();
+  control_.status_in.reset();
+  control_.scenario_in.reset();
   scenario_.reset();
   parts_.reset();
   part_.reset();
@@ -96,7 +94,7 @@ AgentNode::~AgentNode() {
   group_out_.reset();
   command_out_.reset();
   arbitration_out_.reset();
-  ready_out_.reset();
+  control_.ready_out.reset();
   report_out_.reset();
   part_.reset();
 }
@@ -107,12 +105,10 @@ void AgentNode::receive_scenario() {
   w.domain = static_cast<int>(opt_.dds.domain);
   w.run = opt_.run;
   w.give_up = [this] { return rejoin_needed(); };
-  scenario_ = wait_for_scenario(*scenario_in_, wake_, w, stop_);
+  scenario_ = wait_for_scenario(*control_.scenario_in, wake_, w, stop_);
   if (!scenario_) return;
   parts_.emplace(scenario_->run_id);
-  status_in_ =
-      part_->reader<msg::RunStatus>(tp::kRunStatus, parts_->control(), "run_reader", &wake_);
-  ready_out_ = part_->writer<msg::Ready>(tp::kReady, parts_->control(), "run_writer");
+  control_.join(*part_, *parts_, &wake_);
   report_out_ = part_->writer<msg::AgentReport>(tp::kAgentReport, parts_->control(), "run_writer");
   if (!opt_.scenario_file.empty()) {
     const std::string mine = fnv1a64_hex(read_text_file(opt_.scenario_file));
@@ -176,7 +172,7 @@ std::vector<MatchCheck> AgentNode::wiring() const {
   const Peers& p = opt_.peers;
   const std::size_t c = p.coordinator ? 1 : 0;
   std::vector<MatchCheck> checks = {at_least("command writer", command_out_.get(), 1),
-                                    at_least("run status reader", status_in_.get(), 1),
+                                    at_least("run status reader", control_.status_in.get(), 1),
                                     at_least("agent report writer", report_out_.get(), 1)};
   for (const auto& [t, link] : troops_) {
     checks.push_back(
@@ -213,13 +209,9 @@ bool AgentNode::publish_ready() {
     for (const auto& f : failing) list += (list.empty() ? "" : ", ") + f;
     spdlog::warn("not matched after {} s: {}; Ready anyway", opt_.scenario_wait_s, list);
   }
-  msg::Ready m;
-  m.participant(part_->guid());
-  m.pid(static_cast<std::uint32_t>(getpid()));
-  m.run_id(scenario_->run_id);
-  m.role("agent");
+  msg::Ready m = run::make_ready(part_->guid(), scenario_->run_id, "agent");
   for (RobotId id : opt_.robots) m.robots().push_back(id);
-  ready_out_->write(m);
+  control_.ready_out->write(m);
   return true;
 }
 
@@ -234,7 +226,7 @@ void AgentNode::send_report() {
 
 void AgentNode::drain() {
   std::optional<Tick> status_tick;
-  status_in_->take([&](const msg::RunStatus& m) {
+  control_.status_in->take([&](const msg::RunStatus& m) {
     if (m.lost().size() > wire::kMaxLost || m.phase() > 3) {
       rejects_.reject("run_status", "out of bounds");
       return;
@@ -251,8 +243,9 @@ void AgentNode::drain() {
       wrecks_.emplace(l.robot_id(), Vec2(l.at().x(), l.at().y()));
       if (l.silent()) silent_.insert(l.robot_id());
     }
-    if (m.coordinator() <= 2 && coordinator_ != 2) {
-      coordinator_ = m.coordinator();
+    if (const auto c = coordinator_from_wire(m.coordinator());
+        c && coordinator_ != CoordinatorState::lost) {
+      coordinator_ = *c;
       coordinator_lost_ = m.coordinator_lost();
     }
   });
@@ -267,15 +260,14 @@ void AgentNode::drain() {
       if (const auto mark = from_msg(m, ctx_)) answered.emplace_back(mark->stamp, mark->answers);
     });
   }
-  using C = InputBook::Coordinator;
-  const C state = coordinator_ == 1 ? C::live : coordinator_ == 2 ? C::lost : C::none;
   for (auto& r : robots_) {
     if (status_tick) r->book.set_status(*status_tick, lost_at_, wrecks_, silent_);
-    r->book.set_coordinator(state, coordinator_lost_);
+    r->book.set_coordinator(coordinator_, coordinator_lost_);
     for (const auto& a : answers) r->book.add_arbitration(a.stamp, a.arbitration);
     for (const auto& [t, n] : answered) r->book.add_coordinator_tick(t, n);
   }
-  for (auto& [t, link] : troops_) {
+  for (auto& entry : troops_) {
+    TroopLink* link = entry.second.get();
     link->states_in->take([&](const msg::RobotState& m) {
       const auto st = from_msg(m, ctx_);
       if (!st) return;
@@ -322,7 +314,8 @@ bool AgentNode::try_step(Robot& r) {
   // With no coordinator live, the leader of the smallest troop of each cluster
   // publishes the decision its fallback obeys, for the record (and for a
   // coordinator that starts later to inherit).
-  const bool coordinator_live = coordinator_ == 1 || (coordinator_ == 2 && *k < coordinator_lost_);
+  const bool coordinator_live = coordinator_ == CoordinatorState::live ||
+                                (coordinator_ == CoordinatorState::lost && *k < coordinator_lost_);
   if (d.group && arbitration_out_ && !coordinator_live && *k > 0 && r.brain.arbitrations())
     for (const Arbitration& a : *r.brain.arbitrations())
       if (a.members().front() == r.brain.troop())
@@ -335,6 +328,22 @@ bool AgentNode::try_step(Robot& r) {
   return true;
 }
 
+Round AgentNode::round() {
+  drain();
+  if (run_over(phase_, rejects_)) {
+    send_report();
+    return {false, 0};
+  }
+  Round done;
+  for (auto& r : robots_)
+    while (try_step(*r)) done.progressed = true;
+  if (std::all_of(robots_.begin(), robots_.end(), [](const auto& r) { return r->retired; })) {
+    spdlog::warn("every robot of this agent is lost; exiting");
+    done.exit = 1;
+  }
+  return done;
+}
+
 int AgentNode::run() {
   for (;;) {
     receive_scenario();
@@ -345,40 +354,8 @@ int AgentNode::run() {
     }
     rejoin();
   }
-  auto last_data = Clock::now();
-  bool stepped_once = false;
-  while (!stop_) {
-    drain();
-    if (phase_ == run::Phase::finished || phase_ == run::Phase::failed) {
-      spdlog::info("run over (phase {}), {} samples rejected", static_cast<int>(phase_),
-                   rejects_.total());
-      send_report();
-      return 0;
-    }
-    bool progressed = false;
-    for (auto& r : robots_)
-      while (try_step(*r)) progressed = true;
-    bool all_retired = true;
-    for (auto& r : robots_) all_retired = all_retired && r->retired;
-    if (all_retired) {
-      spdlog::warn("every robot of this agent is lost; exiting");
-      return 1;
-    }
-    const auto now = Clock::now();
-    if (progressed) {
-      last_data = now;
-      stepped_once = true;
-    }
-    // Before tick 0 the simulator may still be waiting for slower agents to start.
-    const double limit =
-        stepped_once ? opt_.idle_timeout_s : opt_.idle_timeout_s + opt_.scenario_wait_s;
-    if (now - last_data > std::chrono::duration<double>(limit)) {
-      spdlog::error("no progress for {} s: the simulator is gone", limit);
-      return 1;
-    }
-    wake_.wait_until(now + std::chrono::milliseconds(100));
-  }
-  return 0;
+  return run_rounds(wake_, stop_, {opt_.idle_timeout_s, opt_.scenario_wait_s, "no progress"},
+                    [this] { return round(); });
 }
 
 }  // namespace shoal

@@ -8,8 +8,12 @@
 #include <vector>
 
 #include "convert.h"
+#include "coordinator_state.h"
 #include "method/troop_brain.h"
+#include "node_main.h"
+#include "node_rounds.h"
 #include "participant.h"
+#include "run_control.h"
 #include "run_protocol.h"
 #include "topics.h"
 #include "wiring.h"
@@ -36,9 +40,9 @@ inline constexpr int kMaxJoins = 4;
 inline constexpr double kRejoinJitterSeconds = 3.0;
 
 /// Thrown for a problem the user caused (wrong robot id, scenario mismatch).
-class AgentUsageError : public std::runtime_error {
+class AgentUsageError : public UserError {
  public:
-  using std::runtime_error::runtime_error;
+  using UserError::UserError;
 };
 
 /// One agent process: hosts one or more robots, each with its own TroopBrain
@@ -52,10 +56,7 @@ class AgentNode {
   ~AgentNode();
   /// Runs until the simulator says the run is over (0), or is gone (1).
   int run();
-  void stop() {
-    stop_ = true;
-    wake_.ring();
-  }
+  void stop() { request_stop(stop_, wake_); }
 
  private:
   struct Robot;
@@ -71,6 +72,7 @@ class AgentNode {
   void send_report();
   void drain();
   bool try_step(Robot& r);
+  Round round();
 
   AgentOptions opt_;
   Wakeup wake_;
@@ -78,9 +80,7 @@ class AgentNode {
   std::unique_ptr<Participant> part_;
   int joins_ = 0;                               ///< participants made so far (rejoin_needed)
   std::optional<topics::RunPartitions> parts_;  ///< the joined run's, once its Scenario is in
-  std::shared_ptr<Reader<msg::ScenarioText>> scenario_in_;
-  std::shared_ptr<Reader<msg::RunStatus>> status_in_;
-  std::unique_ptr<Writer<msg::Ready>> ready_out_;
+  RunControl control_;
   std::unique_ptr<Writer<msg::AgentReport>> report_out_;  ///< rejects, once the run is over
   std::optional<run::ReceivedScenario> scenario_;
   RejectCounter rejects_;
@@ -99,7 +99,7 @@ class AgentNode {
   std::shared_ptr<Reader<msg::Arbitration>> arbitration_in_;
   std::shared_ptr<Reader<msg::CoordinatorTick>> coordinator_tick_in_;
   std::unique_ptr<Writer<msg::Arbitration>> arbitration_out_;
-  std::uint8_t coordinator_ = 0;  ///< RunStatus: 0 none, 1 live, 2 lost
+  CoordinatorState coordinator_ = CoordinatorState::none;
   Tick coordinator_lost_ = 0;
 };
 

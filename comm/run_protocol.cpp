@@ -1,5 +1,7 @@
 #include "run_protocol.h"
 
+#include <unistd.h>
+
 #include <charconv>
 #include <optional>
 #include <set>
@@ -36,6 +38,16 @@ ReceivedScenario from_msg(const msg::ScenarioText& m) {
   r.mode = static_cast<Mode>(m.mode());
   r.rate_hz = m.rate_hz();
   return r;
+}
+
+msg::Ready make_ready(const std::string& participant, const std::string& run_id,
+                      const std::string& role) {
+  msg::Ready m;
+  m.participant(participant);
+  m.pid(static_cast<std::uint32_t>(getpid()));
+  m.run_id(run_id);
+  m.role(role);
+  return m;
 }
 
 msg::ScenarioText make_scenario_text(const std::string& name, const std::string& text, Mode mode,
@@ -77,7 +89,9 @@ std::vector<Loss> parse_losses(const std::vector<std::string>& values, const Sce
   std::set<RobotId> seen;
   for (const std::string& v : values) {
     auto refuse = [&](const std::string& why) {
-      throw std::invalid_argument("--lose " + v + ": " + why);
+      std::string what = "--lose " + v;
+      what.append(": ").append(why);
+      throw std::invalid_argument(what);
     };
     const auto at = v.find('@');
     if (at == std::string::npos)

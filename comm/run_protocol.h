@@ -26,6 +26,10 @@ struct ReceivedScenario {
 
 /// Checks bounds and validates the text (throws ScenarioInvalid or std::runtime_error).
 ReceivedScenario from_msg(const msg::ScenarioText& m);
+/// The Ready of this process: its participant's GUID, its pid, the run and
+/// its role ("agent", "coordinator"); an agent adds its robots.
+msg::Ready make_ready(const std::string& participant, const std::string& run_id,
+                      const std::string& role);
 msg::ScenarioText make_scenario_text(const std::string& name, const std::string& text, Mode mode,
                                      double rate_hz, const std::string& run_id);
 

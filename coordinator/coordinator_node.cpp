@@ -1,7 +1,6 @@
 #include "coordinator_node.h"
 
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -21,19 +20,17 @@ CoordinatorNode::CoordinatorNode(CoordinatorOptions o) : opt_(std::move(o)) {
   DdsOptions d = opt_.dds;
   if (d.name.empty()) d.name = "shoal-coordinator";
   part_ = std::make_unique<Participant>(d);
-  scenario_in_ = part_->reader<msg::ScenarioText>(tp::kScenario, tp::scenario_partition(opt_.run),
-                                                  "run_reader", &wake_);
+  control_.listen(*part_, opt_.run, &wake_);
 }
 
 // The run's endpoints, once its Scenario says which run it is.
 void CoordinatorNode::join(const std::string& run) {
   const tp::RunPartitions parts(run);
-  status_in_ = part_->reader<msg::RunStatus>(tp::kRunStatus, parts.control(), "run_reader", &wake_);
+  control_.join(*part_, parts, &wake_);
   groups_in_ = part_->reader<msg::GroupInfo>(tp::kGroupInfo, parts.global(), "info_reader", &wake_);
   // A restarted coordinator hears what its predecessor published (transient local).
   inherited_in_ =
       part_->reader<msg::Arbitration>(tp::kArbitration, parts.global(), "info_reader", &wake_);
-  ready_out_ = part_->writer<msg::Ready>(tp::kReady, parts.control(), "run_writer");
   arbitration_out_ =
       part_->writer<msg::Arbitration>(tp::kArbitration, parts.global(), "info_writer");
   tick_out_ =
@@ -43,13 +40,13 @@ void CoordinatorNode::join(const std::string& run) {
 CoordinatorNode::~CoordinatorNode() {
   tick_out_.reset();
   arbitration_out_.reset();
-  ready_out_.reset();
+  control_.ready_out.reset();
   part_.reset();
 }
 
 void CoordinatorNode::receive_scenario() {
   scenario_ =
-      wait_for_scenario(*scenario_in_, wake_,
+      wait_for_scenario(*control_.scenario_in, wake_,
                         {opt_.scenario_wait_s, static_cast<int>(opt_.dds.domain), opt_.run}, stop_);
   if (!scenario_) return;
   join(scenario_->run_id);
@@ -75,12 +72,7 @@ void CoordinatorNode::publish_ready() {
     for (const auto& f : failing)
       spdlog::warn("not matched after {} s: {}; Ready anyway", opt_.scenario_wait_s, f);
   }
-  msg::Ready m;
-  m.participant(part_->guid());
-  m.pid(static_cast<std::uint32_t>(getpid()));
-  m.run_id(scenario_->run_id);
-  m.role("coordinator");
-  ready_out_->write(m);
+  control_.ready_out->write(run::make_ready(part_->guid(), scenario_->run_id, "coordinator"));
 }
 
 std::vector<TroopId> CoordinatorNode::live_troops(Tick stamp) const {
@@ -88,7 +80,7 @@ std::vector<TroopId> CoordinatorNode::live_troops(Tick stamp) const {
 }
 
 void CoordinatorNode::drain() {
-  status_in_->take([&](const msg::RunStatus& m) {
+  control_.status_in->take([&](const msg::RunStatus& m) {
     if (m.lost().size() > wire::kMaxLost || m.phase() > 3) {
       rejects_.reject("run_status", "out of bounds");
       return;
@@ -117,7 +109,7 @@ void CoordinatorNode::drain() {
       for (const auto& [c, a] : last)
         if (a.stamp == stamp) in_force.push_back(a.arbitration);
       spdlog::info("inherited {} arbitration(s) of tick {}", in_force.size(), stamp);
-      arbiter_->inherit(std::move(in_force));
+      arbiter_->inherit(in_force);
       next_ = stamp + 1;
     }
   }
@@ -163,42 +155,28 @@ bool CoordinatorNode::try_step() {
   return true;
 }
 
+Round CoordinatorNode::round() {
+  drain();
+  if (run_over(phase_, rejects_)) return {false, 0};
+  Round done;
+  while (try_step()) done.progressed = true;
+  // Nothing new to answer: its last answer again, so that the simulator
+  // hears it is alive (simulator/coordinator_silence.h).
+  const auto now = Clock::now();
+  if (last_answer_ &&
+      now - last_answer_at_ > std::chrono::duration<double>(run::kCoordinatorBeaconSeconds)) {
+    tick_out_->write(*last_answer_);
+    last_answer_at_ = now;
+  }
+  return done;
+}
+
 int CoordinatorNode::run() {
   receive_scenario();
   if (stop_) return 0;
   publish_ready();
-  auto last_data = Clock::now();
-  bool stepped_once = false;
-  while (!stop_) {
-    drain();
-    if (phase_ == run::Phase::finished || phase_ == run::Phase::failed) {
-      spdlog::info("run over (phase {}), {} samples rejected", static_cast<int>(phase_),
-                   rejects_.total());
-      return 0;
-    }
-    bool progressed = false;
-    while (try_step()) progressed = true;
-    const auto now = Clock::now();
-    // Nothing new to answer: its last answer again, so that the simulator
-    // hears it is alive (simulator/coordinator_silence.h).
-    if (last_answer_ &&
-        now - last_answer_at_ > std::chrono::duration<double>(run::kCoordinatorBeaconSeconds)) {
-      tick_out_->write(*last_answer_);
-      last_answer_at_ = now;
-    }
-    if (progressed) {
-      last_data = now;
-      stepped_once = true;
-    }
-    const double limit =
-        stepped_once ? opt_.idle_timeout_s : opt_.idle_timeout_s + opt_.scenario_wait_s;
-    if (now - last_data > std::chrono::duration<double>(limit)) {
-      spdlog::error("no new tick for {} s: the simulator is gone", limit);
-      return 1;
-    }
-    wake_.wait_until(now + std::chrono::milliseconds(100));
-  }
-  return 0;
+  return run_rounds(wake_, stop_, {opt_.idle_timeout_s, opt_.scenario_wait_s, "no new tick"},
+                    [this] { return round(); });
 }
 
 }  // namespace shoal

@@ -10,7 +10,9 @@
 
 #include "convert.h"
 #include "method/cluster_order.h"
+#include "node_rounds.h"
 #include "participant.h"
+#include "run_control.h"
 #include "run_protocol.h"
 #include "wiring.h"
 
@@ -37,10 +39,7 @@ class CoordinatorNode {
   ~CoordinatorNode();
   /// Runs until the simulator says the run is over (0), or is gone (1).
   int run();
-  void stop() {
-    stop_ = true;
-    wake_.ring();
-  }
+  void stop() { request_stop(stop_, wake_); }
 
  private:
   void receive_scenario();
@@ -48,6 +47,7 @@ class CoordinatorNode {
   void publish_ready();
   void drain();
   bool try_step();
+  Round round();
   /// The troops whose samples of `stamp` to wait for (published_at).
   std::vector<TroopId> live_troops(Tick stamp) const;
 
@@ -55,11 +55,10 @@ class CoordinatorNode {
   Wakeup wake_;
   std::atomic<bool> stop_{false};
   std::unique_ptr<Participant> part_;
-  std::shared_ptr<Reader<msg::ScenarioText>> scenario_in_;
-  std::shared_ptr<Reader<msg::RunStatus>> status_in_;
+  RunControl control_;
+  // The leaders' samples in, a predecessor's answers (transient local), its own out.
   std::shared_ptr<Reader<msg::GroupInfo>> groups_in_;
   std::shared_ptr<Reader<msg::Arbitration>> inherited_in_;
-  std::unique_ptr<Writer<msg::Ready>> ready_out_;
   std::unique_ptr<Writer<msg::Arbitration>> arbitration_out_;
   std::unique_ptr<Writer<msg::CoordinatorTick>> tick_out_;
   std::optional<run::ReceivedScenario> scenario_;

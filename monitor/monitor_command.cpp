@@ -111,8 +111,7 @@ CLI::App* add_monitor_command(CLI::App& app, MonitorOptions& o) {
       "monitor",
       "a live view of the swarms on a domain: troops, topic rates, loop latency, "
       "participants (it writes nothing, the runs go on as without it)");
-  m->add_option("--domain", o.domain, "DDS domain id (default $SHOAL_DOMAIN, else 42)")
-      ->check(cli::domain_id());
+  add_domain_option(*m, o.domain, "42");
   add_run_option(*m, o.run, "default: every run on the domain, each in its own block");
   m->add_flag("--once", o.once,
               "wait for a running run, watch one window of traffic, print it and exit");

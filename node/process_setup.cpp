@@ -11,6 +11,7 @@
 
 #include "cli_checks.h"
 #include "run_id.h"
+#include "scenario/scenario_bounds.h"
 
 #include <chrono>
 #include <csignal>
@@ -43,6 +44,37 @@ int usage_exit(const CLI::App& app, const CLI::ParseError& e) {
   }
   std::cerr << app.get_name() << ": " << e.what() << "\n\n" << app.help();
   return 2;
+}
+
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv,
+                                      const std::function<void()>& check) {
+  try {
+    app.parse(argc, argv);
+    if (check) check();
+  } catch (const CLI::ParseError& e) {
+    return usage_exit(app, e);
+  }
+  return std::nullopt;
+}
+
+void add_domain_option(CLI::App& app, int& domain, const std::string& otherwise) {
+  app.add_option("--domain", domain,
+                 "DDS domain id (default $SHOAL_DOMAIN, else " + otherwise + ")")
+      ->check(cli::domain_id());
+}
+
+void add_log_level_option(CLI::App& app, std::string& level) {
+  app.add_option("--log-level", level, "trace|debug|info|warn|error (default $SHOAL_LOG_LEVEL)")
+      ->check(cli::log_level());
+}
+
+void add_run_size_options(CLI::App& app, std::size_t& agents, std::size_t& global_writers) {
+  app.add_option("--run-agents", agents,
+                 "agent processes in the run (shoal run sets it): Ready waits until wired to all")
+      ->check(cli::integer_in(0, kMaxScenarioRobots, "agent processes"));
+  app.add_option("--run-global-writers", global_writers,
+                 "agent processes with GroupInfo writers before Ready (shoal run sets it)")
+      ->check(cli::integer_in(0, kMaxScenarioRobots, "agent processes"));
 }
 
 namespace {

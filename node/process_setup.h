@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -16,6 +17,24 @@ void setup_logging(const std::string& process, const std::string& level_flag);
 /// Handles a CLI11 parse error as Shoal's executables do: --help prints usage
 /// and returns 0; anything else prints the error and the usage and returns 2.
 int usage_exit(const CLI::App& app, const CLI::ParseError& e);
+
+/// Parses argv into `app`'s options, then runs `check` (a CLI::ParseError it
+/// throws is the command line's too). None when the process goes on, else the
+/// exit usage_exit chose.
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv,
+                                      const std::function<void()>& check = {});
+
+/// --domain ID, a DDS domain id; -1 when not given. `otherwise` says which
+/// domain the process takes when neither the flag nor $SHOAL_DOMAIN is set.
+void add_domain_option(CLI::App& app, int& domain, const std::string& otherwise);
+
+/// --log-level NAME, checked; empty when not given (setup_logging).
+void add_log_level_option(CLI::App& app, std::string& level);
+
+/// --run-agents N and --run-global-writers N: how many agent processes the
+/// run has, and how many of them write GroupInfo before Ready (wiring.h);
+/// `shoal run` sets them, and Ready waits until the process is wired to them.
+void add_run_size_options(CLI::App& app, std::size_t& agents, std::size_t& global_writers);
 
 /// --discovery simple|server and --discovery-address IPv4:PORT, the same in
 /// every Shoal process (and in `shoal run`, which passes them on).

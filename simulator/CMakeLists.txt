@@ -5,5 +5,5 @@ target_link_libraries(shoal_sim_parts PUBLIC shoal::core nlohmann_json::nlohmann
                       PRIVATE shoal::warnings)
 add_library(shoal::sim_parts ALIAS shoal_sim_parts)
 
-add_executable(shoal-sim main.cpp sim_node.cpp command_binding.cpp)
+add_executable(shoal-sim main.cpp sim_command_line.cpp sim_node.cpp sim_finish.cpp command_binding.cpp)
 target_link_libraries(shoal-sim PRIVATE shoal::node shoal::sim_parts shoal::warnings)

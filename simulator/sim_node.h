@@ -13,6 +13,8 @@
 #include "command_binding.h"
 #include "command_watchdog.h"
 #include "convert.h"
+#include "coordinator_state.h"
+#include "node_rounds.h"
 #include "participant.h"
 #include "run_protocol.h"
 #include "wiring.h"
@@ -51,10 +53,7 @@ class SimNode {
   /// 0: the run went to its end and the report is written (whatever it says);
   /// 3: the run could not start (agents missing).
   int run();
-  void stop() {
-    stop_ = true;
-    wake_.ring();
-  }
+  void stop() { request_stop(stop_, wake_); }
 
  private:
   bool wait_for_ready();
@@ -97,13 +96,15 @@ class SimNode {
   std::shared_ptr<Reader<msg::WheelCommand>> commands_in_;
   std::shared_ptr<Reader<msg::Ready>> ready_in_;
   std::shared_ptr<Reader<msg::AgentReport>> reports_in_;
+  // What the agents and the coordinator publish for each other: the recording
+  // keeps the samples, and the coordinator's ticks say it is live.
   std::shared_ptr<Reader<msg::LocalInfo>> local_in_;
   std::shared_ptr<Reader<msg::GroupInfo>> group_in_;
   std::shared_ptr<Reader<msg::Arbitration>> arbitration_in_;
   std::shared_ptr<Reader<msg::CoordinatorTick>> coordinator_tick_in_;
   // The coordinator (when one takes part): live until it falls silent for half
   // the robots' loss timeout (coordinator_silence.h).
-  std::uint8_t coordinator_ = 0;  ///< 0 none, 1 live, 2 lost
+  CoordinatorState coordinator_ = CoordinatorState::none;
   std::optional<Tick> coordinator_stamp_;
   Tick coordinator_lost_ = 0;
   std::chrono::steady_clock::time_point coordinator_answered_;  ///< its newest stamp came
