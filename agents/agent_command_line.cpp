@@ -6,7 +6,6 @@
 #include "cli_checks.h"
 #include "keystore.h"
 #include "scenario/scenario_bounds.h"
-#include "security_options.h"
 
 namespace shoal {
 namespace {
@@ -45,14 +44,7 @@ CommandLine<AgentOptions> agent_command_line(int argc, char** argv) {
   app.add_option("--profile", o.dds.profile_file, "Fast DDS XML profiles file")
       ->check(CLI::ExistingFile);
   add_peer_options(app, o.peers);
-  add_discovery_options(app, o.dds);
-  add_monitoring_options(app, o.dds);
-  add_security_options(app, o.dds, "");
-  add_run_option(app, o.run, "default: the only run on the domain");
-  app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
-      ->check(cli::wait_seconds());
-  app.add_option("--idle-timeout", o.idle_timeout_s, "seconds without progress before giving up")
-      ->check(cli::wait_seconds());
+  add_join_options(app, o, "", "progress");
   add_log_level_option(app, cl.log_level);
   cl.exit = parse_command_line(app, argc, argv, [&] {
     if (one->count() == 0 && many->count() == 0) throw CLI::RequiredError("--robot or --robots");

@@ -10,9 +10,11 @@
 #include <string>
 #include <utility>
 
+#include "cli_checks.h"
 #include "participant.h"
 #include "process_setup.h"
 #include "scenario/scenario.h"
+#include "security_options.h"
 
 namespace shoal {
 
@@ -31,6 +33,23 @@ class UserError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The options of a node that joins a run the simulator announces
+/// (shoal-agent, shoal-coordinator): discovery, monitoring, security (`role`:
+/// its default identity), --run, --scenario-wait and --idle-timeout (`idle`:
+/// what it waits for, "progress").
+template <class Options>
+void add_join_options(CLI::App& app, Options& o, const std::string& role, const std::string& idle) {
+  add_discovery_options(app, o.dds);
+  add_monitoring_options(app, o.dds);
+  add_security_options(app, o.dds, role);
+  add_run_option(app, o.run, "default: the only run on the domain");
+  app.add_option("--scenario-wait", o.scenario_wait_s, "seconds to wait for the simulator")
+      ->check(cli::wait_seconds());
+  app.add_option("--idle-timeout", o.idle_timeout_s,
+                 "seconds without " + idle + " before giving up")
+      ->check(cli::wait_seconds());
+}
 
 /// The exit code for what a node threw, which it logs: 2 for the user's
 /// fault (UserError, SeveralRuns, a scenario invalid here), else 1.
