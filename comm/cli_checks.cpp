@@ -6,16 +6,11 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
+
+#include "text/number_text.h"
 
 namespace shoal::cli {
 namespace {
-
-std::string shown(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", x);
-  return b;
-}
 
 /// All of v as an unsigned decimal integer.
 bool whole_unsigned(const std::string& v, std::uint64_t* out) {
@@ -27,8 +22,9 @@ bool whole_unsigned(const std::string& v, std::uint64_t* out) {
 
 CLI::Validator number_in(double lo, double hi, bool lo_open, const std::string& what,
                          const std::string& unit) {
-  const std::string expect = "expected " + what + " in " + (lo_open ? "(" : "[") + shown(lo) +
-                             ", " + shown(hi) + "]" + (unit.empty() ? "" : " " + unit);
+  const std::string expect = "expected " + what + " in " + (lo_open ? "(" : "[") +
+                             text::general(lo) + ", " + text::general(hi) + "]" +
+                             (unit.empty() ? "" : " " + unit);
   return CLI::Validator(
       [=](std::string& v) {
         double x = 0;

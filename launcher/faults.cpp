@@ -1,19 +1,13 @@
 #include "faults.h"
 
 #include "scenario/scenario_bounds.h"
+#include "text/number_text.h"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace shoal {
 namespace {
-
-std::string number(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", x);
-  return b;
-}
 
 /// Seconds at most: one day, the longest run (core/scenario/scenario_bounds.h).
 constexpr double kMaxSeconds = kMaxTimeLimit;
@@ -70,8 +64,8 @@ Fault parse_fault(const std::string& text, bool stall, const Scenario& s, bool c
   }
   // The run's clock never gets there: the fault would silently not happen.
   if (f.at_s >= s.time_limit)
-    throw std::invalid_argument(where + "at " + number(f.at_s) + " s, not before scenario " +
-                                s.name + "'s time limit of " + number(s.time_limit) + " s");
+    throw std::invalid_argument(where + "at " + text::general(f.at_s) + " s, not before scenario " +
+                                s.name + "'s time limit of " + text::general(s.time_limit) + " s");
   if (f.robot == 0 && !f.simulator && !coordinator_runs)
     throw std::invalid_argument(where + "no coordinator runs in scenario " + s.name +
                                 why_no_coordinator);

@@ -8,11 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 
 #include "geometry/angle.h"
+#include "text/number_text.h"
 
 namespace shoal {
 
@@ -38,17 +38,10 @@ struct Common {
   double spacing = 0;  ///< between lanes (m)
 };
 
-/// Exact text of a double, so that the troop reader gets the very value back.
-std::string exact(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 YAML::Node point(const Vec2& p) {
   YAML::Node n(YAML::NodeType::Map);
-  n["x"] = exact(p.x());
-  n["y"] = exact(p.y());
+  n["x"] = text::round_trip(p.x());  // the troop reader gets the very value back
+  n["y"] = text::round_trip(p.y());
   return n;
 }
 
@@ -60,7 +53,7 @@ YAML::Node troop_node(const MapReader& m, std::uint64_t id, std::uint64_t first_
   for (std::uint64_t k = 0; k < size; ++k) robots.push_back(std::to_string(first_robot + k));
   t["robots"] = robots;
   YAML::Node start = point(r.start);
-  start["heading"] = exact(r.heading);
+  start["heading"] = text::round_trip(r.heading);
   t["start"] = start;
   t["target"] = point(r.target);
   // Shared, not copied: the troop reader then points at the block's own keys.

@@ -1,10 +1,10 @@
 // The scenario loader's YAML reading helpers (yaml_checks.h).
 #include "scenario/yaml_checks.h"
+#include "text/number_text.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <string_view>
 #include <utility>
 
@@ -92,9 +92,7 @@ std::string describe(const YAML::Node& n) {
 }
 
 std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  return text::general(v);
 }
 
 std::string join(const std::vector<std::string>& items, const char* sep) {
