@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "participant.h"
+#include "robot_state_payload.h"
 #include "shoal.h"
 #include "wiring.h"
 
@@ -66,7 +67,6 @@ struct Layout {
 };
 
 // Payloads as Shoal fills them (comm/convert.cpp to_msg), same sizes.
-shoal::msg::RobotState make_state(std::uint32_t robot, std::uint32_t troop, std::uint64_t tick);
 shoal::msg::WheelCommand make_command(std::uint32_t robot, std::uint64_t tick);
 shoal::msg::LocalInfo make_local(const Layout& l, std::uint32_t troop, std::uint64_t tick);
 shoal::msg::GroupInfo make_group(const Layout& l, std::uint32_t troop, std::uint64_t tick);

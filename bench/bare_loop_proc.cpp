@@ -1,5 +1,7 @@
 #include "bare_loop_proc.h"
 
+#include "self_exec.h"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -26,19 +28,8 @@ Children::~Children() {
 void Children::spawn(const std::vector<std::string>& args) {
   std::vector<std::string> a = args;
   a.insert(a.begin(), "shoal-bench-bare");
-  std::vector<char*> argv;
-  for (auto& s : a) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed: too many processes?");
-  if (pid == 0) {
-    // A simulator killed with -9 takes its agents along.
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(1);
-    execv("/proc/self/exe", argv.data());
-    _exit(127);
-  }
+  // A simulator killed with -9 takes its agents along.
+  const pid_t pid = spawn_self(std::move(a), SIGKILL, "fork failed: too many processes?");
   pids_.push_back(pid);
   done_.push_back(false);
 }

@@ -41,6 +41,8 @@
 
 #include "participant.h"
 #include "process_setup.h"
+#include "robot_state_payload.h"
+#include "self_exec.h"
 #include "topics.h"
 
 namespace {
@@ -85,30 +87,6 @@ shoal::DdsOptions dds_options(const Options& o, const std::string& name) {
   d.profile_file = o.profile;
   d.name = name;
   return d;
-}
-
-// A RobotState as the simulator fills it: every field set, so the payload is the real one.
-shoal::msg::RobotState make_ping(std::uint64_t seq) {
-  shoal::msg::RobotState s;
-  s.robot_id(kRobot);
-  s.troop_id(kTroop);
-  s.tick(seq);
-  shoal::msg::Pose2 p;
-  p.x(0.001 * static_cast<double>(seq % 1000));
-  p.y(0.25);
-  p.theta(0.1);
-  s.pose(p);
-  shoal::msg::Twist t;
-  t.v(0.08);
-  t.w(0.01);
-  s.applied(t);
-  s.energy(1.5);
-  std::array<double, 8> rays{};
-  rays.fill(0.1);
-  s.rays(rays);
-  s.arrived(false);
-  s.lost(false);
-  return s;
 }
 
 int run_pong(const Options& o) {
@@ -162,19 +140,7 @@ pid_t spawn_pong(const Options& o, std::uint32_t pong_id) {
                                    std::to_string(pong_id)};
   if (!o.profile.empty()) args.insert(args.end(), {"--profile", o.profile});
   if (!o.log_level.empty()) args.insert(args.end(), {"--log-level", o.log_level});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(1);
-    execv("/proc/self/exe", argv.data());
-    _exit(127);
-  }
-  return pid;
+  return bare::spawn_self(std::move(args), SIGTERM, "fork failed");
 }
 
 // Nearest-rank quantile, as the simulator computes loop_latency_us.
@@ -214,7 +180,7 @@ class Ping {
   /// not all replies came within the timeout.
   std::optional<double> round_trip(Clock::duration timeout) {
     const std::uint64_t seq = next_++;
-    out_->write(make_ping(seq));
+    out_->write(bare::make_state(kRobot, kTroop, seq));
     const auto t0 = Clock::now();
     const auto deadline = t0 + timeout;
     std::vector<bool> answered(opt_.fanout + kRobot, false);
@@ -264,7 +230,7 @@ class Ping {
   }
 
   void finish() {
-    out_->write(make_ping(kStopTick));
+    out_->write(bare::make_state(kRobot, kTroop, kStopTick));
     out_->raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
   }
 
