@@ -19,7 +19,7 @@ target_link_libraries(shoal_troop_cost PUBLIC shoal::core nlohmann_json::nlohman
 add_library(shoal::troop_cost ALIAS shoal_troop_cost)
 
 add_executable(shoal main.cpp run_command.cpp faults.cpp exit_record.cpp paths.cpp
-               priority_check.cpp sweep_command.cpp sweep_cell.cpp sweep_confirm.cpp
+               priority_check.cpp sweep_command.cpp sweep_grid.cpp sweep_cell.cpp sweep_confirm.cpp
                sweep_tables.cpp sweep_cost.cpp sweep_many.cpp compose_command.cpp
                keys_command.cpp keys_openssl.cpp keys_plan.cpp keys_xml.cpp run_secure.cpp
                shm_clean_command.cpp)

@@ -39,11 +39,9 @@ struct Cell {
   std::string solo_error;  // what running them alone raised
   // results
   bool success = false, deadlock = false;
-  nlohmann::json report;
+  nlohmann::json report{nlohmann::json::value_t::null};  // as SoloRun::report (solo_run.h)
   std::string error;
 };
-
-std::string fmt(double v, int prec = 4);
 
 /// A two-troop cell's name and YAML from its angle, ratio, sizes and strategy.
 void build_cell(Cell& c);

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <utility>
 
+#include "text/number_text.h"
 #include "troop_cost.h"
 
 using nlohmann::json;
@@ -26,7 +27,7 @@ json max_or_null(const std::vector<double>& v) {
 }
 
 std::string cell_text(const json& v, int prec) {
-  return v.is_null() ? "-" : fmt(v.get<double>(), prec);
+  return v.is_null() ? "-" : text::fixed(v.get<double>(), prec);
 }
 
 }  // namespace
@@ -113,11 +114,11 @@ std::string non_priority_markdown(const json& strategies) {
     for (const auto& r : strategies[st].value("non_priority", json::array()))
       if (r["cells"].get<std::size_t>() > 0)
         md << "| " << st << " | " << r["sizes"].get<std::string>() << " | "
-           << fmt(r["ratio"].get<double>(), 1) << " | " << r["cells"] << " | " << r["no_priority"]
-           << " | " << r["not_arrived"] << " | " << cell_text(r["median_delay"], 2) << " | "
-           << cell_text(r["max_delay"], 2) << " | " << cell_text(r["median_max_turn_back"], 1)
-           << " | " << cell_text(r["max_turn_back"], 1) << " | "
-           << cell_text(r["median_extra_path"], 3) << " |\n";
+           << text::fixed(r["ratio"].get<double>(), 1) << " | " << r["cells"] << " | "
+           << r["no_priority"] << " | " << r["not_arrived"] << " | "
+           << cell_text(r["median_delay"], 2) << " | " << cell_text(r["max_delay"], 2) << " | "
+           << cell_text(r["median_max_turn_back"], 1) << " | " << cell_text(r["max_turn_back"], 1)
+           << " | " << cell_text(r["median_extra_path"], 3) << " |\n";
   }
   return md.str();
 }

@@ -7,29 +7,20 @@
 #include <vector>
 
 #include "scenario/scenario.h"
+#include "scenario/sweep_scenarios.h"
 
 namespace shoal {
 
-/// The sweep's cells with more than two troops (issue 4): N troops of three
+/// The sweep's cells with more than two troops: N troops of three
 /// robots with seeded random starts and targets (the generator of
 /// scenarios/eight-random.yaml) across a 4 m x 4 m arena, 5 m x 5 m for 12
 /// troops, run in-process: lorenz with the coordinator's Arbiter and without
 /// it (the leaders arbitrating among themselves), and none.
 inline constexpr int kManyTroops[] = {3, 4, 6, 8, 12};
 inline constexpr unsigned kManySeeds = 100;
-/// The arena's side (m) for n troops.
-double many_troops_arena(int troops);
-/// The time limit (s) for n troops: 30 s a troop, 240 s at least. The troops
-/// of one cluster take turns where their ways cross; at 12 troops in
-/// 5 m x 5 m one in five of the runs that brought every robot home took more
-/// than 200 s, and 5 in 100 were still driving home at 240 s.
-double many_troops_time_limit(int troops);
 /// Success in a many-troop cell also asks the troops to keep this much more
 /// than 2 body radii between any two robots of different troops (m).
 inline constexpr double kManyInterTroopMargin = 0.02;
-
-std::string many_troops_name(int troops, unsigned seed, Strategy st, bool coordinator);
-std::string many_troops_yaml(int troops, unsigned seed, Strategy st, bool coordinator);
 
 struct ManyTroopsResult {
   int troops = 0;
