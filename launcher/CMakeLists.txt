@@ -9,7 +9,7 @@ add_library(shoal::child_process ALIAS shoal_child_process)
 add_library(shoal_report_reader STATIC report_reader.cpp summary.cpp)
 target_include_directories(shoal_report_reader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shoal_report_reader PUBLIC nlohmann_json::nlohmann_json
-                      PRIVATE shoal::warnings)
+                      PRIVATE shoal::core shoal::warnings)
 
 # What a meeting cost each troop against its solo run: pure, unit-tested.
 add_library(shoal_troop_cost STATIC troop_cost.cpp)
@@ -18,7 +18,7 @@ target_link_libraries(shoal_troop_cost PUBLIC shoal::core nlohmann_json::nlohman
                       PRIVATE shoal::warnings)
 add_library(shoal::troop_cost ALIAS shoal_troop_cost)
 
-add_executable(shoal main.cpp run_command.cpp faults.cpp exit_record.cpp paths.cpp
+add_executable(shoal main.cpp run_command.cpp run_plan.cpp run_supervise.cpp run_reap.cpp faults.cpp exit_record.cpp paths.cpp
                priority_check.cpp sweep_command.cpp sweep_grid.cpp sweep_cell.cpp sweep_confirm.cpp
                sweep_tables.cpp sweep_cost.cpp sweep_many.cpp compose_command.cpp
                keys_command.cpp keys_openssl.cpp keys_plan.cpp keys_xml.cpp run_secure.cpp

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli_checks.h"
+#include "input_errors.h"
 #include "participant.h"
 #include "paths.h"
 #include "process_setup.h"
@@ -117,17 +118,12 @@ int compose_scenario(const ComposeOptions& o) {
   Scenario s;
   std::string text;
   std::uint32_t domain = 0;
-  try {
-    text = read_text_file(given);
-    s = parse_scenario(text, given);
-    domain = resolve_domain(o.domain, s.domain);
-  } catch (const ScenarioInvalid& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "shoal compose: " << e.what() << "\n";
-    return 2;
-  }
+  if (const auto rc = read_input_or_2("compose", [&] {
+        text = read_text_file(given);
+        s = parse_scenario(text, given);
+        domain = resolve_domain(o.domain, s.domain);
+      }))
+    return *rc;
   const std::string run_dir = o.out + "/run";
   std::error_code ec;
   fs::create_directories(run_dir, ec);

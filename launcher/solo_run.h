@@ -9,7 +9,10 @@ namespace shoal {
 
 /// One troop of a scenario run alone, in-process (priority_check.h run_alone).
 struct SoloRun {
-  nlohmann::json report;  ///< its report (summary.makespan: when its last robot arrived)
+  /// its report (summary.makespan: when its last robot arrived). Null, spelled
+  /// out: json's own default constructor is noexcept over one that may throw,
+  /// which would make SoloRun's noexcept too (bugprone-exception-escape).
+  nlohmann::json report{nlohmann::json::value_t::null};
   std::string recording;  ///< its recording.csv text (empty where only the report is kept)
 };
 

@@ -7,14 +7,15 @@
 #include <string>
 #include <utility>
 
+#include "text/number_text.h"
+
 namespace shoal {
 namespace {
 
-std::string num(const nlohmann::json& v, const char* fmt) {
+// v with `decimals` digits and then `unit`; "-" for null.
+std::string num(const nlohmann::json& v, int decimals, const char* unit = "") {
   if (v.is_null()) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v.get<double>());
-  return buf;
+  return text::fixed(v.get<double>(), decimals) + unit;
 }
 
 // obj[key] as a T, or an error naming it: nlohmann's get<unsigned>() of 1e30
@@ -49,9 +50,8 @@ void print_summary(std::ostream& out, const nlohmann::json& r) {
         line, sizeof line, "%6u %6u %-9s %-8s %9s %8s %9s %6llu %6s\n",
         whole<unsigned>(b, "id", where), whole<unsigned>(b, "troop", where),
         b.at("role").get<std::string>().c_str(), b.at("arrived").get<bool>() ? "yes" : "NO",
-        num(b.at("arrival_time"), "%.2fs").c_str(), num(b.at("path_length"), "%.3fm").c_str(),
-        num(b.at("energy"), "%.2fJ").c_str(),
-        whole<unsigned long long>(b, "avoidance_ticks", where),
+        num(b.at("arrival_time"), 2, "s").c_str(), num(b.at("path_length"), 3, "m").c_str(),
+        num(b.at("energy"), 2, "J").c_str(), whole<unsigned long long>(b, "avoidance_ticks", where),
         b.at("lost").get<bool>()
             ? ("@" + std::to_string(whole<unsigned long long>(b, "lost_tick", where))).c_str()
             : "-");
@@ -62,10 +62,10 @@ void print_summary(std::ostream& out, const nlohmann::json& r) {
   out << "  all arrived         " << (s.at("all_arrived").get<bool>() ? "yes" : "NO") << " ("
       << s.at("arrived") << "/" << s.at("robots") << ")\n";
   out << "  collisions          " << s.at("collisions") << "\n";
-  out << "  min distance, troop " << num(s.at("min_distance_intra_troop"), "%.4f m") << "\n";
-  out << "  min distance, inter " << num(s.at("min_distance_inter_troop"), "%.4f m") << "\n";
-  out << "  makespan            " << num(s.at("makespan"), "%.2f s") << "\n";
-  out << "  formation rms       " << num(s.at("formation_rms"), "%.5f m") << " (cruise)\n";
+  out << "  min distance, troop " << num(s.at("min_distance_intra_troop"), 4, " m") << "\n";
+  out << "  min distance, inter " << num(s.at("min_distance_inter_troop"), 4, " m") << "\n";
+  out << "  makespan            " << num(s.at("makespan"), 2, " s") << "\n";
+  out << "  formation rms       " << num(s.at("formation_rms"), 5, " m") << " (cruise)\n";
   out << "  ticks               " << s.at("ticks") << " (" << r.at("mode").get<std::string>()
       << ", ended: " << s.at("end").get<std::string>() << ")\n";
   if (s.contains("claims")) {  // schema 2 on
@@ -81,8 +81,8 @@ void print_summary(std::ostream& out, const nlohmann::json& r) {
   }
   if (r.contains("wall_clock")) {
     const auto& w = r.at("wall_clock");
-    out << "  wall clock          " << num(w.at("seconds"), "%.2f s") << ", "
-        << num(w.at("ticks_per_second"), "%.1f") << " ticks/s, " << w.at("held_commands")
+    out << "  wall clock          " << num(w.at("seconds"), 2, " s") << ", "
+        << num(w.at("ticks_per_second"), 1) << " ticks/s, " << w.at("held_commands")
         << " commands held\n";
   }
   if (!s.at("lost").empty()) {
