@@ -18,8 +18,9 @@ target_link_libraries(shoal_troop_cost PUBLIC shoal::core nlohmann_json::nlohman
                       PRIVATE shoal::warnings)
 add_library(shoal::troop_cost ALIAS shoal_troop_cost)
 
-add_executable(shoal main.cpp run_command.cpp run_plan.cpp run_supervise.cpp run_reap.cpp faults.cpp exit_record.cpp paths.cpp
-               priority_check.cpp sweep_command.cpp sweep_grid.cpp sweep_cell.cpp sweep_confirm.cpp
+add_executable(shoal main.cpp run_cli.cpp run_command.cpp run_plan.cpp run_supervise.cpp
+               run_reap.cpp faults.cpp exit_record.cpp paths.cpp priority_check.cpp
+               sweep_cli.cpp sweep_command.cpp sweep_grid.cpp sweep_cell.cpp sweep_confirm.cpp
                sweep_tables.cpp sweep_cost.cpp sweep_many.cpp compose_command.cpp
                keys_command.cpp keys_openssl.cpp keys_plan.cpp keys_xml.cpp run_secure.cpp
                shm_clean_command.cpp)

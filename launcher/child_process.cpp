@@ -22,6 +22,7 @@ ChildProcess::ChildProcess(std::string label, std::vector<std::string> argv, con
   if (pipe_stdout && ::pipe2(pipe_fds, O_CLOEXEC) != 0)
     throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   std::vector<char*> args;
+  args.reserve(argv.size() + 1);
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
   pid_ = ::fork();

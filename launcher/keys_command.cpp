@@ -104,10 +104,18 @@ std::string keystore_lacks(const std::string& dir, const std::vector<std::string
   for (const std::string& n : names)
     if (!fs::is_regular_file(fs::path(dir) / n / ks::kCertificate) ||
         !fs::is_regular_file(fs::path(dir) / n / ks::kPermissions))
-      return "--secure " + dir + ": no identity " + n + " (expected " + dir + "/" + n +
-             "/cert.pem and permissions.p7s); make the keystore with `shoal keys` and the run's "
-             "--robots-per-agent / --agent-per-troop, or give --secure alone to make one in the "
-             "run folder";
+      return std::string("--secure ")
+          .append(dir)
+          .append(": no identity ")
+          .append(n)
+          .append(" (expected ")
+          .append(dir)
+          .append("/")
+          .append(n)
+          .append(
+              "/cert.pem and permissions.p7s); make the keystore with `shoal keys` and the run's "
+              "--robots-per-agent / --agent-per-troop, or give --secure alone to make one in the "
+              "run folder");
   return {};
 }
 
