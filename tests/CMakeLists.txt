@@ -9,6 +9,7 @@ add_executable(shoal_unit_tests ${unit_sources})
 target_link_libraries(shoal_unit_tests PRIVATE shoal::core shoal::sim_parts shoal::coordinator_parts
                       shoal::troop_cost
                       shoal::warnings GTest::gtest_main)
+target_include_directories(shoal_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(shoal_unit_tests PRIVATE
   SHOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(shoal_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

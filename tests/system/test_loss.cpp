@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "epuck.h"
 #include "run_support.h"
 
 TEST(Loss, KillNineOfOneFollowerIsReportedLostAndTheOthersArrive) {
@@ -170,7 +171,8 @@ TEST(Loss, AGoalAnotherTroopsWreckBlocksMovesOffItAndIsReached) {
       {shoal::test::source_path("scenarios/four-way.yaml"), "--lose", "201@20", "--in-process"});
   ASSERT_FALSE(r.report.is_null()) << r.output;
   expect_survivors_arrive(r);
-  const double keep = 2 * 0.037 + 2 * 0.0265 + 0.02;  // wreck_keep of the e-puck
+  const double keep =
+      2 * shoal::test::kBodyRadius + 2 * shoal::test::kHalfAxle + 0.02;  // wreck_keep of the e-puck
   double wx = 0, wy = 0;
   for (const auto& b : r.report["robots"])
     if (b["id"] == 201) {

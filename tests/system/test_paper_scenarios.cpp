@@ -2,10 +2,10 @@
 // lockstep with the Lorenz method, and the in-process runner's equality.
 #include <gtest/gtest.h>
 
-#include <regex>
-
 #include "run_support.h"
+#include "svg_count.h"
 
+using shoal::test::count_class;
 using shoal::test::shoal_run;
 using shoal::test::source_path;
 
@@ -95,16 +95,12 @@ TEST(PaperPicture, HeadOnMarksTheSplitBothApogeesAndTheReunion) {
   const auto r = shoal_run({source_path("scenarios/paper-head-on.yaml"), "--in-process"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string svg = shoal::test::read_file(r.dir + "/trajectories.svg");
-  const auto count = [&](const std::string& cls) {
-    const std::regex re("class=\"" + cls + "\"");
-    return std::distance(std::sregex_iterator(svg.begin(), svg.end(), re), std::sregex_iterator());
-  };
-  EXPECT_EQ(count("split"), 1);
-  EXPECT_EQ(count("apogee"), 2);
-  EXPECT_EQ(count("reunion"), 1);
+  EXPECT_EQ(count_class(svg, "split"), 1);
+  EXPECT_EQ(count_class(svg, "apogee"), 2);
+  EXPECT_EQ(count_class(svg, "reunion"), 1);
   // A dot every 100 ticks (5 s at dt 0.05) on each robot's path, ticks 0..N, and one scale bar.
-  EXPECT_EQ(count("time-tick"), 7 * (r.report["summary"]["ticks"].get<long>() / 100));
-  EXPECT_EQ(count("scale-bar"), 1);
+  EXPECT_EQ(count_class(svg, "time-tick"), 7 * (r.report["summary"]["ticks"].get<long>() / 100));
+  EXPECT_EQ(count_class(svg, "scale-bar"), 1);
 }
 
 TEST(Strategies, NoneAndKeepRightAreRecordedAndRun) {

@@ -10,12 +10,13 @@
 #include "method/arbitration.h"
 #include "method/input_book.h"
 #include "scenario/scenario_loader.h"
+#include "shipped_scenario.h"
 
 namespace shoal {
 namespace {
 
 Scenario four_way() {
-  return load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
+  return test::shipped_scenario("four-way");
 }
 
 // Tick k's inputs for troop 1's leader: its troop's states at k, RunStatus(k)

@@ -12,12 +12,13 @@
 #include "method/motion.h"
 #include "method/troop_brain.h"
 #include "scenario/scenario_loader.h"
+#include "shipped_scenario.h"
 
 namespace shoal {
 namespace {
 
 Scenario oblique() {
-  return load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/paper-oblique.yaml");
+  return test::shipped_scenario("paper-oblique");
 }
 
 RobotState at(RobotId id, double x, double y, bool lost = false) {

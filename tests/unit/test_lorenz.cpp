@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "epuck.h"
 #include "geometry/angle.h"
 #include "geometry/polyline.h"
 #include "method/lorenz.h"
@@ -28,7 +29,7 @@
 namespace shoal {
 namespace {
 
-constexpr double kKappaMax = 0.8 / 0.0265;
+constexpr double kKappaMax = 0.8 / test::kHalfAxle;
 
 double rho(const Vec2& p) {
   return p.norm();

@@ -8,13 +8,14 @@
 #include <string>
 
 #include "scenario/scenario_loader.h"
+#include "shipped_scenario.h"
 #include "world/run_recorder.h"
 
 namespace shoal {
 namespace {
 
 Scenario four_way() {
-  return load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
+  return test::shipped_scenario("four-way");
 }
 
 // One leader sample, as a troop's leader would publish it at tick k: its

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "epuck.h"
 #include "scenario/random_troops.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_loader.h"
@@ -210,7 +211,8 @@ TEST(RandomTroops, GeneratorDirectly) {
   EXPECT_EQ(drawn->restarts, 0u);
   EXPECT_EQ(drawn->draws, drawn->rejected + 5);
   for (const TroopSpec& t : drawn->troops) EXPECT_EQ(t.cruise_speed, 0.08);  // min == max
-  EXPECT_NEAR(random_troop_radius(p, 0.037), std::hypot(0.04, 0.12) + 0.037, 1e-12);
+  EXPECT_NEAR(random_troop_radius(p, test::kBodyRadius), std::hypot(0.04, 0.12) + test::kBodyRadius,
+              1e-12);
   EXPECT_FALSE(generate_random_troops({100, 3, 4.0, 4.0, 0.08, 0.09, 0.12}, s).has_value());
   EXPECT_FALSE(generate_random_troops({1, 3, 0.2, 4.0, 0.08, 0.09, 0.12}, s).has_value());
   EXPECT_FALSE(generate_random_troops({1, 0, 4.0, 4.0, 0.08, 0.09, 0.12}, s).has_value());

@@ -2,10 +2,13 @@
 // stands for, on plain LocalInfo and GroupInfo values (no TroopBrain).
 #include <gtest/gtest.h>
 
+#include "epuck.h"
 #include "method/strategy.h"
 
 namespace shoal {
 namespace {
+
+using test::kBodyRadius;
 
 GroupInfo troop(TroopId id, double hull_radius) {
   GroupInfo g;
@@ -23,7 +26,7 @@ TEST(StrategyRules, LorenzRunsTheWholeMethod) {
   EXPECT_EQ(rules->latched_answer(Resolution::follow), Maneuver::follow);
   EXPECT_EQ(rules->latched_answer(Resolution::bypass), Maneuver::none);
   LocalInfo p;
-  EXPECT_FALSE(rules->answers_alone(p, troop(1, 0.1), troop(2, 0.2), 0.037));
+  EXPECT_FALSE(rules->answers_alone(p, troop(1, 0.1), troop(2, 0.2), kBodyRadius));
   EXPECT_EQ(p.maneuver, Maneuver::none);
   EXPECT_EQ(p.route_shift, 0);
 }
@@ -36,7 +39,7 @@ TEST(StrategyRules, NoneKeepsFormationAndLocalAvoidanceOnly) {
   for (Resolution r : {Resolution::yield, Resolution::follow, Resolution::bypass})
     EXPECT_EQ(rules->latched_answer(r), Maneuver::none);
   LocalInfo p;
-  EXPECT_TRUE(rules->answers_alone(p, troop(1, 0.1), troop(2, 0.2), 0.037));
+  EXPECT_TRUE(rules->answers_alone(p, troop(1, 0.1), troop(2, 0.2), kBodyRadius));
   EXPECT_EQ(p.maneuver, Maneuver::none);
   EXPECT_EQ(p.route_shift, 0);
 }
@@ -48,7 +51,7 @@ TEST(StrategyRules, KeepRightShiftsToTheRightByHalfTheRoomBothNeed) {
   EXPECT_FALSE(rules->clears_on_parking());
   EXPECT_EQ(rules->latched_answer(Resolution::yield), Maneuver::none);
   LocalInfo p;
-  const double r = 0.037;
+  const double r = kBodyRadius;
   EXPECT_TRUE(rules->answers_alone(p, troop(1, 0.1), troop(2, 0.2), r));
   EXPECT_EQ(p.maneuver, Maneuver::keep_right);
   EXPECT_DOUBLE_EQ(p.route_shift, -(0.1 + 0.2 + 2 * r + (2 * r + 0.05)) / 2);

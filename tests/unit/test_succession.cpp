@@ -8,12 +8,13 @@
 
 #include "method/input_book.h"
 #include "scenario/scenario_loader.h"
+#include "shipped_scenario.h"
 
 namespace shoal {
 namespace {
 
 Scenario four_way() {
-  return load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/four-way.yaml");
+  return test::shipped_scenario("four-way");
 }
 
 // Troop 3's states at k (its leader 301 lost from `lost` on) into `book`.

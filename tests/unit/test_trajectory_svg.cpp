@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "scenario/scenario_loader.h"
+#include "shipped_scenario.h"
+#include "svg_count.h"
 #include "world/svg_scale_bar.h"
 #include "world/svg_time_ticks.h"
 #include "world/trajectory_svg.h"
@@ -18,8 +20,10 @@
 namespace shoal {
 namespace {
 
+using test::count_of;
+
 Scenario one_troop() {
-  return load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/one-troop.yaml");
+  return test::shipped_scenario("one-troop");
 }
 
 // Poses of a robot driving along +x from `from` at `v` m/s, one per tick of `dt`.
@@ -84,14 +88,6 @@ std::vector<Dot> dots_of(const std::string& svg, RobotId robot) {
   return out;
 }
 
-// How many times `what` occurs in `svg`, not overlapping.
-long count(const std::string& svg, const std::string& what) {
-  long n = 0;
-  for (auto at = svg.find(what); at != std::string::npos; at = svg.find(what, at + what.size()))
-    ++n;
-  return n;
-}
-
 // Every element closes, and closes in the order it opened ("" when so).
 std::string nesting_error(const std::string& svg) {
   std::vector<std::string> open;
@@ -136,7 +132,7 @@ TEST(TrajectorySvg, OneDotEveryFiveSecondsWhileThePosesLast) {
   const Picture p;
   ASSERT_EQ(p.w.setups().size(), 7u);
   // Ticks 100, 200 ... below each length: 10 + 0 + 0 + 0 + 1 + 3 + 4.
-  EXPECT_EQ(count(p.svg, "class=\"time-tick\""), 18);
+  EXPECT_EQ(count_of(p.svg, "class=\"time-tick\""), 18);
   const std::vector<long> per_robot = {10, 0, 0, 0, 1, 3, 4};
   for (std::size_t i = 0; i < per_robot.size(); ++i) {
     const auto dots = dots_of(p.svg, p.w.setups()[i].id);
@@ -173,9 +169,9 @@ TEST(TrajectorySvg, DotsOfOneTimeAreAlikeAndEveryFourthIsLargerAndLabelledOnTheL
     EXPECT_EQ(*radii.begin() > *sizes.at(100).begin(), major) << "tick " << tick;
   }
   // The leader's dots at 20 s and 40 s, the leader's only; not robot 7's at 20 s.
-  EXPECT_EQ(count(p.svg, "class=\"time-label\""), 2);
-  EXPECT_EQ(count(p.svg, ">20 s</text>"), 1);
-  EXPECT_EQ(count(p.svg, ">40 s</text>"), 1);
+  EXPECT_EQ(count_of(p.svg, "class=\"time-label\""), 2);
+  EXPECT_EQ(count_of(p.svg, ">20 s</text>"), 1);
+  EXPECT_EQ(count_of(p.svg, ">40 s</text>"), 1);
 }
 
 TEST(TrajectorySvg, AStepThatDoesNotDivideFiveSecondsTitlesTheTimeAsRun) {
@@ -187,13 +183,13 @@ TEST(TrajectorySvg, AStepThatDoesNotDivideFiveSecondsTitlesTheTimeAsRun) {
   ASSERT_EQ(leader.size(), 5u);  // 1000 / 167
   EXPECT_EQ(leader[0].tick, 167);
   EXPECT_EQ(leader[0].title, "5.01 s");
-  EXPECT_EQ(count(svg, "class=\"time-tick\""), 5 + 0 + 0 + 0 + 0 + 2 + 2);
+  EXPECT_EQ(count_of(svg, "class=\"time-tick\""), 5 + 0 + 0 + 0 + 0 + 2 + 2);
 }
 
 TEST(TrajectorySvg, ScaleBarIsARoundFifthOfTheWidthBelowTheDrawing) {
   const Picture p;
   // 5 m wide: a fifth is 1 m, 160 px, from x = 8.
-  EXPECT_EQ(count(p.svg, "<g class=\"scale-bar\" data-metres=\"1\""), 1);
+  EXPECT_EQ(count_of(p.svg, "<g class=\"scale-bar\" data-metres=\"1\""), 1);
   // The bar's path is "M8,y0 Vy1 Hx Vy0": it stands at y1 and runs to x.
   const auto bar_at = p.svg.find("class=\"scale-bar\"");
   ASSERT_NE(bar_at, std::string::npos);
@@ -207,9 +203,9 @@ TEST(TrajectorySvg, ScaleBarIsARoundFifthOfTheWidthBelowTheDrawing) {
   ASSERT_NE(v_at, std::string::npos) << bar_path;
   ASSERT_NE(h_at, std::string::npos) << bar_path;
   EXPECT_NEAR(std::stod(bar_path.substr(h_at + 2)) - 8, 160, 1e-6);
-  EXPECT_EQ(count(p.svg, ">1 m</text>"), 1);
-  EXPECT_EQ(count(p.svg, "class=\"time-legend\""), 1);
-  EXPECT_EQ(count(p.svg, "dots every 5 s"), 1);
+  EXPECT_EQ(count_of(p.svg, ">1 m</text>"), 1);
+  EXPECT_EQ(count_of(p.svg, "class=\"time-legend\""), 1);
+  EXPECT_EQ(count_of(p.svg, "dots every 5 s"), 1);
   // Below every dot and every start circle, and inside the picture.
   const double bar_y = std::stod(bar_path.substr(v_at + 2));
   for (const auto& setup : p.w.setups())
@@ -225,8 +221,8 @@ TEST(TrajectorySvg, ScaleBarIsARoundFifthOfTheWidthBelowTheDrawing) {
 TEST(TrajectorySvg, ScaleBarOfPaperHeadOnIsHalfAMetre) {
   // 800 px at 254.777 px per m: 3.14 m wide, a fifth 0.63 m (a quarter would give 1 m).
   const std::string bar = svg_scale_bar(254.777, 800, 0);
-  EXPECT_EQ(count(bar, "data-metres=\"0.5\""), 1);
-  EXPECT_EQ(count(bar, ">0.5 m</text>"), 1);
+  EXPECT_EQ(count_of(bar, "data-metres=\"0.5\""), 1);
+  EXPECT_EQ(count_of(bar, ">0.5 m</text>"), 1);
   EXPECT_EQ(nesting_error(bar), "");
 }
 
@@ -242,8 +238,8 @@ TEST(TrajectorySvg, RoundLengthIsTheNearestOneTwoOrFive) {
 TEST(TrajectorySvg, TagsNest) {
   const Picture p;
   EXPECT_EQ(nesting_error(p.svg), "");
-  const long groups = count(p.svg, "<g ") + count(p.svg, "<g>");
-  EXPECT_EQ(groups, count(p.svg, "</g>"));
+  const long groups = count_of(p.svg, "<g ") + count_of(p.svg, "<g>");
+  EXPECT_EQ(groups, count_of(p.svg, "</g>"));
   EXPECT_GT(groups, 14);  // a robot group and a time-ticks group per robot
   // The checker finds what it is for.
   EXPECT_NE(nesting_error("<svg><g><circle/></svg>"), "");

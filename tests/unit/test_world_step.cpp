@@ -21,6 +21,7 @@
 
 #include "scenario/scenario.h"
 #include "scenario/scenario_loader.h"
+#include "shipped_scenario.h"
 #include "world/world.h"
 
 namespace shoal {
@@ -199,8 +200,7 @@ WheelCommand homing(const World& w, std::size_t i, double wobble) {
 }
 
 std::uint64_t digest_head_on(int steps) {
-  const Scenario s =
-      load_scenario_file(std::string(SHOAL_SOURCE_DIR) + "/scenarios/paper-head-on.yaml");
+  const Scenario s = test::shipped_scenario("paper-head-on");
   World w = World::from_scenario(s);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> wobble(-0.5, 0.5);
