@@ -1,5 +1,7 @@
 #include "run_support.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "command.h"
@@ -40,7 +43,61 @@ RunResult execute(const std::vector<std::string>& args, const std::string& dir) 
   return r;
 }
 
+/// What tells one invocation of the test runner from another: its pid and
+/// its start time (a pid alone may be reused).
+std::string runner_identity() {
+  const pid_t parent = getppid();
+  std::string stat = read_file("/proc/" + std::to_string(parent) + "/stat");
+  // Field 22 (starttime) counts from after the command's closing parenthesis.
+  std::istringstream rest(stat.substr(stat.rfind(')') + 1));
+  std::string field;
+  for (int i = 3; i <= 22; ++i) rest >> field;
+  return std::to_string(parent) + "-" + field;
+}
+
+/// Held for the life of the object: an exclusive lock on the file `path`.
+class FileLock {
+ public:
+  explicit FileLock(const std::string& path) : fd_(::open(path.c_str(), O_CREAT | O_RDWR, 0600)) {
+    if (fd_ >= 0) ::flock(fd_, LOCK_EX);
+  }
+  ~FileLock() {
+    if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+  }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_;
+};
+
 }  // namespace
+
+RunResult shared_run(const std::vector<std::string>& args) {
+  std::string key = runner_identity();
+  for (const auto& a : args) key += "\n" + a;
+  const fs::path dir =
+      fs::temp_directory_path() / ("shoal-test-shared-" + std::to_string(getuid()) + "-" +
+                                   std::to_string(std::hash<std::string>{}(key)));
+  const FileLock lock(dir.string() + ".lock");
+  const fs::path kept = dir / "kept-run.txt";
+  if (fs::exists(kept)) {
+    RunResult r;
+    r.exit_code = 0;
+    r.dir = (dir / "run").string();
+    r.output = read_file(kept.string());
+    r.report = nlohmann::json::parse(read_file(r.dir + "/report.json"));
+    return r;
+  }
+  RunResult r = shoal_run(args);
+  if (r.exit_code != 0 || r.report.is_null()) return r;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::rename(r.dir, dir / "run");
+  r.dir = (dir / "run").string();
+  std::ofstream(kept) << r.output;
+  return r;
+}
 
 RunResult shoal_run(const std::vector<std::string>& args) {
   const std::string dir = fresh_dir("run");

@@ -17,6 +17,14 @@ struct RunResult {
 /// Runs `shoal <args>` with --domain set to this test's own domain (for `run`)
 /// and --out to a fresh folder; returns exit code, output and the parsed report.
 RunResult shoal_run(const std::vector<std::string>& args);
+/// The run `shoal_run(args)` makes, made once for every test of one ctest
+/// invocation that asks for the same args: ctest runs each test in a process of
+/// its own, so tests that assert different things on one run of a scenario over
+/// DDS would otherwise each make it. The first test to ask runs it while the
+/// others wait; a run that does not exit 0 is not kept, so each test that
+/// asks makes its own and fails on what it sees. Only for runs a test reads
+/// and never changes.
+RunResult shared_run(const std::vector<std::string>& args);
 /// Runs `shoal <args>` as given (validate, bad flags ...).
 RunResult shoal_cmd(const std::vector<std::string>& args);
 

@@ -3,11 +3,13 @@
 
 #include "run_support.h"
 
+using shoal::test::shared_run;
 using shoal::test::shoal_run;
 using shoal::test::source_path;
 
 TEST(Determinism, TwoLockstepRunsGiveIdenticalReportsAndRecordings) {
-  const auto a = shoal_run({source_path("scenarios/one-troop.yaml")});
+  // The plain run the other one-troop tests share, and one of this test's own.
+  const auto a = shared_run({source_path("scenarios/one-troop.yaml")});
   const auto b = shoal_run({source_path("scenarios/one-troop.yaml")});
   ASSERT_EQ(a.exit_code, 0) << a.output;
   ASSERT_EQ(b.exit_code, 0) << b.output;
@@ -19,7 +21,7 @@ TEST(Determinism, TwoLockstepRunsGiveIdenticalReportsAndRecordings) {
 }
 
 TEST(Determinism, DelayingOneRobotsInputByOneTickChangesTheDigest) {
-  const auto plain = shoal_run({source_path("scenarios/one-troop.yaml")});
+  const auto plain = shared_run({source_path("scenarios/one-troop.yaml")});
   const auto delayed =
       shoal_run({source_path("scenarios/one-troop.yaml"), "--tracking-delay", "3=1"});
   ASSERT_EQ(plain.exit_code, 0) << plain.output;

@@ -21,7 +21,10 @@ TEST(Discovery, ARunThroughTheDiscoveryServerIsTheSameRunAndTheServerSurvivesIt)
   EXPECT_EQ(server.report["summary"]["collisions"].get<int>(), 0);
   EXPECT_EQ(server.report["meta"]["processes"].size(), 7u);
 
-  const auto simple = shoal_run({scenario, "--discovery", "simple"});
+  // The default discovery, auto, is simple discovery for a run of fewer than 48
+  // agent processes (comm/participant.h kServerFromProcesses): the plain run
+  // the other one-troop tests share.
+  const auto simple = shoal::test::shared_run({scenario});
   ASSERT_EQ(simple.exit_code, 0) << simple.output;
   EXPECT_FALSE(std::filesystem::exists(simple.dir + "/discovery-server.log"));
   EXPECT_EQ(server.report["recording_digest"], simple.report["recording_digest"]);

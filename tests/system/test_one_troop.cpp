@@ -1,16 +1,20 @@
-// One troop of 7, one process per robot, over DDS.
+// One troop of 7, one process per robot, over DDS. The plain run (lockstep,
+// default options) is shared with the determinism and discovery tests.
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <regex>
 #include <set>
 
+#include "epuck.h"
 #include "run_support.h"
+#include "svg_count.h"
 
+using shoal::test::count_class;
+using shoal::test::shared_run;
 using shoal::test::shoal_run;
 
 TEST(OneTroop, SevenProcessesArriveInFormationWithoutCollision) {
-  const auto r = shoal_run({shoal::test::source_path("scenarios/one-troop.yaml")});
+  const auto r = shared_run({shoal::test::source_path("scenarios/one-troop.yaml")});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto& rep = r.report;
   ASSERT_FALSE(rep.is_null()) << r.output;
@@ -18,7 +22,7 @@ TEST(OneTroop, SevenProcessesArriveInFormationWithoutCollision) {
   EXPECT_TRUE(s["all_arrived"].get<bool>());
   EXPECT_EQ(s["collisions"].get<int>(), 0);
   EXPECT_TRUE(s["min_distance_inter_troop"].is_null());
-  EXPECT_GT(s["min_distance_intra_troop"].get<double>(), 2 * 0.037);
+  EXPECT_GT(s["min_distance_intra_troop"].get<double>(), 2 * shoal::test::kBodyRadius);
   ASSERT_FALSE(s["formation_rms"].is_null());
   EXPECT_LT(s["formation_rms"].get<double>(), 0.02);
   EXPECT_GT(s["makespan"].get<double>(), 2.0 / 0.08);  // it cannot beat cruise speed
@@ -55,13 +59,9 @@ TEST(OneTroop, SevenProcessesArriveInFormationWithoutCollision) {
   for (int id = 1; id <= 7; ++id)
     EXPECT_TRUE(fs::exists(r.dir + "/agent-" + std::to_string(id) + ".log")) << id;
   const std::string svg = shoal::test::read_file(r.dir + "/trajectories.svg");
-  const auto count = [&](const std::string& cls) {
-    const std::regex re("class=\"" + cls + "\"");
-    return std::distance(std::sregex_iterator(svg.begin(), svg.end(), re), std::sregex_iterator());
-  };
-  EXPECT_EQ(count("path"), 7);
-  EXPECT_EQ(count("start"), 7);
-  EXPECT_EQ(count("goal"), 7);
+  EXPECT_EQ(count_class(svg, "path"), 7);
+  EXPECT_EQ(count_class(svg, "start"), 7);
+  EXPECT_EQ(count_class(svg, "goal"), 7);
   // recording: schema and column lines + 7 lines per tick, ticks 0..N
   const std::string rec = shoal::test::read_file(r.dir + "/recording.csv");
   EXPECT_EQ(static_cast<long>(std::count(rec.begin(), rec.end(), '\n')),
@@ -77,7 +77,7 @@ TEST(OneTroop, SevenProcessesArriveInFormationWithoutCollision) {
 }
 
 TEST(OneTroop, OneProcessHostingTheWholeTroopGivesTheSameRun) {
-  const auto per_robot = shoal_run({shoal::test::source_path("scenarios/one-troop.yaml")});
+  const auto per_robot = shared_run({shoal::test::source_path("scenarios/one-troop.yaml")});
   const auto per_troop =
       shoal_run({shoal::test::source_path("scenarios/one-troop.yaml"), "--agent-per-troop"});
   ASSERT_EQ(per_troop.exit_code, 0) << per_troop.output;
