@@ -115,17 +115,24 @@ TEST(Monitor, OnceJsonOfARealtimeRunMatchesItsReport) {
     monitored[t["id"].get<std::uint32_t>()] = t["robots"].get<std::size_t>();
   EXPECT_EQ(monitored, robots) << m.out;
 
-  // Rates: the run's achieved tick rate times the instances on each topic
-  // and partition, within 10 %.
-  const double hz = r.report["wall_clock"]["ticks_per_second"].get<double>();
+  // Counts: one sample per instance on each topic and partition for every
+  // tick of the window (the RunStatus samples the monitor took in it), within
+  // 10 %, and the rate is the window's count over its 2 s. Whether those rates
+  // match the run's achieved tick rate is a timing claim, which holds only
+  // while the loop keeps its pace through the window: `make bench` measures
+  // it on a quiet machine; it is not asserted here.
+  const double window_ticks = seen["window"]["ticks"].get<double>();
+  ASSERT_GT(window_ticks, 0) << m.out;
   const std::string prefix = "shoal/" + run_id + "/";
   std::size_t all = 0;
   const auto expect_rate = [&](const std::string& topic, const std::string& partition,
                                std::size_t instances) {
     const json* t = find_topic(seen, topic, prefix + partition);
     ASSERT_NE(t, nullptr) << topic << " in " << partition << " not reported:\n" << m.out;
-    EXPECT_NEAR((*t)["rate_hz"].get<double>(), hz * instances, 0.1 * hz * instances)
+    const double samples = (*t)["samples"].get<double>();
+    EXPECT_NEAR(samples, window_ticks * instances, 0.1 * window_ticks * instances)
         << topic << " in " << partition << ": " << t->dump();
+    EXPECT_DOUBLE_EQ((*t)["rate_hz"].get<double>(), samples / 2.0) << t->dump();
   };
   for (const auto& [troop, n] : robots) {
     expect_rate("shoal/robot_state", "troop/" + std::to_string(troop), n);
