@@ -11,10 +11,6 @@
 namespace shoal {
 namespace {
 
-using test::contains;
-using test::errors_of;
-using test::joined;
-using test::kBase;
 using test::only_error;
 using test::with;
 
