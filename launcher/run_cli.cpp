@@ -2,7 +2,6 @@
 #include "run_cli.h"
 
 #include <cstdint>
-#include <limits>
 #include <string>
 
 #include "cli_checks.h"
@@ -11,12 +10,6 @@
 #include "scenario/scenario_bounds.h"
 
 namespace shoal {
-namespace {
-
-constexpr std::uint64_t kMaxSeed = std::numeric_limits<std::uint64_t>::max();
-
-}  // namespace
-
 CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
   auto* run = app.add_subcommand("run", "run a scenario: simulator + one agent process per robot");
   run->add_option("scenario", o.scenario,
@@ -68,7 +61,7 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
       ->check(CLI::IsMember({"lorenz", "none", "keep-right"}));
   run->add_option("--seed", o.seed,
                   "overrides the scenario's seed (random_troops are drawn again from it)")
-      ->check(cli::integer_in(0, kMaxSeed, "a seed"));
+      ->check(cli::seed());
   run->add_flag("--no-coordinator", o.no_coordinator,
                 "never start shoal-coordinator: the leaders arbitrate by themselves");
   run->add_flag("--no-catch-up", o.no_catch_up,

@@ -1,7 +1,7 @@
 #pragma once
 // `shoal shm-clean`: removes the Fast DDS shared-memory files that killed or
 // finished processes left in /dev/shm, sparing every file a live process of
-// any program still uses (comm/shm_ports.h). `shoal run` does this at its end;
+// any program still uses (node/shm_ports.h). `shoal run` does this at its end;
 // this command is for what a killed launcher, or another program, left.
 #include <CLI/CLI.hpp>
 #include <vector>

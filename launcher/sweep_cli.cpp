@@ -2,14 +2,12 @@
 #include "sweep_cli.h"
 
 #include <cstdint>
-#include <limits>
 
 #include "cli_checks.h"
 
 namespace shoal {
 namespace {
 
-constexpr std::uint64_t kMaxSeed = std::numeric_limits<std::uint64_t>::max();
 // Bounds that catch a typo: far more threads than a machine has cores, far
 // more DDS runs than a sweep's sample needs.
 constexpr std::uint64_t kMaxJobs = 1024;
@@ -31,7 +29,7 @@ CLI::App* add_sweep_command(CLI::App& app, SweepOptions& o) {
   sweep->add_option("--domain", o.domain, "DDS domain of the confirmation runs")
       ->check(cli::domain_id());
   sweep->add_option("--seed", o.seed, "seed of the confirmation sample (default 42)")
-      ->check(cli::integer_in(0, kMaxSeed, "a seed"));
+      ->check(cli::seed());
   sweep->add_flag("--quick", o.quick, "90-degree steps and one speed ratio: a smoke test");
   sweep->add_flag("--no-catch-up", o.no_catch_up,
                   "catch_up: false in every cell: the cost of giving way, not made up");

@@ -8,8 +8,9 @@ pkg_check_modules(httplib REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(shoal_monitor_state STATIC monitor_state.cpp render_table.cpp render_json.cpp
             render_prometheus.cpp)
 target_include_directories(shoal_monitor_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# shoal::core for core/text's number formatter only.
 target_link_libraries(shoal_monitor_state PUBLIC nlohmann_json::nlohmann_json
-                      PRIVATE shoal::warnings)
+                      PRIVATE shoal::core shoal::warnings)
 
 add_library(shoal_monitor STATIC monitor_node.cpp monitor_command.cpp)
 add_library(shoal::monitor ALIAS shoal_monitor)

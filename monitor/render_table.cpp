@@ -2,10 +2,13 @@
 #include <sstream>
 
 #include "render.h"
+#include "text/number_text.h"
 
 namespace shoal::monitor {
 
 namespace {
+
+using text::fixed;
 
 // Columns padded to a width, left-aligned: a table that a terminal and a
 // diff both read.
@@ -27,12 +30,6 @@ class Row {
   std::ostringstream& o_;
   std::ostringstream line_;
 };
-
-std::string fixed(double v, int digits) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(digits) << v;
-  return o.str();
-}
 
 std::string dash_if_empty(const std::string& s) {
   return s.empty() ? "-" : s;

@@ -6,6 +6,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include "text/number_text.h"
 
@@ -55,6 +56,10 @@ CLI::Validator integer_in(std::uint64_t lo, std::uint64_t hi, const std::string&
 
 CLI::Validator domain_id() {
   return integer_in(0, kMaxDomainId, "a DDS domain id");
+}
+
+CLI::Validator seed() {
+  return integer_in(0, std::numeric_limits<std::uint64_t>::max(), "a seed");
 }
 
 CLI::Validator log_level() {

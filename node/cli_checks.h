@@ -27,6 +27,8 @@ CLI::Validator wait_seconds();
 CLI::Validator integer_in(std::uint64_t lo, std::uint64_t hi, const std::string& what);
 /// A DDS domain id, [0, kMaxDomainId] (core/scenario/scenario_bounds.h).
 CLI::Validator domain_id();
+/// A random seed: any unsigned 64-bit integer.
+CLI::Validator seed();
 /// A log level spdlog knows (trace, debug, info, warn, error, critical, off).
 CLI::Validator log_level();
 /// IPv4:PORT, the form --discovery-address takes.

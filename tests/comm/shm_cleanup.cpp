@@ -1,6 +1,6 @@
 // Once every test of this process has run (and destroyed its participants),
 // the closed shared-memory ports of its own domain are removed: Fast DDS
-// leaves them in /dev/shm (comm/shm_ports.h).
+// leaves them in /dev/shm (node/shm_ports.h).
 #include <gtest/gtest.h>
 
 #include "shm_ports.h"

@@ -31,7 +31,7 @@ using namespace shoal::test;
 namespace {
 
 /// This domain's Fast DDS files in /dev/shm: the shared-memory ports
-/// 7400 + 250 * domain .. + 249 (comm/shm_ports.h), segment and mutex.
+/// 7400 + 250 * domain .. + 249 (node/shm_ports.h), segment and mutex.
 std::set<std::string> domain_shm_files(int domain) {
   std::set<std::string> out;
   const int first = 7400 + 250 * domain;

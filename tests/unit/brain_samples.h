@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "formation/formation.h"
+#include "model/robot_state.h"
 #include "scenario/scenario_loader.h"
 #include "shipped_scenario.h"
-#include "world/robot_state.h"
 
 namespace shoal::test {
 
