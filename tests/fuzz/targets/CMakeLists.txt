@@ -10,7 +10,7 @@ set(fuzz_core_sources
     control/drive.cpp control/flocking.cpp control/sbc.cpp formation/formation.cpp
     geometry/polyline.cpp method/arbitration.cpp method/bypass_lane.cpp method/claim.cpp
     method/lobe_succession.cpp method/lobe_yield.cpp method/lorenz.cpp method/risk.cpp
-    method/troop_plan.cpp method/way_separation.cpp world/recording.cpp)
+    method/troop_plan.cpp method/way_separation.cpp text/number_text.cpp world/recording.cpp)
 list(TRANSFORM fuzz_core_sources PREPEND ${PROJECT_SOURCE_DIR}/core/)
 file(GLOB fuzz_scenario_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/scenario/*.cpp)
 add_library(shoal_fuzz_core STATIC ${fuzz_core_sources} ${fuzz_scenario_sources})
