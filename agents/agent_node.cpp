@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <random>
 
 #include "agent_report.h"
 #include "method/input_book.h"
@@ -59,12 +58,7 @@ bool AgentNode::rejoin_needed() const {
 // Everything this process made goes with the participant, and the peers drop
 // it; the new participant's handshakes start afresh, after the others'.
 void AgentNode::rejoin() {
-  std::string peers;
-  for (const auto& p : part_->dead_handshakes()) peers += (peers.empty() ? "" : ", ") + p;
-  spdlog::warn(
-      "the DDS-Security handshake with participant(s) {} is not done {} s after discovery "
-      "(Fast DDS 2.9.1 leaves it so for good): joining with a new participant ({} of {})",
-      peers, kHandshakeDeadAfterSeconds, joins_ + 1, kMaxJoins);
+  spdlog::warn(rejoin_warning(part_->dead_handshakes(), joins_ + 1));
   troops_.clear();
   robots_.clear();
   groups_in_.reset();
@@ -80,8 +74,7 @@ void AgentNode::rejoin() {
   scenario_.reset();
   parts_.reset();
   part_.reset();
-  std::mt19937 rng{std::random_device{}()};
-  const double wait_s = std::uniform_real_distribution<double>(0, kRejoinJitterSeconds)(rng);
+  const double wait_s = rejoin_pause_s();
   const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>(wait_s));
   while (!stop_ && Clock::now() < until) wake_.wait_until(until);

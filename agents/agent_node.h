@@ -30,15 +30,6 @@ struct AgentOptions {
   std::string run;              ///< the run to join; empty: the only one on the domain
 };
 
-/// How many participants a secure agent makes at most: one, and a new one
-/// each time a DDS-Security handshake with a peer died before it was wired
-/// (handshake_watch.h); the last one waits its full time and says Ready anyway.
-inline constexpr int kMaxJoins = 4;
-/// A new participant waits up to this long (uniformly drawn) before it is
-/// made: both ends of a dead handshake make one, and must not meet at the
-/// same moment again.
-inline constexpr double kRejoinJitterSeconds = 3.0;
-
 /// Thrown for a problem the user caused (wrong robot id, scenario mismatch).
 class AgentUsageError : public UserError {
  public:

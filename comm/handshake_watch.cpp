@@ -1,5 +1,6 @@
 #include "handshake_watch.h"
 
+#include <random>
 #include <sstream>
 
 namespace shoal {
@@ -46,6 +47,23 @@ std::vector<std::string> HandshakeWatch::dead(double after_s) const {
   for (const auto& [who, since] : pending_)
     if (since < before) out.push_back(who);
   return out;
+}
+
+double rejoin_pause_s() {
+  thread_local std::mt19937 rng{std::random_device{}()};
+  return std::uniform_real_distribution<double>(0, kRejoinJitterSeconds)(rng);
+}
+
+std::string rejoin_warning(const std::vector<std::string>& peers, int next_join) {
+  std::string who;
+  for (const auto& p : peers) who += (who.empty() ? "" : ", ") + p;
+  std::ostringstream o;
+  o << "the DDS-Security handshake with participant(s) " << who << " is not done "
+    << kHandshakeDeadAfterSeconds
+    << " s after discovery (Fast DDS 2.9.1 leaves it so for good): joining with a new "
+       "participant ("
+    << next_join << " of " << kMaxJoins << ")";
+  return o.str();
 }
 
 }  // namespace shoal

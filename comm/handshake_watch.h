@@ -15,6 +15,21 @@ namespace shoal {
 /// so within 1.3 s of discovery; one not done after 60 s never was.
 inline constexpr double kHandshakeDeadAfterSeconds = 8.0;
 
+/// How many participants a secure process makes at most: one, and a new one
+/// each time a DDS-Security handshake with a peer died before the process was
+/// wired; the last one waits its full time as before.
+inline constexpr int kMaxJoins = 4;
+/// A new participant waits up to this long (uniformly drawn) before it is
+/// made: both ends of a dead handshake make one, and must not meet at the
+/// same moment again.
+inline constexpr double kRejoinJitterSeconds = 3.0;
+
+/// A wait drawn uniformly in [0, kRejoinJitterSeconds).
+double rejoin_pause_s();
+/// What a process logs when it joins with participant number `next_join`
+/// because the handshakes with `peers` (GUID prefixes) are dead.
+std::string rejoin_warning(const std::vector<std::string>& peers, int next_join);
+
 /// The participant listener of a secure participant: which discovered
 /// participants it has not authenticated yet, and since when.
 ///

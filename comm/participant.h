@@ -196,6 +196,9 @@ class Participant {
   std::vector<std::string> dead_handshakes() const {
     return handshakes_ ? handshakes_->dead(kHandshakeDeadAfterSeconds) : std::vector<std::string>{};
   }
+  /// Secure: the listener that keeps dead_handshakes(); a listener set in its
+  /// place must pass it the participant events. Unsecured: null.
+  HandshakeWatch* handshake_watch() const { return handshakes_.get(); }
 
   /// A writer on `topic` in `partition`, with the QoS of the XML data_writer
   /// profile named `profile`.

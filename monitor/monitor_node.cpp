@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <thread>
 
 #include <spdlog/spdlog.h>
 
@@ -50,8 +51,9 @@ bool control_topic(const std::string& topic) {
 class DiscoveryListener : public DomainParticipantListener {
  public:
   explicit DiscoveryListener(MonitorNode& node) : node_(node) {}
-  void on_participant_discovery(DomainParticipant*,
+  void on_participant_discovery(DomainParticipant* p,
                                 rtps::ParticipantDiscoveryInfo&& info) override {
+    if (watch_) watch_->on_participant_discovery(p, rtps::ParticipantDiscoveryInfo(info));
     const std::string guid = text(info.info.m_guid.guidPrefix);
     if (guid == self_) return;
     using S = rtps::ParticipantDiscoveryInfo;
@@ -60,8 +62,12 @@ class DiscoveryListener : public DomainParticipantListener {
       return;
     }
     std::map<std::string, std::string> props;
-    for (const auto& p : info.info.m_properties) props[p.first()] = p.second();
+    for (const auto& kv : info.info.m_properties) props[kv.first()] = kv.second();
     node_.state_.participant(guid, info.info.m_participantName.to_string(), props);
+  }
+  void onParticipantAuthentication(DomainParticipant* p,
+                                   rtps::ParticipantAuthenticationInfo&& info) override {
+    if (watch_) watch_->onParticipantAuthentication(p, std::move(info));
   }
   void on_publisher_discovery(DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
     const auto& w = info.info;
@@ -83,6 +89,7 @@ class DiscoveryListener : public DomainParticipantListener {
     for (const auto& p : partitions) node_.wanted({topic, w.typeName().to_string(), p});
   }
   std::string self_;
+  HandshakeWatch* watch_ = nullptr;  ///< the participant's, secure only
   // writer GUID -> (topic, partitions), under node_.m_
   std::map<std::string, std::pair<std::string, std::vector<std::string>>> writers_;
 
@@ -124,7 +131,15 @@ SampleListener::Take taker(MonitorState& state, const std::string& topic,
 
 }  // namespace
 
-MonitorNode::MonitorNode(const DdsOptions& dds, MonitorState& state) : state_(state) {
+MonitorNode::MonitorNode(const DdsOptions& dds, MonitorState& state) : dds_(dds), state_(state) {
+  join();
+}
+
+MonitorNode::~MonitorNode() {
+  leave();
+}
+
+void MonitorNode::join() {
   discovery_ = std::make_unique<DiscoveryListener>(*this);
   // Made disabled, so that the listener is in place before discovery starts
   // and no participant that is already there goes unseen.
@@ -133,7 +148,7 @@ MonitorNode::MonitorNode(const DdsOptions& dds, MonitorState& state) : state_(st
   f->get_qos(fq);
   fq.entity_factory().autoenable_created_entities = false;
   f->set_qos(fq);
-  DdsOptions o = dds;
+  DdsOptions o = dds_;
   if (o.name.empty()) o.name = "shoal-monitor";
   try {
     part_ = std::make_unique<Participant>(o);
@@ -144,19 +159,52 @@ MonitorNode::MonitorNode(const DdsOptions& dds, MonitorState& state) : state_(st
   }
   fq.entity_factory().autoenable_created_entities = true;
   f->set_qos(fq);
+  ++joins_;
   discovery_->self_ = part_->guid();
+  discovery_->watch_ = part_->handshake_watch();
   part_->raw()->set_listener(discovery_.get(), StatusMask::none());
   if (part_->raw()->enable() != ReturnCode_t::RETCODE_OK)
     throw DdsError("cannot enable the monitor's participant on domain " + std::to_string(o.domain));
 }
 
-MonitorNode::~MonitorNode() {
+// Everything made goes with the participant; what the state learnt stays.
+void MonitorNode::leave() {
   // Readers go before their listeners, the participant before the listener.
   if (part_) {
     part_->raw()->set_listener(nullptr);
     part_->raw()->delete_contained_entities();
   }
   part_.reset();
+  std::lock_guard lk(m_);
+  pending_.clear();
+  made_keys_.clear();
+  made_.clear();
+  subscribers_.clear();
+  topics_.clear();
+  types_.clear();
+  listeners_.clear();
+}
+
+// Wired: a run is running and every reader on its data matches every writer
+// discovered there. Until then a dead handshake may be what is missing.
+bool MonitorNode::wired() const {
+  return !state_.started_runs().empty() && data_readers() > 0 &&
+         data_readers_matched() == data_readers();
+}
+
+// As a secure agent does (comm/handshake_watch.h): a handshake with one of
+// Shoal's processes that Fast DDS 2.9.1 left unfinished is only ever done by
+// a new participant. Foreign participants (another CA's) are not waited for.
+void MonitorNode::rejoin_if_a_handshake_died() {
+  if (joins_ >= kMaxJoins || wired()) return;
+  std::vector<std::string> dead;
+  for (const auto& p : part_->dead_handshakes())
+    if (state_.is_shoal(p)) dead.push_back(p);
+  if (dead.empty()) return;
+  spdlog::warn(rejoin_warning(dead, joins_ + 1));
+  leave();
+  std::this_thread::sleep_for(std::chrono::duration<double>(rejoin_pause_s()));
+  join();
 }
 
 Seconds MonitorNode::now() const {
@@ -172,6 +220,7 @@ void MonitorNode::wanted(Wanted w) {
 }
 
 void MonitorNode::poll() {
+  rejoin_if_a_handshake_died();
   std::vector<Wanted> todo;
   {
     std::lock_guard lk(m_);

@@ -52,13 +52,19 @@ class MonitorNode {
     eprosima::fastdds::dds::DataReader* reader;
   };
   friend class DiscoveryListener;
+  void join();
+  void leave();
+  bool wired() const;
+  void rejoin_if_a_handshake_died();
   void wanted(Wanted w);
   void make_reader(const Wanted& w);
   eprosima::fastdds::dds::Subscriber* subscriber(const std::string& partition);
   eprosima::fastdds::dds::Topic* topic(const std::string& name, const std::string& type);
   std::size_t writers_on(const std::string& topic, const std::string& partition) const;
 
+  const DdsOptions dds_;
   MonitorState& state_;
+  int joins_ = 0;  ///< participants made so far (secure: a dead handshake makes a new one)
   std::atomic<std::size_t> writers_discovered_{0};
   const std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
   std::unique_ptr<DiscoveryListener> discovery_;

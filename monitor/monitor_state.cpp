@@ -97,6 +97,7 @@ void MonitorState::participant(const std::string& guid, const std::string& name,
   const Role r = role_of(name);
   p.role = r.role;
   p.of = r.of;
+  saw_shoal_ = saw_shoal_ || !p.role.empty();
   const auto prop = [&](const char* key) {
     const auto it = properties.find(key);
     return it == properties.end() ? std::string() : it->second;
@@ -118,6 +119,7 @@ void MonitorState::writer(const std::string& guid, const std::string& participan
   writers_[guid] = {participant_guid, topic, partitions};
   for (const auto& part : partitions) {
     const auto rp = split_partition(part);
+    saw_shoal_ = saw_shoal_ || rp.has_value();
     if (!rp || !wants(rp->run)) continue;
     topics_[{topic, part}];  // listed (0 Hz) from the moment a writer is seen
     auto it = participants_.find(participant_guid);
@@ -132,12 +134,13 @@ void MonitorState::writer_gone(const std::string& guid) {
 
 bool MonitorState::saw_shoal() const {
   std::lock_guard lk(m_);
-  for (const auto& [g, p] : participants_)
-    if (!p.role.empty()) return true;
-  for (const auto& [g, w] : writers_)
-    for (const auto& part : w.partitions)
-      if (split_partition(part)) return true;
-  return false;
+  return saw_shoal_;
+}
+
+bool MonitorState::is_shoal(const std::string& guid) const {
+  std::lock_guard lk(m_);
+  const auto it = participants_.find(guid);
+  return it != participants_.end() && !it->second.role.empty();
 }
 
 void MonitorState::scenario(const std::string& id, const std::string& name, const std::string& mode,

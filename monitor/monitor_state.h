@@ -113,9 +113,12 @@ class MonitorState {
   void writer(const std::string& guid, const std::string& participant_guid,
               const std::string& topic, const std::vector<std::string>& partitions);
   void writer_gone(const std::string& guid);
-  /// Whether anything of Shoal has been seen: a shoal-* participant or a
-  /// writer in a Shoal partition.
+  /// Whether anything of Shoal has been seen, even if it has gone since: a
+  /// shoal-* participant or a writer in a Shoal partition.
   bool saw_shoal() const;
+  /// Whether participant `guid` (discovered, not gone) is one of Shoal's
+  /// processes, by its name.
+  bool is_shoal(const std::string& guid) const;
 
   // What the run's own samples say.
   void scenario(const std::string& run, const std::string& name, const std::string& mode,
@@ -187,6 +190,7 @@ class MonitorState {
   const double window_s_;
   mutable std::mutex m_;
   std::map<std::string, ParticipantView> participants_;
+  bool saw_shoal_ = false;  ///< participants_ forgets those that went
   std::map<std::string, Writer> writers_;
   std::map<std::string, Run> runs_;
   std::map<std::pair<std::string, std::string>, Topic> topics_;

@@ -133,6 +133,10 @@ int main(int argc, char** argv) {
   app.add_option("--troop", o.troop);
   app.add_option("--own-troop", o.own_troop);
   app.add_option("--profile", o.dds.profile_file);
+  // Another CA's participant named as one of Shoal's processes: a secure
+  // monitor takes its unfinished handshake for a dead one.
+  o.dds.name = "intruder";
+  app.add_option("--name", o.dds.name, "its participant's name (default intruder)");
   shoal::add_security_options(app, o.dds, "");
   try {
     app.parse(argc, argv);
@@ -144,7 +148,6 @@ int main(int argc, char** argv) {
   const shoal::StopOnSignal on_signal([&] { stop = true; });
   json r;
   try {
-    o.dds.name = "intruder";
     shoal::Participant p(o.dds);
     r["participant"] = true;
     r.update(o.mode == "command" ? command_mode(p, o, stop) : partition_mode(p, o, stop));
