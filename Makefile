@@ -4,7 +4,7 @@ JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo $(if $(CI),-DSHOAL_WERROR=ON,)
 SCENARIO ?=
 
-.PHONY: all deps configure build demo test test-unit test-sanitize bench bench-faults fuzz format format-check lint clean
+.PHONY: all deps configure build demo test test-unit test-sanitize bench bench-faults fuzz format format-check docs-check lint clean
 
 all: build
 
@@ -64,12 +64,17 @@ format:
 format-check:
 	@clang-format --dry-run -Werror $$(git ls-files '*.cpp' '*.h')
 
-# The format check, then clang-tidy (.clang-tidy: bugprone, performance, and
+# Fails when code or docs cite a section of a docs page, by its quoted
+# name, that the page does not have (tools/check_doc_refs.py).
+docs-check:
+	@tools/check_doc_refs.py
+
+# The format check, the docs check, then clang-tidy (.clang-tidy: bugprone, performance, and
 # no function over 120 lines) over the product's sources, not the tests. It
 # needs the build for compile_commands.json and the generated IDL headers.
-LINT_SOURCES = $$(git ls-files 'core/*.cpp' 'comm/*.cpp' 'agents/*.cpp' 'coordinator/*.cpp' \
-	'simulator/*.cpp' 'monitor/*.cpp' 'launcher/*.cpp')
-lint: format-check build
+LINT_SOURCES = $$(git ls-files 'core/*.cpp' 'comm/*.cpp' 'node/*.cpp' 'agents/*.cpp' \
+	'coordinator/*.cpp' 'simulator/*.cpp' 'monitor/*.cpp' 'launcher/*.cpp')
+lint: format-check docs-check build
 	@run-clang-tidy -p $(BUILD) -j$(JOBS) -quiet $(LINT_SOURCES) >$(BUILD)/lint.log 2>&1 \
 		|| { sed 's/\x1b\[[0-9;]*m//g' $(BUILD)/lint.log | grep -aE '(warning|error): ' | sort -u; \
 		     echo "lint: clang-tidy findings above (whole log: $(BUILD)/lint.log)"; exit 1; }

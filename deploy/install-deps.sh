@@ -30,6 +30,8 @@ packages=(
   openssl
   # tests/fuzz: libFuzzer and clang's sanitizer runtimes (build-fuzz), ccache for its builds
   clang-14 libclang-rt-14-dev ccache
+  # make lint: the format check, clang-tidy (run-clang-tidy), the docs check (python3)
+  clang-format clang-tidy python3
 )
 
 missing=()

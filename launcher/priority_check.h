@@ -13,7 +13,7 @@ SoloRun run_alone(const Scenario& s, TroopId troop);
 /// Every troop of s run alone, once.
 SoloRuns run_each_alone(const Scenario& s);
 
-/// The priority troop must not notice the other troop (docs/algorithm.md
+/// The priority troop must not notice the other troop (docs/method.md
 /// "Priority": it never changes what it does). This compares the priority troop of the run's
 /// first decision with its run alone (in `solos`), and adds to report["summary"]:
 /// `priority_troop`, `priority_deviation` (m: the largest distance, over its

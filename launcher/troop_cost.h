@@ -1,6 +1,6 @@
 #pragma once
 // What meeting another troop cost each troop: time, path and heading, against
-// the same troop run alone (docs/report.md "Figures the launcher adds").
+// the same troop run alone (docs/report.md "Figures `shoal run` adds").
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

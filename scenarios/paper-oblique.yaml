@@ -1,7 +1,7 @@
 # The paper's third experiment: an oblique meeting, alpha = 5 pi / 4. Troop 2
 # (3 robots, 0.10 m/s, heading east) has priority; troop 1 (4 robots,
 # 0.08 m/s) comes from the north-east heading south-west and avoids it as
-# the Lorenz bypass decides (a split, or one lobe: docs/algorithm.md).
+# the Lorenz bypass decides (a split, or one lobe: docs/method.md).
 # Schema: docs/scenario.md.
 name: paper-oblique
 dt: 0.05

@@ -1,9 +1,9 @@
 #pragma once
-// When the simulator declares the coordinator lost (docs/faults.md "The
-// coordinator"). Leaders wait, in lockstep, for the coordinator's answer to
-// the samples of k - 1; once RunStatus(k) says it is lost they decide with
-// their own fallback. Two silences make it lost, each of half the robots'
-// loss timeout, so that it is lost before any robot that waits on it:
+// When the simulator declares the coordinator lost (docs/faults.md "Kills",
+// docs/method.md "What stays from two troops"). Leaders wait, in lockstep, for the coordinator's
+// answer to the samples of k - 1; once RunStatus(k) says it is lost they decide with their own
+// fallback. Two silences make it lost, each of half the robots' loss timeout, so that it is lost
+// before any robot that waits on it:
 // - an unanswered stamp: counted from when that stamp became answerable (the
 //   tick after it went out), or from its last answer if that came later;
 // - nothing at all: a coordinator with every stamp answered still sends its

@@ -23,7 +23,7 @@ struct Avoided {
   bool active = false;  ///< true when a ray was below d_avoid
 };
 
-/// The safety layer (docs/algorithm.md "Local avoidance"): when any ray is below d_avoid it
+/// The safety layer (docs/method.md "Local avoidance"): when any ray is below d_avoid it
 /// adds a turn away from the nearer side and scales the forward speed down with
 /// the front rays' proximity, to 0 with 30 % of d_avoid still free (a robot
 /// never drives into what it sees ahead, and stops short of touching it).

@@ -20,7 +20,7 @@ struct WheelSpeeds {
 WheelSpeeds to_wheels(const Twist& u, double half_axle);
 Twist from_wheels(const WheelSpeeds& s, double half_axle);
 
-/// Curvature-preserving saturation (docs/algorithm.md "Drive limits"): cap |kappa| at
+/// Curvature-preserving saturation (docs/method.md "Drive limits"): cap |kappa| at
 /// 1/b (the only step that changes kappa), stop when v < 0, then scale v and w
 /// by one common factor so that both wheels and v respect their limits.
 Twist saturate(const Twist& desired, const DriveLimits& lim);

@@ -4,7 +4,7 @@
 
 namespace shoal {
 
-/// The modified SBC of a bypass (docs/algorithm.md "Lorenz bypass"): the bearing to the
+/// The modified SBC of a bypass (docs/method.md "Lorenz bypass"): the bearing to the
 /// sub-leader k is measured in the world frame against a fixed reference
 /// heading theta_f, so the subgroup does not swing round as its sub-leader
 /// turns. phi = atan2(P_j - p_k), psi' = wrap(phi - theta_f), gamma = phi - theta_j,

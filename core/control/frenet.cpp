@@ -22,7 +22,7 @@ FrenetErrors PathFollower::errors(const Pose2& pose) const {
 }
 
 Twist PathFollower::step(const Pose2& pose, double v, double dt) {
-  // The Frenet law (docs/algorithm.md "Path following"), evaluated at the current s_; the target
+  // The Frenet law (docs/method.md "Path following"), evaluated at the current s_; the target
   // then advances by s_dot dt, clamped to the path.
   const FrenetErrors e = errors(pose);
   const double kappa = path_.curvature(s_);

@@ -16,7 +16,7 @@ struct FrenetErrors {
   double theta_tilde = 0;  ///< heading error (rad)
 };
 
-/// Path following in the Frenet frame (docs/algorithm.md "Path following"): a virtual target
+/// Path following in the Frenet frame (docs/method.md "Path following"): a virtual target
 /// moves along the path; step() returns the unicycle command for speed v and
 /// advances the target by s_dot * dt. Saturation is the caller's.
 class PathFollower {

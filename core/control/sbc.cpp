@@ -17,7 +17,7 @@ Vec2 slot_point(const Pose2& leader, const Slot& slot) {
 
 Twist sbc_law(const Pose2& leader, const Twist& leader_u, const Pose2& follower, const Slot& slot,
               const SbcGains& g) {
-  // The l-psi law (docs/algorithm.md "Formation law"), non-singular form: with gamma = theta_i +
+  // The l-psi law (docs/method.md "Formation law"), non-singular form: with gamma = theta_i +
   // psi - theta_j, (A, B) are the demanded radial and tangential speeds of the control point in the
   // leader-to-follower frame, rotated into the follower's body frame: v_j = A cos gamma - B sin
   // gamma, d w_j = A sin gamma + B cos gamma.

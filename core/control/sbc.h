@@ -23,12 +23,12 @@ Vec2 control_point(const Pose2& p, double d);
 /// Where the law wants the follower's control point: p_i + l (cos, sin)(theta_i + psi).
 Vec2 slot_point(const Pose2& leader, const Slot& slot);
 
-/// The raw SBC (l-psi) law (docs/algorithm.md "Formation law"), non-singular form,
+/// The raw SBC (l-psi) law (docs/method.md "Formation law"), non-singular form,
 /// before any saturation. leader_u is the leader's current (v, w).
 Twist sbc_law(const Pose2& leader, const Twist& leader_u, const Pose2& follower, const Slot& slot,
               const SbcGains& g);
 
-/// The forward-turn rule for a law demanding v < 0 (docs/algorithm.md "Formation law"): turn
+/// The forward-turn rule for a law demanding v < 0 (docs/method.md "Formation law"): turn
 /// forward on the tightest arc toward `demanded` (the point the law wants the control point at)
 /// when it is more than reverse_radius away, else stop; then saturate().
 Twist no_reverse(const Twist& law, const Pose2& follower, const Vec2& demanded, const SbcGains& g,

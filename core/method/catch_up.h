@@ -8,7 +8,7 @@ namespace shoal {
 /// late on its schedule. Back in formation on its route (`reaching`), its
 /// leader may drive faster than its cruise speed to make the time up, when
 /// the scenario allows it (`catch_up`, on unless the scenario or
-/// `shoal run --no-catch-up` says false): docs/algorithm.md "Catching up".
+/// `shoal run --no-catch-up` says false): docs/method.md "Catching up".
 
 /// Of v_max, the fastest a catching-up leader drives: its followers hold
 /// their slots with the formation law and need room to close their errors.

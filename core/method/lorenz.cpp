@@ -1,4 +1,4 @@
-// The Lorenz bypass (docs/algorithm.md "Lorenz bypass"): the first lobe of the Lorenz
+// The Lorenz bypass (docs/method.md "Lorenz bypass"): the first lobe of the Lorenz
 // system up to its apogee, the meeting-angle sectors, sigma(alpha), and the
 // scaled, trimmed sub-leader path that takes a whole subgroup clear of the
 // priority troop's corridor.

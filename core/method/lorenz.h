@@ -6,7 +6,7 @@
 
 namespace shoal {
 
-/// The Lorenz system (docs/algorithm.md "Lorenz bypass"): x' = sigma (y - x),
+/// The Lorenz system (docs/method.md "Lorenz bypass"): x' = sigma (y - x),
 /// y' = x (r - z) - y, z' = x y - b z, r = 28, b = 8/3, from (0.2, 0.2, 0),
 /// integrated with RK4 at dt = 1e-3 until the first apogee: the first local
 /// maximum of sqrt(x^2 + y^2) once it exceeds 1. Only (x, y) are returned,
@@ -16,7 +16,7 @@ std::vector<Vec2> lorenz_to_first_apogee(double sigma);
 /// sigma(alpha) = sigma_min + (sigma_max - sigma_min) (1 - cos alpha) / 2.
 double sigma_of_alpha(double alpha, double sigma_min = 1.0, double sigma_max = 30.0);
 
-/// Meeting-angle sectors (docs/algorithm.md "Lorenz bypass"), half-open, alpha in [0, 2 pi):
+/// Meeting-angle sectors (docs/method.md "Lorenz bypass"), half-open, alpha in [0, 2 pi):
 /// frontal [pi/2 + d, 3pi/2 - d]; crossing [pi/2 - d, pi/2 + d) and
 /// (3pi/2 - d, 3pi/2 + d]; same direction otherwise.
 enum class Sector { frontal, crossing, same_direction };

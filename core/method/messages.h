@@ -8,7 +8,7 @@
 
 namespace shoal {
 
-/// The troop's phase (docs/algorithm.md "Phases").
+/// The troop's phase (docs/method.md "Phases").
 enum class TroopMode : std::uint8_t {
   maintenance = 0,
   bifurcation = 1,
@@ -24,7 +24,7 @@ inline bool in_formation(TroopMode m) {
   return m == TroopMode::maintenance || m == TroopMode::reaching;
 }
 
-/// How a troop answers a conflict (docs/algorithm.md "Phases", "Other sectors").
+/// How a troop answers a conflict (docs/method.md "Phases", "Other sectors").
 enum class Maneuver : std::uint8_t {
   none = 0,        ///< no conflict, or the priority troop (it never changes)
   pending = 1,     ///< non-priority, frontal or overtaken: bypass planned, not started
@@ -99,7 +99,7 @@ struct LocalInfo {
   Maneuver maneuver = Maneuver::none;
   TroopId peer = 0;               ///< the troop it is in conflict with (risk)
   std::uint64_t epoch = 0;        ///< decision epoch: the tick it was taken + 1; 0 none
-  double f_self = 0, f_peer = 0;  ///< priority f of the decision (docs/algorithm.md "Priority")
+  double f_self = 0, f_peer = 0;  ///< priority f of the decision (docs/method.md "Priority")
   double alpha = 0;               ///< meeting angle (rad)
   double sigma = 0;               ///< Lorenz sigma(alpha)
   Vec2 forward = Vec2::UnitX();   ///< f of the bypass

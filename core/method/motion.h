@@ -62,7 +62,7 @@ std::size_t robot_index(const TroopSpec& t, RobotId id);
 /// formation, placed at the target).
 double formation_radius(const Scenario& s, const TroopSpec& t);
 
-/// How one robot moves on its troop's plan (docs/algorithm.md "Lorenz bypass",
+/// How one robot moves on its troop's plan (docs/method.md "Lorenz bypass",
 /// "Proximity sets and reunion", "Route following"): the leader on its route (straight,
 /// shifted, or a detour round a parked troop), followers in their slots or
 /// flocking, sub-leaders on their bypass paths, every robot of a parking troop

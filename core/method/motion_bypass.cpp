@@ -1,5 +1,5 @@
 // How a sub-leader drives its bypass: its Lorenz lobe, the turn onto its lane
-// and the lane (docs/algorithm.md "Bypass"), to the lane's end, where it holds
+// and the lane (docs/method.md "Bypass"), to the lane's end, where it holds
 // until its troop reunites.
 #include <algorithm>
 

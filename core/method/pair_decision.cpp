@@ -50,7 +50,7 @@ const GroupInfo* PairDecision::decide(LocalInfo& p, const Observation& obs, cons
   const double v_ceiling = speed_ceiling(0, scenario_.drive);
   const PriorityWeights w;
   const GroupInfo* peer = nullptr;
-  // Only the pair stamped k - 1 decides (docs/algorithm.md "Priority"): the peer decides from the
+  // Only the pair stamped k - 1 decides (docs/method.md "Priority"): the peer decides from the
   // very same pair. An older sample (realtime delivers the newest it has) decides
   // nothing: the leader holds.
   const auto fresh = [&](const GroupInfo& g) {

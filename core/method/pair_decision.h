@@ -13,7 +13,7 @@ namespace shoal {
 struct Observation;
 class TroopMotion;
 
-/// The two-troop decision (docs/algorithm.md "Virtual circles and
+/// The two-troop decision (docs/method.md "Virtual circles and
 /// risk", "Priority", "Who decides" and "Risk"): a leader raises a risk against the first fresh
 /// peer sample, decides priority (or inherits the peer's decision), latches how
 /// the non-priority troop answers, clears the risk, and, as that troop, plans

@@ -12,7 +12,7 @@ namespace shoal {
 
 struct Observation;
 
-/// Unification (docs/algorithm.md "Proximity sets and reunion", "Unification"): the leader splits
+/// Unification (docs/method.md "Proximity sets and reunion", "Unification"): the leader splits
 /// its troop into proximity sets, gives each set a leader and each robot its role, routes sets
 /// round parked troops and holds those whose way to their slot crosses a moving troop's corridor.
 /// Remembers each robot's last way round.

@@ -1,4 +1,4 @@
-// Congestion risk between troops and the priority group (docs/algorithm.md
+// Congestion risk between troops and the priority group (docs/method.md
 // "Virtual circles and risk", "Priority"): virtual circles, their closest approach, the meeting
 // angle and the priority score.
 #include "method/risk.h"

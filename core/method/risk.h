@@ -6,7 +6,7 @@
 
 namespace shoal {
 
-/// A troop's virtual circle (docs/algorithm.md "Virtual circles and risk"): centre at the hull
+/// A troop's virtual circle (docs/method.md "Virtual circles and risk"): centre at the hull
 /// centroid, radius hull radius + R_g, moving with its leader's velocity.
 struct VirtualCircle {
   Vec2 centre = Vec2::Zero();
@@ -66,7 +66,7 @@ struct PriorityWeights {
   double w_v = 1.0 / 3, w_d = 1.0 / 3, w_e = 1.0 / 3;
 };
 /// f_i = w_v (v_i / V_m) + w_d (d_i / d_mi) + w_e (E_i / (n_i e_0)), with v_i the
-/// troop's cruise speed and V_m the straight-line speed ceiling (docs/algorithm.md "Priority").
+/// troop's cruise speed and V_m the straight-line speed ceiling (docs/method.md "Priority").
 double priority_score(const GroupInfo& g, double v_ceiling, double e0, const PriorityWeights& w);
 /// The troop of larger f; ties go to the lower troop id.
 TroopId priority_troop(const GroupInfo& a, const GroupInfo& b, double v_ceiling, double e0,

@@ -64,7 +64,7 @@ struct Needs {
 /// k - 1 (the leader's LocalInfo; the leader its own), so a decision reaches
 /// the whole troop at the same tick. The troop's leader (the first robot not
 /// lost) also runs the troop's side of the method: risk, priority, the
-/// bypass, unification (docs/algorithm.md "The laws"), and publishes the plan.
+/// bypass, unification (docs/method.md "The laws"), and publishes the plan.
 /// The brain wires its parts: the strategy's rules, the two-troop decision,
 /// the cluster role, the troop's motion and its reunion.
 class TroopBrain {

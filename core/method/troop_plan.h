@@ -8,7 +8,7 @@
 
 namespace shoal {
 
-/// P's swept corridor as N sees it (docs/algorithm.md "Bypass", "Corridor").
+/// P's swept corridor as N sees it (docs/method.md "Bypass", "Corridor").
 struct Corridor {
   Vec2 centre = Vec2::Zero();  ///< P's hull centroid, on the centre line
   Vec2 dir = Vec2::UnitX();    ///< v_P / |v_P| (P's heading when it stands still)
@@ -24,7 +24,7 @@ RiskParams risk_params(const Scenario& s);
 
 /// A candidate bypass for the non-priority troop at this tick: sides from the
 /// robots' current positions, sub-leaders, their Lorenz paths, the assignment
-/// of every robot, and whether it is time to start (docs/algorithm.md "Bypass", "When").
+/// of every robot, and whether it is time to start (docs/method.md "Bypass", "When").
 struct BypassCandidate {
   Maneuver maneuver = Maneuver::split;  ///< split or one_lobe
   Vec2 forward = Vec2::UnitX();
@@ -45,8 +45,8 @@ BypassCandidate plan_troop_bypass(const Scenario& s, const TroopSpec& t,
                                   const std::vector<RobotState>& troop, const GroupInfo& p,
                                   double alpha, const BypassSettings& settings);
 
-/// The synchronised speed of a sub-leader (docs/method.md "Temporal
-/// synchronisation"): remaining arc over the time before P's front reaches its
+/// The synchronised speed of a sub-leader (docs/method.md
+/// "Synchronised speed"): remaining arc over the time before P's front reaches its
 /// apogee station, clamped to [floor, ceiling] (the floor is its cruise speed:
 /// early, it drives on along its lane; the ceiling is lobe_speed_ceiling's).
 double synchronised_speed(double remaining_arc, double ceiling, const Corridor& c,
@@ -125,7 +125,7 @@ bool must_park_among(const GroupInfo& n, const GroupInfo& p, double clearance, d
 /// Either of the pair parks among the other: the pair raises no troop risk.
 bool parking_pair(const GroupInfo& a, const GroupInfo& b, double clearance);
 
-/// Whether the risk a decision answers has cleared (docs/algorithm.md
+/// Whether the risk a decision answers has cleared (docs/method.md
 /// "Clearing"): P has passed N (not for a follower, behind P by design); or
 /// the circles part and the pair raises no risk, neither as N moves now nor as
 /// it will move on toward its target; or P has arrived clear of N's way, or
@@ -138,7 +138,7 @@ bool parking_pair(const GroupInfo& a, const GroupInfo& b, double clearance);
 bool decision_cleared(const GroupInfo& p, const GroupInfo& n, bool follows, const RiskParams& rp,
                       double body_radius, bool parks = true);
 
-/// How the non-priority troop n answers p (docs/algorithm.md "Lorenz bypass"
+/// How the non-priority troop n answers p (docs/method.md "Lorenz bypass"
 /// and "Other sectors"): a function of the decision pair and the latched
 /// angle alone, so both leaders know it. Crossing: yield. Same direction: yield
 /// when n converges on p's line and can still stop short of its corridor,

@@ -6,7 +6,7 @@
 
 namespace shoal {
 
-/// Proximity sets (docs/algorithm.md "Proximity sets and reunion"): robots whose proximity circles
+/// Proximity sets (docs/method.md "Proximity sets and reunion"): robots whose proximity circles
 /// of radius r_p overlap (centre distance < 2 r_p) are in one set, transitively (union-find). Lost
 /// robots are left out. Returns, for each input robot, its set index (sets numbered by their first
 /// member's position in the input), or -1 for a lost robot.

@@ -3,7 +3,7 @@
 
 namespace shoal {
 
-/// Two troops' ways in space and time (docs/algorithm.md "Released as the
+/// Two troops' ways in space and time (docs/method.md "Released as the
 /// ways part"): each troop's hull carried rigidly along a straight line at a
 /// constant speed. The troop that gives way, N, drives toward its target at
 /// its cruise speed from now on; the priority troop P drives on along its

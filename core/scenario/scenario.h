@@ -27,7 +27,7 @@ struct TroopSpec {
   Formation formation;
 };
 
-/// Method parameters (docs/algorithm.md) that a scenario may override.
+/// Method parameters (docs/method.md) that a scenario may override.
 struct MethodParams {
   double arrive_radius = 0.03;  ///< m
   double arrive_speed = 0.001;  ///< m/s
@@ -35,7 +35,7 @@ struct MethodParams {
   double r_proximity = 0.12;    ///< m (unification, formation connectivity)
 };
 
-/// How troops answer a congestion risk (docs/algorithm.md "The laws").
+/// How troops answer a congestion risk (docs/method.md "The laws").
 enum class Strategy : std::uint8_t {
   lorenz,      ///< the paper's method: priority troop, Lorenz bypass, reunification
   none,        ///< formation and local avoidance only

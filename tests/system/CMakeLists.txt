@@ -10,8 +10,10 @@ target_compile_definitions(shoal_system_support PUBLIC
 add_dependencies(shoal_system_support shoal shoal-sim shoal-agent shoal-coordinator
                  shoal-test-foreign-fastdds shoal-test-cyclone)
 
-# The realtime test measures the achieved tick rate: it runs alone (RUN_SERIAL),
-# so a lockstep test hogging both cores cannot slow it.
+# The realtime tests run alone (RUN_SERIAL): a realtime run keeps to the wall
+# clock, and beside lockstep tests hogging both cores its agents miss ticks and
+# its command watchdog stops robots, so whether it arrives would depend on the
+# load. They assert on the outcome only, never on the rate achieved.
 file(GLOB system_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(REMOVE_ITEM system_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_realtime.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/test_many_troops.cpp
@@ -44,7 +46,7 @@ target_link_libraries(shoal_swarm_tests PRIVATE shoal_system_support GTest::gtes
 gtest_discover_tests(shoal_swarm_tests PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600
                      DISCOVERY_TIMEOUT 60)
 
-# shoal monitor measures topic rates of a realtime run: alone, as the realtime test.
+# shoal monitor watches realtime runs: alone, as the realtime test.
 add_executable(shoal_monitor_tests test_monitor.cpp)
 # The Prometheus test scrapes /metrics with cpp-httplib's client (pkg-config only in Debian).
 find_package(PkgConfig REQUIRED)

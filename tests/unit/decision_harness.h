@@ -1,5 +1,5 @@
 #pragma once
-// The harness of the two-leader decision tests (docs/algorithm.md "Priority"):
+// The harness of the two-leader decision tests (docs/method.md "Priority"):
 // real TroopBrains stepping a World in-process, one brain per robot, the
 // leader's LocalInfo of tick k handed to its troop for k + 1, and each
 // leader's GroupInfo of tick k handed to the other leaders for k + 1 unless a
@@ -160,7 +160,7 @@ inline bool same_plan(const LocalInfo& a, const LocalInfo& b) {
   return true;
 }
 
-/// The priority invariants (docs/algorithm.md "Priority") at every tick of a two-troop run.
+/// The priority invariants (docs/method.md "Priority") at every tick of a two-troop run.
 /// `priority` is the troop that must get priority.
 inline void check_two_leader_run(const Harness& h, TroopId priority, TroopId other) {
   const auto& locals = h.locals();

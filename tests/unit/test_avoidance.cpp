@@ -1,5 +1,5 @@
 // Unit tests of core/control/avoidance: local collision avoidance on the
-// robot's rays (docs/algorithm.md "The laws").
+// robot's rays (docs/method.md "The laws").
 #include <gtest/gtest.h>
 
 #include <cmath>

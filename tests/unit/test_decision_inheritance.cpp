@@ -1,6 +1,6 @@
 // A leader without a decision of its own inherits the one its peer echoes in
 // GroupInfo; without its peer's sample, or with only a stale one, it holds and
-// decides nothing new (docs/algorithm.md "Priority").
+// decides nothing new (docs/method.md "Priority").
 #include <gtest/gtest.h>
 
 #include <utility>

@@ -1,5 +1,5 @@
 // Unit tests of core/control/energy: the power formula and a stopped robot's
-// idle draw (docs/algorithm.md "The laws").
+// idle draw (docs/method.md "The laws").
 #include <gtest/gtest.h>
 
 #include "control/energy.h"

@@ -1,6 +1,6 @@
 // Unit tests of core/control/frenet: the path follower's errors in the path
 // frame, its Lyapunov function, and convergence on circles and filleted
-// corners (docs/algorithm.md "The laws").
+// corners (docs/method.md "The laws").
 #include <gtest/gtest.h>
 
 #include <algorithm>

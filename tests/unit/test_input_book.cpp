@@ -1,7 +1,7 @@
 // Unit tests of core/method/input_book with a coordinator in the run: in
 // lockstep a leader waits for the coordinator's answer to the samples of
 // k - 1, takes its Arbitrations, and stops waiting once the simulator has
-// declared the coordinator lost (docs/algorithm.md "More than two troops",
+// declared the coordinator lost (docs/method.md "What stays from two troops",
 // "Who arbitrates"; docs/architecture.md "Start and loss").
 #include <gtest/gtest.h>
 

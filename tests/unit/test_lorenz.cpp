@@ -1,5 +1,5 @@
 // Unit tests of core/method/lorenz: the first Lorenz lobe, sigma(alpha), the
-// meeting-angle sectors and the scaled, trimmed bypass (docs/algorithm.md "Lorenz bypass").
+// meeting-angle sectors and the scaled, trimmed bypass (docs/method.md "Lorenz bypass").
 //
 // Measured for the head-on "3+4" case below (BypassHeadOn.ThreePlusFour:
 // sigma = 30, w_P = 0.15, clearance 0.124, kappa_max = 0.8 / 0.0265; the

@@ -1,5 +1,5 @@
 // Unit tests of core/method/risk: virtual circles and the anticipative
-// congestion risk, the meeting angle, and the priority group (docs/algorithm.md
+// congestion risk, the meeting angle, and the priority group (docs/method.md
 // "Virtual circles and risk", "Priority").
 #include <gtest/gtest.h>
 

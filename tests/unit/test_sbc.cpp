@@ -1,6 +1,6 @@
 // Unit tests of core/control/sbc: the SBC formation law's control and slot
 // points, its error dynamics, and followers converging to their slots
-// (docs/algorithm.md "The laws").
+// (docs/method.md "The laws").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +17,7 @@ constexpr double kDeg = kPi / 180.0;
 
 // ----------------------------------------------------------------- SBC
 
-// l and psi of the formation law (docs/algorithm.md "Formation law"): from the leader's axle to the
+// l and psi of the formation law (docs/method.md "Formation law"): from the leader's axle to the
 // follower's control point, bearing from the leader's heading.
 Slot measure(const Pose2& leader, const Pose2& follower, double d) {
   const Vec2 r = control_point(follower, d) - leader.position();

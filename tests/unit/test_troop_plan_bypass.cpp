@@ -1,6 +1,6 @@
 // The non-priority troop's bypass plan (core/method/troop_plan): P's corridor,
 // sides and sub-leaders, the forward axis, when to split, and every subgroup
-// clear of the corridor at its apogee (docs/algorithm.md "Lorenz bypass",
+// clear of the corridor at its apogee (docs/method.md "Lorenz bypass",
 // "Bypass").
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The speed laws of core/method/troop_plan: a synchronised sub-leader's, a
-// yielding troop's cap and a following troop's (docs/algorithm.md "Other
+// yielding troop's cap and a following troop's (docs/method.md "Other
 // sectors").
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Unit tests of core/control's unicycle and drive: exact unicycle integration
-// and curvature-keeping wheel saturation (docs/algorithm.md "The laws").
+// and curvature-keeping wheel saturation (docs/method.md "The laws").
 #include <gtest/gtest.h>
 
 #include <cmath>

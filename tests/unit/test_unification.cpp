@@ -1,6 +1,6 @@
 // Unit tests of core/method/unification: proximity sets by union-find over
 // overlapping proximity circles, and the election of a merged set's leader
-// (docs/algorithm.md "Proximity sets and reunion").
+// (docs/method.md "Proximity sets and reunion").
 #include <gtest/gtest.h>
 
 #include <cmath>

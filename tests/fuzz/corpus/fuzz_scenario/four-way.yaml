@@ -3,7 +3,7 @@
 # the opposite side: one risk cluster of four troops, the case a coordinator
 # arbitrates (coordinator: auto runs one for more than two troops). Equal
 # distances and energies would leave the priority factor f
-# (docs/algorithm.md "Priority") to a tie on troop ids; the speeds (0.10
+# (docs/method.md "Priority") to a tie on troop ids; the speeds (0.10
 # down to 0.085 m/s) differ a little so that they do not. Schema:
 # docs/scenario.md.
 name: four-way
