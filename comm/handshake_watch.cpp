@@ -28,7 +28,8 @@ void HandshakeWatch::on_participant_discovery(eprosima::fastdds::dds::DomainPart
   // A participant without an identity token (an unsecured one) is never
   // handshaken with: it is not waited for.
   if (info.status == S::DISCOVERED_PARTICIPANT && !info.info.identity_token_.class_id().empty())
-    pending_.try_emplace(who, Clock::now());
+    pending_.try_emplace(who, Pending{Clock::now(), info.info.m_participantName.to_string().rfind(
+                                                        "shoal-", 0) == 0});
   else if (info.status == S::REMOVED_PARTICIPANT || info.status == S::DROPPED_PARTICIPANT)
     pending_.erase(who);
 }
@@ -39,13 +40,13 @@ void HandshakeWatch::onParticipantAuthentication(eprosima::fastdds::dds::DomainP
   pending_.erase(prefix(info.guid));
 }
 
-std::vector<std::string> HandshakeWatch::dead(double after_s) const {
+std::vector<std::string> HandshakeWatch::dead(double after_s, bool shoal_only) const {
   const auto before = Clock::now() - std::chrono::duration_cast<Clock::duration>(
                                          std::chrono::duration<double>(after_s));
   std::vector<std::string> out;
   std::lock_guard lk(m_);
-  for (const auto& [who, since] : pending_)
-    if (since < before) out.push_back(who);
+  for (const auto& [who, p] : pending_)
+    if (p.since < before && (p.shoal || !shoal_only)) out.push_back(who);
   return out;
 }
 

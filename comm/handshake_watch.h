@@ -48,13 +48,18 @@ class HandshakeWatch : public eprosima::fastdds::dds::DomainParticipantListener 
       eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
 
   /// The GUID prefixes of the participants discovered more than `after_s`
-  /// ago and still not authenticated.
-  std::vector<std::string> dead(double after_s) const;
+  /// ago and still not authenticated; `shoal_only`: only those whose
+  /// participant name is one of Shoal's processes' (shoal-*).
+  std::vector<std::string> dead(double after_s, bool shoal_only = false) const;
 
  private:
   using Clock = std::chrono::steady_clock;
+  struct Pending {
+    Clock::time_point since;  ///< discovered at
+    bool shoal;               ///< named as one of Shoal's processes
+  };
   mutable std::mutex m_;
-  std::map<std::string, Clock::time_point> pending_;  ///< by GUID prefix: discovered at
+  std::map<std::string, Pending> pending_;  ///< by GUID prefix
 };
 
 }  // namespace shoal

@@ -196,6 +196,13 @@ class Participant {
   std::vector<std::string> dead_handshakes() const {
     return handshakes_ ? handshakes_->dead(kHandshakeDeadAfterSeconds) : std::vector<std::string>{};
   }
+  /// The same, of Shoal's processes only (named shoal-*): a participant that
+  /// needs only the run's processes need not wait for a foreign one (another
+  /// CA's, whose handshake fails without Fast DDS saying so).
+  std::vector<std::string> dead_shoal_handshakes() const {
+    return handshakes_ ? handshakes_->dead(kHandshakeDeadAfterSeconds, true)
+                       : std::vector<std::string>{};
+  }
   /// Secure: the listener that keeps dead_handshakes(); a listener set in its
   /// place must pass it the participant events. Unsecured: null.
   HandshakeWatch* handshake_watch() const { return handshakes_.get(); }

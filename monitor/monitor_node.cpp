@@ -197,9 +197,7 @@ bool MonitorNode::wired() const {
 // a new participant. Foreign participants (another CA's) are not waited for.
 void MonitorNode::rejoin_if_a_handshake_died() {
   if (joins_ >= kMaxJoins || wired()) return;
-  std::vector<std::string> dead;
-  for (const auto& p : part_->dead_handshakes())
-    if (state_.is_shoal(p)) dead.push_back(p);
+  const auto dead = part_->dead_shoal_handshakes();
   if (dead.empty()) return;
   spdlog::warn(rejoin_warning(dead, joins_ + 1));
   leave();

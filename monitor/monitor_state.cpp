@@ -137,12 +137,6 @@ bool MonitorState::saw_shoal() const {
   return saw_shoal_;
 }
 
-bool MonitorState::is_shoal(const std::string& guid) const {
-  std::lock_guard lk(m_);
-  const auto it = participants_.find(guid);
-  return it != participants_.end() && !it->second.role.empty();
-}
-
 void MonitorState::scenario(const std::string& id, const std::string& name, const std::string& mode,
                             double rate_hz,
                             const std::vector<std::pair<std::uint32_t, std::uint32_t>>& troops) {

@@ -116,9 +116,6 @@ class MonitorState {
   /// Whether anything of Shoal has been seen, even if it has gone since: a
   /// shoal-* participant or a writer in a Shoal partition.
   bool saw_shoal() const;
-  /// Whether participant `guid` (discovered, not gone) is one of Shoal's
-  /// processes, by its name.
-  bool is_shoal(const std::string& guid) const;
 
   // What the run's own samples say.
   void scenario(const std::string& run, const std::string& name, const std::string& mode,

@@ -169,11 +169,8 @@ TEST(MonitorParticipants, KeepHostUserAndProcessFromTheProperties) {
   EXPECT_EQ(p.process, "shoal-agent:1234");
   EXPECT_EQ(p.pid, "1234");
   EXPECT_EQ(p.runs.count("r"), 1u);
-  EXPECT_TRUE(s.is_shoal("01.03"));
-  EXPECT_FALSE(s.is_shoal("01.02"));
   s.participant_gone("01.03");
   EXPECT_EQ(s.snapshot(0).participants.size(), 1u);
-  EXPECT_FALSE(s.is_shoal("01.03"));
   EXPECT_TRUE(s.saw_shoal());  // a run that has ended was still seen
 }
 

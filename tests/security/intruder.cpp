@@ -16,7 +16,9 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "participant.h"
@@ -47,7 +49,14 @@ void take_states(shoal::Reader<shoal::msg::RobotState>& r, std::uint32_t troop, 
   });
 }
 
-json command_mode(shoal::Participant& p, const Options& o, const std::atomic<bool>& stop) {
+// Whether a dead handshake with one of the run's processes keeps it from the
+// run: then it joins again with a new participant, as an agent does
+// (comm/handshake_watch.h). Without that a prober beside a loaded secure run
+// read nothing in 1 run of 5 to 10.
+using GiveUp = std::function<bool()>;
+
+std::optional<json> command_mode(shoal::Participant& p, const Options& o,
+                                 const std::atomic<bool>& stop, const GiveUp& give_up) {
   const tp::RunPartitions parts(o.run);
   shoal::Wakeup wake;
   json r;
@@ -61,6 +70,7 @@ json command_mode(shoal::Participant& p, const Options& o, const std::atomic<boo
   std::uint64_t status_read = 0, written = 0, tick = 0;
   int matched = 0;
   while (!stop) {
+    if (status_read == 0 && give_up()) return std::nullopt;
     bool heard = false;
     status->take([&](const shoal::msg::RunStatus& m) {
       ++status_read;
@@ -86,7 +96,8 @@ json command_mode(shoal::Participant& p, const Options& o, const std::atomic<boo
   return r;
 }
 
-json partition_mode(shoal::Participant& p, const Options& o, const std::atomic<bool>& stop) {
+std::optional<json> partition_mode(shoal::Participant& p, const Options& o,
+                                   const std::atomic<bool>& stop, const GiveUp& give_up) {
   const tp::RunPartitions parts(o.run);
   shoal::Wakeup wake;
   json r;
@@ -101,6 +112,7 @@ json partition_mode(shoal::Participant& p, const Options& o, const std::atomic<b
   StateCount before, after;
   // Its own troop's states first: the identity works, the run is on.
   while (!stop && before.all == 0) {
+    if (give_up()) return std::nullopt;
     take_states(*own, o.troop, before);
     wake.wait_until(std::chrono::steady_clock::now() + std::chrono::milliseconds(20));
   }
@@ -148,9 +160,21 @@ int main(int argc, char** argv) {
   const shoal::StopOnSignal on_signal([&] { stop = true; });
   json r;
   try {
-    shoal::Participant p(o.dds);
-    r["participant"] = true;
-    r.update(o.mode == "command" ? command_mode(p, o, stop) : partition_mode(p, o, stop));
+    for (int join = 1;; ++join) {
+      shoal::Participant p(o.dds);
+      r["participant"] = true;
+      r["joins"] = join;
+      const GiveUp give_up = [&] {
+        return join < shoal::kMaxJoins && !p.dead_shoal_handshakes().empty();
+      };
+      const auto seen = o.mode == "command" ? command_mode(p, o, stop, give_up)
+                                            : partition_mode(p, o, stop, give_up);
+      if (seen) {
+        r.update(*seen);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::duration<double>(shoal::rejoin_pause_s()));
+    }
   } catch (const std::exception& e) {
     r["participant"] = false;
     r["error"] = e.what();
