@@ -196,9 +196,11 @@ bool MonitorNode::wired() const {
 // Shoal's processes that Fast DDS 2.9.1 left unfinished is only ever done by
 // a new participant. Foreign participants (another CA's) are not waited for.
 void MonitorNode::rejoin_if_a_handshake_died() {
-  if (joins_ >= kMaxJoins || wired()) return;
+  if (joins_ >= kMaxJoins) return;
+  // Cheap first: an unsecured monitor has no handshakes, and wired() asks
+  // every reader for its matches, on every poll.
   const auto dead = part_->dead_shoal_handshakes();
-  if (dead.empty()) return;
+  if (dead.empty() || wired()) return;
   spdlog::warn(rejoin_warning(dead, joins_ + 1));
   leave();
   std::this_thread::sleep_for(std::chrono::duration<double>(rejoin_pause_s()));
