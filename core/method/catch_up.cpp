@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "geometry/polyline.h"
+#include "method/crossing_speed.h"
 
 namespace shoal {
 
@@ -26,9 +27,12 @@ double route_speed(const Scenario& s, const TroopSpec& t, const Vec2& leader, Ti
   return std::clamp(left / time_for_rest, cruise, fastest);
 }
 
-double route_speed(const Scenario& s, const TroopSpec& t, const Vec2& leader, Tick k,
-                   const LocalInfo& plan, const std::vector<GroupInfo>& others) {
-  return route_speed(s, t, leader, k, plan, way_clear_to_catch_up(others, t, leader));
+double route_speed(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
+                   const Vec2& leader, Tick k, const LocalInfo& plan,
+                   const std::vector<GroupInfo>& others, TroopId yielded_to) {
+  const double route = route_speed(s, t, leader, k, plan, way_clear_to_catch_up(others, t, leader));
+  if (!in_formation(plan.mode) || plan.risk) return route;
+  return crossing_speed(s, t, crossing_troop(troop, leader, t.target), others, yielded_to, route);
 }
 
 bool way_clear_to_catch_up(const std::vector<GroupInfo>& others, const TroopSpec& t,

@@ -1,5 +1,8 @@
 #pragma once
+#include <vector>
+
 #include "method/messages.h"
+#include "model/robot_state.h"
 #include "scenario/scenario.h"
 
 namespace shoal {
@@ -42,9 +45,14 @@ inline constexpr double kCatchUpKeep = 1.0;
 bool way_clear_to_catch_up(const std::vector<GroupInfo>& others, const TroopSpec& t,
                            const Vec2& leader);
 
-/// route_speed with the way judged from the other leaders' GroupInfo: what
-/// the leader drives at and what its claim is planned at, from one rule.
-double route_speed(const Scenario& s, const TroopSpec& t, const Vec2& leader, Tick k,
-                   const LocalInfo& plan, const std::vector<GroupInfo>& others);
+/// route_speed with the way judged from the other leaders' GroupInfo, and
+/// faster while the troop (its robots' states `troop`) crosses behind the
+/// troop it was released from yielding to, `yielded_to` (crossing_speed,
+/// method/crossing_speed.h), in the same modes as catching up but whether or
+/// not the scenario catches up: what the leader drives at and what its claim
+/// is planned at, from one rule.
+double route_speed(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
+                   const Vec2& leader, Tick k, const LocalInfo& plan,
+                   const std::vector<GroupInfo>& others, TroopId yielded_to);
 
 }  // namespace shoal

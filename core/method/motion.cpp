@@ -192,9 +192,9 @@ Twist TroopMotion::slot_or_route(const Step& s) {
   }
   if (formation_radius_)
     if (const auto wait = wait_for_mate(s.obs, s.me, s.wrecks)) return *wait;
-  return drive_route(
-      s.me, s.plan.speed_cap, s.plan.route_shift,
-      route_speed(scenario_, *troop_, s.me.pose.position(), s.obs.tick, s.plan, s.obs.groups_prev));
+  return drive_route(s.me, s.plan.speed_cap, s.plan.route_shift,
+                     route_speed(scenario_, *troop_, s.obs.troop, s.me.pose.position(), s.obs.tick,
+                                 s.plan, s.obs.groups_prev, released_from_));
 }
 
 // The robots that go first: the followers of lower index that do not head

@@ -74,6 +74,10 @@ class TroopMotion {
   /// The twist robot `index` wants at this tick on `plan`, `leader` leading.
   Twist execute(const Observation& obs, std::size_t leader, const LocalInfo& plan);
 
+  /// The troop the leader crosses behind, if it is still in its way: the
+  /// one it was last released from yielding to (PairDecision::released_from).
+  void set_released_from(TroopId p) { released_from_ = p; }
+
   /// The troop the leader's detour goes round (0: none).
   TroopId detour_around() const { return detour_around_; }
   /// The leader's path to its goal round an arrived troop (false: none found).
@@ -195,6 +199,7 @@ class TroopMotion {
   // More than two troops: the leader's way round an arrived troop on its route.
   std::optional<Polyline> detour_;
   TroopId detour_around_ = 0;
+  TroopId released_from_ = 0;  ///< set_released_from
   std::vector<TroopId> detour_for_;  ///< the standing troops on the way it was planned round
   /// The wrecks (lost robots, any troop's), where they stand (from the last go_round_parked).
   std::vector<std::pair<RobotId, Vec2>> wrecks_;

@@ -143,6 +143,7 @@ const GroupInfo* PairDecision::decide(LocalInfo& p, const Observation& obs, cons
                          rules.clears_on_parking())) {
       cleared_epoch_ = p.epoch;
       cleared_priority_[p.peer] = P.troop;
+      released_from_ = !p.priority && p.maneuver == Maneuver::yield ? P.troop : 0;
       clear_risk(p);
       return nullptr;
     }

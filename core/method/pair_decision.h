@@ -38,6 +38,11 @@ class PairDecision {
   /// through: remembered as a cleared decision.
   void cluster_cleared(std::uint64_t epoch, TroopId priority);
 
+  /// The priority troop this troop last yielded to, its decision cleared
+  /// (0: its last cleared decision was no yield): it crosses behind that
+  /// troop at its bypass speed (method/crossing_speed.h).
+  TroopId released_from() const { return released_from_; }
+
  private:
   bool still_passed(const GroupInfo& own, const GroupInfo& peer) const;
 
@@ -48,6 +53,7 @@ class PairDecision {
       cleared_priority_;       ///< peer -> priority troop of the last cleared decision
   bool follows_ = false;       ///< the latched decision: N follows P (clears by geometry only)
   TroopId bypass_around_ = 0;  ///< the troop the current bypass goes around
+  TroopId released_from_ = 0;  ///< released_from()
 };
 
 }  // namespace shoal

@@ -75,6 +75,7 @@ Decision TroopBrain::step(const Observation& obs) {
   const bool new_leader = prev_leader_ && *prev_leader_ != leader;
   const bool held = plan_.stand_still || (new_leader && plan_.tick + 1 < obs.tick);
   const double speed = held ? 0.0 : plan_.commit_speed;
+  motion_.set_released_from(pair_.released_from());
   d.command = finish(motion_.execute(obs, leader, plan_), obs.troop[index_], obs.tick, speed);
   if (leads) {
     const Twist applied = from_wheels(d.command.wheels, scenario_.drive.half_axle);
@@ -203,8 +204,8 @@ GroupInfo TroopBrain::group_info(const Observation& obs, const Twist& u, const L
   g.plan_speed_cap = cluster_.choice().speed_cap;
   g.plan_spot = cluster_.choice().spot;
   if (cluster_.arbiter()) g.orders = cluster_.arbiter()->orders().current();
-  const double speed =
-      route_speed(scenario_, *troop_, me.pose.position(), obs.tick, p, obs.groups_prev);
+  const double speed = route_speed(scenario_, *troop_, obs.troop, me.pose.position(), obs.tick, p,
+                                   obs.groups_prev, pair_.released_from());
   g.claim = troop_claim(scenario_, *troop_, obs.troop, motion_.goals(), p, motion_.way_ahead(me),
                         obs.tick, speed);
   return g;

@@ -89,6 +89,32 @@ TEST(Decision, ConvergingSameDirectionYieldsOnceAndTheRiskIsNotRaisedAgain) {
   expect_everyone_home(h);
 }
 
+TEST(Decision, ATroopReleasedFromYieldingCrossesBehindPAtItsBypassSpeed) {
+  // Sweep cell 90 deg, ratio 0.5, 3+4: troop 1 (0.05 m/s) yields to troop 2
+  // (0.10 m/s), then crosses its way behind it at 0.8 v_max
+  // (method/crossing_speed.h), and at its cruise speed again beyond it.
+  const Scenario s =
+      two_wedges(3, "{x: -0.52, y: 0, heading: 0}", "{x: 1.58, y: 0}", 0.05, 4,
+                 "{x: 0.06, y: -1.08, heading: 1.5707963267948966}", "{x: 0.06, y: 1.62}", 0.10);
+  Harness h(s);
+  h.run();
+  check_two_leader_run(h, 2, 1);
+  EXPECT_TRUE(saw_maneuver(h, 1, Maneuver::yield));
+  // Before its yield it cruises; beyond P's corridor (x = 0.06 +- 0.28 m,
+  // its followers 0.2 m behind it) it cruises again.
+  double fastest = 0, beyond = 0;
+  for (const auto& g : h.groups()) {
+    if (!g.count(1)) continue;
+    fastest = std::max(fastest, g.at(1).leader_twist.v);
+    if (g.at(1).leader_pose.x > 0.9 && g.at(1).leader_pose.x < 1.2)
+      beyond = std::max(beyond, g.at(1).leader_twist.v);
+  }
+  const double bypass = 0.8 * s.drive.v_max;
+  EXPECT_NEAR(fastest, bypass, 0.005) << "it crosses at its bypass speed";
+  EXPECT_NEAR(beyond, 0.05, 0.002) << "and then at its cruise speed";
+  expect_everyone_home(h);
+}
+
 TEST(Decision, TroopAheadThatCannotGetOutOfTheWayKeepsGoing) {
   // Sweep cell 330 deg, ratio 2, 6+6: troop 2 (0.05 m/s) starts 0.3 m ahead of
   // troop 1 (0.10 m/s), inside its corridor: it cannot clear it before troop 1
