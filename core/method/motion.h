@@ -199,7 +199,7 @@ class TroopMotion {
   // More than two troops: the leader's way round an arrived troop on its route.
   std::optional<Polyline> detour_;
   TroopId detour_around_ = 0;
-  TroopId released_from_ = 0;  ///< set_released_from
+  TroopId released_from_ = 0;        ///< set_released_from
   std::vector<TroopId> detour_for_;  ///< the standing troops on the way it was planned round
   /// The wrecks (lost robots, any troop's), where they stand (from the last go_round_parked).
   std::vector<std::pair<RobotId, Vec2>> wrecks_;
