@@ -6,6 +6,11 @@ namespace shoal {
 
 using Vec2 = Eigen::Vector2d;
 
+/// The z component of a x b: > 0 when b lies to the left of a.
+inline double cross(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
 /// Planar pose: position (m) and heading theta (rad, from the world x axis).
 struct Pose2 {
   double x = 0, y = 0, theta = 0;

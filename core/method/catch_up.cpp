@@ -32,7 +32,7 @@ double route_speed(const Scenario& s, const TroopSpec& t, const std::vector<Robo
                    const std::vector<GroupInfo>& others, TroopId yielded_to) {
   const double route = route_speed(s, t, leader, k, plan, way_clear_to_catch_up(others, t, leader));
   if (!in_formation(plan.mode) || plan.risk) return route;
-  return crossing_speed(s, t, crossing_troop(troop, leader, t.target), others, yielded_to, route);
+  return crossing_speed(s, crossing_troop(troop, leader, t.target), others, yielded_to, route);
 }
 
 bool way_clear_to_catch_up(const std::vector<GroupInfo>& others, const TroopSpec& t,

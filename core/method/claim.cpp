@@ -13,10 +13,6 @@ const double kS = std::sqrt(0.5);
 const std::array<Vec2, 8> kDirections = {Vec2{1, 0},  Vec2{kS, kS},   Vec2{0, 1},  Vec2{-kS, kS},
                                          Vec2{-1, 0}, Vec2{-kS, -kS}, Vec2{0, -1}, Vec2{kS, -kS}};
 
-double cross(const Vec2& a, const Vec2& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 // Outward normal of the edge a -> b of a counter-clockwise polygon (not unit).
 Vec2 outward(const Vec2& a, const Vec2& b) {
   return {b.y() - a.y(), a.x() - b.x()};

@@ -10,10 +10,6 @@
 namespace shoal {
 namespace {
 
-double cross(const Vec2& a, const Vec2& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 /// n as a troop driving on to its target at `speed`, for predicted_separation.
 GroupInfo driving_on(const CrossingTroop& n, double speed) {
   GroupInfo g;
@@ -46,10 +42,10 @@ bool crossing_behind(const CrossingTroop& n, const GroupInfo& p, double clearanc
   return last < edge;
 }
 
-double crossing_speed(const Scenario& s, const TroopSpec& t, const CrossingTroop& n,
+double crossing_speed(const Scenario& s, const CrossingTroop& n,
                       const std::vector<GroupInfo>& others, TroopId yielded_to, double route) {
   const double fast = std::max(route, kLobeSpeedShare * s.drive.v_max);
-  if (!(fast > route) || yielded_to == 0 || yielded_to == t.id) return route;
+  if (!(fast > route) || yielded_to == 0) return route;
   const double c = clearance(s.drive.body_radius);
   const bool crossing = std::any_of(others.begin(), others.end(), [&](const GroupInfo& p) {
     return p.troop == yielded_to && crossing_behind(n, p, c);
@@ -57,8 +53,7 @@ double crossing_speed(const Scenario& s, const TroopSpec& t, const CrossingTroop
   if (!crossing) return route;
   const GroupInfo on = driving_on(n, fast);
   for (const GroupInfo& p : others)
-    if (p.troop != t.id && predicted_separation(on, p, kWaysHorizon) < c + kWaysMargin)
-      return route;
+    if (predicted_separation(on, p, kWaysHorizon) < c + kWaysMargin) return route;
   return fast;
 }
 

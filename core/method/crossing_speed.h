@@ -46,7 +46,7 @@ bool crossing_behind(const CrossingTroop& n, const GroupInfo& p, double clearanc
 /// from every hull robot of every other troop all the way
 /// (predicted_separation). A troop that went round P and reunited behind it,
 /// or one that never gave way, keeps `route`: it stands in no one's way.
-double crossing_speed(const Scenario& s, const TroopSpec& t, const CrossingTroop& n,
+double crossing_speed(const Scenario& s, const CrossingTroop& n,
                       const std::vector<GroupInfo>& others, TroopId yielded_to, double route);
 
 /// The troop of `troop` (its states at tick k, lost robots left out) led by

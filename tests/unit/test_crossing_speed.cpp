@@ -58,7 +58,7 @@ double fast(const Scenario& s) {
 }
 
 double speed(const Scenario& s, const CrossingTroop& n, const GroupInfo& p, TroopId yielded_to) {
-  return crossing_speed(s, s.troops.front(), n, {p}, yielded_to, kCruise);
+  return crossing_speed(s, n, {p}, yielded_to, kCruise);
 }
 
 TEST(CrossingSpeed, ATroopReleasedFromYieldingCrossesBehindPAtItsBypassSpeed) {
