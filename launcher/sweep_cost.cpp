@@ -43,6 +43,10 @@ std::optional<NonPriorityCost> non_priority_cost(const Cell& c) {
     out.delay = number_at(t, "delay");
     out.extra_path = number_at(t, "extra_path");
     out.max_turn_back = number_at(t, "max_turn_back").value_or(0.0);
+    for (const auto& b : t.value("bypasses", json::array()))
+      for (const auto& sl : b.at("subleaders"))
+        if (const auto e = number_at(sl, "apogee_error"))
+          out.apogee_error = std::max(out.apogee_error.value_or(0.0), *e);
     return out;
   }
   return std::nullopt;
@@ -54,7 +58,7 @@ json non_priority_rows(const std::vector<Cell>& cells, Strategy st,
   for (auto [na, nb] : {std::pair{3, 4}, std::pair{6, 6}})
     for (double ratio : ratios) {
       std::size_t ran = 0, no_priority = 0, not_arrived = 0;
-      std::vector<double> delays, extra, turns;
+      std::vector<double> delays, extra, turns, apogee;
       for (const Cell& c : cells) {
         if (c.troops != 2 || c.strategy != st || c.n_a != na || c.n_b != nb || c.ratio != ratio ||
             c.status != Status::run || !c.error.empty())
@@ -66,6 +70,7 @@ json non_priority_rows(const std::vector<Cell>& cells, Strategy st,
           continue;
         }
         turns.push_back(cost->max_turn_back);
+        if (cost->apogee_error) apogee.push_back(*cost->apogee_error);
         if (!cost->delay) {
           ++not_arrived;
           continue;
@@ -82,7 +87,8 @@ json non_priority_rows(const std::vector<Cell>& cells, Strategy st,
                       {"max_delay", max_or_null(delays)},
                       {"median_extra_path", median_or_null(extra)},
                       {"median_max_turn_back", median_or_null(turns)},
-                      {"max_turn_back", max_or_null(turns)}});
+                      {"max_turn_back", max_or_null(turns)},
+                      {"max_apogee_error", max_or_null(apogee)}});
     }
   return rows;
 }
@@ -100,7 +106,9 @@ std::string non_priority_markdown(const json& strategies) {
         "arrival alone (s). Turn-back: the largest angle between a robot's heading and its "
         "troop's route, over its robots and every tick from the split to the reunion (deg; 0 "
         "for a troop that never enters bifurcation, as one that yields). Extra path: the "
-        "median over its robots of the path driven minus the path driven alone (m). The "
+        "median over its robots of the path driven minus the path driven alone (m). Apogee "
+        "error: the largest distance of a flocking robot from its place behind its "
+        "sub-leader as the sub-leader passes its apogee (m; report `apogee_error`). The "
         "non-priority troop is the one that is not `summary.priority_troop`. Over the meeting "
         "cells that ran: a cell where no troop took priority is left out (\"no priority\"); "
         "one where the non-priority troop did not arrive, in the cell or alone, is left out "
@@ -108,7 +116,8 @@ std::string non_priority_markdown(const json& strategies) {
         "counted. Medians of an even count are the mean of the middle two.\n\n"
      << "| strategy | troops | ratio | cells | no priority | not arrived | delay, median (s) | "
         "delay, max (s) | turn-back, median (deg) | turn-back, max (deg) | extra path, median "
-        "(m) |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        "(m) | apogee error, max (m) "
+        "|\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const char* st : {"lorenz", "none", "keep-right"}) {
     if (!strategies.contains(st)) continue;
     for (const auto& r : strategies[st].value("non_priority", json::array()))
@@ -118,7 +127,8 @@ std::string non_priority_markdown(const json& strategies) {
            << r["no_priority"] << " | " << r["not_arrived"] << " | "
            << cell_text(r["median_delay"], 2) << " | " << cell_text(r["max_delay"], 2) << " | "
            << cell_text(r["median_max_turn_back"], 1) << " | " << cell_text(r["max_turn_back"], 1)
-           << " | " << cell_text(r["median_extra_path"], 3) << " |\n";
+           << " | " << cell_text(r["median_extra_path"], 3) << " | "
+           << cell_text(r.value("max_apogee_error", json(nullptr)), 3) << " |\n";
   }
   return md.str();
 }

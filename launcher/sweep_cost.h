@@ -17,6 +17,8 @@ struct NonPriorityCost {
   std::optional<double> delay;       ///< s; unset: it did not arrive, in the cell or alone
   std::optional<double> extra_path;  ///< m, its robots' median; unset as delay
   double max_turn_back = 0;          ///< degrees
+  /// m: the largest apogee_error of its lobes' flocks; unset without a flock
+  std::optional<double> apogee_error;
 };
 /// Unset unless the cell ran and one of its troops took priority
 /// (summary.priority_troop): the other one is the non-priority troop.

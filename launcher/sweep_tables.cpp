@@ -224,7 +224,8 @@ void print_cell(std::ostream& os, const Cell& c) {
   if (c.troops == 2) os << ", priority deviation " << sm["priority_deviation"];
   if (const auto np = non_priority_cost(c))
     os << ", troop " << np->troop << " delay " << (np->delay ? text::fixed(*np->delay, 2) : "-")
-       << ", turn-back " << text::fixed(np->max_turn_back, 1);
+       << ", turn-back " << text::fixed(np->max_turn_back, 1) << ", apogee error "
+       << (np->apogee_error ? text::fixed(*np->apogee_error, 3) : "-");
   if (c.troops != 2) {
     const auto ratio = makespan_over_solo(c);
     os << ", rejected draws " << c.rejected << ", makespan / longest solo "

@@ -29,8 +29,11 @@ void RunRecorder::record(const World& w) {
   claims_.record(w.tick(), w.states());
   formation_.record(w);
   trail_.resize(w.states().size());
-  for (std::size_t i = 0; i < trail_.size(); ++i)
+  poses_.resize(w.states().size());
+  for (std::size_t i = 0; i < trail_.size(); ++i) {
     trail_[i].push_back(w.states()[i].pose.position());
+    poses_[i].push_back(w.states()[i].pose);
+  }
 }
 
 void RunRecorder::observe(const Arbitration& a, Tick stamp, const std::string& by) {
@@ -124,6 +127,7 @@ void RunRecorder::take(const LocalInfo& l) {
                       {"side", sp.side},
                       {"k", sp.k},
                       {"apogee", {{"x", sp.apogee.x()}, {"y", sp.apogee.y()}}}});
+    splits_[l.troop].push_back(l);
     b.push_back({{"split_tick", l.split_tick},
                  {"kind", to_string(l.maneuver)},
                  {"sigma", l.sigma},
@@ -155,6 +159,7 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
   report["summary"]["claim_violations"] = claims_.outside() + claims_.conflicts();
   report["claims"] = {{"file", "claims.csv"}, {"lines", claims_.lines()}};
   std::uint64_t held_ticks = 0;
+  std::optional<double> max_apogee_error;
   for (auto& t : report["troops"]) {
     const TroopId id = t["id"].get<TroopId>();
     const auto h = held_.find(id);
@@ -198,9 +203,15 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
     }
     const auto d = decisions_.find(id);
     t["decisions"] = d == decisions_.end() ? json::array() : d->second;
-    const auto b = bypasses_.find(id);
-    t["bypasses"] = b == bypasses_.end() ? json::array() : b->second;
+    t["bypasses"] = bypasses_of(w, id);
+    for (const auto& b : t["bypasses"])
+      for (const auto& sl : b["subleaders"])
+        if (!sl["apogee_error"].is_null())
+          max_apogee_error =
+              std::max(max_apogee_error.value_or(0.0), sl["apogee_error"].get<double>());
   }
+  report["summary"]["max_apogee_error"] =
+      max_apogee_error ? json(*max_apogee_error) : json(nullptr);
   report["summary"]["held_ticks"] = held_ticks;
   if (has_clusters(s_)) {
     // In the order of the samples they answer, then of cluster and epoch.
@@ -222,6 +233,29 @@ nlohmann::json RunRecorder::report(const World& w, const std::string& scenario_h
     report["priority_beliefs"] = beliefs;
   }
   return report;
+}
+
+nlohmann::json RunRecorder::bypasses_of(const World& w, TroopId id) const {
+  const auto b = bypasses_.find(id);
+  if (b == bypasses_.end()) return nlohmann::json::array();
+  nlohmann::json out = b->second;
+  const std::vector<LocalInfo>& splits = splits_.at(id);
+  const auto& timeline = phases_.at(id);
+  for (std::size_t j = 0; j < out.size() && j < splits.size(); ++j) {
+    const LocalInfo& split = splits[j];
+    // The bypass lasts until the troop's next phase.
+    Tick to = w.tick();
+    for (const auto& [mode, from] : timeline)
+      if (from > split.tick && mode != TroopMode::bifurcation) {
+        to = from;
+        break;
+      }
+    for (std::size_t i = 0; i < split.subleaders.size() && i < out[j]["subleaders"].size(); ++i) {
+      const auto e = apogee_error(s_, w, poses_, split, split.subleaders[i], split.tick, to);
+      out[j]["subleaders"][i]["apogee_error"] = e ? nlohmann::json(*e) : nlohmann::json(nullptr);
+    }
+  }
+  return out;
 }
 
 Vec2 RunRecorder::troop_centroid(const World& w, TroopId t, Tick k) const {

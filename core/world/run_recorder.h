@@ -10,6 +10,7 @@
 
 #include "method/arbitration.h"
 #include "method/messages.h"
+#include "world/apogee_error.h"
 #include "world/claim_check.h"
 #include "world/formation_tracker.h"
 #include "world/recording.h"
@@ -82,6 +83,7 @@ class RunRecorder {
   mutable ClaimCheck claims_;
   FormationTracker formation_;
   std::vector<std::vector<Vec2>> trail_;
+  PoseTrails poses_;  ///< trail_ with headings: the flocks' control points
   std::map<Tick, std::map<TroopId, LocalInfo>> filed_;  ///< LocalInfo not taken in yet
   std::optional<Tick> taken_through_;
   std::uint64_t late_ = 0;
@@ -93,8 +95,11 @@ class RunRecorder {
   std::map<TroopId, std::vector<std::pair<Maneuver, Tick>>> maneuvers_;
   /// More than two troops: each leader's (rank, option, against) by tick.
   std::map<TroopId, std::map<Tick, std::tuple<std::uint32_t, PlanOption, TroopId>>> plans_;
-  std::map<TroopId, nlohmann::json> decisions_;  ///< arrays of decisions, in order
-  std::map<TroopId, nlohmann::json> bypasses_;   ///< arrays of splits, in order
+  std::map<TroopId, nlohmann::json> decisions_;       ///< arrays of decisions, in order
+  std::map<TroopId, nlohmann::json> bypasses_;        ///< arrays of splits, in order
+  std::map<TroopId, std::vector<LocalInfo>> splits_;  ///< the LocalInfo of each, in order
+  /// bypasses_ of troop `id`, each sub-leader with its apogee_error.
+  nlohmann::json bypasses_of(const World& w, TroopId id) const;
   /// Each decision by (cluster, epoch, who decided, active, members): its
   /// first stamp, and the record made of it then.
   std::map<std::tuple<std::uint32_t, std::uint64_t, std::string>, std::pair<Tick, nlohmann::json>>
