@@ -25,6 +25,12 @@ Twist from_wheels(const WheelSpeeds& s, double half_axle);
 /// by one common factor so that both wheels and v respect their limits.
 Twist saturate(const Twist& desired, const DriveLimits& lim);
 
+/// The common factor saturate() scales a demand by (1 when both wheels and v
+/// are within their limits, less when they are not): how much of what its law
+/// asks a robot can drive. A demand to reverse or stop counts 1: a robot ahead
+/// of where its law wants it needs no speed.
+double drive_share(const Twist& desired, const DriveLimits& lim);
+
 /// The paper's speed ceiling on a path of curvature kappa:
 /// V_m = wheel_speed_max / (1 + b |kappa|).
 double speed_ceiling(double kappa, const DriveLimits& lim);

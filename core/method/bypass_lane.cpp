@@ -21,14 +21,16 @@ double lobe_speed_ceiling(const Polyline& path, double s, const DriveLimits& d) 
   const double to = std::min(path.length(), s + kLobeCurveLookahead);
   for (double at = std::max(0.0, s); at <= to; at += kCurvatureStep)
     kappa = std::max(kappa, std::abs(path.curvature(at)));
-  return std::min(kLobeSpeedShare * d.v_max, speed_ceiling(kappa, d));
+  return speed_ceiling(kappa, d);
 }
 
 double lobe_drive_time(const Polyline& path, double cruise, const DriveLimits& d) {
   double t = 0;
   for (double at = 0; at < path.length(); at += kTimeStep) {
     const double ds = std::min(kTimeStep, path.length() - at);
-    t += ds / std::max(1e-6, std::min(cruise, lobe_speed_ceiling(path, at, d)));
+    // At the speed its followers always keep up with: it may be no faster.
+    const double sure = std::min(kLobeSpeedShare * d.v_max, lobe_speed_ceiling(path, at, d));
+    t += ds / std::max(1e-6, std::min(cruise, sure));
   }
   return t;
 }
@@ -41,7 +43,7 @@ double lane_length(const Vec2& spot, const Vec2& forward, const Vec2& target) {
 double bypass_speed(double cruise, const Vec2& p_velocity, const Vec2& forward,
                     const DriveLimits& d) {
   if (p_velocity.dot(forward) > 0) return cruise;
-  return std::max(cruise, kLobeSpeedShare * d.v_max);
+  return d.v_max;
 }
 
 double lane_speed(double cruise, const Vec2& p_velocity, const Vec2& forward) {

@@ -33,20 +33,21 @@ inline constexpr double kLanePassShare = 0.5;
 /// `p_velocity` is P's velocity (m/s), `forward` the unit lane direction.
 double lane_speed(double cruise, const Vec2& p_velocity, const Vec2& forward);
 
-/// Of v_max, the most a sub-leader drives on its lobe: its flock translates
-/// with it (the bearing is taken in the world frame), so the followers need
-/// its speed and some room to close their errors, not more.
+/// Of v_max, the speed a leader's followers always keep up with: they hold
+/// their slots (a lobe's flock translates with its sub-leader, the bearing
+/// taken in the world frame) with that speed and some room to close their
+/// errors. A leader drives faster only as far as its followers' demands leave
+/// room (method/follower_room.h).
 inline constexpr double kLobeSpeedShare = 0.8;
-/// The speed a troop drives its bypass at (its lobes and lanes; the curvature
-/// ahead can slow it, lobe_speed_ceiling): kLobeSpeedShare v_max, or its
-/// cruise speed when that is faster. The bypass is the troop's answer to the
-/// priority troop P, and the sooner it is driven the less it costs: a troop
-/// cruising at 0.05 m/s lost 6-13 s on a frontal bypass driven at its cruise
-/// speed, and loses -4 to 9 s at 0.8 v_max (the lobe arrives at its apogee
-/// early and drives on along its lane). Not when P comes up from behind (P's
-/// velocity `p_velocity` along unit `forward`, the lane's direction, is
-/// positive: the same-direction sector): there the troop must let P pass
-/// it, and it keeps its cruise speed (lane_speed slows it further).
+/// The speed a troop's plan asks its bypass to be driven at (its lobes and
+/// lanes; the curvature ahead and the followers' room slow it,
+/// lobe_speed_ceiling and flock_room): v_max. The bypass is the troop's answer to the priority
+/// troop P, and the sooner it is driven the less it costs: a troop cruising at 0.05 m/s lost 6-13 s
+/// on a frontal bypass driven at its cruise speed, and loses -4 to 9 s at 0.8 v_max (the lobe
+/// arrives at its apogee early and drives on along its lane). Not when P comes up from behind (P's
+/// velocity `p_velocity` along unit `forward`, the lane's direction, is positive: the
+/// same-direction sector): there the troop must let P pass it, and it keeps
+/// its cruise speed (lane_speed slows it further).
 double bypass_speed(double cruise, const Vec2& p_velocity, const Vec2& forward,
                     const DriveLimits& d);
 
@@ -54,15 +55,17 @@ double bypass_speed(double cruise, const Vec2& p_velocity, const Vec2& forward,
 /// bounds its speed (about 1.5 s of driving at v_max).
 inline constexpr double kLobeCurveLookahead = 0.2;
 
-/// The fastest a sub-leader at arc length `s` of `path` drives: V_m(kappa)
-/// of the tightest curvature within kLobeCurveLookahead ahead (a robot on a curve
-/// of curvature kappa at speed v drives its outer wheel at v (1 + b kappa)),
-/// and at most kLobeSpeedShare v_max. Not 0.8 V_m of the whole lobe's
-/// tightest curvature: that is at its ends only.
+/// The fastest a sub-leader at arc length `s` of `path` can drive: V_m(kappa)
+/// of the tightest curvature within kLobeCurveLookahead ahead (a robot on a
+/// curve of curvature kappa at speed v drives its outer wheel at v (1 + b
+/// kappa)). Not V_m of the whole lobe's tightest curvature: that is at its
+/// ends only.
 double lobe_speed_ceiling(const Polyline& path, double s, const DriveLimits& d);
 
 /// s: how long a sub-leader takes to drive `path` at `cruise`, slowed where
-/// lobe_speed_ceiling is lower: the time the split is timed by.
+/// lobe_speed_ceiling or kLobeSpeedShare v_max is lower (the speed its flock
+/// always keeps up with: it may drive no faster): the time the split is
+/// timed by.
 double lobe_drive_time(const Polyline& path, double cruise, const DriveLimits& d);
 
 /// How long the lane is from `spot` (the lobe's waiting spot) along unit

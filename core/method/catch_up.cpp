@@ -2,8 +2,10 @@
 
 #include <algorithm>
 
+#include "formation/formation.h"
 #include "geometry/polyline.h"
 #include "method/crossing_speed.h"
+#include "method/follower_room.h"
 
 namespace shoal {
 
@@ -28,11 +30,14 @@ double route_speed(const Scenario& s, const TroopSpec& t, const Vec2& leader, Ti
 }
 
 double route_speed(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
-                   const Vec2& leader, Tick k, const LocalInfo& plan,
+                   std::size_t leader, Tick k, const LocalInfo& plan,
                    const std::vector<GroupInfo>& others, TroopId yielded_to) {
-  const double route = route_speed(s, t, leader, k, plan, way_clear_to_catch_up(others, t, leader));
-  if (!in_formation(plan.mode) || plan.risk) return route;
-  return crossing_speed(s, crossing_troop(troop, leader, t.target), others, yielded_to, route);
+  const Vec2 at = troop.at(leader).pose.position();
+  const double route = route_speed(s, t, at, k, plan, way_clear_to_catch_up(others, t, at));
+  if (!in_formation(plan.mode) || plan.risk || yielded_to == 0) return route;
+  const double room =
+      formation_room(s, formation_axles(t.formation, s.sbc.d), troop, leader, s.drive.v_max);
+  return crossing_speed(s, crossing_troop(troop, at, t.target), others, yielded_to, route, room);
 }
 
 bool way_clear_to_catch_up(const std::vector<GroupInfo>& others, const TroopSpec& t,

@@ -46,13 +46,14 @@ bool way_clear_to_catch_up(const std::vector<GroupInfo>& others, const TroopSpec
                            const Vec2& leader);
 
 /// route_speed with the way judged from the other leaders' GroupInfo, and
-/// faster while the troop (its robots' states `troop`) crosses behind the
-/// troop it was released from yielding to, `yielded_to` (crossing_speed,
-/// method/crossing_speed.h), in the same modes as catching up but whether or
-/// not the scenario catches up: what the leader drives at and what its claim
-/// is planned at, from one rule.
+/// faster while the troop (its robots' states `troop`, led by the robot of
+/// index `leader`) crosses behind the troop it was released from yielding
+/// to, `yielded_to` (crossing_speed, method/crossing_speed.h, with its
+/// followers' formation_room), in the same modes as catching up but whether
+/// or not the scenario catches up: what the leader drives at and what its
+/// claim is planned at, from one rule.
 double route_speed(const Scenario& s, const TroopSpec& t, const std::vector<RobotState>& troop,
-                   const Vec2& leader, Tick k, const LocalInfo& plan,
+                   std::size_t leader, Tick k, const LocalInfo& plan,
                    const std::vector<GroupInfo>& others, TroopId yielded_to);
 
 }  // namespace shoal

@@ -5,6 +5,7 @@
 
 #include "control/clearance.h"
 #include "method/bypass_lane.h"
+#include "method/follower_room.h"
 #include "method/way_separation.h"
 
 namespace shoal {
@@ -43,8 +44,10 @@ bool crossing_behind(const CrossingTroop& n, const GroupInfo& p, double clearanc
 }
 
 double crossing_speed(const Scenario& s, const CrossingTroop& n,
-                      const std::vector<GroupInfo>& others, TroopId yielded_to, double route) {
-  const double fast = std::max(route, kLobeSpeedShare * s.drive.v_max);
+                      const std::vector<GroupInfo>& others, TroopId yielded_to, double route,
+                      double room) {
+  const double v = s.drive.v_max;
+  const double fast = std::max(route, roomy_speed(kLobeSpeedShare * v, v, room));
   if (!(fast > route) || yielded_to == 0) return route;
   const double c = clearance(s.drive.body_radius);
   const bool crossing = std::any_of(others.begin(), others.end(), [&](const GroupInfo& p) {

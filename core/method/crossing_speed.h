@@ -39,15 +39,17 @@ struct CrossingTroop {
 bool crossing_behind(const CrossingTroop& n, const GroupInfo& p, double clearance);
 
 /// The speed n's leader drives its route at, `route` (its cruise or
-/// catch-up speed) or faster: its bypass speed while it is crossing behind
-/// the troop `yielded_to` (one of `others`, the troop it last yielded to and
-/// was released from: PairDecision::released_from), if driving on to its
-/// target at that speed keeps every robot of it clearance plus kWaysMargin
-/// from every hull robot of every other troop all the way
+/// catch-up speed) or faster: kLobeSpeedShare v_max, or up to v_max as far as
+/// its followers' `room` allows (roomy_speed; formation_room), while it is
+/// crossing behind the troop `yielded_to` (one of `others`, the troop it last
+/// yielded to and was released from: PairDecision::released_from), if
+/// driving on to its target at that speed keeps every robot of it clearance
+/// plus kWaysMargin from every hull robot of every other troop all the way
 /// (predicted_separation). A troop that went round P and reunited behind it,
 /// or one that never gave way, keeps `route`: it stands in no one's way.
 double crossing_speed(const Scenario& s, const CrossingTroop& n,
-                      const std::vector<GroupInfo>& others, TroopId yielded_to, double route);
+                      const std::vector<GroupInfo>& others, TroopId yielded_to, double route,
+                      double room);
 
 /// The troop of `troop` (its states at tick k, lost robots left out) led by
 /// the robot at `leader`.

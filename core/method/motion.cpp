@@ -12,6 +12,7 @@
 #include "geometry/angle.h"
 #include "geometry/clear_path.h"
 #include "method/catch_up.h"
+#include "method/follower_room.h"
 #include "method/goal_handover.h"
 #include "method/reunion.h"
 #include "method/risk.h"
@@ -176,7 +177,7 @@ Twist TroopMotion::execute(const Observation& obs, std::size_t leader, const Loc
       for (const SubLeaderPlan& sp : p.subleaders)
         if (sp.robot == self) {
           on_route_ = false;
-          return drive_bypass(me, sp, p);
+          return drive_bypass(me, sp, p, obs.troop);
         }
       return slot_or_route(step);
     case Role::flock:
@@ -193,8 +194,8 @@ Twist TroopMotion::slot_or_route(const Step& s) {
   if (formation_radius_)
     if (const auto wait = wait_for_mate(s.obs, s.me, s.wrecks)) return *wait;
   return drive_route(s.me, s.plan.speed_cap, s.plan.route_shift,
-                     route_speed(scenario_, *troop_, s.obs.troop, s.me.pose.position(), s.obs.tick,
-                                 s.plan, s.obs.groups_prev, released_from_));
+                     route_speed(scenario_, *troop_, s.obs.troop, s.anchor, s.obs.tick, s.plan,
+                                 s.obs.groups_prev, released_from_));
 }
 
 // The robots that go first: the followers of lower index that do not head

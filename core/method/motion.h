@@ -179,7 +179,10 @@ class TroopMotion {
   /// drive_at, for a robot going round `obstacle`: turned more than a right
   /// angle off `point`, it turns about the side away from the obstacle.
   Twist drive_round(const RobotState& st, const Vec2& point, double v, const Vec2& obstacle) const;
-  Twist drive_bypass(const RobotState& st, const SubLeaderPlan& sp, const LocalInfo& plan);
+  /// A sub-leader on its lobe, as fast as its path and its flock (of
+  /// `troop`, the troop's states) allow (flock_room).
+  Twist drive_bypass(const RobotState& st, const SubLeaderPlan& sp, const LocalInfo& plan,
+                     const std::vector<RobotState>& troop);
 
   const Scenario& scenario_;
   const TroopSpec* troop_;

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "method/bypass_lane.h"
+#include "method/follower_room.h"
 #include "method/lobe_yield.h"
 #include "method/lorenz.h"
 #include "method/motion.h"
@@ -17,7 +18,7 @@ constexpr double kLaneEnd = 0.002;
 }  // namespace
 
 Twist TroopMotion::drive_bypass(const RobotState& st, const SubLeaderPlan& sp,
-                                const LocalInfo& plan) {
+                                const LocalInfo& plan, const std::vector<RobotState>& troop) {
   const Tick split_tick = plan.split_tick;
   if (bypass_for_ != split_tick || !bypass_ || bypass_spot_ != sp.apogee) {
     // A new bypass, or its waiting spot pushed on (method/lobe_yield.h).
@@ -53,7 +54,9 @@ Twist TroopMotion::drive_bypass(const RobotState& st, const SubLeaderPlan& sp,
         std::min(sp.speed, scenario_.method.final_gain * (end - st.pose.position()).norm() +
                                scenario_.drive.v_min));
   }
-  const double ceiling = lobe_speed_ceiling(bypass_->path(), bypass_->s(), scenario_.drive);
+  const double top = lobe_speed_ceiling(bypass_->path(), bypass_->s(), scenario_.drive);
+  const double ceiling = roomy_speed(std::min(kLobeSpeedShare * scenario_.drive.v_max, top), top,
+                                     flock_room(scenario_, *troop_, troop, index_, plan, top));
   const double v = std::min(
       {sp.speed, ceiling, scenario_.method.final_gain * remaining + scenario_.drive.v_min});
   Twist u = bypass_->step(st.pose, v, scenario_.dt);

@@ -204,7 +204,7 @@ GroupInfo TroopBrain::group_info(const Observation& obs, const Twist& u, const L
   g.plan_speed_cap = cluster_.choice().speed_cap;
   g.plan_spot = cluster_.choice().spot;
   if (cluster_.arbiter()) g.orders = cluster_.arbiter()->orders().current();
-  const double speed = route_speed(scenario_, *troop_, obs.troop, me.pose.position(), obs.tick, p,
+  const double speed = route_speed(scenario_, *troop_, obs.troop, index_, obs.tick, p,
                                    obs.groups_prev, pair_.released_from());
   g.claim = troop_claim(scenario_, *troop_, obs.troop, motion_.goals(), p, motion_.way_ahead(me),
                         obs.tick, speed);

@@ -73,15 +73,14 @@ TEST(BypassLane, SpeedIsCruiseUnlessPComesUpFromBehind) {
   EXPECT_DOUBLE_EQ(lane_speed(0.03, {0.1, 0}, f), 0.03);
 }
 
-TEST(BypassSpeed, IsTheLobeCeilingOrCruiseUnlessPComesUpFromBehind) {
+TEST(BypassSpeed, IsVmaxUnlessPComesUpFromBehind) {
   const DriveLimits d;
   const Vec2 f(1, 0);
-  const double ceiling = kLobeSpeedShare * d.v_max;
-  // A slow troop drives its bypass at the lobe's ceiling, head-on or across.
-  EXPECT_DOUBLE_EQ(bypass_speed(0.05, {-0.1, 0}, f, d), ceiling);
-  EXPECT_DOUBLE_EQ(bypass_speed(0.05, {0, 0.1}, f, d), ceiling);
-  // A troop cruising faster keeps its cruise speed.
-  EXPECT_DOUBLE_EQ(bypass_speed(0.12, {-0.1, 0}, f, d), 0.12);
+  // Head-on or across, the plan asks v_max of any troop (the curvature ahead
+  // and the flock's room slow the sub-leader: lobe_speed_ceiling, flock_room).
+  EXPECT_DOUBLE_EQ(bypass_speed(0.05, {-0.1, 0}, f, d), d.v_max);
+  EXPECT_DOUBLE_EQ(bypass_speed(0.05, {0, 0.1}, f, d), d.v_max);
+  EXPECT_DOUBLE_EQ(bypass_speed(0.12, {-0.1, 0}, f, d), d.v_max);
   // P comes up from behind: the troop must let it pass, and keeps its cruise.
   EXPECT_DOUBLE_EQ(bypass_speed(0.05, {0.1, 0}, f, d), 0.05);
 }
@@ -90,9 +89,8 @@ TEST(LobeSpeed, IsBoundedByTheCurvatureAheadNotTheLobesTightest) {
   const DriveLimits d;
   const Bypass b = head_on_lobe(+1);
   const Polyline path = b.path();
-  // On a straight way: the share of v_max the followers leave room for.
-  EXPECT_DOUBLE_EQ(lobe_speed_ceiling(Polyline::straight({0, 0}, {1, 0}), 0.2, d),
-                   kLobeSpeedShare * d.v_max);
+  // On a straight way: what the wheels give, v_max.
+  EXPECT_DOUBLE_EQ(lobe_speed_ceiling(Polyline::straight({0, 0}, {1, 0}), 0.2, d), d.v_max);
   // Mid-lobe the ceiling is well above the old 0.8 V_m(kappa_max of the whole lobe).
   const double old = 0.8 * speed_ceiling(b.max_curvature(), d);
   EXPECT_GT(lobe_speed_ceiling(path, 0.5 * path.length() - kLobeCurveLookahead, d), old + 0.01);
@@ -109,6 +107,8 @@ TEST(LobeSpeed, TheSplitIsTimedByTheDriveTimeNotTheSlowestSpeedEverywhere) {
   const double cruise = 0.08;
   const double t = lobe_drive_time(path, cruise, d);
   EXPECT_GE(t, path.length() / cruise - 1e-9);  // never faster than cruise
+  // Timed at the speed the flock always keeps up with, not the ceiling.
+  EXPECT_GE(lobe_drive_time(path, d.v_max, d), path.length() / (kLobeSpeedShare * d.v_max) - 1e-9);
   // Faster than the whole lobe at its tightest curvature's speed (the old timing).
   const double slowest = std::min(cruise, 0.8 * speed_ceiling(b.max_curvature(), d));
   EXPECT_LT(t, path.length() / slowest - 1.0);

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <vector>
 
+#include "formation/formation.h"
 #include "method/bypass_lane.h"
 #include "method/catch_up.h"
 #include "method/crossing_speed.h"
+#include "method/follower_room.h"
 
 namespace shoal {
 namespace {
@@ -57,8 +59,10 @@ double fast(const Scenario& s) {
   return kLobeSpeedShare * s.drive.v_max;
 }
 
-double speed(const Scenario& s, const CrossingTroop& n, const GroupInfo& p, TroopId yielded_to) {
-  return crossing_speed(s, n, {p}, yielded_to, kCruise);
+// With no room for its followers to close their errors: kLobeSpeedShare v_max.
+double speed(const Scenario& s, const CrossingTroop& n, const GroupInfo& p, TroopId yielded_to,
+             double room = 0) {
+  return crossing_speed(s, n, {p}, yielded_to, kCruise, room);
 }
 
 TEST(CrossingSpeed, ATroopReleasedFromYieldingCrossesBehindPAtItsBypassSpeed) {
@@ -113,6 +117,15 @@ TEST(CrossingSpeed, NotWhereDrivingOnFasterWouldComeNearP) {
   EXPECT_DOUBLE_EQ(speed(s, n_at({-0.3, 0}), p, 2), kCruise);
 }
 
+TEST(CrossingSpeed, FasterUpToVmaxAsFarAsItsFollowersHaveRoom) {
+  const Scenario s = crossing_scenario();
+  const GroupInfo p = p_at({0, 0.8}, M_PI / 2);
+  const CrossingTroop n = n_at({-0.3, 0});
+  EXPECT_DOUBLE_EQ(speed(s, n, p, 2, 1.0), s.drive.v_max);
+  EXPECT_DOUBLE_EQ(speed(s, n, p, 2, 0.9), 0.9 * s.drive.v_max);
+  EXPECT_DOUBLE_EQ(speed(s, n, p, 2, 0.5), fast(s));  // never below the share they keep up with
+}
+
 TEST(CrossingSpeed, TheLeaderDrivesItWithOrWithoutCatchingUpButNotInARisk) {
   const Scenario s = crossing_scenario();
   const TroopSpec& t = s.troops.front();
@@ -123,12 +136,17 @@ TEST(CrossingSpeed, TheLeaderDrivesItWithOrWithoutCatchingUpButNotInARisk) {
     troop[i].pose = {n.robots[i].x(), n.robots[i].y(), 0};
   LocalInfo plan;
   plan.mode = TroopMode::maintenance;
-  EXPECT_DOUBLE_EQ(route_speed(s, t, troop, n.leader, 0, plan, others, 2), fast(s));
+  // As fast as its followers (off their slots, the leader standing) have room for.
+  const double room =
+      formation_room(s, formation_axles(t.formation, s.sbc.d), troop, 0, s.drive.v_max);
+  EXPECT_GT(route_speed(s, t, troop, 0, 0, plan, others, 2), kCruise);
+  EXPECT_DOUBLE_EQ(route_speed(s, t, troop, 0, 0, plan, others, 2),
+                   speed(s, n, others[0], 2, room));
   plan.risk = true;
-  EXPECT_DOUBLE_EQ(route_speed(s, t, troop, n.leader, 0, plan, others, 2), kCruise);
+  EXPECT_DOUBLE_EQ(route_speed(s, t, troop, 0, 0, plan, others, 2), kCruise);
   plan.risk = false;
   plan.mode = TroopMode::bifurcation;
-  EXPECT_DOUBLE_EQ(route_speed(s, t, troop, n.leader, 0, plan, others, 2), kCruise);
+  EXPECT_DOUBLE_EQ(route_speed(s, t, troop, 0, 0, plan, others, 2), kCruise);
 }
 
 }  // namespace

@@ -91,8 +91,9 @@ TEST(Decision, ConvergingSameDirectionYieldsOnceAndTheRiskIsNotRaisedAgain) {
 
 TEST(Decision, ATroopReleasedFromYieldingCrossesBehindPAtItsBypassSpeed) {
   // Sweep cell 90 deg, ratio 0.5, 3+4: troop 1 (0.05 m/s) yields to troop 2
-  // (0.10 m/s), then crosses its way behind it at 0.8 v_max
-  // (method/crossing_speed.h), and at its cruise speed again beyond it.
+  // (0.10 m/s), then crosses its way behind it faster than 0.8 v_max, as far
+  // as its followers keep up (method/crossing_speed.h, follower_room.h), and
+  // at its cruise speed again beyond it.
   const Scenario s =
       two_wedges(3, "{x: -0.52, y: 0, heading: 0}", "{x: 1.58, y: 0}", 0.05, 4,
                  "{x: 0.06, y: -1.08, heading: 1.5707963267948966}", "{x: 0.06, y: 1.62}", 0.10);
@@ -103,14 +104,25 @@ TEST(Decision, ATroopReleasedFromYieldingCrossesBehindPAtItsBypassSpeed) {
   // Before its yield it cruises; beyond P's corridor (x = 0.06 +- 0.28 m,
   // its followers 0.2 m behind it) it cruises again.
   double fastest = 0, beyond = 0;
+  int lagging = 0, outrun = 0;
   for (const auto& g : h.groups()) {
     if (!g.count(1)) continue;
-    fastest = std::max(fastest, g.at(1).leader_twist.v);
-    if (g.at(1).leader_pose.x > 0.9 && g.at(1).leader_pose.x < 1.2)
-      beyond = std::max(beyond, g.at(1).leader_twist.v);
+    const GroupInfo& n = g.at(1);
+    fastest = std::max(fastest, n.leader_twist.v);
+    if (n.leader_pose.x > 0.9 && n.leader_pose.x < 1.2) beyond = std::max(beyond, n.leader_twist.v);
+    // How far its followers trail the wedge's slots, 0.12 m behind it along +x.
+    double lag = 0;
+    for (const auto& q : n.hull)
+      if (q.robot != n.leader) lag = std::max(lag, n.leader_pose.x - q.pose.x - 0.12);
+    if (n.leader_twist.v > 0.8 * s.drive.v_max + 0.01 && lag > 0.002) {
+      ++lagging;
+      // Its followers' law would ask v_max + a1 lag of them: it gives up that share.
+      if (n.leader_twist.v > s.drive.v_max - 0.002) ++outrun;
+    }
   }
-  const double bypass = 0.8 * s.drive.v_max;
-  EXPECT_NEAR(fastest, bypass, 0.005) << "it crosses at its bypass speed";
+  EXPECT_GT(fastest, 0.8 * s.drive.v_max + 0.01) << "it crosses faster than 0.8 v_max";
+  EXPECT_GT(lagging, 10);
+  EXPECT_EQ(outrun, 0) << "no faster than its followers keep up (method/follower_room.h)";
   EXPECT_NEAR(beyond, 0.05, 0.002) << "and then at its cruise speed";
   expect_everyone_home(h);
 }
