@@ -27,8 +27,9 @@ Twist saturate(const Twist& desired, const DriveLimits& lim);
 
 /// The common factor saturate() scales a demand by (1 when both wheels and v
 /// are within their limits, less when they are not): how much of what its law
-/// asks a robot can drive. A demand to reverse or stop counts 1: a robot ahead
-/// of where its law wants it needs no speed.
+/// asks a robot can drive. A demand to reverse or stop counts 1: it asks for
+/// no speed (a robot ahead of where its law wants it, or one facing away from
+/// it, which turns forward toward it: no_reverse).
 double drive_share(const Twist& desired, const DriveLimits& lim);
 
 /// The paper's speed ceiling on a path of curvature kappa:

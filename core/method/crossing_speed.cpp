@@ -54,10 +54,17 @@ double crossing_speed(const Scenario& s, const CrossingTroop& n,
     return p.troop == yielded_to && crossing_behind(n, p, c);
   });
   if (!crossing) return route;
-  const GroupInfo on = driving_on(n, fast);
-  for (const GroupInfo& p : others)
-    if (predicted_separation(on, p, kWaysHorizon) < c + kWaysMargin) return route;
-  return fast;
+  const auto clear_at = [&](double speed) {
+    const GroupInfo on = driving_on(n, speed);
+    return std::all_of(others.begin(), others.end(), [&](const GroupInfo& p) {
+      return predicted_separation(on, p, kWaysHorizon) >= c + kWaysMargin;
+    });
+  };
+  if (clear_at(fast)) return fast;
+  // Too near another troop at the faster speed: the speed its followers always
+  // keep up with, if that one keeps clear.
+  const double sure = std::max(route, kLobeSpeedShare * v);
+  return sure < fast && sure > route && clear_at(sure) ? sure : route;
 }
 
 CrossingTroop crossing_troop(const std::vector<RobotState>& troop, const Vec2& leader,

@@ -8,14 +8,15 @@ namespace shoal {
 
 /// A troop that gave way at a crossing goes on behind the priority troop P
 /// (it is released as the ways part, method/way_separation.h) and crosses P's
-/// way at its bypass speed, kLobeSpeedShare v_max (its cruise speed if that
-/// is faster), as a troop that goes round P drives its lobes
-/// (docs/method.md "Across P's way at bypass speed"). Yielding costs a troop
-/// the time P takes to clear its way, and then the time it takes itself to
-/// clear P's: at a cruise speed of 0.05 m/s the yields of the 3 + 4 sweep
-/// cost 8.3-11.6 s, crossed at bypass speed -2.0 to 2.2 s. A troop that
-/// splits gets the bypass speed for its whole manoeuvre; one that yields,
-/// only while it is in P's way.
+/// way faster than its cruise: at up to v_max as far as its followers keep
+/// up, and at least kLobeSpeedShare v_max, as a troop that goes round P
+/// drives its lobes (docs/method.md "Across P's way at bypass speed").
+/// Yielding costs a troop the time P takes to clear its way, and then the
+/// time it takes itself to clear P's: at a cruise speed of 0.05 m/s the
+/// crossings of the 3 + 4 sweep cost 8.3-11.6 s, crossed at 0.8 v_max -2.0
+/// to 2.2 s, at up to v_max -2.3 to 0.9 s. A troop that splits gets the
+/// bypass speed for its whole manoeuvre; one that yields, only while it is in
+/// P's way.
 
 /// Of the ways that cross P's line, those within asin(kCrossingSine) (30
 /// degrees) of it are followed, not crossed: a troop behind P on such a way
@@ -45,7 +46,8 @@ bool crossing_behind(const CrossingTroop& n, const GroupInfo& p, double clearanc
 /// yielded to and was released from: PairDecision::released_from), if
 /// driving on to its target at that speed keeps every robot of it clearance
 /// plus kWaysMargin from every hull robot of every other troop all the way
-/// (predicted_separation). A troop that went round P and reunited behind it,
+/// (predicted_separation); if that faster drive does not keep clear,
+/// kLobeSpeedShare v_max if that does. A troop that went round P and reunited behind it,
 /// or one that never gave way, keeps `route`: it stands in no one's way.
 double crossing_speed(const Scenario& s, const CrossingTroop& n,
                       const std::vector<GroupInfo>& others, TroopId yielded_to, double route,

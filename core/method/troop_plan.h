@@ -47,8 +47,10 @@ BypassCandidate plan_troop_bypass(const Scenario& s, const TroopSpec& t,
 
 /// The synchronised speed of a sub-leader (docs/method.md
 /// "Synchronised speed"): remaining arc over the time before P's front reaches its
-/// apogee station, clamped to [floor, ceiling] (the floor is its cruise speed:
+/// apogee station, clamped to [floor, ceiling] (the floor is bypass_speed's:
 /// early, it drives on along its lane; the ceiling is lobe_speed_ceiling's).
+/// With the floor at v_max it is the ceiling, but where P comes up from
+/// behind (the floor is then the troop's cruise speed).
 double synchronised_speed(double remaining_arc, double ceiling, const Corridor& c,
                           const Vec2& apogee, double floor);
 

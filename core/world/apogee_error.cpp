@@ -16,11 +16,16 @@ std::optional<double> apogee_error(const Scenario& s, const World& w, const Pose
       if (w.setups()[i].id == id && i < trails.size()) return i;
     return std::nullopt;
   };
+  const auto lost_by = [&](std::size_t i, Tick k) {
+    const auto& lost = w.tallies()[i].lost_tick;
+    return lost && *lost <= k;
+  };
   const auto lead = index(sp.robot);
   if (!lead || trails[*lead].empty()) return std::nullopt;
   const std::vector<Pose2>& path = trails[*lead];
   const Tick last = std::min<Tick>(to, path.size() - 1);
-  if (from > last) return std::nullopt;
+  // A sub-leader lost in its bypass leaves its wreck, not its lobe, to judge.
+  if (from > last || lost_by(*lead, last)) return std::nullopt;
   Tick at = from;
   double nearest = std::numeric_limits<double>::infinity();
   for (Tick k = from; k <= last; ++k) {
@@ -32,7 +37,7 @@ std::optional<double> apogee_error(const Scenario& s, const World& w, const Pose
   for (const Assignment& a : split.assignments) {
     if (a.role != Role::flock || a.ref != sp.robot) continue;
     const auto f = index(a.robot);
-    if (!f || trails[*f].size() <= at) continue;
+    if (!f || trails[*f].size() <= at || lost_by(*f, at)) continue;
     const Vec2 place = path[at].position() +
                        a.l_d * Vec2(std::cos(theta_f + a.psi_d), std::sin(theta_f + a.psi_d));
     const double e = (control_point(trails[*f][at], s.sbc.d) - place).norm();

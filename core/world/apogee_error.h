@@ -20,8 +20,9 @@ using PoseTrails = std::vector<std::vector<Pose2>>;
 /// m: the largest distance, over the robots `split` (the troop's LocalInfo as
 /// it split) assigns to flock behind sub-leader `sp`, from a robot's control
 /// point to where its frozen (l_d, psi_d) against `split.forward` puts it, at
-/// the tick in [from, to] the sub-leader passes nearest its apogee. Nullopt
-/// for a sub-leader with no flock or no sample in the window.
+/// the tick in [from, to] the sub-leader passes nearest its apogee, robots
+/// lost by then left out. Nullopt for a sub-leader with no flock, no sample
+/// in the window, or lost by its end (w's tallies say when).
 std::optional<double> apogee_error(const Scenario& s, const World& w, const PoseTrails& trails,
                                    const LocalInfo& split, const SubLeaderPlan& sp, Tick from,
                                    Tick to);

@@ -251,7 +251,7 @@ nlohmann::json RunRecorder::bypasses_of(const World& w, TroopId id) const {
         break;
       }
     for (std::size_t i = 0; i < split.subleaders.size() && i < out[j]["subleaders"].size(); ++i) {
-      const auto e = apogee_error(s_, w, poses_, split, split.subleaders[i], split.tick, to);
+      const auto e = apogee_error(s_, w, poses_, split, split.subleaders[i], split.split_tick, to);
       out[j]["subleaders"][i]["apogee_error"] = e ? nlohmann::json(*e) : nlohmann::json(nullptr);
     }
   }

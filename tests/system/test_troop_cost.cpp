@@ -44,11 +44,12 @@ TEST(TroopCost, HeadOnThePriorityTroopLosesNothingAndTheOtherPaysForItsBypass) {
   EXPECT_LE(s["max_turn_back"].get<double>(), 180.0);
 }
 
-// The paper's head-on meetings: the troop that goes round arrives a few
-// seconds after its solo time even without catching up (--no-catch-up): it
-// drives its bypass at 0.8 v_max rather than at its cruise speed of 0.08 m/s
-// (bypass_speed), on along its lanes past the apogees rather than standing
-// there, and reunites at cruise speed. None of its robots turns back
+// The paper's head-on meetings: the troop that goes round arrives within a
+// second of its solo time even without catching up (--no-catch-up): it
+// drives its bypass at up to v_max as its flocks keep up rather than at its
+// cruise speed of 0.08 m/s (bypass_speed, flock_room; at 0.8 v_max it was
+// 1.55 s and 2.35 s late), on along its lanes past the apogees rather than
+// standing there, and reunites at cruise speed. None of its robots turns back
 // against its route. Catching up (the default) it arrives sooner still.
 TEST(TroopCost, TheHeadOnBypassCostsSecondsNotHalfAMinute) {
   struct Case {
@@ -56,7 +57,7 @@ TEST(TroopCost, TheHeadOnBypassCostsSecondsNotHalfAMinute) {
     double max_delay;
   };
   for (const Case& c :
-       {Case{"scenarios/paper-head-on.yaml", 2.5}, Case{"scenarios/paper-head-on-6x6.yaml", 4.0}}) {
+       {Case{"scenarios/paper-head-on.yaml", 1.0}, Case{"scenarios/paper-head-on-6x6.yaml", 1.0}}) {
     const auto off = shoal_run({source_path(c.scenario), "--in-process", "--no-catch-up"});
     const auto on = shoal_run({source_path(c.scenario), "--in-process"});
     ASSERT_EQ(off.exit_code, 0) << c.scenario << off.output;

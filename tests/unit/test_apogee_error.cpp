@@ -49,15 +49,30 @@ TEST(ApogeeError, IsTheFlocksErrorWhereItsSubLeaderPassesNearestItsApogee) {
   EXPECT_NEAR(*e, 0.02, 1e-12);
   // Off its place elsewhere, it counts for nothing.
   const FlockRun elsewhere(8, 0.02);
-  EXPECT_NEAR(*apogee_error(elsewhere.s, elsewhere.w, elsewhere.trails, elsewhere.split,
-                            elsewhere.sp, 0, 10),
-              0.0, 1e-12);
+  const auto none = apogee_error(elsewhere.s, elsewhere.w, elsewhere.trails, elsewhere.split,
+                                 elsewhere.sp, 0, 10);
+  ASSERT_TRUE(none);
+  EXPECT_NEAR(*none, 0.0, 1e-12);
 }
 
 TEST(ApogeeError, WithinTheBypassOnly) {
   // The bypass over before tick 5: its nearest tick is its last, 3.
   const FlockRun r(3, 0.04);
-  EXPECT_NEAR(*apogee_error(r.s, r.w, r.trails, r.split, r.sp, 0, 3), 0.04, 1e-12);
+  const auto e = apogee_error(r.s, r.w, r.trails, r.split, r.sp, 0, 3);
+  ASSERT_TRUE(e);
+  EXPECT_NEAR(*e, 0.04, 1e-12);
+}
+
+TEST(ApogeeError, LostRobotsAreLeftOut) {
+  // The follower lost (at tick 0): its wreck is no flock's error.
+  FlockRun follower(5, 0.02);
+  follower.w.mark_lost(1);
+  EXPECT_FALSE(
+      apogee_error(follower.s, follower.w, follower.trails, follower.split, follower.sp, 0, 10));
+  // The sub-leader lost: no lobe to judge.
+  FlockRun lead(5, 0.02);
+  lead.w.mark_lost(0);
+  EXPECT_FALSE(apogee_error(lead.s, lead.w, lead.trails, lead.split, lead.sp, 0, 10));
 }
 
 TEST(ApogeeError, NoneForASubLeaderWithoutAFlock) {

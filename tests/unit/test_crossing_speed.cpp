@@ -126,8 +126,27 @@ TEST(CrossingSpeed, FasterUpToVmaxAsFarAsItsFollowersHaveRoom) {
   EXPECT_DOUBLE_EQ(speed(s, n, p, 2, 0.5), fast(s));  // never below the share they keep up with
 }
 
-TEST(CrossingSpeed, TheLeaderDrivesItWithOrWithoutCatchingUpButNotInARisk) {
+TEST(CrossingSpeed, TooNearPAtVmaxItCrossesAtTheSpeedItsFollowersKeepUpWith) {
   const Scenario s = crossing_scenario();
+  const double sure = kLobeSpeedShare * s.drive.v_max;
+  // P further and further past N's line: cruise (too near even at 0.8 v_max),
+  // then 0.8 v_max (too near only at v_max), then v_max.
+  double last = 0;
+  int at_sure = 0;
+  for (double y = 0.05; y <= 0.8; y += 0.01) {
+    const double v = speed(s, n_at({-0.3, 0}), p_at({0, y}, M_PI / 2), 2, 1.0);
+    EXPECT_TRUE(v == kCruise || v == sure || v == s.drive.v_max) << y << ": " << v;
+    EXPECT_GE(v, last) << y;
+    last = v;
+    if (v == sure) ++at_sure;
+  }
+  EXPECT_GT(at_sure, 0);
+  EXPECT_EQ(last, s.drive.v_max);
+}
+
+TEST(CrossingSpeed, TheLeaderDrivesItWithOrWithoutCatchingUpButNotInARisk) {
+  Scenario s = crossing_scenario();
+  s.troops.front().formation = make_formation("wedge", 2, 0.15, s.sbc.d);
   const TroopSpec& t = s.troops.front();
   const std::vector<GroupInfo> others = {p_at({0, 0.8}, M_PI / 2)};
   std::vector<RobotState> troop(3);
@@ -136,12 +155,21 @@ TEST(CrossingSpeed, TheLeaderDrivesItWithOrWithoutCatchingUpButNotInARisk) {
     troop[i].pose = {n.robots[i].x(), n.robots[i].y(), 0};
   LocalInfo plan;
   plan.mode = TroopMode::maintenance;
-  // As fast as its followers (off their slots, the leader standing) have room for.
-  const double room =
-      formation_room(s, formation_axles(t.formation, s.sbc.d), troop, 0, s.drive.v_max);
-  EXPECT_GT(route_speed(s, t, troop, 0, 0, plan, others, 2), kCruise);
-  EXPECT_DOUBLE_EQ(route_speed(s, t, troop, 0, 0, plan, others, 2),
-                   speed(s, n, others[0], 2, room));
+  // Its followers on their slots behind it: nothing holds it below v_max.
+  const std::vector<Vec2> axles = formation_axles(t.formation, s.sbc.d);
+  for (std::size_t i = 0; i < troop.size(); ++i) {
+    const Vec2 q = n.leader + axles[i];
+    troop[i].pose = {q.x(), q.y(), 0};
+    troop[i].applied = {kCruise, 0};
+  }
+  ASSERT_DOUBLE_EQ(formation_room(s, axles, troop, 0, s.drive.v_max), 1.0);
+  EXPECT_DOUBLE_EQ(route_speed(s, t, troop, 0, 0, plan, others, 2), s.drive.v_max);
+  // One of them 2 cm behind its slot: it gives up the share that one lacks.
+  troop[1].pose.x -= 0.02;
+  const double room = formation_room(s, axles, troop, 0, s.drive.v_max);
+  ASSERT_GT(room, kLobeSpeedShare);
+  ASSERT_LT(room, 1.0);
+  EXPECT_DOUBLE_EQ(route_speed(s, t, troop, 0, 0, plan, others, 2), room * s.drive.v_max);
   plan.risk = true;
   EXPECT_DOUBLE_EQ(route_speed(s, t, troop, 0, 0, plan, others, 2), kCruise);
   plan.risk = false;

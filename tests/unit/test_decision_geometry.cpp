@@ -114,15 +114,17 @@ TEST(Decision, ATroopReleasedFromYieldingCrossesBehindPAtItsBypassSpeed) {
     double lag = 0;
     for (const auto& q : n.hull)
       if (q.robot != n.leader) lag = std::max(lag, n.leader_pose.x - q.pose.x - 0.12);
-    if (n.leader_twist.v > 0.8 * s.drive.v_max + 0.01 && lag > 0.002) {
+    if (n.leader_twist.v > 0.8 * s.drive.v_max + 0.01 && lag > 0.001) {
       ++lagging;
-      // Its followers' law would ask v_max + a1 lag of them: it gives up that share.
-      if (n.leader_twist.v > s.drive.v_max - 0.002) ++outrun;
+      // Its followers' law would ask v_max + a1 lag of them: it gives up that
+      // share (method/follower_room.h).
+      const double v = s.drive.v_max;
+      if (n.leader_twist.v > v * v / (v + s.sbc.a1 * lag) + 3e-4) ++outrun;
     }
   }
   EXPECT_GT(fastest, 0.8 * s.drive.v_max + 0.01) << "it crosses faster than 0.8 v_max";
   EXPECT_GT(lagging, 10);
-  EXPECT_EQ(outrun, 0) << "no faster than its followers keep up (method/follower_room.h)";
+  EXPECT_EQ(outrun, 0) << "no faster than its followers keep up";
   EXPECT_NEAR(beyond, 0.05, 0.002) << "and then at its cruise speed";
   expect_everyone_home(h);
 }
