@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# bench/loss.sh BIN_DIR [OUT.md] — a troop's leader lost mid-run (`make bench`).
+# bench/loss.sh BIN_DIR [OUT.md] — a robot lost mid-run (`make bench`).
 #
-# For four-way, six-ring and eight-random: every troop's leader, lost with
-# `--lose LEADER@TICK` at each tick of TICKS (in-process, lockstep: each run is
+# By default, for four-way, six-ring and eight-random: every troop's leader, lost with
+# `--lose ROBOT@TICK` at each tick of TICKS (in-process, lockstep: each run is
 # reproducible, and the same over DDS). A run counts as survived when every
 # robot not lost arrives with no collision. Prints one line per run and a
 # table per scenario; with OUT.md, writes the table there too. Each run is
@@ -10,21 +10,33 @@
 # included, must move every robot the same (the recordings compared byte for
 # byte). Nothing here is tuned on these runs: the ticks are a grid over the
 # meeting phase.
-# Environment: TICKS (default "200 350 500 650 800 950"), SCENARIOS.
+# Environment: TICKS (default "200 350 500 650 800 950"), SCENARIOS, ROBOTS
+# (leaders, the default: each troop's first robot; all: every robot of the
+# scenario, followers and sub-leaders too), TITLE (OUT.md's heading).
 set -euo pipefail
 BIN="$(cd "${1:?usage: bench/loss.sh BIN_DIR [OUT.md]}" && pwd)"
 OUT="${2:-}"
 TICKS="${TICKS:-200 350 500 650 800 950}"
 SCENARIOS="${SCENARIOS:-four-way six-ring eight-random}"
+ROBOTS="${ROBOTS:-leaders}"
+TITLE="${TITLE:-A leader lost mid-run}"
+case "$ROBOTS" in
+  leaders | all) ;;
+  *) echo "bench/loss.sh: ROBOTS is '$ROBOTS'; expected leaders or all" >&2 && exit 2 ;;
+esac
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/shoal-loss.XXXXXX")"
 trap 'rm -rf "$WORK"' EXIT
 
 table="| scenario | runs | survived | with a collision | survivors short of their goal | same without the coordinator |\n|---|---|---|---|---|---|\n"
 for s in $SCENARIOS; do
   "$BIN/shoal" run "$s" --in-process --out "$WORK/$s-none" -q >/dev/null || true
-  leaders=$(python3 -c "import json,sys; print(' '.join(str(t['robots'][0]) for t in json.load(open(sys.argv[1]))['troops']))" "$WORK/$s-none/report.json")
+  victims=$(python3 -c "
+import json, sys
+r = json.load(open(sys.argv[1]))
+ids = [t['robots'][0] for t in r['troops']] if sys.argv[2] == 'leaders' else [b['id'] for b in r['robots']]
+print(' '.join(str(i) for i in ids))" "$WORK/$s-none/report.json" "$ROBOTS")
   runs=0 ok=0 coll=0 short=0 same=0
-  for l in $leaders; do
+  for l in $victims; do
     for t in $TICKS; do
       dir="$WORK/$s-$l-$t"
       "$BIN/shoal" run "$s" --in-process --lose "$l@$t" --out "$dir" -q >/dev/null 2>&1 || true
@@ -54,9 +66,9 @@ done
 printf "%b" "$table"
 if [[ -n "$OUT" ]]; then
   {
-    echo "# A leader lost mid-run"
+    echo "# $TITLE"
     echo
-    echo "\`bench/loss.sh $BIN\` on $(date -u +%Y-%m-%d): every troop's leader lost at ticks $TICKS, in-process."
+    echo "\`bench/loss.sh $BIN\` on $(date -u +%Y-%m-%d) (ROBOTS=$ROBOTS): each robot lost at ticks $TICKS, in-process."
     echo
     printf "%b" "$table"
   } >"$OUT"

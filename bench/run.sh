@@ -6,7 +6,8 @@
 #  (b) lockstep ticks per second for 7, 14 and 28 robots, one agent process each
 #      (bench/scenarios/lockstep-N.yaml);
 #  (c) World::step time for 100, 1000 and 10000 robots (shoal-bench-world);
-#  (d) the two-troop sweep (shoal sweep), (e) lost leaders (bench/loss.sh, loss.md),
+#  (d) the two-troop sweep (shoal sweep), (e) lost leaders (bench/loss.sh, loss.md) and lost
+#      robots of two troops (loss-two-troops.md),
 #  (f) scale (bench/scale.sh), (g) the fault matrix (bench/faults.sh, faults.md),
 #  (h) the cost of DDS-Security (bench/security.sh, security.md).
 #
@@ -383,6 +384,12 @@ fi
 step "lost leaders: bench/loss.sh $BIN $OUT/loss.md"
 RC[loss]=0
 "$ROOT/bench/loss.sh" "$BIN" "$OUT/loss.md" >"$WORK/loss.log" 2>&1 || RC[loss]=$?
+# Any robot of two troops lost in their meeting: a follower, a sub-leader, a leader.
+step "lost robots of two troops: bench/loss.sh $BIN $OUT/loss-two-troops.md"
+RC[loss_two]=0
+SCENARIOS="paper-head-on paper-oblique paper-same-direction paper-head-on-6x6 paper-oblique-6x6" \
+  ROBOTS=all TICKS="60 100 140 180 220 260 300 340" TITLE="A robot of two troops lost in their meeting" \
+  "$ROOT/bench/loss.sh" "$BIN" "$OUT/loss-two-troops.md" >"$WORK/loss-two.log" 2>&1 || RC[loss_two]=$?
 
 # (f) Scale: robots per machine, each figure beside its baselines (bench/scale.sh, scale.md).
 step "scale: bench/scale.sh $BUILD $OUT"
