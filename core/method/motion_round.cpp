@@ -46,6 +46,28 @@ Vec2 clear_of(const std::vector<Vec2>& points, Vec2 aim, double keep) {
   return aim;
 }
 
+// Whether a point `to_w` off a robot at `pose`, whose way on is `way`, is
+// passed: behind its way, and either behind its heading too, or abeam of it
+// no more than a circle's step ahead (kRoundStep; as a robot going round it
+// on its circle has it) with the way on the other side of its heading.
+// Behind the way but ahead of the heading, it drives its heading first,
+// turning toward the way, and until then can close on the point (eight-random
+// seed 14 at 12 troops: 0.0935 m). But a robot going round a point on its
+// circle has it abeam and a little ahead for as long as it circles: asked to
+// have it behind its heading as well, a lobe's flocker circled a troop-mate's
+// wreck to the time limit, its flock point well clear on the other side
+// (paper-same-direction, robot 2 lost at ticks 60-220: 0-2 of 6 home).
+// Turning toward a way on the side away from it, it draws away.
+bool passed(const Pose2& pose, const Vec2& to_w, const Vec2& way) {
+  if (to_w.dot(way) > 0) return false;
+  const Vec2 h = pose.heading();
+  const double ahead = to_w.dot(h);
+  if (ahead <= 0) return true;
+  const double point_side = h.x() * to_w.y() - h.y() * to_w.x();
+  const double way_side = h.x() * way.y() - h.y() * way.x();
+  return point_side * way_side < 0 && ahead <= std::sin(kRoundStep) * to_w.norm();
+}
+
 }  // namespace
 
 // The SBC law drives a follower straight for its slot; a wreck or a standing
@@ -182,10 +204,7 @@ std::optional<Twist> TroopMotion::go_round(const RobotState& st, const Vec2& slo
   const Vec2* nearest = nullptr;
   for (const Vec2& q : points) {
     const Vec2 to_w = q - from;
-    // Passed once behind both its way and its heading: it drives its heading
-    // first, turning toward the way, and until then can close on a point
-    // behind the way (eight-random seed 14 at 12 troops: 0.0935 m).
-    if (to_w.dot(way) <= 0 && to_w.dot(st.pose.heading()) <= 0) continue;
+    if (passed(st.pose, to_w, way)) continue;
     if (distance_to_segment(q, from, slot) >= keep) continue;
     if (!nearest || to_w.norm() < (*nearest - from).norm()) nearest = &q;
   }

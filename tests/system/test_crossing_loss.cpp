@@ -74,3 +74,13 @@ TEST(CrossingLoss, ALaneMovesOutOfThePriorityTroopsWayAsItGoesNow) {
 TEST(CrossingLoss, TheFlockersOfASetLeaderThatHasArrivedGoHome) {
   expect_survivors_home("paper-oblique-6x6", "7@425");
 }
+
+// A follower of one lobe lost as the troop goes aside to let the priority
+// troop pass from behind: its troop-mate flocking behind the same
+// sub-leader went round the wreck on its circle and kept circling it, since
+// the wreck stays a little ahead of a robot that circles it, and it stood
+// nose to nose with a robot of P on P's side of the wreck (0 of 6 survivors
+// home). It leaves the circle once its way on draws away from the wreck.
+TEST(CrossingLoss, AFollowerThatGoesRoundAWreckLeavesItsCircleForItsWayOn) {
+  expect_survivors_home("paper-same-direction", "2@100");
+}
