@@ -63,8 +63,8 @@ bool passed(const Pose2& pose, const Vec2& to_w, const Vec2& way) {
   const Vec2 h = pose.heading();
   const double ahead = to_w.dot(h);
   if (ahead <= 0) return true;
-  const double point_side = h.x() * to_w.y() - h.y() * to_w.x();
-  const double way_side = h.x() * way.y() - h.y() * way.x();
+  const double point_side = cross(h, to_w);
+  const double way_side = cross(h, way);
   return point_side * way_side < 0 && ahead <= std::sin(kRoundStep) * to_w.norm();
 }
 
