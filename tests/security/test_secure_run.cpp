@@ -1,8 +1,9 @@
 // DDS-Security per troop, seen as a user sees it: two lockstep paper-head-on
 // runs through `shoal run`, one unsecured and one with --secure, each beside
 // intruders (tests/security/intruder.cpp) and under a tshark capture, over
-// UDP only. The runs are made once for all the checks below: each run is
-// ~10-20 s, and six separate ones would cost a minute and a half more.
+// UDP only, and a secure realtime run beside two `shoal monitor`s. The runs
+// are made once for all the checks below: each run is ~10-30 s, and seven
+// separate ones would cost a minute and a half more.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -61,7 +62,8 @@ struct Intruder {
   std::vector<std::string> args;  ///< beyond --domain, --run, --out, --profile
 };
 
-Observed run_beside(const std::string& run_id, const std::vector<std::string>& run_args,
+Observed run_beside(const std::string& scenario, const std::string& run_id,
+                    const std::vector<std::string>& run_args,
                     const std::vector<Intruder>& intruders,
                     const std::vector<Intruder>& monitors = {}) {
   Observed o;
@@ -87,22 +89,23 @@ Observed run_beside(const std::string& run_id, const std::vector<std::string>& r
   std::vector<std::unique_ptr<ChildProcess>> running, watching;
   for (const Intruder& i : intruders)
     start(running, i, {bin("shoal-test-intruder"), "--out", file(i.name, ".json")});
-  // A monitor waits for the run to be running, watches a second, prints its
-  // JSON document (docs/monitor.md) to its own file and exits.
+  // A monitor waits for the run to be running (up to its --timeout), watches
+  // a second, prints its JSON document (docs/monitor.md) to its own file and
+  // exits.
   for (const Intruder& m : monitors)
     start(watching, m,
           {"/bin/sh", "-c", "out=$1; shift; exec \"$@\" > \"$out\"", "sh", file(m.name, ".json"),
-           bin("shoal"), "monitor", "--once", "--json", "--timeout", "60"});
+           bin("shoal"), "monitor", "--once", "--json"});
   // One agent per troop: the same report as one per robot, in a shorter run
   // (seven agents started at once: test_secure_start.cpp).
-  std::vector<std::string> args = {"paper-head-on", "--agent-per-troop", "--run",
-                                   run_id,          "--profile",         udp};
+  std::vector<std::string> args = {scenario, "--agent-per-troop", "--run",
+                                   run_id,   "--profile",         udp};
   args.insert(args.end(), run_args.begin(), run_args.end());
   o.run = shoal_run(args);
   for (auto& p : running) p->terminate(10.0);
   for (std::size_t i = 0; i < monitors.size(); ++i) {
     // Done long since when it saw the run; one that did not waits out its timeout.
-    if (!watching[i]->wait_for(70.0)) watching[i]->terminate(5.0);
+    if (!watching[i]->wait_for(90.0)) watching[i]->terminate(5.0);
     Watched& w = o.monitors[monitors[i].name];
     w.exit_code = watching[i]->exit_code();
     const std::string text = read_file(file(monitors[i].name, ".json"));
@@ -138,6 +141,28 @@ std::size_t occurrences(const std::string& haystack, const std::string& needle) 
   return n;
 }
 
+// paper-head-on's troops and robots (so its keystore serves), 1.5 m apart on
+// parallel routes of 2.4 m at 0.1 m/s: ~24 s of steady traffic in realtime,
+// with no meeting to change who sends what.
+std::string watched_scenario() {
+  return "name: secure-watched\n"
+         "dt: 0.05\n"
+         "time_limit: 150\n"
+         "troops:\n"
+         "  - id: 1\n"
+         "    robots: [1, 2, 3, 4]\n"
+         "    start: {x: -1.2, y: 0.0}\n"
+         "    target: {x: 1.2, y: 0.0}\n"
+         "    cruise_speed: 0.1\n"
+         "    formation: {shape: wedge, spacing: 0.12}\n"
+         "  - id: 2\n"
+         "    robots: [5, 6, 7]\n"
+         "    start: {x: 1.2, y: 1.5}\n"
+         "    target: {x: -1.2, y: 1.5}\n"
+         "    cruise_speed: 0.1\n"
+         "    formation: {shape: wedge, spacing: 0.12}\n";
+}
+
 class SecureRun : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -148,33 +173,47 @@ class SecureRun : public ::testing::Test {
     reference_ = new RunResult(shoal_run({"paper-head-on", "--in-process"}));
     const std::string tag = std::to_string(getpid());
     // A hijacker of robot 5 on an unsecured run: nothing stops it but the binding.
-    unsecured_ = new Observed(run_beside("plain-" + tag, {}, {{"hijacker", {"--robot", "5"}}}));
+    unsecured_ = new Observed(
+        run_beside("paper-head-on", "plain-" + tag, {}, {{"hijacker", {"--robot", "5"}}}));
     secure_ = new Observed(run_beside(
-        "secure-" + tag, {"--secure", keys_},
+        "paper-head-on", "secure-" + tag, {"--secure", keys_},
         {// Robot 3's own valid identity writing commands keyed robot 5.
          {"hijacker", {"--robot", "5", "--troop", "1", "--secure", keys_, "--identity", "robot-3"}},
          {"unauthenticated", {"--robot", "5", "--troop", "2"}},
          {"other-ca", {"--robot", "5", "--troop", "1", "--secure", other, "--identity", "robot-3"}},
          {"troop-1-prober",
           {"--mode", "partition", "--own-troop", "1", "--troop", "2", "--secure", keys_,
-           "--identity", "robot-1"}}},
-        {{"secure-monitor", {"--secure", keys_}}, {"plain-monitor", {}}}));
+           "--identity", "robot-1"}}}));
+    // The monitors watch a realtime run of their own. A lockstep run is over
+    // in seconds, and on a loaded host a secure monitor's handshakes with
+    // each process can take as long: it saw the run's writers gone before its
+    // window, or no run at all. This run's steady traffic lasts ~24 s, so its
+    // window falls inside it. The plain monitor waits as long as that traffic
+    // lasts: had it been able to read the run, it would have seen it by then.
+    watched_ = new Observed(
+        run_beside(write_temp_file("secure-watched.yaml", watched_scenario()), "watched-" + tag,
+                   {"--secure", keys_, "--mode", "realtime", "--rate", "20"}, {},
+                   {{"secure-monitor", {"--secure", keys_, "--timeout", "60"}},
+                    {"plain-monitor", {"--timeout", "30"}}}));
   }
   static void TearDownTestSuite() {
     delete reference_;
     delete unsecured_;
     delete secure_;
+    delete watched_;
     fs::remove_all(scratch());
   }
   static std::string keys_;
   static RunResult* reference_;
   static Observed* unsecured_;
   static Observed* secure_;
+  static Observed* watched_;
 };
 std::string SecureRun::keys_;
 RunResult* SecureRun::reference_ = nullptr;
 Observed* SecureRun::unsecured_ = nullptr;
 Observed* SecureRun::secure_ = nullptr;
+Observed* SecureRun::watched_ = nullptr;
 
 TEST_F(SecureRun, BothRunsSucceedAndTheSecureReportEqualsTheUnsecuredOne) {
   ASSERT_EQ(reference_->exit_code, 0) << reference_->output;
@@ -249,7 +288,8 @@ TEST_F(SecureRun, TheWireCarriesNoPayloadWhenSecure) {
 // monitor reads an unsecured one: its troops, and its topics at their rates.
 // A monitor without an identity sees no run at all.
 TEST_F(SecureRun, TheMonitorsIdentityReadsTheSecureRunAndNoOtherMonitorDoes) {
-  const Watched& m = secure_->monitors.at("secure-monitor");
+  ASSERT_EQ(watched_->run.exit_code, 0) << watched_->run.output;
+  const Watched& m = watched_->monitors.at("secure-monitor");
   ASSERT_EQ(m.exit_code, 0) << m.document.dump();
   ASSERT_TRUE(m.document.is_object()) << "no JSON document from shoal monitor --secure";
   ASSERT_EQ(m.document["runs"].size(), 1u) << m.document.dump();
@@ -259,7 +299,7 @@ TEST_F(SecureRun, TheMonitorsIdentityReadsTheSecureRunAndNoOtherMonitorDoes) {
   for (const json& t : run["topics"])
     if (t["topic"] == "shoal/robot_state" && t.value("rate_hz", 0.0) > 0) states = true;
   EXPECT_TRUE(states) << run["topics"].dump();
-  const Watched& plain = secure_->monitors.at("plain-monitor");
+  const Watched& plain = watched_->monitors.at("plain-monitor");
   EXPECT_NE(plain.exit_code, 0) << plain.document.dump();
   EXPECT_FALSE(plain.document.is_object() && !plain.document["runs"].empty())
       << plain.document.dump();
